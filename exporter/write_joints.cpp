@@ -6,7 +6,7 @@
 namespace rf::exporter {
 
 JointTableWriter::JointTableWriter(const std::filesystem::path& path) : file_(path) {
-  file_.stream() << "step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz\n";
+  file_.stream() << "step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz,q_ddot,drive_force\n";
 }
 
 void JointTableWriter::write(int step, double time, const solver::Model& m,
@@ -19,6 +19,10 @@ void JointTableWriter::write(int step, double time, const solver::Model& m,
     os << ',';
     if (!std::isnan(s.q_dot)) os << s.q_dot;
     for (int k = 0; k < 6; ++k) os << ',' << s.wrench_on_b[k];
+    os << ',';
+    if (!std::isnan(s.q_ddot)) os << s.q_ddot;
+    os << ',';
+    if (!std::isnan(s.drive_force)) os << s.drive_force;
     os << '\n';
   }
 }

@@ -10,9 +10,10 @@
 
 namespace rf::exporter {
 
-/// Header: step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz. q and q_dot (rad, rad/s or m, m/s) for revolute
-/// and prismatic joints, empty otherwise; f [N] and m [N m, about the joint origin] act on body b, in its
-/// joint frame.
+/// Header: step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz,q_ddot,drive_force. q, q_dot, q_ddot (rad, rad/s,
+/// rad/s^2 or m, m/s, m/s^2) for revolute and prismatic joints, empty otherwise (rates in dynamics only);
+/// f [N] and m [N m, about the joint origin] act on body b, in its joint frame; drive_force [N m or N] is the
+/// generalized force a drive applies on the coordinate (driven joints only).
 class JointTableWriter {
  public:
   explicit JointTableWriter(const std::filesystem::path& path);

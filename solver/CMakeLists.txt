@@ -8,6 +8,7 @@ add_library(rf_solver
   dynamic_solver.cpp
   static_solver.cpp
   joints.cpp
+  time_profile.cpp
   sparse_lu.cpp
 )
 target_link_libraries(rf_solver PUBLIC rf_common PRIVATE SuiteSparse::KLU)

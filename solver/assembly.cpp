@@ -206,8 +206,16 @@ Vec12 joint_force(const Model& m, const Workspace& ws, int jj, const SE3* X_A, c
 
 }  // namespace
 
+ProfileValue drive_value(const Model& m, const Joint& j, const DriveTime& when) {
+  if (j.drive == Joint::Drive::None || j.profile < 0) return {};
+  const TimeProfile& p = m.profiles[j.profile];
+  if (std::isnan(when.time)) return {when.load_factor * p.final_value(), 0.0, 0.0};
+  return p.evaluate(when.time);
+}
+
 void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eigen::VectorXd& lambda, bool tangent,
-                         Workspace& ws) {
+                         Workspace& ws, const DriveTime& when) {
+  ws.drive_power_rows = 0.0;
   if (ws.n_constraints == 0) return;
   double* Kv = ws.K.valuePtr();
   // Rows of one joint are consecutive.
@@ -222,6 +230,13 @@ void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eig
       double c;
       Vec6 ga, gb;
       constraint_row(j, m.constraints[r], X_A, X_B, c, ga, gb);
+      if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate) {
+        const ProfileValue target = drive_value(m, j, when);
+        c -= target.value;
+        if (j.type == JointType::Revolute) c = std::remainder(c, 2.0 * M_PI);
+        // The row's force on the coordinate is -lambda; the coordinate moves at q_d'.
+        ws.drive_power_rows -= lambda[r] * target.rate;
+      }
       ws.phi[r] = c;
       if (X_A) ws.g.segment<6>(6 * j.node_a) += lambda[r] * ga;
       ws.g.segment<6>(6 * j.node_b) += lambda[r] * gb;
@@ -262,12 +277,14 @@ void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eig
 }
 
 void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const std::vector<Vec6>* v, bool tangent,
-                           double damping_factor, Workspace& ws) {
+                           double damping_factor, Workspace& ws, const DriveTime& when) {
   ws.joint_energy = 0.0;
   ws.joint_power_dissipated = 0.0;
+  ws.drive_power_joints = 0.0;
   for (size_t jj = 0; jj < m.joints.size(); ++jj) {
     const Joint& j = m.joints[jj];
-    if (!j.flexible()) continue;
+    const bool force_drive = j.drive == Joint::Drive::Force;
+    if (!j.flexible() && !force_drive) continue;
     const SE3* X_A = j.node_a >= 0 ? &X_WN[j.node_a] : nullptr;
     double q;
     Vec6 ga, gb;
@@ -276,9 +293,19 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
     grad << ga, gb;
     double q_dot = 0.0;
     if (v) q_dot = (X_A ? ga.dot((*v)[j.node_a]) : 0.0) + gb.dot((*v)[j.node_b]);
-    const double gen = j.stiffness * (q - j.rest) + j.damping * q_dot;  // generalized joint force
-    ws.joint_energy += 0.5 * j.stiffness * (q - j.rest) * (q - j.rest);
-    ws.joint_power_dissipated += j.damping * q_dot * q_dot;
+    // The spring and damper act about the rest value, or about the prescribed motion of a series
+    // elastic actuator; a force drive adds its tau.
+    const ProfileValue drive = drive_value(m, j, when);
+    const bool sea = j.drive == Joint::Drive::Motion;
+    const double q_ref = sea ? drive.value : j.rest, rate_ref = sea ? drive.rate : 0.0;
+    const double spring = j.stiffness * (q - q_ref) + j.damping * (q_dot - rate_ref);
+    const double tau = force_drive ? drive.value : 0.0;
+    const double gen = spring - tau;  // generalized joint force in the residual
+    ws.joint_energy += 0.5 * j.stiffness * (q - q_ref) * (q - q_ref);
+    ws.joint_power_dissipated += j.damping * (q_dot - rate_ref) * (q_dot - rate_ref);
+    // Power into the system: the actuator moves the spring's far end at q_d' against the spring force;
+    // a force drive works on the coordinate's rate.
+    ws.drive_power_joints += (sea ? -spring * rate_ref : 0.0) + tau * q_dot;
     if (X_A) ws.g.segment<6>(6 * j.node_a) += gen * ga;
     ws.g.segment<6>(6 * j.node_b) += gen * gb;
     if (!tangent) continue;
@@ -307,7 +334,8 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
 }
 
 std::vector<JointState> compute_joint_states(const Model& m, const std::vector<SE3>& X_WN,
-                                             const Eigen::VectorXd& lambda, const std::vector<Vec6>* v) {
+                                             const Eigen::VectorXd& lambda, const std::vector<Vec6>* v,
+                                             const std::vector<Vec6>* vdot, const DriveTime& when) {
   std::vector<JointState> out(m.joints.size());
   // Generalized forces on node B: the residual carries g + B^T lambda + spring, so the joint pushes on B
   // with the opposite.
@@ -318,16 +346,41 @@ std::vector<JointState> compute_joint_states(const Model& m, const std::vector<S
     Vec6 ga, gb;
     constraint_row(j, m.constraints[r], j.node_a >= 0 ? &X_WN[j.node_a] : nullptr, X_WN[j.node_b], c, ga, gb);
     on_b[m.constraints[r].joint] -= lambda[r] * gb;
+    if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate) out[m.constraints[r].joint].drive_force = -lambda[r];
   }
   for (size_t jj = 0; jj < m.joints.size(); ++jj) {
     const Joint& j = m.joints[jj];
     const SE3* X_A = j.node_a >= 0 ? &X_WN[j.node_a] : nullptr;
     if (has_coordinate(j.type)) {
+      JointState& s = out[jj];
       Vec6 ga, gb;
-      joint_coordinate(j, X_A, X_WN[j.node_b], out[jj].q, ga, gb);
-      if (v) out[jj].q_dot = (X_A ? ga.dot((*v)[j.node_a]) : 0.0) + gb.dot((*v)[j.node_b]);
-      if (j.flexible())
-        on_b[jj] -= (j.stiffness * (out[jj].q - j.rest) + j.damping * (std::isnan(out[jj].q_dot) ? 0.0 : out[jj].q_dot)) * gb;
+      joint_coordinate(j, X_A, X_WN[j.node_b], s.q, ga, gb);
+      const Vec6 zero = Vec6::Zero();
+      const Vec6& va = v && X_A ? (*v)[j.node_a] : zero;
+      if (v) s.q_dot = ga.dot(va) + gb.dot((*v)[j.node_b]);
+      if (v && vdot) {
+        // q'' = grad . v' + (d grad / dt) . v; the second term by a central difference of the analytic
+        // gradient along the motion (one per joint and output frame).
+        const Vec6& vb = (*v)[j.node_b];
+        const double eps = 1e-6 / (1.0 + std::max(va.norm(), vb.norm()));
+        Vec6 gap, gbp, gam, gbm;
+        double qq;
+        const SE3 Ap = X_A ? (*X_A) * lie::exp_se3(eps * va) : SE3(), Am = X_A ? (*X_A) * lie::exp_se3(-eps * va) : SE3();
+        joint_coordinate(j, X_A ? &Ap : nullptr, X_WN[j.node_b] * lie::exp_se3(eps * vb), qq, gap, gbp);
+        joint_coordinate(j, X_A ? &Am : nullptr, X_WN[j.node_b] * lie::exp_se3(-eps * vb), qq, gam, gbm);
+        const Vec6& aa = X_A ? (*vdot)[j.node_a] : zero;
+        s.q_ddot = ga.dot(aa) + gb.dot((*vdot)[j.node_b]) + ((gap - gam).dot(va) + (gbp - gbm).dot(vb)) / (2.0 * eps);
+      }
+      if (j.flexible() || j.drive == Joint::Drive::Force) {
+        const ProfileValue drive = drive_value(m, j, when);
+        const bool sea = j.drive == Joint::Drive::Motion;
+        const double q_dot = std::isnan(s.q_dot) ? 0.0 : s.q_dot;
+        const double spring = j.stiffness * (s.q - (sea ? drive.value : j.rest)) + j.damping * (q_dot - (sea ? drive.rate : 0.0));
+        const double tau = j.drive == Joint::Drive::Force ? drive.value : 0.0;
+        on_b[jj] -= (spring - tau) * gb;
+        if (sea) s.drive_force = -spring;
+        if (j.drive == Joint::Drive::Force) s.drive_force = tau;
+      }
     }
     // Node-frame wrench to the joint frame: w_J = Ad(X_NJ)^T w_N.
     out[jj].wrench_on_b = lie::Ad(j.X_NB_J).transpose() * on_b[jj];

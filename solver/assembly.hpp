@@ -33,9 +33,11 @@ struct Workspace {
   // ---- written by compute_constraints
   Eigen::VectorXd phi;                 // (n_constraints) constraint values
 
-  // ---- written by compute_joint_springs
+  // ---- written by compute_joint_springs (and the driven rows' power by compute_constraints)
   double joint_energy = 0.0;           // elastic energy of the joint springs [J]
-  double joint_power_dissipated = 0.0; // D q_dot^2 summed over the dampers [W]
+  double joint_power_dissipated = 0.0; // D (q_dot - q_d_dot)^2 summed over the dampers [W]
+  double drive_power_rows = 0.0;       // power of rigidly driven joints into the system [W]
+  double drive_power_joints = 0.0;     // power of series elastic and force drives into the system [W]
 
   // ---- written by compute_external_forces
   Eigen::VectorXd f;                   // (n_dof) external forces at the given load factor, node body frames
@@ -44,6 +46,16 @@ struct Workspace {
   // (*tangent_right)[j] (the Lie-group integrators' tangent operator T(h dq) of each node)
   const std::vector<Mat6>* tangent_right = nullptr;
 };
+
+/// When the drives are evaluated: in dynamics at `time`; in statics (time NaN) every drive is at
+/// load_factor times its profile's final value (joint motions and forces grow with the loads).
+struct DriveTime {
+  double time = NAN;
+  double load_factor = 1.0;
+};
+
+/// The target q_d (with rate and acceleration) of a Motion drive, or the force tau of a Force drive.
+ProfileValue drive_value(const Model& model, const Joint& joint, const DriveTime& when);
 
 /// Sizes everything from the model and builds the sparse pattern.
 Workspace make_workspace(const Model& model);
@@ -59,24 +71,30 @@ void compute_external_forces(const Model& model, const std::vector<SE3>& X_WN, d
 /// Joint constraints: ws.phi, their forces B^T lambda added to ws.g and, when tangent, B (right-multiplied by
 /// the tangent operator if set), B^T and the constraint-force stiffness d(B^T lambda)/dq into ws.K.
 /// Call after compute_internal_forces (which resets ws.g and ws.K). lambda has n_constraints entries.
+/// Rows of rigidly driven joints are q - q_d(t) (wrapped to (-pi, pi] for angles).
 void compute_constraints(const Model& model, const std::vector<SE3>& X_WN, const Eigen::VectorXd& lambda,
-                         bool tangent, Workspace& ws);
+                         bool tangent, Workspace& ws, const DriveTime& when = {});
 
-/// Springs and dampers of flexible joints: their forces added to ws.g (as internal forces), their
-/// energy to ws.joint_energy, and when tangent their stiffness (plus damping_factor times the damping
-/// matrix, the dynamics' gamma') into ws.K. v: node body twists, or null in statics (no damping).
+/// Springs and dampers of flexible joints (about q_d(t) when driven) and prescribed joint forces: their
+/// forces added to ws.g (as internal forces), their energy to ws.joint_energy, and when tangent their
+/// stiffness (plus damping_factor times the damping matrix, the dynamics' gamma') into ws.K.
+/// v: node body twists, or null in statics (no damping).
 void compute_joint_springs(const Model& model, const std::vector<SE3>& X_WN, const std::vector<Vec6>* v,
-                           bool tangent, double damping_factor, Workspace& ws);
+                           bool tangent, double damping_factor, Workspace& ws, const DriveTime& when = {});
 
 /// What each joint does, for output: its coordinate and rate (revolute/prismatic, else NaN) and the wrench
 /// [force; moment about the joint origin] that the joint (constraints and spring) exerts on body B,
 /// in B's joint frame.
+/// q_ddot needs the accelerations vdot (body frames) and includes the velocity term of d(grad q)/dt;
+/// drive_force is the actuator's generalized force on the coordinate (driven joints, else NaN).
 struct JointState {
-  double q = NAN, q_dot = NAN;
+  double q = NAN, q_dot = NAN, q_ddot = NAN;
+  double drive_force = NAN;
   Vec6 wrench_on_b = Vec6::Zero();
 };
 std::vector<JointState> compute_joint_states(const Model& model, const std::vector<SE3>& X_WN,
-                                             const Eigen::VectorXd& lambda, const std::vector<Vec6>* v);
+                                             const Eigen::VectorXd& lambda, const std::vector<Vec6>* v,
+                                             const std::vector<Vec6>* vdot = nullptr, const DriveTime& when = {});
 
 /// Generalized force of one load on its node (body frame) and its derivative with respect to the node's
 /// right-trivialised rotation increment (zero for follower loads). Exposed for tests.

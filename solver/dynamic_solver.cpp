@@ -88,14 +88,14 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   // with joints, the accelerations and multipliers of [[M, B^T], [B, 0]] (from rest: B v_dot = 0).
   double t = 0.0;
   compute_internal_forces(m, X, false, ws);
-  compute_joint_springs(m, X, &v, false, 0.0, ws);
+  compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
   compute_external_forces(m, X, 1.0, false, ws, t);
   bool initial_done = false;
   Eigen::VectorXd lam0 = Eigen::VectorXd::Zero(ws.n_constraints);
   if (ws.n_constraints > 0) {
     const Eigen::VectorXd g0 = ws.g, f0 = ws.f;
     std::fill(ws.K.valuePtr(), ws.K.valuePtr() + ws.K.nonZeros(), 0.0);
-    compute_constraints(m, X, lam0, true, ws);  // B and B^T (no stiffness at lambda = 0)
+    compute_constraints(m, X, lam0, true, ws, {t});  // B and B^T (no stiffness at lambda = 0)
     Eigen::VectorXd b0 = Eigen::VectorXd::Zero(ws.n_free + ws.n_constraints);
     for (int n = 0; n < m.n_nodes; ++n) {
       const int* s = &ws.node_scatter[36 * n];
@@ -105,6 +105,10 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       for (int k = 0; k < 6; ++k)
         if (const int fi = ws.free_index[6 * n + k]; fi >= 0) b0[fi] = rhs_n[k];
     }
+    // Driven rows q - q_d(t): B v_dot = q_d'' (the velocity terms vanish from rest).
+    for (int r = 0; r < ws.n_constraints; ++r)
+      if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate)
+        b0[ws.n_free + r] = drive_value(m, m.joints[m.constraints[r].joint], {t}).accel;
     SparseLU lu0;
     if (lu0.analyze(ws.K) && lu0.factorize(ws.K)) {
       lu0.solve_in_place(b0);
@@ -134,9 +138,11 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   }
   a = vd;
 
-  double work = 0.0, V_g = 0.0, power = 0.0, dissipated = 0.0;
-  compute_joint_springs(m, X, &v, false, 0.0, ws);
+  double work = 0.0, V_g = 0.0, power = 0.0, dissipated = 0.0, drive_work = 0.0;
+  compute_constraints(m, X, lam, false, ws, {t});
+  compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
   double dissipation_rate = ws.joint_power_dissipated;  // at the last accepted state
+  double drive_power = ws.drive_power_rows + ws.drive_power_joints;
   load_energies(m, X, v, t, V_g, power);
   auto emit = [&](int iterations) {
     if (!on_frame) return;
@@ -153,6 +159,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     f.constraint_forces = &lam;
     f.gravitational = V_g;
     f.external_work = work;
+    f.drive_work = drive_work;
     f.iterations = iterations;
     on_frame(f);
   };
@@ -214,8 +221,8 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       }
       ws.tangent_right = &T;
       compute_internal_forces(m, Xn, refresh, ws);
-      compute_constraints(m, Xn, lam1, refresh, ws);
-      compute_joint_springs(m, Xn, &v1, refresh, gp, ws);
+      compute_constraints(m, Xn, lam1, refresh, ws, {t1});
+      compute_joint_springs(m, Xn, &v1, refresh, gp, ws, {t1});
       compute_external_forces(m, Xn, 1.0, refresh, ws, t1);
       ws.tangent_right = nullptr;
       if (!std::isfinite(ws.g.sum()) || ws.max_relative_angle > 3.0) break;
@@ -286,11 +293,14 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     ++res.steps;
     const double d0 = dissipation_rate;
     compute_internal_forces(m, X, false, ws);
-    compute_constraints(m, X, lam, false, ws);
-    compute_joint_springs(m, X, &v, false, 0.0, ws);
+    compute_constraints(m, X, lam, false, ws, {t});
+    compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
     compute_external_forces(m, X, 1.0, false, ws, t);
     load_energies(m, X, v, t, V_g, power);
     work += 0.5 * (p0 + power) * h_try;
+    const double dp0 = drive_power;
+    drive_power = ws.drive_power_rows + ws.drive_power_joints;
+    drive_work += 0.5 * (dp0 + drive_power) * h_try;
     dissipation_rate = ws.joint_power_dissipated;
     dissipated += 0.5 * (d0 + dissipation_rate) * h_try;
     if (lands_on_output || out_dt == 0.0) {

@@ -35,6 +35,7 @@ struct DynamicFrame {
   double gravitational = 0.0;               // [J] potential of the gravity loads, -sum m g . x
   double external_work = 0.0;               // [J] work of the other external loads since t = 0
   double dissipated = 0.0;                  // [J] energy dissipated by joint dampers since t = 0
+  double drive_work = 0.0;                  // [J] work of the joint drives (motions and forces) since t = 0
   int iterations = 0;                       // Newton iterations of the step that reached this frame
   const Eigen::VectorXd* constraint_forces = nullptr;  // joint multipliers (n_constraints)
 };

@@ -43,8 +43,17 @@ std::vector<ConstraintRow> joint_rows(JointType type, int jt) {
   return rows;
 }
 
+ConstraintRow coordinate_row(JointType type, int jt) {
+  return {jt, ConstraintRow::Kind::Coordinate, 2, 2,
+          type == JointType::Prismatic ? "prescribed translation along the joint's z" : "prescribed rotation about the joint's z"};
+}
+
 void constraint_row(const Joint& jt, const ConstraintRow& row, const SE3* X_WA, const SE3& X_WB, double& value,
                     Vec6& ga, Vec6& gb) {
+  if (row.kind == ConstraintRow::Kind::Coordinate) {
+    joint_coordinate(jt, X_WA, X_WB, value, ga, gb);
+    return;
+  }
   // Joint frames in world; r_A, r_B are the joint origins in the node frames.
   const SE3 G_A = X_WA ? (*X_WA) * jt.X_NA_J : jt.X_NA_J;
   const SE3 G_B = X_WB * jt.X_NB_J;
@@ -84,6 +93,8 @@ void constraint_row(const Joint& jt, const ConstraintRow& row, const SE3* X_WA, 
       }
       break;
     }
+    case ConstraintRow::Kind::Coordinate:
+      break;  // handled above
   }
 }
 

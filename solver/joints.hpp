@@ -32,18 +32,35 @@ struct Joint {
   double damping = 0.0;     // [N m s/rad] or [N s/m]
   double rest = 0.0;        // [rad] or [m]
   bool flexible() const { return stiffness > 0.0 || damping > 0.0; }
+  // Drive (revolute and prismatic): Motion prescribes the coordinate's history q_d(t), as a constraint
+  // row q - q_d(t) = 0 on a rigid joint, or, on a flexible one, as the far end of its spring and damper
+  // (a series elastic actuator: joint force K (q_d - q) + D (q_d' - q')). Force applies a generalized
+  // force tau(t) on the coordinate. `profile` indexes Model::profiles.
+  enum class Drive { None, Motion, Force } drive = Drive::None;
+  int profile = -1;
+  bool driven_rigidly() const { return drive == Drive::Motion && !flexible(); }
 };
 
 /// One scalar constraint of a joint.
 struct ConstraintRow {
   int joint = -1;
-  enum class Kind { WorldAxis, FrameAxis, Perpendicular } kind = Kind::WorldAxis;
+  // Coordinate: the joint coordinate q itself (the row of a rigidly driven joint; q_d(t) is subtracted
+  // by the assembly, which knows the time).
+  enum class Kind { WorldAxis, FrameAxis, Perpendicular, Coordinate } kind = Kind::WorldAxis;
   int i = 0, j = 0;         // axis indices (0 = x, 1 = y, 2 = z): k = i for the coincidences
   std::string direction;    // for messages: "translation along x", "rotation about y", ...
 };
 
 /// The rows of one joint type (the directions it constrains).
 std::vector<ConstraintRow> joint_rows(JointType type, int joint_index);
+/// The row of a rigidly driven joint's coordinate.
+ConstraintRow coordinate_row(JointType type, int joint_index);
+
+/// True when the row's value is an angle (or a cosine), false when it is a length.
+inline bool row_is_angular(const Joint& joint, const ConstraintRow& row) {
+  return row.kind == ConstraintRow::Kind::Perpendicular ||
+         (row.kind == ConstraintRow::Kind::Coordinate && joint.type == JointType::Revolute);
+}
 
 /// True for the types with one coordinate (revolute: angle about z; prismatic: translation along z).
 bool has_coordinate(JointType type);

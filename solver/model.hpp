@@ -9,7 +9,7 @@
 #include "common/diagnostics.hpp"
 #include "common/types.hpp"
 #include "solver/joints.hpp"
-#include "solver/load_profile.hpp"
+#include "solver/time_profile.hpp"
 
 namespace rf::solver {
 
@@ -72,7 +72,7 @@ struct Model {
 
   // ---- loads (at load factor 1), their time profiles, and named points
   std::vector<NodalLoad> loads;
-  std::vector<LoadProfile> profiles;
+  std::vector<TimeProfile> profiles;
   std::vector<NamedPoint> points;
 
   double characteristic_length = 1.0;  // [m], scales moments and rotations in convergence norms

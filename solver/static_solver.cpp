@@ -147,15 +147,15 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
   const Eigen::VectorXd* lam_now = &lam;  // multipliers used by evaluate()
   auto evaluate = [&](const std::vector<SE3>& Xs, double lambda, bool tangent) {
     compute_internal_forces(m, Xs, tangent, ws);
-    compute_constraints(m, Xs, *lam_now, tangent, ws);
-    compute_joint_springs(m, Xs, nullptr, tangent, 0.0, ws);
+    compute_constraints(m, Xs, *lam_now, tangent, ws, {NAN, lambda});
+    compute_joint_springs(m, Xs, nullptr, tangent, 0.0, ws, {NAN, lambda});
     compute_external_forces(m, Xs, lambda, tangent, ws);
   };
   // Largest constraint violation, lengths scaled by the model size.
   auto violation = [&] {
     double v = 0.0;
     for (int r = 0; r < ws.n_constraints; ++r)
-      v = std::max(v, std::abs(ws.phi[r]) * (m.constraints[r].kind == ConstraintRow::Kind::Perpendicular
+      v = std::max(v, std::abs(ws.phi[r]) * (row_is_angular(m.joints[m.constraints[r].joint], m.constraints[r])
                                                  ? 1.0 : 1.0 / m.characteristic_length));
     return v;
   };

@@ -411,10 +411,26 @@ struct Compiler {
       j.stiffness = js.stiffness;
       j.damping = js.damping;
       j.rest = js.rest;
+      if (js.motion || js.force) {
+        j.drive = js.motion ? solver::Joint::Drive::Motion : solver::Joint::Drive::Force;
+        j.profile = static_cast<int>(m.profiles.size());
+        m.profiles.push_back(js.motion ? *js.motion : *js.force);
+      }
+      // A rigidly imposed motion must start where the joint is: its coordinate is 0 in the reference state.
+      if (j.driven_rigidly() && spec.analysis.type == "dynamic") {
+        const double q0 = js.motion->value(0.0);
+        const double scale = j.type == solver::JointType::Revolute ? 1.0 : m.characteristic_length;
+        if (std::abs(q0) > 1e-9 * scale)
+          sink.error(js.motion_src, who + ": the prescribed motion starts at " + std::to_string(q0) +
+                                        (j.type == solver::JointType::Revolute ? " rad" : " m") +
+                                        " but the joint's coordinate is 0 in the model's reference state; start "
+                                        "the profile at 0 (or make the joint flexible to pre-load its spring)");
+      }
       const int index = static_cast<int>(m.joints.size());
       m.joints.push_back(j);
       m.joint_src.push_back(js.src);
       for (const auto& row : solver::joint_rows(j.type, index)) m.constraints.push_back(row);
+      if (j.driven_rigidly()) m.constraints.push_back(solver::coordinate_row(j.type, index));
     }
   }
 
@@ -443,7 +459,7 @@ struct Compiler {
         if (j.node_a >= 0 && free_index[6 * j.node_a + k] >= 0) Bt(free_index[6 * j.node_a + k], r) += ga[k] * w;
         if (free_index[6 * j.node_b + k] >= 0) Bt(free_index[6 * j.node_b + k], r) += gb[k] * w;
       }
-      if (m.constraints[r].kind != solver::ConstraintRow::Kind::Perpendicular) Bt.col(r) /= m.characteristic_length;
+      if (!solver::row_is_angular(j, m.constraints[r])) Bt.col(r) /= m.characteristic_length;
     }
     // Greedy in the given order: keep a row when it adds rank to the rows kept before it.
     std::vector<int> keep;
@@ -457,6 +473,13 @@ struct Compiler {
         basis.conservativeResize(Eigen::NoChange, basis.cols() + 1);
         basis.col(basis.cols() - 1) = col / col.norm();
         keep.push_back(r);
+      } else if (m.constraints[r].kind == solver::ConstraintRow::Kind::Coordinate) {
+        // Dropping a drive would silently change the problem: the mechanism has no freedom left there.
+        const solver::ConstraintRow& row = m.constraints[r];
+        sink.error(m.joint_src[row.joint], "joint '" + m.joints[row.joint].name + "': its " + row.direction +
+                                               " is already fixed by the other joints, supports and drives: the "
+                                               "model is over-constrained (remove a drive or a joint, or make one "
+                                               "flexible)");
       } else {
         const solver::ConstraintRow& row = m.constraints[r];
         const std::string& jn = m.joints[row.joint].name;
@@ -491,7 +514,7 @@ struct Compiler {
       const std::string who = "loads[" + std::to_string(i) + "]";
       current_gravity = l.kind == LoadSpec::Kind::Gravity;
       current_profile = -1;
-      if (l.profile.kind != solver::LoadProfile::Kind::Constant) {
+      if (l.profile.kind != solver::TimeProfile::Kind::Constant || l.profile.to != 1.0) {
         current_profile = static_cast<int>(m.profiles.size());
         m.profiles.push_back(l.profile);
       }

@@ -847,12 +847,15 @@ RigidBodySpec read_body(Reader& r, const YAML::Node& n, const SourceLoc& at, con
   return body;
 }
 
+std::optional<solver::TimeProfile> read_time_profile(Reader& r, const YAML::Node& n, const SourceLoc& at,
+                                                     const std::string& ctx);
+
 JointSpec read_joint(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx,
                      std::vector<std::string>& names) {
   JointSpec j;
   j.src = at;
   MapReader m(r, n, at, ctx, std::vector<std::string>{"name", "type", "a", "b", "position", "axis", "x_axis",
-                                                       "stiffness", "damping", "rest"});
+                                                       "stiffness", "damping", "rest", "motion", "force"});
   if (!m.valid()) return j;
   if (const auto name = m.ref("name", "a joint name", true)) {
     j.name = *name;
@@ -880,6 +883,23 @@ JointSpec read_joint(Reader& r, const YAML::Node& n, const SourceLoc& at, const 
       r.error(j.stiffness_src, m.prefix() + "stiffness, damping and rest are for revolute and prismatic joints, "
                                "not " + j.type);
   }
+  for (const char* key : {"motion", "force"}) {
+    if (!m.has(key)) continue;
+    const SourceLoc loc = m.value_loc(key);
+    if (!j.type.empty() && j.type != "revolute" && j.type != "prismatic") {
+      r.error(loc, m.label(key) + ": joints are driven along their coordinate, which only revolute and prismatic "
+                                  "joints have, not " + j.type);
+      continue;
+    }
+    auto p = read_time_profile(r, m.value(key), loc, m.label(key));
+    if (std::string(key) == "motion") j.motion = p, j.motion_src = loc;
+    else j.force = p, j.force_src = loc;
+  }
+  if (m.has("motion") && m.has("force"))
+    r.error(m.value_loc("force"), m.prefix() + "a joint takes either a prescribed 'motion' or a prescribed 'force', "
+                                               "not both");
+  if (m.has("motion") && m.has("rest"))
+    m.not_allowed("rest", "for a driven joint (its spring acts about the prescribed motion)");
   if (const auto x = m.vec3("x_axis")) {
     if (x->norm() == 0.0 || x->normalized().cross(j.axis).norm() < 1e-6)
       r.error(m.value_loc("x_axis"), m.label("x_axis") + " must be nonzero and not parallel to the axis");
@@ -902,31 +922,183 @@ SupportSpec read_support(Reader& r, const YAML::Node& n, const SourceLoc& at, co
   return sup;
 }
 
-// `profile: {type: constant | ramp | smooth | sine, start, end, frequency, phase}` (dynamics only).
-void read_profile(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx, LoadSpec& load) {
-  load.profile_src = at;
-  MapReader m(r, n, at, ctx, std::vector<std::string>{"type", "start", "end", "frequency", "phase"});
-  if (!m.valid()) return;
-  using K = solver::LoadProfile::Kind;
-  solver::LoadProfile& p = load.profile;
-  const auto type = m.choice("type", {"constant", "ramp", "smooth", "sine"}, true);
-  if (!type) return;
-  p.kind = *type == "ramp" ? K::Ramp : *type == "smooth" ? K::Smooth : *type == "sine" ? K::Sine : K::Constant;
-  const bool window = p.kind == K::Ramp || p.kind == K::Smooth;
-  for (const char* key : {"start", "end"})
-    if (!window && m.has(key)) m.not_allowed(key, "for a " + *type + " profile");
-  for (const char* key : {"frequency", "phase"})
-    if (p.kind != K::Sine && m.has(key)) m.not_allowed(key, "for a " + *type + " profile");
+// Knots (t, value) of a `table` or `spline` profile from a CSV file: two columns, an optional header
+// line, '#' comments; every problem names the file and line.
+bool read_profile_csv(Reader& r, const std::string& path, const SourceLoc& at, const std::string& label,
+                      solver::TimeProfile& p) {
+  std::filesystem::path file(path);
+  if (file.is_relative() && !r.file.empty()) file = std::filesystem::path(r.file).parent_path() / file;
+  std::ifstream in(file);
+  if (!in) {
+    r.error(at, label + ": cannot open the table '" + file.string() + "'");
+    return false;
+  }
+  std::string line;
+  int line_no = 0;
+  bool ok = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::replace(line.begin(), line.end(), ';', ',');
+    if (line.find_first_not_of(" \t\r,") == std::string::npos) continue;
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');) {
+      const size_t b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
+      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+    }
+    const SourceLoc here{file.string(), line_no, 1};
+    double t = 0.0, v = 0.0;
+    const bool numeric = cells.size() >= 2 && parse_number(cells[0], t) == NumberKind::Finite &&
+                         parse_number(cells[1], v) == NumberKind::Finite;
+    if (!numeric) {
+      if (p.knot_t.empty() && line_no == 1) continue;  // a header line
+      r.error(here, "expected two finite numbers 'time, value' (used by " + label + ")");
+      ok = false;
+      continue;
+    }
+    if (cells.size() > 2) {
+      r.error(here, "expected two columns 'time, value', got " + std::to_string(cells.size()) + " (used by " + label + ")");
+      ok = false;
+      continue;
+    }
+    if (!p.knot_t.empty() && t <= p.knot_t.back()) {
+      r.error(here, "time " + fmt(t) + " s is not after the previous row's " + fmt(p.knot_t.back()) +
+                        " s: a profile table must be strictly increasing in time (used by " + label + ")");
+      ok = false;
+      continue;
+    }
+    p.knot_t.push_back(t);
+    p.knot_value.push_back(v);
+  }
+  if (ok && p.knot_t.size() < 2) {
+    r.error(at, label + ": the table '" + file.string() + "' has " + std::to_string(p.knot_t.size()) +
+                    " rows; a profile needs at least 2");
+    ok = false;
+  }
+  return ok;
+}
+
+// A time history: `profile:` of a load, `motion:` or `force:` of a joint (dynamics; statics uses its final
+// value times the load factor).
+//   {type: constant, value}                                   (value 1 for a load profile)
+//   {type: ramp | smooth | bang_bang | trapezoid | polynomial, start, end, from, to,
+//    accel_fraction (trapezoid), order: 3 | 5 | 7 (polynomial)}
+//   {type: sine, frequency, phase, amplitude, offset}
+//   {type: spline | table, points: [[t, value], ...] or file: CSV, ends: rest | natural (spline),
+//    interpolation: linear | cubic (table)}
+std::optional<solver::TimeProfile> read_time_profile(Reader& r, const YAML::Node& n, const SourceLoc& at,
+                                                     const std::string& ctx) {
+  MapReader m(r, n, at, ctx, std::vector<std::string>{"type", "value", "start", "end", "from", "to", "frequency",
+                                                       "phase", "amplitude", "offset", "accel_fraction", "order",
+                                                       "points", "file", "ends", "interpolation"});
+  if (!m.valid()) return std::nullopt;
+  using K = solver::TimeProfile::Kind;
+  static const std::vector<std::pair<std::string, K>> kKinds = {
+      {"constant", K::Constant},   {"ramp", K::Ramp},         {"smooth", K::Smooth},
+      {"sine", K::Sine},           {"bang_bang", K::BangBang}, {"trapezoid", K::Trapezoid},
+      {"polynomial", K::Polynomial}, {"spline", K::Spline},   {"table", K::Table}};
+  std::vector<std::string> names;
+  for (const auto& k : kKinds) names.push_back(k.first);
+  const auto type = m.choice("type", names, true);
+  if (!type) return std::nullopt;
+  solver::TimeProfile p;
+  for (const auto& k : kKinds)
+    if (k.first == *type) p.kind = k.second;
+  const bool window = p.kind == K::Ramp || p.kind == K::Smooth || p.kind == K::BangBang || p.kind == K::Trapezoid ||
+                      p.kind == K::Polynomial;
+  const bool knots = p.kind == K::Spline || p.kind == K::Table;
+  const std::string for_type = "for a " + *type + " profile";
+  auto only_for = [&](const std::vector<std::string>& keys, bool allowed) {
+    for (const auto& key : keys)
+      if (!allowed && m.has(key)) m.not_allowed(key, for_type);
+  };
+  only_for({"value"}, p.kind == K::Constant);
+  only_for({"start", "end", "from", "to"}, window);
+  only_for({"frequency", "phase", "amplitude", "offset"}, p.kind == K::Sine);
+  only_for({"accel_fraction"}, p.kind == K::Trapezoid);
+  only_for({"order"}, p.kind == K::Polynomial);
+  only_for({"points", "file"}, knots);
+  only_for({"ends"}, p.kind == K::Spline);
+  only_for({"interpolation"}, p.kind == K::Table);
+  bool ok = true;
+  if (p.kind == K::Constant) p.to = m.number("value").value_or(1.0);
   if (window) {
     p.start = m.number("start", kNonNegative).value_or(0.0);
     p.end = m.number("end", kPositive, true).value_or(p.start + 1.0);
-    if (m.has("end") && p.end <= p.start)
-      r.error(m.value_loc("end"), m.label("end") + " must be after start (" + std::to_string(p.start) + " s)");
+    if (m.has("end") && p.end <= p.start) {
+      r.error(m.value_loc("end"), m.label("end") + " must be after start (" + fmt(p.start) + " s)");
+      ok = false;
+    }
+    p.from = m.number("from").value_or(0.0);
+    p.to = m.number("to").value_or(1.0);
+  }
+  if (p.kind == K::Trapezoid) {
+    p.accel_fraction = m.number("accel_fraction", kPositive).value_or(1.0 / 3.0);
+    if (p.accel_fraction > 0.5) {
+      r.error(m.value_loc("accel_fraction"), m.label("accel_fraction") +
+                                                 " must be at most 0.5 (acceleration and deceleration fill the window)");
+      ok = false;
+    }
+  }
+  if (p.kind == K::Polynomial) {
+    p.order = m.integer("order", kAtLeastOne).value_or(5);
+    if (p.order != 3 && p.order != 5 && p.order != 7) {
+      r.error(m.value_loc("order"), m.label("order") + " must be 3, 5 or 7 (smoothsteps continuous in the "
+                                                       "first, second or third derivative)");
+      ok = false;
+    }
   }
   if (p.kind == K::Sine) {
     p.frequency = m.number("frequency", kPositive, true).value_or(1.0);
     p.phase = m.number("phase").value_or(0.0);
+    p.amplitude = m.number("amplitude").value_or(1.0);
+    p.offset = m.number("offset").value_or(0.0);
   }
+  if (knots) {
+    if (m.has("points") == m.has("file")) {
+      r.error(at, m.prefix() + "give the knots either as 'points: [[t, value], ...]' or as 'file: table.csv'");
+      return std::nullopt;
+    }
+    if (m.has("file")) {
+      if (const auto path = m.string("file", true)) ok = read_profile_csv(r, *path, m.value_loc("file"), m.label("file"), p) && ok;
+    } else {
+      const YAML::Node pts = m.value("points");
+      if (!pts.IsSequence() || pts.size() < 2) {
+        r.error(m.value_loc("points"), m.label("points") + ": expected a list of at least 2 [time, value] pairs, got " +
+                                           describe(pts));
+        return std::nullopt;
+      }
+      for (size_t i = 0; i < pts.size(); ++i) {
+        const YAML::Node pt = pts[i];
+        const std::string lab = m.label("points") + "[" + std::to_string(i) + "]";
+        const auto tv = read_numbers(r, pt, r.value_loc(pt, m.value_loc("points")), lab, 2, kAnyNumber);
+        if (!tv) {
+          ok = false;
+          continue;
+        }
+        if (!p.knot_t.empty() && (*tv)[0] <= p.knot_t.back()) {
+          r.error(r.value_loc(pt, m.value_loc("points")),
+                  lab + ": time " + fmt((*tv)[0]) + " s is not after the previous point's " + fmt(p.knot_t.back()) +
+                      " s: profile points must be strictly increasing in time");
+          ok = false;
+          continue;
+        }
+        p.knot_t.push_back((*tv)[0]);
+        p.knot_value.push_back((*tv)[1]);
+      }
+    }
+    if (ok && !p.knot_t.empty() && p.knot_t.front() < 0.0) {
+      r.error(at, m.prefix() + "the first knot is at " + fmt(p.knot_t.front()) + " s; times start at 0");
+      ok = false;
+    }
+    const auto ends = p.kind == K::Spline ? m.choice("ends", {"rest", "natural"}) : std::nullopt;
+    const auto interp = p.kind == K::Table ? m.choice("interpolation", {"linear", "cubic"}) : std::nullopt;
+    if (interp && *interp == "cubic") p.kind = K::Spline;
+    if (ok && p.kind == K::Spline) solver::make_spline(p, ends ? *ends == "rest" : !interp);
+  }
+  if (!ok) return std::nullopt;
+  return p;
 }
 
 LoadSpec read_load(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx) {
@@ -934,7 +1106,10 @@ LoadSpec read_load(Reader& r, const YAML::Node& n, const SourceLoc& at, const st
   load.src = at;
   MapReader m(r, n, at, ctx, std::vector<std::string>{"type", "point", "beam", "value", "follower", "profile"});
   if (!m.valid()) return load;
-  if (m.has("profile")) read_profile(r, m.value("profile"), m.value_loc("profile"), m.label("profile"), load);
+  if (m.has("profile")) {
+    load.profile_src = m.value_loc("profile");
+    if (auto p = read_time_profile(r, m.value("profile"), m.value_loc("profile"), m.label("profile"))) load.profile = *p;
+  }
   static const std::vector<std::pair<std::string, LoadSpec::Kind>> kKinds = {
       {"force", LoadSpec::Kind::PointForce},
       {"moment", LoadSpec::Kind::PointMoment},

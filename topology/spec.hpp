@@ -10,7 +10,7 @@
 
 #include "common/diagnostics.hpp"
 #include "common/types.hpp"
-#include "solver/load_profile.hpp"
+#include "solver/time_profile.hpp"
 
 namespace rf::topology {
 
@@ -108,6 +108,10 @@ struct JointSpec {
   double damping = 0.0;              // [N m s/rad | N s/m]
   double rest = 0.0;                 // spring rest value of the coordinate [rad | m]
   SourceLoc stiffness_src;
+  // Drives (revolute and prismatic): a prescribed coordinate history (rigid joint: imposed exactly;
+  // flexible joint: a series elastic actuator) or a prescribed generalized force [N m | N].
+  std::optional<solver::TimeProfile> motion, force;
+  SourceLoc motion_src, force_src;
 };
 
 struct SupportSpec {
@@ -125,7 +129,7 @@ struct LoadSpec {
   SourceLoc target_src;
   Vec3 value = Vec3::Zero();         // force [N], moment [N m], gravity acceleration [m/s^2], or per length
   bool follower = false;             // true: components in the point's (section's) frame, turning with it
-  solver::LoadProfile profile;       // time history in dynamics (`profile:`); constant by default
+  solver::TimeProfile profile;       // time history in dynamics (`profile:`); constant by default
   SourceLoc profile_src;
 };
 
