@@ -39,7 +39,11 @@ class TableReader {
     if (!nodes_) throw std::runtime_error("cannot read '" + nodes.string() + "'");
     std::string header;
     std::getline(nodes_, header);
-    if (header != "step,time,node,x,y,z,qw,qx,qy,qz") throw std::runtime_error("'" + nodes.string() + "' has an unexpected header");
+    // Dynamics appends velocities and accelerations, which re-export does not need.
+    static const std::string kPoses = "step,time,node,x,y,z,qw,qx,qy,qz";
+    if (header != kPoses && header != kPoses + ",vx,vy,vz,wx,wy,wz,ax,ay,az,alpha_x,alpha_y,alpha_z")
+      throw std::runtime_error("'" + nodes.string() + "' has an unexpected header");
+    columns_ = header == kPoses ? 10 : 22;
     if (elements_) std::getline(elements_, header);
     X_.resize(m.n_nodes);
     strain_.resize(m.n_elements);
@@ -54,7 +58,9 @@ class TableReader {
         throw std::runtime_error("tables/nodes.csv is truncated");
       }
       const auto f = split(line);
-      if (f.size() != 10) throw std::runtime_error("tables/nodes.csv: bad row '" + line + "'");
+      // (a row's trailing empty rate fields are not counted by split)
+      if (f.size() != static_cast<size_t>(columns_) && !(columns_ > 10 && f.size() >= 10))
+        throw std::runtime_error("tables/nodes.csv: bad row '" + line + "'");
       step = std::stoi(f[0]);
       time = std::stod(f[1]);
       X_[n].p = Vec3(std::stod(f[3]), std::stod(f[4]), std::stod(f[5]));
@@ -83,6 +89,7 @@ class TableReader {
 
  private:
   const solver::Model& m_;
+  int columns_ = 10;
   std::ifstream nodes_, elements_;
 };
 

@@ -129,6 +129,7 @@ int run_solve(const SolveOptions& opt) {
     exporter::WriterOptions wopt;
     wopt.all_steps = spec.outputs.all_steps;
     wopt.points = spec.outputs.points;  // points.csv and the plots follow the model's outputs section
+    wopt.dynamics = spec.analysis.type == "dynamic";
     exporter::ResultWriter writer(model, opt.out_dir, wopt);
     if (spec.analysis.type == "dynamic") return run_dynamic(opt, spec, model, writer, t0, progress);
     std::unique_ptr<exporter::JointTableWriter> joints;

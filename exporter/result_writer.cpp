@@ -80,14 +80,15 @@ ResultWriter::ResultWriter(const solver::Model& model, const std::filesystem::pa
   ensure_directory(out_);
   ensure_directory(out_ / "tables");
   if (options_.contract_tables) {
-    nodes_ = std::make_unique<NodeTableWriter>(out_ / "tables" / "nodes.csv");
+    nodes_ = std::make_unique<NodeTableWriter>(out_ / "tables" / "nodes.csv", options_.dynamics);
     elements_ = std::make_unique<ElementTableWriter>(out_ / "tables" / "elements.csv");
   }
   if (options_.tables) {
     x.stations = std::make_unique<AtomicFile>(out_ / "tables" / "stations.csv");
     x.stations->stream() << "step,time,beam,element,station,s,x,y,z,N,V_y,V_z,T,M_y,M_z\n";
     x.points_csv = std::make_unique<AtomicFile>(out_ / "tables" / "points.csv");
-    x.points_csv->stream() << "step,time,point,x,y,z,ux,uy,uz,qw,qx,qy,qz\n";
+    x.points_csv->stream() << "step,time,point,x,y,z,ux,uy,uz,qw,qx,qy,qz"
+                           << (options_.dynamics ? ",vx,vy,vz,ax,ay,az" : "") << "\n";
   }
   // Points for points.csv and the plots.
   if (!options_.points.empty()) {
@@ -193,7 +194,7 @@ void ResultWriter::write_frame(const FrameData& f, bool last) {
   const solver::Model& m = model_;
   const std::vector<SE3>& X = *f.X_WN;
   const bool have_elem = f.elem_strain && f.elem_stress;
-  if (nodes_) nodes_->write_step(f.step, f.time, m, X);
+  if (nodes_) nodes_->write_step(f.step, f.time, m, X, f.velocity, f.acceleration);
   if (have_elem && elements_) elements_->write_step(f.step, f.time, m, *f.elem_strain, *f.elem_stress);
   compute_element_frames(m, X, x.ef);
 
@@ -225,7 +226,18 @@ void ResultWriter::write_frame(const FrameData& f, bool last) {
       const Quat q = quat_of(P.R);
       x.points_csv->stream() << f.step << ',' << f.time << ',' << pt.name << ',' << P.p.x() << ',' << P.p.y() << ','
                              << P.p.z() << ',' << u.x() << ',' << u.y() << ',' << u.z() << ',' << q.w() << ','
-                             << q.x() << ',' << q.y() << ',' << q.z() << '\n';
+                             << q.x() << ',' << q.y() << ',' << q.z();
+      if (options_.dynamics) {
+        if (f.velocity && f.acceleration) {
+          const PointMotion pm =
+              point_motion(X[pt.node], (*f.velocity)[pt.node], (*f.acceleration)[pt.node], pt.X_NP.p);
+          x.points_csv->stream() << ',' << pm.velocity.x() << ',' << pm.velocity.y() << ',' << pm.velocity.z() << ','
+                                 << pm.acceleration.x() << ',' << pm.acceleration.y() << ',' << pm.acceleration.z();
+        } else {
+          x.points_csv->stream() << ",,,,,,";
+        }
+      }
+      x.points_csv->stream() << '\n';
     }
   }
   x.times.push_back(f.time);

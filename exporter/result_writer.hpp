@@ -30,6 +30,7 @@ struct FrameData {
 /// `outputs` section narrows or widens them.
 struct WriterOptions {
   bool all_steps = true;  // store every frame (else only the reference and the last)
+  bool dynamics = false;  // frames carry velocities and accelerations: nodes.csv and points.csv get their columns
 
   // ---- which outputs
   bool contract_tables = true;  // tables/nodes.csv and elements.csv; `rodforge export` turns it off when

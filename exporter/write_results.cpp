@@ -34,16 +34,40 @@ std::string file_content_hash(const std::filesystem::path& path) {
   return std::string("fnv1a64:") + hex;
 }
 
-NodeTableWriter::NodeTableWriter(const std::filesystem::path& path) : file_(path) {
-  file_.stream() << "step,time,node,x,y,z,qw,qx,qy,qz\n";
+PointMotion point_motion(const SE3& X, const Vec6& v, const Vec6& vdot, const Vec3& r) {
+  const Vec3 lin = v.head<3>(), w = v.tail<3>();
+  const Vec3 vel_body = lin + w.cross(r);
+  PointMotion pm;
+  pm.velocity = X.R * vel_body;
+  pm.acceleration = X.R * (w.cross(vel_body) + vdot.head<3>() + vdot.tail<3>().cross(r));
+  pm.angular_velocity = X.R * w;
+  pm.angular_acceleration = X.R * vdot.tail<3>();
+  return pm;
 }
 
-void NodeTableWriter::write_step(int step, double time, const solver::Model& m, const std::vector<SE3>& X) {
+NodeTableWriter::NodeTableWriter(const std::filesystem::path& path, bool with_rates)
+    : file_(path), with_rates_(with_rates) {
+  file_.stream() << "step,time,node,x,y,z,qw,qx,qy,qz"
+                 << (with_rates ? ",vx,vy,vz,wx,wy,wz,ax,ay,az,alpha_x,alpha_y,alpha_z" : "") << "\n";
+}
+
+void NodeTableWriter::write_step(int step, double time, const solver::Model& m, const std::vector<SE3>& X,
+                                 const std::vector<Vec6>* v, const std::vector<Vec6>* vdot) {
   std::ostream& os = file_.stream();
   for (int n = 0; n < m.n_nodes; ++n) {
     const Quat q = quat_of(X[n].R);
     os << step << ',' << time << ',' << m.node_name[n] << ',' << X[n].p.x() << ',' << X[n].p.y() << ','
-       << X[n].p.z() << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z() << '\n';
+       << X[n].p.z() << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z();
+    if (with_rates_) {
+      if (v && vdot) {
+        const PointMotion pm = point_motion(X[n], (*v)[n], (*vdot)[n], Vec3::Zero());
+        for (const Vec3* c : {&pm.velocity, &pm.angular_velocity, &pm.acceleration, &pm.angular_acceleration})
+          os << ',' << c->x() << ',' << c->y() << ',' << c->z();
+      } else {
+        os << ",,,,,,,,,,,,";
+      }
+    }
+    os << '\n';
   }
 }
 

@@ -11,16 +11,26 @@
 
 namespace rf::exporter {
 
-/// Streams tables/nodes.csv one step at a time (header step,time,node,x,y,z,qw,qx,qy,qz), so long
-/// runs never hold their history in memory. The file appears under its name at close().
+/// World-frame velocity and acceleration of a point fixed at r_N in a node frame X_WN moving with body
+/// twist v = [v; w] and its rate vdot: p' = R (v + w x r), p'' = R (w x (v + w x r) + v' + w' x r).
+struct PointMotion {
+  Vec3 velocity, acceleration, angular_velocity, angular_acceleration;
+};
+PointMotion point_motion(const SE3& X_WN, const Vec6& v, const Vec6& vdot, const Vec3& r_N);
+
+/// Streams tables/nodes.csv one step at a time (header step,time,node,x,y,z,qw,qx,qy,qz and, for dynamics,
+/// vx,vy,vz,wx,wy,wz,ax,ay,az,alpha_x,alpha_y,alpha_z in world axes), so long runs never hold their history
+/// in memory. The file appears under its name at close().
 class NodeTableWriter {
  public:
-  explicit NodeTableWriter(const std::filesystem::path& path);
-  void write_step(int step, double time, const solver::Model& model, const std::vector<SE3>& X_WN);
+  NodeTableWriter(const std::filesystem::path& path, bool with_rates = false);
+  void write_step(int step, double time, const solver::Model& model, const std::vector<SE3>& X_WN,
+                  const std::vector<Vec6>* v = nullptr, const std::vector<Vec6>* vdot = nullptr);
   void close();
 
  private:
   AtomicFile file_;
+  bool with_rates_;
 };
 
 /// Streams tables/elements.csv: per element and step, strains and section forces in the section frame.

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
@@ -193,4 +194,44 @@ TEST(Cli, DynamicSampleWritesEnergyAndJointTables) {
   const std::string joints = read(out / "tables" / "joints.csv");
   EXPECT_EQ(joints.substr(0, joints.find('\n')), "step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz,q_ddot,drive_force");
   EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 1 + 101);
+}
+
+TEST(Cli, DynamicTablesCarryVelocitiesAndAccelerations) {
+  // A disc spun from rest about its pivot by a constant torque 0.02 N m: J = 0.01 + m r^2 = 0.02 about the
+  // pivot, so theta = t^2 / 2 and omega = t. Its centre at r = 0.1 m moves at |v| = 0.1 t with tangential
+  // acceleration 0.1 and centripetal 0.1 t^2.
+  const fs::path dir = temp_dir("rates"), out = dir / "out";
+  const fs::path model = write(dir, "spin.yaml", R"(rigid_bodies:
+  - {name: disc, mass: 1.0, inertia: [0.02, 0.02, 0.01], position: [0.1, 0, 0], reference_point: [0, 0, 0]}
+joints:
+  - {name: motor, type: revolute, a: ground, b: disc, position: [0, 0, 0], force: {type: constant, value: 0.02}}
+analysis: {type: dynamic, duration: 0.5, step: 0.01, output_interval: 0.1}
+outputs: {points: [disc.cog]}
+)");
+  const ProcessResult r = run("solve " + model.string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream nodes(read(out / "tables" / "nodes.csv"));
+  std::string line;
+  std::getline(nodes, line);
+  EXPECT_EQ(line, "step,time,node,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,ax,ay,az,alpha_x,alpha_y,alpha_z");
+  std::istringstream points(read(out / "tables" / "points.csv"));
+  std::getline(points, line);
+  ASSERT_EQ(line, "step,time,point,x,y,z,ux,uy,uz,qw,qx,qy,qz,vx,vy,vz,ax,ay,az");
+  int rows = 0;
+  while (std::getline(points, line)) {
+    std::vector<double> f;
+    std::stringstream ss(line);
+    std::string cell;
+    for (int c = 0; std::getline(ss, cell, ','); ++c) f.push_back(c == 2 ? 0.0 : std::stod(cell));
+    ASSERT_EQ(f.size(), 19u) << line;
+    const double t = f[1], th = 0.5 * t * t;
+    EXPECT_NEAR(f[3], 0.1 * std::cos(th), 1e-9) << line;
+    EXPECT_NEAR(f[13], -0.1 * t * std::sin(th), 1e-9) << line;
+    EXPECT_NEAR(f[14], 0.1 * t * std::cos(th), 1e-9) << line;
+    // a = 0.1 (-sin, cos) - 0.1 t^2 (cos, sin)
+    EXPECT_NEAR(f[16], -0.1 * std::sin(th) - 0.1 * t * t * std::cos(th), 1e-9) << line;
+    EXPECT_NEAR(f[17], 0.1 * std::cos(th) - 0.1 * t * t * std::sin(th), 1e-9) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 6);
 }
