@@ -56,6 +56,7 @@ void BM_SoftCantileverOneSecond(benchmark::State& state) {
   }
   state.counters["steps"] = r.steps;
   state.counters["iterations"] = r.newton_iterations;
+  state.counters["factorizations"] = r.factorizations;
   state.counters["tip_error_%L"] = 100.0 * (tip(m, r) - reference).norm();
 }
 // Args: step [ms], -log10(Newton tolerance).
@@ -76,8 +77,45 @@ loads: [{type: gravity, value: [0, 0, -9.81]}]
   for (auto _ : state) r = rf::solver::solve_dynamic(m, o);
   state.counters["steps"] = r.steps;
   state.counters["iterations"] = r.newton_iterations;
+  state.counters["factorizations"] = r.factorizations;
 }
 BENCHMARK(BM_HeavyTopOneSecond)->Unit(benchmark::kMillisecond);
+
+// The paper's generic robotic mechanism (samples/grm/, three variants), 1 s of motion; the tip error is
+// against the same variant at a quarter of the step.
+void BM_GrmOneSecond(benchmark::State& state) {
+  static const char* kVariants[] = {"grm_rigid_joints", "grm_flexible_joints", "grm_flexible_damped_joints"};
+  const std::string file = std::string(RODFORGE_SOURCE_DIR) + "/samples/grm/" + kVariants[state.range(0)] + ".yaml";
+  rf::DiagnosticSink sink;
+  const auto spec = rf::topology::load_spec(file, sink);
+  const auto m = rf::topology::compile_model(spec, sink);
+  if (sink.has_errors()) throw std::runtime_error(sink.format_all());
+  rf::solver::DynamicOptions o;
+  o.duration = 1.0;
+  o.rho_inf = spec.analysis.dynamics.rho_inf;
+  o.tolerance = spec.analysis.dynamics.tolerance;
+  o.step = 1e-3 * static_cast<double>(state.range(1));
+  auto tip_of = [&](const rf::solver::DynamicResult& r) {
+    for (const auto& p : m.points)
+      if (p.name == "tip_c.end") return rf::solver::point_pose(m, r.X_WN, p).p;
+    return rf::Vec3(rf::Vec3::Zero());
+  };
+  rf::solver::DynamicOptions fine = o;
+  fine.step = o.step / 4;
+  const rf::Vec3 reference = tip_of(rf::solver::solve_dynamic(m, fine));
+  rf::solver::DynamicResult r;
+  for (auto _ : state) {
+    r = rf::solver::solve_dynamic(m, o);
+    benchmark::DoNotOptimize(r.X_WN.data());
+  }
+  state.counters["steps"] = r.steps;
+  state.counters["iterations"] = r.newton_iterations;
+  state.counters["factorizations"] = r.factorizations;
+  state.counters["tip_vs_h/4_mm"] = 1e3 * (tip_of(r) - reference).norm();
+}
+// Args: variant (0 rigid, 1 flexible, 2 flexible damped), step [ms].
+BENCHMARK(BM_GrmOneSecond)
+    ->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2})->Args({2, 1})->Args({2, 2})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -189,21 +189,6 @@ void add_joint_block(const Model& m, Workspace& ws, int jj, Mat12 KJ) {
   }
 }
 
-// Sum over a joint's rows of lambda_r times the row gradients: the joint's forces on [node A; node B].
-Vec12 joint_force(const Model& m, const Workspace& ws, int jj, const SE3* X_A, const SE3& X_B,
-                  const Eigen::VectorXd& lambda, int first_row, int n_rows) {
-  Vec12 f = Vec12::Zero();
-  double c;
-  Vec6 ga, gb;
-  for (int r = first_row; r < first_row + n_rows; ++r) {
-    constraint_row(m.joints[jj], m.constraints[r], X_A, X_B, c, ga, gb);
-    f.head<6>() += lambda[r] * ga;
-    f.tail<6>() += lambda[r] * gb;
-  }
-  (void)ws;
-  return f;
-}
-
 }  // namespace
 
 ProfileValue drive_value(const Model& m, const Joint& j, const DriveTime& when) {
@@ -226,6 +211,7 @@ void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eig
     const Joint& j = m.joints[jj];
     const SE3* X_A = j.node_a >= 0 ? &X_WN[j.node_a] : nullptr;
     const SE3& X_B = X_WN[j.node_b];
+    Mat12 KJ = Mat12::Zero();
     for (int r = r0; r < r1; ++r) {
       double c;
       Vec6 ga, gb;
@@ -241,6 +227,12 @@ void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eig
       if (X_A) ws.g.segment<6>(6 * j.node_a) += lambda[r] * ga;
       ws.g.segment<6>(6 * j.node_b) += lambda[r] * gb;
       if (!tangent) continue;
+      // Constraint-force stiffness d(B^T lambda)/dq, analytic per row.
+      if (lambda[r] != 0.0) {
+        Mat12 H;
+        constraint_row_hessian(j, m.constraints[r], X_A, X_B, H);
+        KJ += lambda[r] * H;
+      }
       Vec6 ga_t = ga, gb_t = gb;  // the row's derivative with respect to the iteration variable
       if (ws.tangent_right) {
         if (X_A) ga_t = (ga.transpose() * (*ws.tangent_right)[j.node_a]).transpose();
@@ -254,24 +246,7 @@ void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eig
         if (s[18 + k] >= 0) Kv[s[18 + k]] += gb[k];
       }
     }
-    if (tangent) {
-      // Constraint-force stiffness d(B^T lambda)/dq by central differences of the analytic B^T lambda
-      // on the group (second derivatives of the primitives, 12x12 per joint; analytic to come).
-      Mat12 KJ = Mat12::Zero();
-      const double h = 1e-7;
-      for (int k = 0; k < 12; ++k) {
-        if (k < 6 && !X_A) continue;
-        Vec6 d = Vec6::Zero();
-        d[k % 6] = h;
-        SE3 Ap = X_A ? *X_A : SE3(), Am = Ap, Bp = X_B, Bm = X_B;
-        if (k < 6) Ap = Ap * lie::exp_se3(d), Am = Am * lie::exp_se3(-d);
-        else Bp = X_B * lie::exp_se3(d), Bm = X_B * lie::exp_se3(-d);
-        KJ.col(k) = (joint_force(m, ws, jj, X_A ? &Ap : nullptr, Bp, lambda, r0, r1 - r0) -
-                     joint_force(m, ws, jj, X_A ? &Am : nullptr, Bm, lambda, r0, r1 - r0)) /
-                    (2.0 * h);
-      }
-      add_joint_block(m, ws, jj, KJ);
-    }
+    if (tangent) add_joint_block(m, ws, jj, KJ);
     r0 = r1;
   }
 }
@@ -309,25 +284,13 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
     if (X_A) ws.g.segment<6>(6 * j.node_a) += gen * ga;
     ws.g.segment<6>(6 * j.node_b) += gen * gb;
     if (!tangent) continue;
-    // K grad grad^T + gen d(grad)/dq (second derivative by central differences of the analytic gradient)
-    // + damping_factor D grad grad^T.
+    // K grad grad^T + gen d(grad)/dq + damping_factor D grad grad^T (the rate's dependence on the
+    // configuration through grad is left out: a modified Newton matrix).
     Mat12 KJ = (j.stiffness + damping_factor * j.damping) * grad * grad.transpose();
-    const double h = 1e-7;
-    for (int k = 0; k < 12; ++k) {
-      if (k < 6 && !X_A) continue;
-      Vec6 d = Vec6::Zero();
-      d[k % 6] = h;
-      Vec12 gp, gm;
-      for (int sgn : {1, -1}) {
-        SE3 A = X_A ? *X_A : SE3(), B = X_WN[j.node_b];
-        if (k < 6) A = A * lie::exp_se3(sgn * d);
-        else B = B * lie::exp_se3(sgn * d);
-        double qq;
-        Vec6 a6, b6;
-        joint_coordinate(j, X_A ? &A : nullptr, B, qq, a6, b6);
-        (sgn > 0 ? gp : gm) << a6, b6;
-      }
-      KJ.col(k) += gen * (gp - gm) / (2.0 * h);
+    if (gen != 0.0) {
+      Mat12 H;
+      joint_coordinate_hessian(j, X_A, X_WN[j.node_b], H);
+      KJ += gen * H;
     }
     add_joint_block(m, ws, static_cast<int>(jj), KJ);
   }

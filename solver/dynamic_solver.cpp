@@ -181,6 +181,8 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   double next_output = out_dt > 0.0 ? out_dt : INFINITY;
   double h_max = opt.step, h = opt.step;
   int easy_steps = 0;
+  double h_factored = -1.0;  // step size of the factorization held by lu, -1 when none
+  int last_iterations = 99;  // Newton iterations of the last step
   std::string failure;
   const double t_end = opt.duration;
   while (t < t_end - 1e-12 * t_end) {
@@ -206,9 +208,11 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     lam1 = lam;
     bool converged = false;
     int it = 0;
-    // Modified Newton: the iteration matrix of the first iteration is reused while the corrections
-    // contract fast (by 4 at least); otherwise it is rebuilt. Reused iterations need forces only.
-    bool refresh = true;
+    // Modified Newton: the iteration matrix is reused while the corrections contract fast (by 4 at
+    // least), across steps too when the step size is unchanged and the last step converged in a few
+    // iterations; otherwise it is rebuilt. Reused iterations need forces only.
+    bool refresh = !(h_factored == h_try && last_iterations <= 3);
+    const bool reused_at_start = !refresh;
     double corr_prev = INFINITY;
     for (; it <= opt.max_iterations; ++it) {
       Xn = X;
@@ -244,7 +248,12 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
           if (s[i] >= 0) Kv[s[i]] += S(i / 6, i % 6);
       }
       for (int r = 0; r < ws.n_constraints; ++r) rhs[ws.n_free + r] = -ws.phi[r];
-      if (refresh && !lu.factorize(ws.K)) break;
+      if (refresh) {
+        h_factored = -1.0;
+        ++res.factorizations;
+        if (!lu.factorize(ws.K)) break;
+        h_factored = h_try;
+      }
       dx = rhs;
       lu.solve_in_place(dx);
       double corr = 0.0;
@@ -261,16 +270,20 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       if (!std::isfinite(corr)) break;
       // The remaining error after a correction is of the order of the next correction: at most a
       // quarter of this one while the iteration contracts as required below.
-      if (corr <= opt.tolerance * std::max(motion, 1e-3 * h_try) + 1e-15) {
+      // A matrix from an earlier step has not shown its contraction yet: one more iteration.
+      if (corr <= opt.tolerance * std::max(motion, 1e-3 * h_try) + 1e-15 && !(reused_at_start && it == 0)) {
         converged = true;
         ++it;
         break;
       }
       refresh = !(corr < 0.25 * corr_prev) && it > 0;
-      if (it == 0) refresh = false;
+      // After a first correction larger than a tenth of the step's motion the predictor was poor, and so
+      // is the matrix built at it: rebuild it once at the corrected state.
+      if (it == 0) refresh = corr > 0.1 * std::max(motion, 1e-3 * h_try);
       corr_prev = corr;
     }
     res.newton_iterations += it;
+    last_iterations = it;
     if (!converged) {
       ++res.rejected_steps;
       failure = "Newton did not converge at t = " + fmt_number(t1) + " s with step " + fmt_number(h_try) + " s";

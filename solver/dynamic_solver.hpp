@@ -47,6 +47,7 @@ struct DynamicResult {
   int steps = 0;                 // accepted time steps
   int rejected_steps = 0;
   int newton_iterations = 0;
+  int factorizations = 0;        // numerical factorizations of the iteration matrix (the symbolic one is done once)
   int frames = 0;                // stored frames, initial one included
   std::vector<SE3> X_WN;
   std::vector<Vec6> v;

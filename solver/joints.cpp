@@ -116,4 +116,96 @@ void joint_coordinate(const Joint& joint, const SE3* X_WA, const SE3& X_WB, doub
   gb = (c * sb - s * cb) * inv;
 }
 
+void constraint_row_hessian(const Joint& jt, const ConstraintRow& row, const SE3* X_WA, const SE3& X_WB, Mat12& H) {
+  using lie::hat3;
+  H.setZero();
+  if (row.kind == ConstraintRow::Kind::Coordinate) {
+    joint_coordinate_hessian(jt, X_WA, X_WB, H);
+    return;
+  }
+  const SE3 G_A = X_WA ? (*X_WA) * jt.X_NA_J : jt.X_NA_J;
+  const SE3 G_B = X_WB * jt.X_NB_J;
+  const Mat3& R_B = X_WB.R;
+  const Vec3& r_B = jt.X_NB_J.p;
+  // Under X <- X exp([dU; dW]): R^T v turns into R^T v + hat(R^T v) dW, and p_G moves by R (dU - hat(r) dW).
+  // Blocks: rows 0-2 / 3-5 = grad_a force / moment, 6-8 / 9-11 = grad_b; columns likewise for dA, dB.
+  switch (row.kind) {
+    case ConstraintRow::Kind::WorldAxis:
+    case ConstraintRow::Kind::FrameAxis: {
+      const bool frame = row.kind == ConstraintRow::Kind::FrameAxis;
+      const Vec3 n = frame ? Vec3(G_A.R.col(row.i)) : Vec3(Vec3::Unit(row.i));
+      const Vec3 nB = R_B.transpose() * n;
+      // grad_b = [nB; r_B x nB]
+      const Mat3 dnB_dWB = hat3(nB);
+      H.block<3, 3>(6, 9) = dnB_dWB;
+      H.block<3, 3>(9, 9) = hat3(r_B) * dnB_dWB;
+      if (!X_WA) break;
+      const Mat3& R_A = X_WA->R;
+      const Vec3& r_A = jt.X_NA_J.p;
+      if (!frame) {
+        // grad_a = -[nA; r_A x nA], nA = R_A^T n
+        const Mat3 dnA = hat3(R_A.transpose() * n);
+        H.block<3, 3>(0, 3) = -dnA;
+        H.block<3, 3>(3, 3) = -hat3(r_A) * dnA;
+        break;
+      }
+      // The axis n = R_A a turns with A: d nB / d W_A = -R_B^T R_A hat(a).
+      const Vec3 a = jt.X_NA_J.R.col(row.i);
+      const Mat3 dnB_dWA = -R_B.transpose() * R_A * hat3(a);
+      H.block<3, 3>(6, 3) = dnB_dWA;
+      H.block<3, 3>(9, 3) = hat3(r_B) * dnB_dWA;
+      // grad_a = -[a; r_A x a] + [0; a x (R_A^T d)], d = p_GB - p_GA
+      const Vec3 dA = R_A.transpose() * (G_B.p - G_A.p);
+      const Mat3 ha = hat3(a), RAB = R_A.transpose() * R_B;
+      H.block<3, 3>(3, 0) = -ha;
+      H.block<3, 3>(3, 3) = ha * (hat3(dA) + hat3(r_A));
+      H.block<3, 3>(3, 6) = ha * RAB;
+      H.block<3, 3>(3, 9) = -ha * RAB * hat3(r_B);
+      break;
+    }
+    case ConstraintRow::Kind::Perpendicular: {
+      const Vec3 a_w = G_A.R.col(row.i), b_w = G_B.R.col(row.j);
+      const Vec3 b_hat = jt.X_NB_J.R.col(row.j);
+      // grad_b = [0; b_hat x (R_B^T a_w)]
+      H.block<3, 3>(9, 9) = hat3(b_hat) * hat3(R_B.transpose() * a_w);
+      if (!X_WA) break;
+      const Mat3& R_A = X_WA->R;
+      const Vec3 a_hat = jt.X_NA_J.R.col(row.i);
+      H.block<3, 3>(9, 3) = -hat3(b_hat) * R_B.transpose() * R_A * hat3(a_hat);
+      // grad_a = [0; a_hat x (R_A^T b_w)]
+      H.block<3, 3>(3, 3) = hat3(a_hat) * hat3(R_A.transpose() * b_w);
+      H.block<3, 3>(3, 9) = -hat3(a_hat) * R_A.transpose() * R_B * hat3(b_hat);
+      break;
+    }
+    case ConstraintRow::Kind::Coordinate:
+      break;
+  }
+}
+
+void joint_coordinate_hessian(const Joint& joint, const SE3* X_WA, const SE3& X_WB, Mat12& H) {
+  using K = ConstraintRow::Kind;
+  if (joint.type == JointType::Prismatic) {
+    constraint_row_hessian(joint, {0, K::FrameAxis, 2, 2, ""}, X_WA, X_WB, H);
+    return;
+  }
+  // q = atan2(s, c): grad q = (c grad s - s grad c) / rho with rho = s^2 + c^2, so
+  // H = (grad s grad c^T + c Hs - grad c grad s^T - s Hc) / rho - grad q (2 s grad s + 2 c grad c)^T / rho.
+  const ConstraintRow sin_row{0, K::Perpendicular, 1, 0, ""}, cos_row{0, K::Perpendicular, 0, 0, ""};
+  double s, c;
+  Vec6 sa, sb, ca, cb;
+  constraint_row(joint, sin_row, X_WA, X_WB, s, sa, sb);
+  constraint_row(joint, cos_row, X_WA, X_WB, c, ca, cb);
+  Vec12 gs, gc;
+  gs << sa, sb;
+  gc << ca, cb;
+  if (!X_WA) gs.head<6>().setZero(), gc.head<6>().setZero();
+  Mat12 Hs, Hc;
+  constraint_row_hessian(joint, sin_row, X_WA, X_WB, Hs);
+  constraint_row_hessian(joint, cos_row, X_WA, X_WB, Hc);
+  const double rho = s * s + c * c;
+  const Vec12 gq = (c * gs - s * gc) / rho;
+  H = (gs * gc.transpose() + c * Hs - gc * gs.transpose() - s * Hc) / rho -
+      gq * (2.0 * s * gs + 2.0 * c * gc).transpose() / rho;
+}
+
 }  // namespace rf::solver

@@ -73,4 +73,12 @@ void joint_coordinate(const Joint& joint, const SE3* X_WA, const SE3& X_WB, doub
 void constraint_row(const Joint& joint, const ConstraintRow& row, const SE3* X_WA, const SE3& X_WB, double& value,
                     Vec6& grad_a, Vec6& grad_b);
 
+/// Derivative H (12 x 12) of a row's gradient [grad_a; grad_b] with respect to the increments
+/// [dU_A; dW_A; dU_B; dW_B] of the two nodes (body frames): the constraint-force stiffness of the row is
+/// lambda H. Analytic (tested against central differences of the gradients); ground columns are zero.
+void constraint_row_hessian(const Joint& joint, const ConstraintRow& row, const SE3* X_WA, const SE3& X_WB, Mat12& H);
+
+/// The same for the joint coordinate (revolute and prismatic).
+void joint_coordinate_hessian(const Joint& joint, const SE3* X_WA, const SE3& X_WB, Mat12& H);
+
 }  // namespace rf::solver

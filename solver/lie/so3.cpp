@@ -56,15 +56,19 @@ So3Coefficients so3_coefficients(double a) {
     c.one_minus_cos_over_a2 = 0.5 * h * h;
   }
   if (a < 1.0) {
+    // Only as many terms as the angle needs (increments of a time step are small, and this runs for
+    // every node and element in every iteration): the first term left out is below 1e-18 relative.
+    const int k_max = a < 0.1 ? 4 : a < 0.3 ? 6 : 9;
+    const int n_max = a < 0.1 ? 6 : a < 0.3 ? 8 : 12;
     // (a - sin a)/a^3 = sum_k (-1)^k a^2k / (2k+3)!
     double t = 0.0;
-    for (int k = 9; k >= 0; --k) t = 1.0 / ((2.0 * k + 2.0) * (2.0 * k + 3.0)) * (1.0 - a2 * t);
+    for (int k = k_max; k >= 0; --k) t = 1.0 / ((2.0 * k + 2.0) * (2.0 * k + 3.0)) * (1.0 - a2 * t);
     c.a_minus_sin_over_a3 = t;
-    // (1 - (a/2)cot(a/2))/a^2 = sum_{n>=1} |b_n| a^(2n-2)
+    // (1 - (a/2)cot(a/2))/a^2 = sum_{n>=1} |b_n| a^(2n-2), |b_n| ~ 2 (2 pi)^(-2n)
     const auto& b = detail::bernoulli_over_factorial();
-    long double j = 0.0L;
-    for (int n = 16; n >= 1; --n) j = j * a2 + std::abs(b[n]);
-    c.jinv_coefficient = static_cast<double>(j);
+    double j = 0.0;
+    for (int n = n_max; n >= 1; --n) j = j * a2 + static_cast<double>(std::abs(b[n]));
+    c.jinv_coefficient = j;
   } else {
     c.a_minus_sin_over_a3 = (a - std::sin(a)) / (a2 * a);
     const double half = 0.5 * a;

@@ -68,3 +68,43 @@ TEST(Joints, RowCountsMatchTheDegreesOfFreedom) {
   EXPECT_EQ(joint_rows(JointType::Universal, 0).size(), 4u);
   EXPECT_EQ(joint_rows(JointType::Planar, 0).size(), 3u);
 }
+
+TEST(Joints, RowHessiansMatchFiniteDifferencesOfTheGradients) {
+  // The constraint-force stiffness lambda H of every row kind (and of the joint coordinates) against
+  // central differences of the analytic gradients, at displaced (unassembled) states.
+  std::mt19937 g(7);
+  for (JointType type : {JointType::Fixed, JointType::Revolute, JointType::Prismatic, JointType::Cylindrical,
+                         JointType::Universal, JointType::Planar}) {
+    for (bool ground : {false, true}) {
+      const SE3 XA = lie::exp_se3(rnd(g, 1.0)), XB = lie::exp_se3(rnd(g, 1.0));
+      Joint j;
+      j.type = type;
+      j.node_a = ground ? -1 : 0;
+      j.X_NA_J = lie::exp_se3(rnd(g, 0.5));
+      j.X_NB_J = lie::exp_se3(rnd(g, 0.5));
+      auto rows = joint_rows(type, 0);
+      if (has_coordinate(type)) rows.push_back(coordinate_row(type, 0));
+      const SE3 YA = XA * lie::exp_se3(rnd(g, 0.3)), YB = XB * lie::exp_se3(rnd(g, 0.3));
+      for (const auto& row : rows) {
+        Mat12 H;
+        constraint_row_hessian(j, row, ground ? nullptr : &YA, YB, H);
+        Mat12 fd = Mat12::Zero();
+        for (int k = 0; k < 12; ++k) {
+          if (ground && k < 6) continue;
+          Vec6 d = Vec6::Zero();
+          d[k % 6] = 1e-6;
+          const SE3 Ap = k < 6 ? YA * lie::exp_se3(d) : YA, Am = k < 6 ? YA * lie::exp_se3(-d) : YA;
+          const SE3 Bp = k >= 6 ? YB * lie::exp_se3(d) : YB, Bm = k >= 6 ? YB * lie::exp_se3(-d) : YB;
+          double c;
+          Vec6 ap, bp, am, bm;
+          constraint_row(j, row, ground ? nullptr : &Ap, Bp, c, ap, bp);
+          constraint_row(j, row, ground ? nullptr : &Am, Bm, c, am, bm);
+          fd.col(k).head<6>() = (ap - am) / 2e-6;
+          fd.col(k).tail<6>() = (bp - bm) / 2e-6;
+        }
+        EXPECT_LT((H - fd).cwiseAbs().maxCoeff(), 1e-7 * (1.0 + fd.cwiseAbs().maxCoeff()))
+            << joint_type_name(type) << (ground ? " (ground) " : " ") << row.direction << "\nH\n" << H << "\nfd\n" << fd;
+      }
+    }
+  }
+}
