@@ -113,6 +113,9 @@ Workspace make_workspace(const Model& m) {
         }
     }
   }
+  ws.joint_q.assign(m.joints.size(), NAN);
+  for (size_t j = 0; j < m.joints.size(); ++j)
+    if (has_coordinate(m.joints[j].type)) ws.joint_q[j] = 0.0;
   ws.phi = Eigen::VectorXd::Zero(ws.n_constraints);
   ws.g = Eigen::VectorXd::Zero(ws.n_dof);
   ws.f = Eigen::VectorXd::Zero(ws.n_dof);
@@ -264,6 +267,7 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
     double q;
     Vec6 ga, gb;
     joint_coordinate(j, X_A, X_WN[j.node_b], q, ga, gb);
+    if (j.type == JointType::Revolute) q = continuous_angle(q, ws.joint_q[jj]);
     Vec12 grad;
     grad << ga, gb;
     double q_dot = 0.0;
@@ -296,9 +300,26 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
   }
 }
 
+double continuous_angle(double q, double near) {
+  if (!std::isfinite(near)) return q;
+  return q + 2.0 * M_PI * std::round((near - q) / (2.0 * M_PI));
+}
+
+void update_joint_coordinates(const Model& m, const std::vector<SE3>& X_WN, Workspace& ws) {
+  for (size_t jj = 0; jj < m.joints.size(); ++jj) {
+    const Joint& j = m.joints[jj];
+    if (!has_coordinate(j.type)) continue;
+    double q;
+    Vec6 ga, gb;
+    joint_coordinate(j, j.node_a >= 0 ? &X_WN[j.node_a] : nullptr, X_WN[j.node_b], q, ga, gb);
+    ws.joint_q[jj] = j.type == JointType::Revolute ? continuous_angle(q, ws.joint_q[jj]) : q;
+  }
+}
+
 std::vector<JointState> compute_joint_states(const Model& m, const std::vector<SE3>& X_WN,
                                              const Eigen::VectorXd& lambda, const std::vector<Vec6>* v,
-                                             const std::vector<Vec6>* vdot, const DriveTime& when) {
+                                             const std::vector<Vec6>* vdot, const DriveTime& when,
+                                             const std::vector<double>* q_near) {
   std::vector<JointState> out(m.joints.size());
   // Generalized forces on node B: the residual carries g + B^T lambda + spring, so the joint pushes on B
   // with the opposite.
@@ -318,6 +339,7 @@ std::vector<JointState> compute_joint_states(const Model& m, const std::vector<S
       JointState& s = out[jj];
       Vec6 ga, gb;
       joint_coordinate(j, X_A, X_WN[j.node_b], s.q, ga, gb);
+      if (q_near && j.type == JointType::Revolute) s.q = continuous_angle(s.q, (*q_near)[jj]);
       const Vec6 zero = Vec6::Zero();
       const Vec6& va = v && X_A ? (*v)[j.node_a] : zero;
       if (v) s.q_dot = ga.dot(va) + gb.dot((*v)[j.node_b]);

@@ -33,6 +33,11 @@ struct Workspace {
   // ---- written by compute_constraints
   Eigen::VectorXd phi;                 // (n_constraints) constraint values
 
+  // ---- written by update_joint_coordinates at every accepted state (0 at the reference): the joint
+  // coordinates made continuous, so that revolute angles past +-pi keep counting the turns (atan2 alone
+  // would wrap them, and a torsion spring would snap)
+  std::vector<double> joint_q;         // (n_joints) NaN for joints without a coordinate
+
   // ---- written by compute_joint_springs (and the driven rows' power by compute_constraints)
   double joint_energy = 0.0;           // elastic energy of the joint springs [J]
   double joint_power_dissipated = 0.0; // D (q_dot - q_d_dot)^2 summed over the dampers [W]
@@ -82,6 +87,12 @@ void compute_constraints(const Model& model, const std::vector<SE3>& X_WN, const
 void compute_joint_springs(const Model& model, const std::vector<SE3>& X_WN, const std::vector<Vec6>* v,
                            bool tangent, double damping_factor, Workspace& ws, const DriveTime& when = {});
 
+/// The continuous value of a revolute angle q (from atan2, in (-pi, pi]) nearest to `near`.
+double continuous_angle(double q, double near);
+
+/// Records the joint coordinates of an accepted state in ws.joint_q, continuous with the last ones.
+void update_joint_coordinates(const Model& model, const std::vector<SE3>& X_WN, Workspace& ws);
+
 /// What each joint does, for output: its coordinate and rate (revolute/prismatic, else NaN) and the wrench
 /// [force; moment about the joint origin] that the joint (constraints and spring) exerts on body B,
 /// in B's joint frame.
@@ -92,9 +103,11 @@ struct JointState {
   double drive_force = NAN;
   Vec6 wrench_on_b = Vec6::Zero();
 };
+/// q_near (ws.joint_q of the state) makes revolute angles continuous; null: in (-pi, pi].
 std::vector<JointState> compute_joint_states(const Model& model, const std::vector<SE3>& X_WN,
                                              const Eigen::VectorXd& lambda, const std::vector<Vec6>* v,
-                                             const std::vector<Vec6>* vdot = nullptr, const DriveTime& when = {});
+                                             const std::vector<Vec6>* vdot = nullptr, const DriveTime& when = {},
+                                             const std::vector<double>* q_near = nullptr);
 
 /// Generalized force of one load on its node (body frame) and its derivative with respect to the node's
 /// right-trivialised rotation increment (zero for follower loads). Exposed for tests.

@@ -305,6 +305,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     t = t1;
     ++res.steps;
     const double d0 = dissipation_rate;
+    update_joint_coordinates(m, X, ws);
     compute_internal_forces(m, X, false, ws);
     compute_constraints(m, X, lam, false, ws, {t});
     compute_joint_springs(m, X, &v, false, 0.0, ws, {t});

@@ -371,6 +371,7 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
     last_dlambda = restart_predictor ? 0.0 : accepted;
     lambda = reached;
     ++res.steps;
+    update_joint_coordinates(m, X, ws);
     evaluate(X, lambda, false);  // forces, strains and stresses of the accepted state for the callback
     if (on_step) on_step({res.steps, lambda, n.iterations, &X, &ws, &lam});
     // Next increment: aim the first correction at kTargetFirstCorrection (order 2 with a predictor).

@@ -220,3 +220,33 @@ loads: [{type: force, point: arm.end, value: [0, 0, -0.01]}]
     EXPECT_NEAR(w / (bending + 0.01 / K), 1.0, 2e-4) << K;
   }
 }
+
+TEST(FlexibleJoints, TorsionSpringKeepsCountingTurnsPastHalfARevolution) {
+  // A disc (J = 0.01) on a torsion spring K = 1 launched at 50 rad/s: q = 5 sin(10 t), swinging through
+  // +-5 rad. The spring must see the continuous angle, not atan2's (-pi, pi] (which would snap its
+  // torque at pi): the motion stays the harmonic one and the energy is kept (rho_inf = 1).
+  const Compiled c = compile("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.01, 0.01, 0.01], "
+                             "angular_velocity: [0, 0, 50]}\n"
+                             "joints: [{name: spring, type: revolute, a: ground, b: disc, stiffness: 1.0}]\n");
+  solver::DynamicOptions o;
+  o.duration = 1.0;
+  o.step = 1e-3;
+  o.rho_inf = 1.0;
+  o.tolerance = 1e-12;
+  o.adaptive = false;
+  double worst = 0.0, q_max = 0.0, e0 = -1.0, drift = 0.0;
+  const auto r = solver::solve_dynamic(c.model, o, [&](const solver::DynamicFrame& f) {
+    const auto s = solver::compute_joint_states(c.model, *f.X_WN, *f.constraint_forces, f.v, f.vdot, {f.time},
+                                                &f.ws->joint_q);
+    worst = std::max(worst, std::abs(s[0].q - 5.0 * std::sin(10.0 * f.time)));
+    q_max = std::max(q_max, std::abs(s[0].q));
+    const double E = f.kinetic + f.elastic;
+    if (e0 < 0) e0 = E;
+    drift = std::max(drift, std::abs(E - e0));
+  });
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_GT(q_max, 4.99);
+  // Phase error of the trapezoidal rule: (w h)^2 / 12 w t = 8e-5 rad per rad of amplitude at t = 1 s.
+  EXPECT_LT(worst, 5.0 * 1e-4);
+  EXPECT_LT(drift, 1e-9 * e0);
+}
