@@ -13,3 +13,5 @@ target_link_libraries(rf_cli PUBLIC rf_importer nlohmann_json::nlohmann_json)
 # `export` subcommand (exporter, issue 6)
 target_sources(rf_cli PRIVATE run_export.cpp)
 target_link_libraries(rf_cli PRIVATE nlohmann_json::nlohmann_json)
+# `plot` subcommand: result tables of several runs against each other
+target_sources(rf_cli PRIVATE run_plot.cpp)

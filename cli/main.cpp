@@ -6,6 +6,7 @@
 #include "cli/run_inspect.hpp"
 #include "cli/run_solve.hpp"
 #include "cli/run_export.hpp"
+#include "cli/run_plot.hpp"
 
 #ifndef RODFORGE_VERSION
 #define RODFORGE_VERSION "unknown"
@@ -53,6 +54,19 @@ int main(int argc, char** argv) {
   cmd_export->add_option("--frames", export_opt.frames, "per-frame meshes: all or last")->capture_default_str();
   cmd_export->add_flag("-q,--quiet", export_opt.quiet, "no summary on stderr");
 
+  rf::cli::PlotOptions plot_opt;
+  auto* cmd_plot = app.add_subcommand("plot", "plot one quantity of several result tables against each other "
+                                               "(e.g. design variants), as SVG and a merged CSV");
+  cmd_plot->add_option("svg", plot_opt.out_svg, "plot to write (.svg)")->required();
+  cmd_plot->add_option("-s,--series", plot_opt.series, "LABEL=TABLE.csv, one per curve (repeatable)")->required();
+  cmd_plot->add_option("-y,--y", plot_opt.y, "column to plot, or |a,b,c| for the norm of several")->required();
+  cmd_plot->add_option("-x,--x", plot_opt.x, "column of the abscissa")->capture_default_str();
+  cmd_plot->add_option("-w,--where", plot_opt.where, "COLUMN=VALUE: only rows of one item, e.g. point=tip_c.end");
+  cmd_plot->add_option("--csv", plot_opt.out_csv, "also write the merged table here");
+  cmd_plot->add_option("--title", plot_opt.title, "plot title");
+  cmd_plot->add_option("--x-label", plot_opt.x_label, "abscissa label with unit");
+  cmd_plot->add_option("--y-label", plot_opt.y_label, "ordinate label with unit");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -62,6 +76,7 @@ int main(int argc, char** argv) {
     if (*cmd_solve) return rf::cli::run_solve(solve);
     if (*cmd_validate) return rf::cli::run_validate(validate_path);
     if (*cmd_export) return rf::cli::run_export(export_opt);
+    if (*cmd_plot) return rf::cli::run_plot(plot_opt);
     if (*cmd_inspect) return rf::cli::run_inspect(inspect);
   } catch (const std::exception& e) {
     std::cerr << "rodforge: internal error: " << e.what() << "\n";
