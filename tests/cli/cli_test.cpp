@@ -235,3 +235,43 @@ outputs: {points: [disc.cog]}
   }
   EXPECT_EQ(rows, 6);
 }
+
+TEST(Cli, GrmSampleComparesItsThreeVariants) {
+  const fs::path out = temp_dir("grm");
+  const ProcessResult r = rf::test::run_command("RODFORGE=" + std::string(RODFORGE_EXE) + " bash " +
+                                                std::string(RODFORGE_SOURCE_DIR) + "/samples/grm/run.sh " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"tip_displacement", "tip_velocity", "tip_acceleration", "joint4_angle", "joint4_rate",
+                           "joint4_acceleration"}) {
+    EXPECT_THAT(read(out / (std::string(name) + ".svg")), HasSubstr("<polyline")) << name;
+    std::istringstream csv(read(out / (std::string(name) + ".csv")));
+    std::string line;
+    std::getline(csv, line);
+    EXPECT_EQ(line, "time,rigid,flexible,flexible damped") << name;
+    int rows = 0;
+    while (std::getline(csv, line)) {
+      EXPECT_EQ(std::count(line.begin(), line.end(), ','), 3) << line;
+      EXPECT_EQ(line.find(",,"), std::string::npos) << name << ": a variant has no value: " << line;
+      ++rows;
+    }
+    EXPECT_EQ(rows, 101) << name;  // t = 0, 0.01, ..., 1
+  }
+}
+
+TEST(Cli, PlotReportsBadTablesAndColumns) {
+  const fs::path dir = temp_dir("plot");
+  const fs::path table = write(dir, "t.csv", "step,time,point,ux\n0,0,a,1\n1,0.5,a,x\n");
+  ProcessResult r = run("plot " + (dir / "p.svg").string() + " -s A=" + (dir / "none.csv").string() + " -y ux");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("cannot read"));
+  r = run("plot " + (dir / "p.svg").string() + " -s A=" + table.string() + " -y uy");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("no column 'uy' (columns: step, time, point, ux)"));
+  r = run("plot " + (dir / "p.svg").string() + " -s A=" + table.string() + " -y ux");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("t.csv:3: 'x' in column 'ux' is not a number"));
+  r = run("plot " + (dir / "p.svg").string() + " -s A=" + table.string() + " -y ux -w point=b");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("no rows with point=b"));
+  EXPECT_FALSE(fs::exists(dir / "p.svg"));
+}
