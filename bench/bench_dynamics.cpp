@@ -1,7 +1,7 @@
 // bench/bench_dynamics.cpp — speed of the Lie-group generalized-alpha integrator: the soft cantilever of
 // issue 3 (20 elements, section mass diag(0.1 x3, 1e-4 x3), stiffness diag(1e6 x3, 1 x3), L = 1 m,
 // clamped horizontally) over 1 s under gravity, with the step that keeps its tip within 0.5 % of a
-// converged reference (80 elements, 1 ms), and the heavy top. Release build:
+// converged reference (80 elements, 1 ms); the heavy top; the GRM of samples/grm/. Release build:
 //   build/bench/bench_dynamics --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -49,6 +49,7 @@ void BM_SoftCantileverOneSecond(benchmark::State& state) {
   o.duration = 1.0;
   o.step = h;
   o.tolerance = tol;
+  o.rho_inf = 0.1 * static_cast<double>(state.range(2));
   rf::solver::DynamicResult r;
   for (auto _ : state) {
     r = rf::solver::solve_dynamic(m, o);
@@ -59,9 +60,11 @@ void BM_SoftCantileverOneSecond(benchmark::State& state) {
   state.counters["factorizations"] = r.factorizations;
   state.counters["tip_error_%L"] = 100.0 * (tip(m, r) - reference).norm();
 }
-// Args: step [ms], -log10(Newton tolerance).
+// Args: step [ms], -log10(Newton tolerance), 10 rho_inf.
 BENCHMARK(BM_SoftCantileverOneSecond)
-    ->Args({5, 8})->Args({10, 8})->Args({10, 6})->Args({10, 5})->Args({20, 6})->Unit(benchmark::kMillisecond);
+    ->Args({5, 8, 9})->Args({10, 8, 9})->Args({10, 5, 9})->Args({10, 6, 7})->Args({10, 8, 7})->Args({10, 6, 5})
+    ->Args({20, 6, 7})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_HeavyTopOneSecond(benchmark::State& state) {
   const auto m = compile(R"(rigid_bodies:
