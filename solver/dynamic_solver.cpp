@@ -292,11 +292,25 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       easy_steps = 0;
       continue;
     }
-    // Accept: final configuration, pseudo-accelerations, energies.
-    for (int n = 0; n < m.n_nodes; ++n) {
-      X[n] = X[n] * lie::exp_se3(h_try * dq[n]);
-      a1[n] = ((1.0 - af) * vd1[n] + af * vd[n] - am * a[n]) / (1.0 - am);
+    for (int n = 0; n < m.n_nodes; ++n) a1[n] = ((1.0 - af) * vd1[n] + af * vd[n] - am * a[n]) / (1.0 - am);
+    // Local error estimate of the step (Zienkiewicz & Xie 1991): h^2 |beta - 1/6| |a_{n+1} - a_n|.
+    double error_ratio = 0.0;
+    if (opt.adaptive && opt.error_tolerance > 0.0) {
+      double da = 0.0;
+      for (int n = 0; n < m.n_nodes; ++n) {
+        const Vec6 d = a1[n] - a[n];
+        da = std::max(da, std::sqrt(d.head<3>().squaredNorm() * inv_l * inv_l + d.tail<3>().squaredNorm()));
+      }
+      error_ratio = h_try * h_try * std::abs(beta - 1.0 / 6.0) * da / opt.error_tolerance;
+      if (error_ratio > 1.0 && h_try > opt.min_step) {
+        ++res.rejected_steps;
+        h = std::max(opt.min_step, h_try * std::clamp(0.9 * std::cbrt(1.0 / error_ratio), 0.2, 0.9));
+        easy_steps = 0;
+        continue;
+      }
     }
+    // Accept: final configuration, pseudo-accelerations, energies.
+    for (int n = 0; n < m.n_nodes; ++n) X[n] = X[n] * lie::exp_se3(h_try * dq[n]);
     const double p0 = power;
     lam = lam1;
     v = v1;
@@ -322,7 +336,12 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       ++res.frames;
       if (out_dt > 0.0) next_output = std::min(t_end, (std::floor(t / out_dt + 0.5) + 1.0) * out_dt);
     }
-    if (opt.adaptive && h < h_max && it <= 4 && ++easy_steps >= 4) {
+    if (opt.adaptive && opt.error_tolerance > 0.0) {
+      // Grow (or keep) the step from the error estimate: error ~ h^3.
+      if (!lands_on_output || h_try >= h)
+        h = std::min(h_max, h_try * std::clamp(0.9 * std::cbrt(1.0 / std::max(error_ratio, 1e-12)), 0.5, 2.0));
+      if (it > 6) h = std::min(h, h_try);  // Newton is struggling: do not grow
+    } else if (opt.adaptive && h < h_max && it <= 4 && ++easy_steps >= 4) {
       h = std::min(h_max, 2.0 * h);
       easy_steps = 0;
     }

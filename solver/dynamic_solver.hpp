@@ -20,6 +20,11 @@ struct DynamicOptions {
   double tolerance = 1e-8;       // on the scaled Newton correction, relative to the step's motion
   bool adaptive = true;          // halve the step when Newton fails, grow back after easy steps
   double min_step = 1e-9;        // [s] give up below this step
+  // Local error control (adaptive only; 0: off): the step is rejected and shrunk when the estimate
+  // h^2 |beta - 1/6| |a_{n+1} - a_n| of its local error (Zienkiewicz & Xie 1991, on the pseudo-
+  // accelerations; translations over the model size, rotations in rad) exceeds this, and grown when it
+  // is well below.
+  double error_tolerance = 0.0;
 };
 
 /// One stored state.

@@ -28,6 +28,7 @@ inline solver::DynamicOptions dynamic_options(const DynamicAnalysisSpec& d) {
   o.tolerance = d.tolerance;
   o.adaptive = d.adaptive;
   o.min_step = d.min_step;
+  o.error_tolerance = d.error_tolerance;
   return o;
 }
 

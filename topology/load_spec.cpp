@@ -1161,7 +1161,8 @@ void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, Analysis
   static const std::vector<std::string> kStatic = {"load_steps", "max_load_steps", "min_step", "max_iterations",
                                                    "residual_tolerance", "increment_tolerance"};
   static const std::vector<std::string> kDynamic = {"duration", "step", "output_interval", "rho_inf",
-                                                    "max_iterations", "tolerance", "adaptive", "min_step"};
+                                                    "max_iterations", "tolerance", "adaptive", "min_step",
+                                                    "error_tolerance"};
   std::vector<std::string> known = {"type"};
   for (const auto* list : {&kStatic, &kDynamic})
     for (const auto& k : *list)
@@ -1187,6 +1188,9 @@ void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, Analysis
     d.tolerance = m.number("tolerance", kPositive).value_or(d.tolerance);
     d.adaptive = m.boolean("adaptive").value_or(d.adaptive);
     d.min_step = m.number("min_step", kPositive).value_or(d.min_step);
+    d.error_tolerance = m.number("error_tolerance", kNonNegative).value_or(d.error_tolerance);
+    if (d.error_tolerance > 0.0 && !d.adaptive)
+      r.error(m.value_loc("error_tolerance"), m.label("error_tolerance") + " needs 'adaptive: true' (it sizes the step)");
     if (d.step > 0.0 && d.duration > 0.0 && d.step > d.duration)
       r.error(m.value_loc("step"), m.label("step") + " must not exceed the duration");
     return;

@@ -152,6 +152,7 @@ struct DynamicAnalysisSpec {
   double tolerance = 1e-8;           // Newton correction relative to the motion of a step
   bool adaptive = true;              // halve the step when Newton fails
   double min_step = 1e-9;            // [s]
+  double error_tolerance = 0.0;      // local error control (adaptive): 0 off
 };
 
 struct AnalysisSpec {

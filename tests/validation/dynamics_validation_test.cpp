@@ -103,6 +103,47 @@ TEST(Dynamics, LargeAmplitudePendulumPeriodMatchesTheEllipticIntegral) {
   EXPECT_NEAR(crossings[0] / (T / 4), 1.0, 1e-4);
 }
 
+TEST(Dynamics, LocalErrorControlSizesTheStepToTheTolerance) {
+  // The pendulum above over one period, with the step chosen by the local error estimate from a largest
+  // step of T/8: at T/4, T/2, 3T/4 and T the centre of gravity is at x = 0, -l sin(theta0), 0, l sin(theta0).
+  // A 100 times tighter tolerance gives about 100^(1/3) = 4.6 times more steps (local error ~ h^3) and a
+  // global error smaller by about 100^(2/3) = 22.
+  const double l = 0.5, th0 = 2.0, g = 9.81, Ip = 0.01 + l * l;
+  const double T = 4.0 * std::sqrt(Ip / (g * l)) * std::comp_ellint_1(std::sin(th0 / 2));
+  const std::string yaml = "rigid_bodies:\n  - {name: bob, mass: 1.0, inertia: [0.01, 0.01, 0.01], position: [" +
+                           std::to_string(l * std::sin(th0)) + ", 0, " + std::to_string(-l * std::cos(th0)) +
+                           "], reference_point: [0, 0, 0]}\n"
+                           "supports: [{point: bob, type: pin}]\nloads: [{type: gravity, value: [0, 0, -9.81]}]\n";
+  const solver::Model m = compile(yaml);
+  const double x0 = ((m.node_X0[0]) * m.body_X_NB[0]).p.x();
+  double error[2] = {0, 0};
+  int steps[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    solver::DynamicOptions o;
+    o.duration = T;
+    o.step = T / 8;
+    o.output_interval = T / 4;
+    o.rho_inf = 0.9;
+    o.tolerance = 1e-12;
+    o.error_tolerance = k == 0 ? 1e-5 : 1e-7;
+    const double expected[] = {x0, 0.0, -x0, 0.0, x0};
+    const auto r = solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) {
+      const double x = ((*f.X_WN)[0] * m.body_X_NB[0]).p.x();
+      error[k] = std::max(error[k], std::abs(x - expected[f.step]));
+    });
+    ASSERT_TRUE(r.completed) << r.message;
+    ASSERT_EQ(r.frames, 5);
+    steps[k] = r.steps;
+  }
+  RecordProperty("steps", std::to_string(steps[0]) + " " + std::to_string(steps[1]));
+  RecordProperty("errors", std::to_string(error[0]) + " " + std::to_string(error[1]));
+  EXPECT_LT(error[1], 1e-3 * l);
+  EXPECT_GT(error[0] / error[1], 8.0) << error[0] << " " << error[1];
+  const double ratio = static_cast<double>(steps[1]) / steps[0];
+  EXPECT_GT(ratio, 3.0) << steps[0] << " " << steps[1];
+  EXPECT_LT(ratio, 7.0) << steps[0] << " " << steps[1];
+}
+
 TEST(Dynamics, HeavyTopConvergesAtSecondOrder) {
   // Bruls, Cardona & Arnold, Mech. Mach. Theory 48 (2012) sec. 6.1: m = 15 kg, J = diag(0.234375,
   // 0.46875, 0.234375) kg m^2 about the centre of gravity at X = (0, 1, 0) from the fixed point,
