@@ -54,6 +54,19 @@ void scale_node_block(Workspace& ws, double s) {
 
 }  // namespace
 
+// Names the element that turned most within itself (the helicoidal interpolation is valid below pi).
+static std::string worst_element_message(const Model& m, const Workspace& ws) {
+  int worst = 0;
+  double angle = 0.0;
+  for (int e = 0; e < m.n_elements; ++e) {
+    const double a = m.elem_length[e] * ws.elem_strain[e].tail<3>().norm();
+    if (a > angle) angle = a, worst = e;
+  }
+  const int b = m.elem_beam[worst];
+  return "beam '" + m.beam_name[b] + "' element " + std::to_string(worst - m.beam_elem_adr[b]) + " bends by about " +
+         fmt_number(angle) + " rad within itself: use more elements";
+}
+
 double elastic_energy(const Model& m, const Workspace& ws) {
   double W = 0.0;
   for (int e = 0; e < m.n_elements; ++e) W += 0.5 * m.elem_length[e] * ws.elem_strain[e].dot(ws.elem_stress[e]);
@@ -208,6 +221,8 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     lam1 = lam;
     bool converged = false;
     int it = 0;
+    std::string where;    // what failed, for the message
+    int worst_node = -1;  // node of the largest correction of the last iteration
     // Modified Newton: the iteration matrix is reused while the corrections contract fast (by 4 at
     // least), across steps too when the step size is unchanged and the last step converged in a few
     // iterations; otherwise it is rebuilt. Reused iterations need forces only.
@@ -229,7 +244,10 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       compute_joint_springs(m, Xn, &v1, refresh, gp, ws, {t1});
       compute_external_forces(m, Xn, 1.0, refresh, ws, t1);
       ws.tangent_right = nullptr;
-      if (!std::isfinite(ws.g.sum()) || ws.max_relative_angle > 3.0) break;
+      if (!std::isfinite(ws.g.sum()) || ws.max_relative_angle > 3.0) {
+        where = ws.max_relative_angle > 3.0 ? worst_element_message(m, ws) : "non-finite forces";
+        break;
+      }
       // Residual and (when refreshed) iteration matrix, both divided by beta': the stiffness part of
       // the node block is scaled, then M + (gamma'/beta') C_t added; B T and B^T stay as they are.
       double* Kv = ws.K.valuePtr();
@@ -251,7 +269,10 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       if (refresh) {
         h_factored = -1.0;
         ++res.factorizations;
-        if (!lu.factorize(ws.K)) break;
+        if (!lu.factorize(ws.K)) {
+          where = "singular iteration matrix (a mechanism without inertia, or a locked drive)";
+          break;
+        }
         h_factored = h_try;
       }
       dx = rhs;
@@ -264,7 +285,8 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
         dq[n] += d / h_try;
         v1[n] += gp * d;
         vd1[n] += bp * d;
-        corr = std::max(corr, std::sqrt(d.head<3>().squaredNorm() * inv_l * inv_l + d.tail<3>().squaredNorm()));
+        const double cn = std::sqrt(d.head<3>().squaredNorm() * inv_l * inv_l + d.tail<3>().squaredNorm());
+        if (cn > corr) corr = cn, worst_node = n;
       }
       for (int r = 0; r < ws.n_constraints; ++r) lam1[r] += bp * dx[ws.n_free + r];
       if (!std::isfinite(corr)) break;
@@ -286,7 +308,9 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     last_iterations = it;
     if (!converged) {
       ++res.rejected_steps;
-      failure = "Newton did not converge at t = " + fmt_number(t1) + " s with step " + fmt_number(h_try) + " s";
+      if (where.empty() && worst_node >= 0) where = "largest correction at node '" + m.node_name[worst_node] + "'";
+      failure = "Newton did not converge at t = " + fmt_number(t1) + " s with step " + fmt_number(h_try) + " s" +
+                (where.empty() ? "" : " (" + where + ")");
       if (!opt.adaptive || h_try * 0.5 < opt.min_step) break;
       h = 0.5 * h_try;
       easy_steps = 0;

@@ -275,3 +275,30 @@ TEST(Cli, PlotReportsBadTablesAndColumns) {
   EXPECT_THAT(r.output, HasSubstr("no rows with point=b"));
   EXPECT_FALSE(fs::exists(dir / "p.svg"));
 }
+
+TEST(Cli, DynamicSolveThatCannotConvergeKeepsItsFramesAndNamesTheTimeAndElement) {
+  // A follower end moment winding a two-element rod into 6 turns: the elements cannot follow past
+  // about pi each; the step halves down to min_step and the run stops with what it reached.
+  const fs::path dir = temp_dir("dynamic_fail"), out = dir / "out";
+  const fs::path model = write(dir, "wind.yaml", R"(beams:
+  - name: arm
+    start: [0, 0, 0]
+    end: [1, 0, 0]
+    elements: 2
+    section: {EA: 1.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 1.0, EI2: 1.0, EI3: 1.0, mass_per_length: 0.1,
+              rotary_inertia: [1.0e-4, 1.0e-4, 1.0e-4]}
+supports: [{point: arm.start, type: clamp}]
+loads: [{type: moment, point: arm.end, value: [0, 40, 0], follower: true, profile: {type: ramp, end: 1}}]
+analysis: {type: dynamic, duration: 1, step: 0.01, min_step: 1.0e-4}
+)");
+  const ProcessResult r = run("solve " + model.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("dynamic solve stopped at t = 0.18"));
+  EXPECT_THAT(r.output, HasSubstr("beam 'arm' element"));
+  EXPECT_THAT(r.output, HasSubstr("use more elements"));
+  const auto j = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(j["status"], "failed");
+  const std::string energy = read(out / "tables" / "energy.csv");
+  EXPECT_GT(std::count(energy.begin(), energy.end(), '\n'), 10);  // the frames reached are kept
+  EXPECT_TRUE(fs::exists(out / "tables" / "nodes.csv"));
+}
