@@ -11,6 +11,7 @@
 #include "exporter/write_energy.hpp"
 #include "exporter/write_joints.hpp"
 #include "solver/dynamic_solver.hpp"
+#include "solver/initial_state.hpp"
 #include "solver/static_solver.hpp"
 #include "topology/analysis_options.hpp"
 #include "topology/compile_model.hpp"
@@ -77,7 +78,28 @@ int run_dynamic(const SolveOptions& opt, const topology::Spec& spec, const solve
       progress_shown = true;
     }
   };
-  const solver::DynamicResult r = solver::solve_dynamic(model, topology::dynamic_options(spec.analysis.dynamics), on_frame);
+  // Optionally from the static equilibrium under the loads and drives at t = 0 (e.g. sagged under gravity).
+  std::vector<SE3> start_pose;
+  if (spec.analysis.dynamics.initial_state == "static") {
+    const solver::StaticResult eq =
+        solver::solve_equilibrium_at(model, 0.0, topology::static_options(spec.analysis.statics));
+    if (!eq.converged) {
+      energy.close();
+      if (joints) joints->close();
+      exporter::RunSummary run;
+      run.status = "failed";
+      run.analysis = "dynamic";
+      run.message = "the initial static equilibrium (initial_state: static) did not converge: " + eq.message;
+      run.model_file = opt.model_path;
+      run.X_WN = model.node_X0;
+      writer.finish(run);
+      std::cerr << "rodforge: " << opt.model_path << ": " << run.message << "\n";
+      return kSolveFailed;
+    }
+    start_pose = eq.X_WN;
+  }
+  const solver::DynamicResult r = solver::solve_dynamic(model, topology::dynamic_options(spec.analysis.dynamics), on_frame,
+                                                        nullptr, start_pose.empty() ? nullptr : &start_pose);
   if (progress_shown) std::fprintf(stderr, "\n");
   energy.close();
   if (joints) joints->close();

@@ -9,6 +9,7 @@ add_library(rf_solver
   static_solver.cpp
   joints.cpp
   time_profile.cpp
+  initial_state.cpp
   sparse_lu.cpp
 )
 target_link_libraries(rf_solver PUBLIC rf_common PRIVATE SuiteSparse::KLU)

@@ -75,7 +75,7 @@ double elastic_energy(const Model& m, const Workspace& ws) {
 
 DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
                             const std::function<void(const DynamicFrame&)>& on_frame,
-                            const std::vector<Vec6>* initial_velocity) {
+                            const std::vector<Vec6>* initial_velocity, const std::vector<SE3>* initial_pose) {
   DynamicResult res;
   Workspace ws = make_workspace(m);
   const std::vector<Mat6>& M = m.node_mass;
@@ -86,7 +86,8 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   const double am = (2.0 * rho - 1.0) / (rho + 1.0), af = rho / (rho + 1.0);
   const double gamma = 0.5 + af - am, beta = 0.25 * (gamma + 0.5) * (gamma + 0.5);
 
-  std::vector<SE3> X = m.node_X0, Xn;
+  std::vector<SE3> X = initial_pose ? *initial_pose : m.node_X0, Xn;
+  update_joint_coordinates(m, X, ws);
   Eigen::VectorXd lam = Eigen::VectorXd::Zero(ws.n_constraints);  // joint multipliers
   std::vector<Vec6> v(m.n_nodes, Vec6::Zero()), vd(m.n_nodes, Vec6::Zero()), a(m.n_nodes, Vec6::Zero());
   if (initial_velocity) v = *initial_velocity;

@@ -58,11 +58,13 @@ struct DynamicResult {
   std::vector<Vec6> v;
 };
 
-/// Integrates from the reference state at rest (or with `initial_velocity`, node body twists) over
-/// options.duration. Calls on_frame at t = 0 and at every output time.
+/// Integrates from the reference state at rest (or from `initial_pose`, e.g. a static equilibrium, and
+/// with `initial_velocity`, node body twists) over options.duration. Calls on_frame at t = 0 and at
+/// every output time.
 DynamicResult solve_dynamic(const Model& model, const DynamicOptions& options,
                             const std::function<void(const DynamicFrame&)>& on_frame = {},
-                            const std::vector<Vec6>* initial_velocity = nullptr);
+                            const std::vector<Vec6>* initial_velocity = nullptr,
+                            const std::vector<SE3>* initial_pose = nullptr);
 
 /// Elastic energy of all elements from the strains in ws (after compute_internal_forces).
 double elastic_energy(const Model& model, const Workspace& ws);

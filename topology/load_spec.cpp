@@ -1162,7 +1162,7 @@ void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, Analysis
                                                    "residual_tolerance", "increment_tolerance"};
   static const std::vector<std::string> kDynamic = {"duration", "step", "output_interval", "rho_inf",
                                                     "max_iterations", "tolerance", "adaptive", "min_step",
-                                                    "error_tolerance"};
+                                                    "error_tolerance", "initial_state"};
   std::vector<std::string> known = {"type"};
   for (const auto* list : {&kStatic, &kDynamic})
     for (const auto& k : *list)
@@ -1189,6 +1189,7 @@ void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, Analysis
     d.adaptive = m.boolean("adaptive").value_or(d.adaptive);
     d.min_step = m.number("min_step", kPositive).value_or(d.min_step);
     d.error_tolerance = m.number("error_tolerance", kNonNegative).value_or(d.error_tolerance);
+    if (const auto init = m.choice("initial_state", {"rest", "static"})) d.initial_state = *init;
     if (d.error_tolerance > 0.0 && !d.adaptive)
       r.error(m.value_loc("error_tolerance"), m.label("error_tolerance") + " needs 'adaptive: true' (it sizes the step)");
     if (d.step > 0.0 && d.duration > 0.0 && d.step > d.duration)

@@ -153,6 +153,7 @@ struct DynamicAnalysisSpec {
   bool adaptive = true;              // halve the step when Newton fails
   double min_step = 1e-9;            // [s]
   double error_tolerance = 0.0;      // local error control (adaptive): 0 off
+  std::string initial_state = "rest";// rest: the reference state; static: the equilibrium under the loads at t = 0
 };
 
 struct AnalysisSpec {

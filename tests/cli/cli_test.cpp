@@ -302,3 +302,40 @@ analysis: {type: dynamic, duration: 1, step: 0.01, min_step: 1.0e-4}
   EXPECT_GT(std::count(energy.begin(), energy.end(), '\n'), 10);  // the frames reached are kept
   EXPECT_TRUE(fs::exists(out / "tables" / "nodes.csv"));
 }
+
+TEST(Cli, DynamicsCanStartFromTheStaticEquilibrium) {
+  const fs::path dir = temp_dir("initial_static"), out = dir / "out";
+  const fs::path model = write(dir, "sag.yaml", R"(beams:
+  - name: rod
+    start: [0, 0, 0]
+    end: [1, 0, 0]
+    elements: 8
+    section: {EA: 1.0e6, GA2: 1.0e6, GA3: 1.0e6, GJ: 1.0, EI2: 1.0, EI3: 1.0, mass_per_length: 0.1,
+              rotary_inertia: [1.0e-4, 1.0e-4, 1.0e-4]}
+supports: [{point: rod.start, type: clamp}]
+loads: [{type: gravity, value: [0, 0, -9.81]}]
+analysis: {type: dynamic, duration: 0.1, step: 0.01, initial_state: static}
+outputs: {points: [rod.end]}
+)");
+  const ProcessResult r = run("solve " + model.string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream points(read(out / "tables" / "points.csv"));
+  std::string line;
+  std::getline(points, line);
+  std::vector<double> z;
+  while (std::getline(points, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    z.push_back(std::stod(f[5]));
+  }
+  ASSERT_EQ(z.size(), 11u);
+  EXPECT_LT(z[0], -0.1);  // frame 0 is already the sagged equilibrium
+  for (double zi : z) EXPECT_NEAR(zi, z[0], 1e-8);
+  const ProcessResult bad = run("validate " + write(dir, "bad.yaml", R"(beams:
+  - {name: rod, start: [0, 0, 0], end: [1, 0, 0], elements: 2, section: {EA: 1, GA2: 1, GA3: 1, GJ: 1, EI2: 1, EI3: 1}}
+analysis: {type: dynamic, duration: 0.1, step: 0.01, initial_state: statik}
+)").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("did you mean 'static'?"));
+}

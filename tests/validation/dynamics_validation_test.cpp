@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "solver/dynamic_solver.hpp"
+#include "solver/initial_state.hpp"
 #include "solver/inertia.hpp"
 #include "solver/lie/se3.hpp"
 #include "topology/compile_model.hpp"
@@ -223,4 +224,52 @@ loads: [{type: gravity, value: [0, 0, -9.81]}]
     e_min = std::min(e_min, E), e_max = std::max(e_max, E), v_min = std::min(v_min, f.gravitational);
   });
   EXPECT_LT(e_max - e_min, 5e-3 * std::abs(v_min));
+}
+
+TEST(Dynamics, StartingFromStaticEquilibriumStaysAtRest) {
+  // The soft cantilever under constant gravity, started from its static equilibrium instead of the
+  // straight reference: nothing moves (the consistent initial accelerations vanish), and the pose is the
+  // static solution. Started straight, the same rod falls by centimetres.
+  const solver::Model m = compile(
+      "beams:\n  - name: rod\n    start: [0, 0, 0]\n    end: [1, 0, 0]\n    elements: 10\n"
+      "    section: {EA: 1.0e6, GA2: 1.0e6, GA3: 1.0e6, GJ: 1.0, EI2: 1.0, EI3: 1.0, mass_per_length: 0.1, "
+      "rotary_inertia: [1.0e-4, 1.0e-4, 1.0e-4]}\nsupports: [{point: rod.start, type: clamp}]\n"
+      "loads: [{type: gravity, value: [0, 0, -9.81]}]\n");
+  const auto eq = solver::solve_equilibrium_at(m, 0.0, solver::StaticOptions{});
+  ASSERT_TRUE(eq.converged) << eq.message;
+  const int tip = m.n_nodes - 1;
+  const double sag = eq.X_WN[tip].p.z();
+  EXPECT_LT(sag, -0.1);
+  solver::DynamicOptions o;
+  o.duration = 0.5;
+  o.step = 5e-3;
+  o.tolerance = 1e-10;
+  double drift = 0.0;
+  const auto r = solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) {
+    drift = std::max(drift, ((*f.X_WN)[tip].p - eq.X_WN[tip].p).norm());
+  }, nullptr, &eq.X_WN);
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_LT(drift, 1e-8);
+  double fall = 0.0;
+  solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) { fall = std::max(fall, -(*f.X_WN)[tip].p.z()); });
+  EXPECT_GT(fall, 0.05);
+}
+
+TEST(Dynamics, FrozenModelHoldsLoadsAndDrivesAtTheirValueAtThatTime) {
+  const solver::Model m = compile(
+      "rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.01, 0.01, 0.01]}\n"
+      "joints: [{name: j, type: revolute, a: ground, b: disc, stiffness: 1.0, "
+      "motion: {type: ramp, from: 0, to: 2.0, start: 0, end: 1}}]\n"
+      "loads: [{type: moment, point: disc, value: [0, 0, 0.5], profile: {type: ramp, start: 0, end: 2}}]\n");
+  const solver::Model f = solver::frozen_at(m, 0.5);
+  ASSERT_EQ(f.loads.size(), 1u);
+  EXPECT_EQ(f.loads[0].profile, -1);
+  EXPECT_DOUBLE_EQ(f.loads[0].moment.z(), 0.5 * 0.25);
+  EXPECT_DOUBLE_EQ(f.profiles[f.joints[0].profile].final_value(), 1.0);
+  // Statics of the frozen model: the series elastic spring about q_d = 1 rad balances the moment:
+  // K (q - 1) = 0.125 -> q = 1.125.
+  const auto eq = solver::solve_equilibrium_at(m, 0.5, solver::StaticOptions{});
+  ASSERT_TRUE(eq.converged) << eq.message;
+  const auto s = solver::compute_joint_states(f, eq.X_WN, eq.constraint_forces, nullptr);
+  EXPECT_NEAR(s[0].q, 1.125, 1e-9);
 }
