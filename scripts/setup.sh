@@ -61,7 +61,8 @@ install_node_tools() {
   local tools
   tools="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tools"
   [[ -f "${tools}/package.json" ]] || return 0
-  if [[ -f "${tools}/node_modules/gltf-validator/package.json" ]]; then
+  if [[ -f "${tools}/node_modules/gltf-validator/package.json" && -f "${tools}/node_modules/ajv/package.json" &&
+        -f "${tools}/node_modules/yaml/package.json" ]]; then
     log "node tools already installed."
     return 0
   fi

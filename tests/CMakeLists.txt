@@ -41,3 +41,7 @@ rodforge_test(joints_validation_test validation/joints_validation_test.cpp rf_to
 rodforge_test(driven_joints_validation_test validation/driven_joints_validation_test.cpp rf_topology rf_solver)
 rodforge_test(grm_validation_test validation/grm_validation_test.cpp rf_topology rf_solver)
 target_compile_definitions(grm_validation_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# schemas: the model-file schema against the C++ reader, through ajv (tools/)
+rodforge_test(schema_test schemas/schema_test.cpp)
+add_dependencies(schema_test rodforge)
+target_compile_definitions(schema_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,107 @@
+// tests/schemas/schema_test.cpp — schemas/model.schema.json against the C++ reader, through an independent
+// validator (ajv's JSON Schema draft 2020-12, tools/validate_model_schema.js): every sample is valid for
+// both, and for a set of small files the two agree on valid and invalid, so they cannot drift apart.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "tests/test_utils/process.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource = RODFORGE_SOURCE_DIR;
+const std::string kNode = "/usr/bin/node";
+
+bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+bool have_ajv() { return fs::exists(kNode) && fs::exists(kSource / "tools/node_modules/ajv/dist/2020.js"); }
+
+#define REQUIRE_AJV()                                                                        \
+  do {                                                                                       \
+    if (!have_ajv()) {                                                                       \
+      if (in_ci()) FAIL() << "node and tools/node_modules/ajv missing: run scripts/setup.sh"; \
+      GTEST_SKIP() << "node and tools/node_modules/ajv missing (scripts/setup.sh installs them)"; \
+    }                                                                                        \
+  } while (0)
+
+rf::test::ProcessResult ajv(const std::string& files) {
+  return rf::test::run_command(kNode + " " + (kSource / "tools/validate_model_schema.js").string() + " " +
+                               (kSource / "schemas/model.schema.json").string() + " " + files);
+}
+
+}  // namespace
+
+TEST(Schema, EverySampleIsValidForTheIndependentValidator) {
+  REQUIRE_AJV();
+  std::string files;
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(kSource / "samples"))
+    if (e.path().extension() == ".yaml") files += " " + e.path().string(), ++n;
+  ASSERT_GT(n, 10);
+  const auto r = ajv(files);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), n) << r.output;
+}
+
+TEST(Schema, SchemaAndReaderAgreeOnValidAndInvalidFiles) {
+  REQUIRE_AJV();
+  const std::string beam = "beams:\n  - {name: arm, start: [0, 0, 0], end: [1, 0, 0], elements: 2, "
+                           "section: {EA: 1, GA2: 1, GA3: 1, GJ: 1, EI2: 1, EI3: 1, mass_per_length: 1, "
+                           "rotary_inertia: [1, 1, 1]}}\n";
+  const std::string body = "rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.01, 0.01, 0.01]}\n";
+  const std::string dyn = "analysis: {type: dynamic, duration: 1, step: 0.01}\n";
+  struct Case {
+    std::string name, yaml;
+    bool valid;
+  } cases[] = {
+      {"plain", beam, true},
+      {"unknown_top_key", beam + "load: []\n", false},
+      {"driven_joint", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
+                              "motion: {type: bang_bang, from: 0, to: 0.5, end: 1}}]\n" + dyn, true},
+      {"sea_joint", body + "joints: [{name: j, type: prismatic, a: ground, b: disc, stiffness: 10, damping: 5, "
+                           "motion: {type: trapezoid, to: 0.5, end: 1, accel_fraction: 0.25}}]\n" + dyn, true},
+      {"force_joint", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
+                             "force: {type: spline, points: [[0, 0], [0.5, 1], [1, 0]], ends: natural}}]\n" + dyn, true},
+      {"table_profile", beam + "supports: [{point: arm.start}]\nloads: [{type: force, point: arm.end, value: [0, 0, 1], "
+                               "profile: {type: table, points: [[0, 0], [1, 1]], interpolation: cubic}}]\n" + dyn, true},
+      {"polynomial_order", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
+                                  "motion: {type: polynomial, order: 7, end: 1}}]\n" + dyn, true},
+      {"unknown_profile_type", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
+                                      "motion: {type: bangbang, end: 1}}]\n" + dyn, false},
+      {"unknown_profile_key", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
+                                     "motion: {type: ramp, end: 1, stop: 2}}]\n" + dyn, false},
+      {"bad_order", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
+                           "motion: {type: polynomial, order: 4, end: 1}}]\n" + dyn, false},
+      {"accel_fraction_too_big", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
+                                        "motion: {type: trapezoid, end: 1, accel_fraction: 0.6}}]\n" + dyn, false},
+      {"initial_state", beam + "supports: [{point: arm.start}]\nanalysis: {type: dynamic, duration: 1, step: 0.01, "
+                               "initial_state: static, error_tolerance: 1.0e-6}\n", true},
+      {"initial_state_typo", beam + "analysis: {type: dynamic, duration: 1, step: 0.01, initial_state: statik}\n", false},
+      {"negative_error_tolerance", beam + "analysis: {type: dynamic, duration: 1, step: 0.01, error_tolerance: -1}\n",
+       false},
+      {"knot_not_a_pair", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
+                                 "motion: {type: table, points: [[0, 0, 1], [1, 1]]}}]\n" + dyn, false},
+  };
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_schema_test", "agree");
+  std::string files;
+  for (const Case& c : cases) {
+    std::ofstream(dir / (c.name + ".yaml")) << c.yaml;
+    files += " " + (dir / (c.name + ".yaml")).string();
+  }
+  // One validator run for all files (node starts slowly): each file's lines start with its path.
+  const auto schema = ajv(files);
+  for (const Case& c : cases) {
+    const std::string f = (dir / (c.name + ".yaml")).string();
+    const bool schema_valid = schema.output.find(f + ": valid\n") != std::string::npos;
+    const auto reader = rf::test::run_command(std::string(RODFORGE_EXE) + " validate " + f);
+    EXPECT_EQ(schema_valid, c.valid) << c.name << " (ajv)\n" << schema.output;
+    EXPECT_EQ(reader.exit_code == 0, c.valid) << c.name << " (rodforge validate)\n" << reader.output;
+  }
+}
