@@ -6,7 +6,7 @@
 namespace rf::exporter {
 
 JointTableWriter::JointTableWriter(const std::filesystem::path& path) : file_(path) {
-  file_.stream() << "step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz,q_ddot,drive_force\n";
+  file_.stream() << "step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz,q_ddot,drive_force,dx,dy,dz,rx,ry,rz,dx_dot,dy_dot,dz_dot,wx,wy,wz\n";
 }
 
 void JointTableWriter::write(int step, double time, const solver::Model& m,
@@ -23,6 +23,13 @@ void JointTableWriter::write(int step, double time, const solver::Model& m,
     if (!std::isnan(s.q_ddot)) os << s.q_ddot;
     os << ',';
     if (!std::isnan(s.drive_force)) os << s.drive_force;
+    for (int k = 0; k < 3; ++k) os << ',' << s.translation[k];
+    for (int k = 0; k < 3; ++k) os << ',' << s.rotation[k];
+    for (const Vec3* rate : {&s.translation_rate, &s.angular_velocity})
+      for (int k = 0; k < 3; ++k) {
+        os << ',';
+        if (!std::isnan((*rate)[k])) os << (*rate)[k];
+      }
     os << '\n';
   }
 }

@@ -5,6 +5,7 @@
 
 #include "solver/beam_element.hpp"
 #include "solver/lie/se3.hpp"
+#include "solver/lie/so3.hpp"
 
 namespace rf::solver {
 namespace {
@@ -365,6 +366,26 @@ std::vector<JointState> compute_joint_states(const Model& m, const std::vector<S
         on_b[jj] -= (spring - tau) * gb;
         if (sea) s.drive_force = -spring;
         if (j.drive == Joint::Drive::Force) s.drive_force = tau;
+      }
+    }
+    // Relative pose of the joint frames and its rates.
+    {
+      JointState& s = out[jj];
+      const SE3 G_A = X_A ? (*X_A) * j.X_NA_J : j.X_NA_J, G_B = X_WN[j.node_b] * j.X_NB_J;
+      const Vec3 d = G_B.p - G_A.p;
+      s.translation = G_A.R.transpose() * d;
+      s.rotation = lie::log_so3(G_A.R.transpose() * G_B.R);
+      if (v) {
+        // Joint-origin velocities and world angular velocities from the body twists.
+        auto motion = [&](const SE3& X, const Vec6& tw, const Vec3& r, Vec3& p_dot, Vec3& w) {
+          w = X.R * tw.tail<3>();
+          p_dot = X.R * (tw.head<3>() + tw.tail<3>().cross(r));
+        };
+        Vec3 pa_dot = Vec3::Zero(), wa = Vec3::Zero(), pb_dot, wb;
+        if (X_A) motion(*X_A, (*v)[j.node_a], j.X_NA_J.p, pa_dot, wa);
+        motion(X_WN[j.node_b], (*v)[j.node_b], j.X_NB_J.p, pb_dot, wb);
+        s.translation_rate = G_A.R.transpose() * (pb_dot - pa_dot - wa.cross(d));
+        s.angular_velocity = G_A.R.transpose() * (wb - wa);
       }
     }
     // Node-frame wrench to the joint frame: w_J = Ad(X_NJ)^T w_N.

@@ -98,10 +98,16 @@ void update_joint_coordinates(const Model& model, const std::vector<SE3>& X_WN, 
 /// in B's joint frame.
 /// q_ddot needs the accelerations vdot (body frames) and includes the velocity term of d(grad q)/dt;
 /// drive_force is the actuator's generalized force on the coordinate (driven joints, else NaN).
+/// Every joint also has its relative pose: B's joint frame in A's, as a translation and a rotation vector
+/// (the coordinates of cylindrical, spherical, universal and planar joints are among them), with their
+/// rates (velocities in dynamics: the translation's rate and the relative angular velocity, in A's joint
+/// frame).
 struct JointState {
   double q = NAN, q_dot = NAN, q_ddot = NAN;
   double drive_force = NAN;
   Vec6 wrench_on_b = Vec6::Zero();
+  Vec3 translation = Vec3::Zero(), rotation = Vec3::Zero();
+  Vec3 translation_rate = Vec3::Constant(NAN), angular_velocity = Vec3::Constant(NAN);
 };
 /// q_near (ws.joint_q of the state) makes revolute angles continuous; null: in (-pi, pi].
 std::vector<JointState> compute_joint_states(const Model& model, const std::vector<SE3>& X_WN,

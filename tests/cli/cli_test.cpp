@@ -192,7 +192,7 @@ TEST(Cli, DynamicSampleWritesEnergyAndJointTables) {
             "step,time,kinetic,elastic,gravitational,external_work,actuation_work,dissipated,total");
   EXPECT_EQ(std::count(energy.begin(), energy.end(), '\n'), 1 + 101);  // t = 0, 0.02, ..., 2
   const std::string joints = read(out / "tables" / "joints.csv");
-  EXPECT_EQ(joints.substr(0, joints.find('\n')), "step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz,q_ddot,drive_force");
+  EXPECT_EQ(joints.substr(0, joints.find('\n')), "step,time,joint,type,q,q_dot,fx,fy,fz,mx,my,mz,q_ddot,drive_force,dx,dy,dz,rx,ry,rz,dx_dot,dy_dot,dz_dot,wx,wy,wz");
   EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 1 + 101);
 }
 

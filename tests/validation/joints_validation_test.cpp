@@ -250,3 +250,27 @@ TEST(FlexibleJoints, TorsionSpringKeepsCountingTurnsPastHalfARevolution) {
   EXPECT_LT(worst, 5.0 * 1e-4);
   EXPECT_LT(drift, 1e-9 * e0);
 }
+
+TEST(JointsDynamics, EveryJointReportsItsRelativePoseAndRates) {
+  // A disc on a cylindrical joint along z, launched at 0.3 m/s and 2 rad/s along and about the axis (no
+  // other load): its relative pose is (0, 0, 0.3 t) and rotation vector (0, 0, 2 t), at constant rates.
+  const Compiled c = compile("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.02, 0.02, 0.01], "
+                             "velocity: [0, 0, 0.3], angular_velocity: [0, 0, 2]}\n"
+                             "joints: [{name: shaft, type: cylindrical, a: ground, b: disc}]\n");
+  solver::DynamicOptions o;
+  o.duration = 0.5;
+  o.step = 1e-2;
+  o.tolerance = 1e-12;
+  int frames = 0;
+  const auto r = solver::solve_dynamic(c.model, o, [&](const solver::DynamicFrame& f) {
+    const auto s = solver::compute_joint_states(c.model, *f.X_WN, *f.constraint_forces, f.v, f.vdot, {f.time});
+    EXPECT_LT((s[0].translation - Vec3(0, 0, 0.3 * f.time)).norm(), 1e-10) << f.time;
+    EXPECT_LT((s[0].rotation - Vec3(0, 0, 2.0 * f.time)).norm(), 1e-10) << f.time;
+    EXPECT_LT((s[0].translation_rate - Vec3(0, 0, 0.3)).norm(), 1e-10) << f.time;
+    EXPECT_LT((s[0].angular_velocity - Vec3(0, 0, 2.0)).norm(), 1e-10) << f.time;
+    EXPECT_TRUE(std::isnan(s[0].q));  // two coordinates: reported through the relative pose
+    ++frames;
+  });
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_EQ(frames, 51);
+}
