@@ -28,6 +28,7 @@ find_package(assimp REQUIRED)
 find_package(KLU REQUIRED)
 find_package(urdfdom REQUIRED)               # importer: URDF (liburdfdom-dev)
 find_package(OpenCASCADE QUIET)              # importer: STEP (libocct-data-exchange-dev); optional
+find_package(CGAL REQUIRED)                  # topology: section slicing and meshing (libcgal-dev)
 
 add_subdirectory(common)
 add_subdirectory(solver)

@@ -1,0 +1,61 @@
+// topology/section_geometry.cpp — nesting of section loops into regions with holes.
+#include "topology/section_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rf::topology {
+
+double signed_area(const Polygon2& p) {
+  double a = 0.0;
+  for (size_t i = 0, n = p.size(); i < n; ++i) {
+    const Vec2& u = p[i];
+    const Vec2& v = p[(i + 1) % n];
+    a += u.x() * v.y() - v.x() * u.y();
+  }
+  return 0.5 * a;
+}
+
+bool contains(const Polygon2& p, const Vec2& q) {
+  bool inside = false;
+  for (size_t i = 0, n = p.size(), j = n - 1; i < n; j = i++) {
+    const Vec2& a = p[i];
+    const Vec2& b = p[j];
+    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+SectionShape classify_loops(std::vector<Polygon2> loops) {
+  loops.erase(std::remove_if(loops.begin(), loops.end(),
+                             [](const Polygon2& p) { return p.size() < 3 || signed_area(p) == 0.0; }),
+              loops.end());
+  const size_t n = loops.size();
+  std::vector<double> area(n);
+  for (size_t i = 0; i < n; ++i) area[i] = std::abs(signed_area(loops[i]));
+  // Loops from a slice do not cross, so one vertex tells whether a loop lies inside another.
+  std::vector<int> depth(n, 0), parent(n, -1);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      if (i == j || area[j] <= area[i] || !contains(loops[j], loops[i][0])) continue;
+      ++depth[i];
+      if (parent[i] < 0 || area[j] < area[parent[i]]) parent[i] = static_cast<int>(j);
+    }
+  SectionShape shape;
+  std::vector<int> region_of(n, -1);
+  for (size_t i = 0; i < n; ++i) {
+    if (depth[i] % 2 != 0) continue;
+    if (signed_area(loops[i]) < 0) std::reverse(loops[i].begin(), loops[i].end());
+    region_of[i] = static_cast<int>(shape.regions.size());
+    shape.regions.push_back({loops[i], {}});
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (depth[i] % 2 == 0) continue;
+    if (signed_area(loops[i]) > 0) std::reverse(loops[i].begin(), loops[i].end());
+    shape.regions[region_of[parent[i]]].holes.push_back(loops[i]);
+  }
+  return shape;
+}
+
+}  // namespace rf::topology

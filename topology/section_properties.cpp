@@ -1,0 +1,224 @@
+// topology/section_properties.cpp — polygon integrals for the moments; a quadratic-triangle warping solve for J.
+#include "topology/section_properties.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <cmath>
+#include <list>
+#include <map>
+#include <stdexcept>
+
+namespace rf::topology {
+
+namespace {
+
+// Green's theorem sums of one closed loop about the origin `o`: A, int y, int z, int y^2, int z^2, int yz.
+void add_loop_integrals(const Polygon2& p, const Vec2& o, double s[6]) {
+  for (size_t i = 0, n = p.size(); i < n; ++i) {
+    const Vec2 a = p[i] - o, b = p[(i + 1) % n] - o;
+    const double c = a.x() * b.y() - b.x() * a.y();
+    s[0] += c / 2.0;
+    s[1] += (a.x() + b.x()) * c / 6.0;
+    s[2] += (a.y() + b.y()) * c / 6.0;
+    s[3] += (a.x() * a.x() + a.x() * b.x() + b.x() * b.x()) * c / 12.0;
+    s[4] += (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) * c / 12.0;
+    s[5] += (a.x() * b.y() + 2.0 * a.x() * a.y() + 2.0 * b.x() * b.y() + b.x() * a.y()) * c / 24.0;
+  }
+}
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Delaunay_mesh_vertex_base_2<K>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<Cdt>;
+using Mesher = CGAL::Delaunay_mesher_2<Cdt, Criteria>;
+
+// Marks faces inside material: flood fill by nesting level across constrained edges, odd levels are
+// material (the outer boundary is crossed once, a hole twice). Same scheme as CGAL's polygon
+// triangulation example; done here so the mesher refines material only.
+void mark_material(Cdt& cdt) {
+  std::map<Cdt::Face_handle, int> level;
+  std::list<Cdt::Edge> border;
+  auto flood = [&](Cdt::Face_handle start, int index) {
+    std::list<Cdt::Face_handle> queue{start};
+    while (!queue.empty()) {
+      Cdt::Face_handle f = queue.front();
+      queue.pop_front();
+      if (level.count(f)) continue;
+      level[f] = index;
+      for (int i = 0; i < 3; ++i) {
+        Cdt::Face_handle n = f->neighbor(i);
+        if (level.count(n)) continue;
+        if (cdt.is_constrained(Cdt::Edge(f, i)))
+          border.push_back(Cdt::Edge(f, i));
+        else
+          queue.push_back(n);
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while (!border.empty()) {
+    const Cdt::Edge e = border.front();
+    border.pop_front();
+    Cdt::Face_handle n = e.first->neighbor(e.second);
+    if (!level.count(n)) flood(n, level[e.first] + 1);
+  }
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) {
+    auto it = level.find(f);
+    f->set_in_domain(it != level.end() && it->second % 2 == 1);
+  }
+}
+
+}  // namespace
+
+CrossSectionProperties compute_area_moments(const SectionShape& shape) {
+  if (shape.empty()) throw std::invalid_argument("compute_area_moments: empty section");
+  const Vec2 o = shape.regions.front().outer.front();  // a nearby origin keeps the sums well conditioned
+  double s[6] = {0, 0, 0, 0, 0, 0};
+  for (const auto& r : shape.regions) {
+    add_loop_integrals(r.outer, o, s);
+    for (const auto& h : r.holes) add_loop_integrals(h, o, s);
+  }
+  CrossSectionProperties p;
+  p.area = s[0];
+  const Vec2 c(s[1] / s[0], s[2] / s[0]);
+  p.centroid = o + c;
+  p.I_z = s[3] - p.area * c.x() * c.x();
+  p.I_y = s[4] - p.area * c.y() * c.y();
+  p.I_yz = s[5] - p.area * c.x() * c.y();
+  p.polar = p.I_y + p.I_z;
+  // Principal axes: eigenvectors of the second-moment matrix [[int y^2, int yz], [int yz, int z^2]];
+  // axis 1 is the direction of largest spread, so I_1 (about axis 1) is the smaller moment.
+  Eigen::Matrix2d S;
+  S << p.I_z, p.I_yz, p.I_yz, p.I_y;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(S);
+  const Vec2 u1 = eig.eigenvectors().col(1);
+  p.principal_angle = std::atan2(u1.y(), u1.x());
+  p.I_1 = eig.eigenvalues()(0);  // int (distance from axis 1)^2
+  p.I_2 = eig.eigenvalues()(1);
+  for (const auto& r : shape.regions) {
+    for (const auto& q : r.outer) p.max_radius = std::max(p.max_radius, (q - p.centroid).norm());
+  }
+  return p;
+}
+
+double compute_torsion_constant(const SectionShape& shape, const TorsionOptions& options, int* n_triangles) {
+  const CrossSectionProperties m = compute_area_moments(shape);
+  const Vec2 c = m.centroid;
+  Cdt cdt;
+  auto insert_loop = [&](const Polygon2& loop) {
+    std::vector<K::Point_2> pts;
+    pts.reserve(loop.size());
+    for (const Vec2& q : loop) pts.emplace_back(q.x() - c.x(), q.y() - c.y());
+    cdt.insert_constraint(pts.begin(), pts.end(), true);
+  };
+  for (const auto& r : shape.regions) {
+    insert_loop(r.outer);
+    for (const auto& h : r.holes) insert_loop(h);
+  }
+  mark_material(cdt);
+  // Refinement: angle bound B = 0.125 (about 20.7 degrees), edges no longer than what gives about
+  // target_triangles triangles of that quality over the area.
+  const double size = std::sqrt(m.area / (0.3 * std::max(options.target_triangles, 10)));
+  Mesher mesher(cdt, Criteria(0.125, size));
+  mesher.init(true);
+  mesher.refine_mesh();
+
+  // Quadratic (6-node) triangles: corner nodes are the triangulation vertices, mid-edge nodes are added.
+  std::map<Cdt::Vertex_handle, int> corner;
+  std::map<std::pair<int, int>, int> midside;
+  struct Element { int n[6]; Vec2 x[3]; };
+  std::vector<Element> elements;
+  int n_nodes = 0;
+  auto corner_id = [&](Cdt::Vertex_handle v) {
+    auto it = corner.find(v);
+    if (it != corner.end()) return it->second;
+    corner[v] = n_nodes;
+    return n_nodes++;
+  };
+  auto mid_id = [&](int a, int b) {
+    const std::pair<int, int> key(std::min(a, b), std::max(a, b));
+    auto it = midside.find(key);
+    if (it != midside.end()) return it->second;
+    midside[key] = n_nodes;
+    return n_nodes++;
+  };
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (!f->is_in_domain()) continue;
+    Element e;
+    for (int i = 0; i < 3; ++i) {
+      e.n[i] = corner_id(f->vertex(i));
+      e.x[i] = Vec2(f->vertex(i)->point().x(), f->vertex(i)->point().y());
+    }
+    e.n[3] = mid_id(e.n[0], e.n[1]);
+    e.n[4] = mid_id(e.n[1], e.n[2]);
+    e.n[5] = mid_id(e.n[2], e.n[0]);
+    elements.push_back(e);
+  }
+  if (n_triangles) *n_triangles = static_cast<int>(elements.size());
+
+  // Assembly with the 3-point interior rule (degree 2), exact for both the stiffness (gradients are
+  // linear) and the load (coordinate times gradient).
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(elements.size() * 36);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n_nodes);
+  const double qp[3][3] = {{2.0 / 3, 1.0 / 6, 1.0 / 6}, {1.0 / 6, 2.0 / 3, 1.0 / 6}, {1.0 / 6, 1.0 / 6, 2.0 / 3}};
+  for (const Element& e : elements) {
+    const Vec2 &a = e.x[0], &b = e.x[1], &d = e.x[2];
+    const double twice_area = (b - a).x() * (d - a).y() - (d - a).x() * (b - a).y();
+    if (twice_area <= 0.0) continue;  // a sliver of zero area adds nothing
+    // Gradients of the barycentric coordinates.
+    Vec2 gL[3];
+    gL[0] = Vec2(b.y() - d.y(), d.x() - b.x()) / twice_area;
+    gL[1] = Vec2(d.y() - a.y(), a.x() - d.x()) / twice_area;
+    gL[2] = Vec2(a.y() - b.y(), b.x() - a.x()) / twice_area;
+    Eigen::Matrix<double, 6, 6> Ke = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> fe = Eigen::Matrix<double, 6, 1>::Zero();
+    const double w = twice_area / 6.0;  // area / 3 per point
+    for (const auto& L : qp) {
+      Vec2 g[6];
+      for (int i = 0; i < 3; ++i) g[i] = (4.0 * L[i] - 1.0) * gL[i];
+      g[3] = 4.0 * (L[1] * gL[0] + L[0] * gL[1]);
+      g[4] = 4.0 * (L[2] * gL[1] + L[1] * gL[2]);
+      g[5] = 4.0 * (L[0] * gL[2] + L[2] * gL[0]);
+      const Vec2 x = L[0] * a + L[1] * b + L[2] * d;
+      for (int i = 0; i < 6; ++i) {
+        fe(i) += w * (x.y() * g[i].x() - x.x() * g[i].y());
+        for (int j = 0; j < 6; ++j) Ke(i, j) += w * g[i].dot(g[j]);
+      }
+    }
+    for (int i = 0; i < 6; ++i) {
+      f(e.n[i]) += fe(i);
+      for (int j = 0; j < 6; ++j) trip.emplace_back(e.n[i], e.n[j], Ke(i, j));
+    }
+  }
+  // omega is defined up to a constant: fix it at node 0 by a unit diagonal (the load is self-equilibrated,
+  // so the solution is unchanged elsewhere).
+  Eigen::SparseMatrix<double> Kmat(n_nodes, n_nodes);
+  Kmat.setFromTriplets(trip.begin(), trip.end());
+  Kmat.prune([](int i, int j, double) { return i != 0 && j != 0; });
+  Kmat.coeffRef(0, 0) = 1.0;
+  f(0) = 0.0;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Kmat);
+  if (solver.info() != Eigen::Success) throw std::runtime_error("torsion solve: factorisation failed");
+  const Eigen::VectorXd omega = solver.solve(f);
+  return m.polar - f.dot(omega);
+}
+
+CrossSectionProperties compute_section_properties(const SectionShape& shape, const TorsionOptions& options) {
+  CrossSectionProperties p = compute_area_moments(shape);
+  p.torsion_constant = compute_torsion_constant(shape, options, &p.n_triangles);
+  return p;
+}
+
+}  // namespace rf::topology

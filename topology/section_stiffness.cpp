@@ -1,0 +1,39 @@
+// topology/section_stiffness.cpp — material times section properties.
+#include "topology/section_stiffness.hpp"
+
+#include <cmath>
+
+#include "topology/section_shapes.hpp"
+
+namespace rf::topology {
+
+SectionStiffness compute_section_stiffness(const CrossSectionProperties& p, const BeamMaterial& mat,
+                                           double round_tolerance) {
+  const double nu = mat.nu;
+  const bool round = std::abs(p.I_1 - p.I_2) <= round_tolerance * std::max(p.I_1, p.I_2);
+  // Equivalent tube of the same area and polar moment: ro^2 + ri^2 = 2 I_p / A, ro^2 - ri^2 = A / pi.
+  const double sum = 2.0 * p.polar / p.area, diff = p.area / M_PI;
+  const double m2 = round ? std::max(0.0, (sum - diff) / (sum + diff)) : 0.0;  // (ri / ro)^2
+  double k;
+  if (round && m2 > 1e-3) {
+    const double q = (1.0 + m2) * (1.0 + m2);
+    k = 6.0 * (1.0 + nu) * q / ((7.0 + 6.0 * nu) * q + (20.0 + 12.0 * nu) * m2);
+  } else if (round) {
+    k = 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu);
+  } else {
+    k = 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu);
+  }
+  SectionProperties s;
+  s.area = p.area;
+  s.I_y = p.I_y;
+  s.I_z = p.I_z;
+  s.torsion_constant = p.torsion_constant;
+  s.shear_y = s.shear_z = k;
+  SectionStiffness out;
+  out.shear_coefficient = k;
+  section_from_material(s, mat.E, mat.G(), mat.density, out.C, out.M);
+  out.C(4, 5) = out.C(5, 4) = -mat.E * p.I_yz;
+  return out;
+}
+
+}  // namespace rf::topology

@@ -1,0 +1,78 @@
+// topology/slice_section.cpp — CGAL Polygon_mesh_slicer on a Surface_mesh copy of the part (the only CGAL
+// slicing translation unit).
+#include "topology/slice_section.hpp"
+
+// Boost.Graph inside the slicer trips GCC's -Wmaybe-uninitialized on an edge descriptor it fills later.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_slicer.h>
+#include <CGAL/Surface_mesh.h>
+#pragma GCC diagnostic pop
+
+#include <vector>
+
+namespace rf::topology {
+
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point3 = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point3>;
+using Slicer = CGAL::Polygon_mesh_slicer<Mesh, Kernel>;
+}  // namespace
+
+struct MeshSlicer::Impl {
+  Mesh mesh;
+  std::unique_ptr<Slicer> slicer;
+};
+
+MeshSlicer::MeshSlicer(const importer::TriMesh& m) : impl_(std::make_unique<Impl>()) {
+  std::vector<Mesh::Vertex_index> v(m.n_vertices());
+  for (int i = 0; i < m.n_vertices(); ++i) v[i] = impl_->mesh.add_vertex(Point3(m.V(i, 0), m.V(i, 1), m.V(i, 2)));
+  for (int f = 0; f < m.n_faces(); ++f) impl_->mesh.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]);
+  impl_->slicer = std::make_unique<Slicer>(impl_->mesh);
+}
+
+MeshSlicer::~MeshSlicer() = default;
+
+SectionCut MeshSlicer::cut(const SectionPlane& plane) const {
+  const Vec3& n = plane.normal;
+  const Kernel::Plane_3 p(n.x(), n.y(), n.z(), -n.dot(plane.origin));
+  std::vector<std::vector<Point3>> polylines;
+  (*impl_->slicer)(p, std::back_inserter(polylines));
+  const Vec3 ey = plane.y_axis, ez = plane.z_axis();
+  SectionCut out;
+  std::vector<Polygon2> loops;
+  for (const auto& line : polylines) {
+    if (line.size() < 2) continue;
+    const bool closed = line.front() == line.back();
+    if (!closed) {
+      ++out.n_open_polylines;
+      continue;
+    }
+    Polygon2 loop;
+    for (size_t k = 0; k + 1 < line.size(); ++k) {
+      const Vec3 d = Vec3(line[k].x(), line[k].y(), line[k].z()) - plane.origin;
+      const Vec2 q(d.dot(ey), d.dot(ez));
+      if (loop.empty() || (q - loop.back()).norm() > 0.0) loop.push_back(q);
+    }
+    loops.push_back(std::move(loop));
+  }
+  out.shape = classify_loops(std::move(loops));
+  return out;
+}
+
+bool slice_section(const MeshSlicer& slicer, const SectionPlane& plane, const std::string& where, SectionCut& cut,
+                   DiagnosticSink& sink) {
+  cut = slicer.cut(plane);
+  if (cut.n_open_polylines > 0)
+    sink.error({}, where + ": the section does not close (" + std::to_string(cut.n_open_polylines) +
+                       " open piece(s) of cut); the surface has a hole or a non-manifold edge there");
+  if (cut.shape.empty() && cut.n_open_polylines == 0) {
+    sink.error({}, where + ": the cutting plane misses the part");
+    return false;
+  }
+  return cut.n_open_polylines == 0;
+}
+
+}  // namespace rf::topology
