@@ -7,6 +7,7 @@ add_library(rf_topology
 # Section extraction (issue 5): CGAL stays in slice_section.cpp and section_properties.cpp.
 target_sources(rf_topology PRIVATE
   section_geometry.cpp
+  polyline.cpp
   slice_section.cpp
   section_properties.cpp
   swept_mesh.cpp

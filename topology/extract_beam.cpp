@@ -5,28 +5,12 @@
 #include <sstream>
 
 #include "importer/mass_properties.hpp"
+#include "topology/polyline.hpp"
 #include "topology/slice_section.hpp"
 
 namespace rf::topology {
 
 namespace {
-
-// Position and unit tangent at arc length s of a polyline with cumulative lengths `cum`.
-void sample(const std::vector<Vec3>& P, const std::vector<double>& cum, double s, Vec3& p, Vec3& t) {
-  size_t k = 0;
-  while (k + 2 < P.size() && cum[k + 1] < s) ++k;
-  const double L = cum[k + 1] - cum[k];
-  const double u = L > 0 ? std::clamp((s - cum[k]) / L, 0.0, 1.0) : 0.0;
-  p = P[k] + u * (P[k + 1] - P[k]);
-  // Tangent blended between the neighbouring segments' directions, so it turns smoothly.
-  const Vec3 dk = (P[k + 1] - P[k]).normalized();
-  const Vec3 prev = k > 0 ? Vec3((P[k] - P[k - 1]).normalized()) : dk;
-  const Vec3 next = k + 2 < P.size() ? Vec3((P[k + 2] - P[k + 1]).normalized()) : dk;
-  if (u < 0.5)
-    t = ((0.5 - u) * (prev + dk) / 2 + (u + 0.5) * dk).normalized();
-  else
-    t = ((1.5 - u) * dk + (u - 0.5) * (dk + next) / 2).normalized();
-}
 
 Mat3 frame(const Vec3& x, const Vec3& y) {
   Mat3 R;
@@ -36,12 +20,8 @@ Mat3 frame(const Vec3& x, const Vec3& y) {
   return R;
 }
 
-// Rotates a section's 2D data by -angle about `c` (so an axis at `angle` becomes the new y axis) and shifts c
-// to the origin when `recentre`.
-Vec2 to_station(const Vec2& q, const Vec2& c, double angle, bool recentre) {
-  const Eigen::Rotation2Dd R(-angle);
-  return R * (q - c) + (recentre ? Vec2::Zero() : Vec2(R * c));
-}
+// Rotates a section's 2D data by -angle (so an axis at `angle` becomes the new y axis).
+Vec2 to_station(const Vec2& q, double angle) { return Eigen::Rotation2Dd(-angle) * q; }
 
 std::string where(const std::string& part, int i, double s) {
   std::ostringstream o;
@@ -66,7 +46,6 @@ std::optional<ExtractedBeam> extract_beam(const importer::Part& part, const Beam
   ExtractedBeam beam;
   beam.part = name;
   beam.mesh_volume = importer::compute_polyhedron_mass_properties(mesh, 1.0).volume;
-  const bool recentre = !opt.centerline;
   if (opt.centerline) {
     if (opt.centerline->branches.empty() || opt.centerline->branches[0].points.size() < 2) {
       sink.error({}, "part '" + name + "': the given centerline needs at least two points");
@@ -82,8 +61,7 @@ std::optional<ExtractedBeam> extract_beam(const importer::Part& part, const Beam
     beam.slenderness = fp->slenderness;
   }
   const std::vector<Vec3>& P = beam.centerline.branches[0].points;
-  std::vector<double> cum{0.0};
-  for (size_t k = 0; k + 1 < P.size(); ++k) cum.push_back(cum.back() + (P[k + 1] - P[k]).norm());
+  const std::vector<double> cum = cumulative_length(P);
   beam.length = cum.back();
   if (!(beam.length > 0.0)) {
     sink.error({}, "part '" + name + "': the centerline has zero length");
@@ -98,7 +76,7 @@ std::optional<ExtractedBeam> extract_beam(const importer::Part& part, const Beam
     BeamStation st;
     st.s = beam.length * i / (n - 1);
     Vec3 p, t;
-    sample(P, cum, st.s, p, t);
+    sample_polyline(P, cum, st.s, p, t);
     // End stations sit on the end faces; their cut is taken just inside.
     const double inset = opt.end_inset * beam.length;
     const Vec3 cut_at = i == 0 ? Vec3(p + inset * t) : (i == n - 1 ? Vec3(p - inset * t) : p);
@@ -130,13 +108,13 @@ std::optional<ExtractedBeam> extract_beam(const importer::Part& part, const Beam
     y_prev = y_st;
     const Vec2 c = a.centroid;
     st.X_WS.R = frame(t, y_st);
-    st.X_WS.p = recentre ? Vec3(plane.to_world(c) + (p - cut_at)) : p;
+    st.X_WS.p = p;
     for (const auto& r : cut.shape.regions) {
       SectionRegion out;
-      for (const Vec2& q : r.outer) out.outer.push_back(to_station(q, c, angle, recentre));
+      for (const Vec2& q : r.outer) out.outer.push_back(to_station(q, angle));
       for (const auto& h : r.holes) {
         out.holes.emplace_back();
-        for (const Vec2& q : h) out.holes.back().push_back(to_station(q, c, angle, recentre));
+        for (const Vec2& q : h) out.holes.back().push_back(to_station(q, angle));
       }
       st.shape.regions.push_back(std::move(out));
     }
@@ -150,16 +128,13 @@ std::optional<ExtractedBeam> extract_beam(const importer::Part& part, const Beam
     a.I_yz = Sr(0, 1);
     a.I_y = Sr(1, 1);
     a.principal_angle -= angle;
-    a.centroid = recentre ? Vec2::Zero() : Vec2(Rm * c);
+    a.centroid = Rm * c;
     st.properties = a;
     st.stiffness = compute_section_stiffness(a, opt.material, opt.round_tolerance);
-    max_size = std::max(max_size, 2.0 * a.max_radius);
+    max_size = std::max(max_size, a.max_width);
     beam.stations.push_back(std::move(st));
   }
   if (!ok) return std::nullopt;
-  // Arc length of the stations as placed (recentring moves them a little off the first centerline).
-  for (size_t i = 1; i < beam.stations.size(); ++i)
-    beam.stations[i].s = beam.stations[i - 1].s + (beam.stations[i].X_WS.p - beam.stations[i - 1].X_WS.p).norm();
   if (beam.slenderness == 0.0) {
     beam.slenderness = beam.length / max_size;
     if (beam.slenderness < opt.fast_path.min_slenderness) {

@@ -20,13 +20,17 @@ struct BeamExtractionOptions {
   FastPathOptions fast_path;
   TorsionOptions torsion;
   BeamMaterial material;
-  double round_tolerance = 0.02;            // |I_1 - I_2| / I_max below which frames are rotation-minimising
-  double end_inset = 1e-3;                  // end stations are cut this fraction of the length inside the part
+  double round_tolerance = 0.1;             // |I_1 - I_2| / I_max below which principal axes are too ill-defined
+                                            // to follow, and frames are rotation-minimising
+  double end_inset = 0.01;                  // end stations are cut this fraction of the length inside the part
+                                            // (their tangent comes from a one-sided fit: a cut right at the end
+                                            // face could catch the face)
 };
 
-/// One station: X_WS has x along the centerline and y, z on the section's principal axes (for round sections
-/// carried along without twist); `shape` and `properties` are in that frame (the centroid may be off the
-/// origin for a user centerline; it is at the origin on the fast path).
+/// One station: X_WS sits on the centerline with x along it and y, z on the section's principal axes (for
+/// nearly round sections carried along without twist); `shape` and `properties` are in that frame. The
+/// fast-path centerline is a smooth fit through the section centroids, so properties.centroid is the (small)
+/// offset of this section's centroid from it, e.g. at a notch; the stiffness accounts for it.
 struct BeamStation {
   double s = 0.0;                           // arc length from the start [m]
   SE3 X_WS;

@@ -13,7 +13,7 @@ namespace rf::topology {
 
 struct FastPathOptions {
   int n_slices = 24;               // cuts per pass along the part
-  int passes = 2;                  // pass 1 cuts normal to the principal axis; later passes normal to the
+  int passes = 3;                  // pass 1 cuts normal to the principal axis; later passes normal to the
                                    // centroid line found by the pass before
   double min_slenderness = 3.0;    // length / largest section size below which the part is not a beam
   double max_bend = 0.35;          // largest curvature x section radius for "gently curved"
@@ -23,7 +23,7 @@ struct FastPathOptions {
 struct FastPathCenterline {
   Centerline centerline;           // one branch, from end face to end face, method "fast path"
   double length = 0.0;             // arc length [m]
-  double max_section_size = 0.0;   // largest section diameter (twice the largest centroid-to-boundary distance)
+  double max_section_size = 0.0;   // largest section width (extent along a principal axis)
   double slenderness = 0.0;        // length / max_section_size
   double max_bend = 0.0;           // largest curvature x local section radius
   bool applicable = false;         // slender and gently curved enough, every cut closed
@@ -37,8 +37,9 @@ std::optional<FastPathCenterline> compute_fast_path_centerline(const importer::T
                                                                const MeshSlicer& slicer, const std::string& part,
                                                                const FastPathOptions& options, DiagnosticSink& sink);
 
-/// Distance from `from` along unit `dir` to the farthest vertex of `mesh` that lies within `radius` of that
-/// ray and at most `reach` ahead: where a centerline leaving the last section meets the part's end.
+/// Where a centerline leaving its last section along unit `dir` meets the part's end: the distance from `from`
+/// to the farthest crossing of that ray with the surface at most `reach` ahead, or when there is none (a
+/// tube's bore) to the farthest vertex within `radius` of the ray.
 double distance_to_end(const importer::TriMesh& mesh, const Vec3& from, const Vec3& dir, double radius,
                        double reach);
 

@@ -16,6 +16,7 @@
 #include <list>
 #include <map>
 #include <stdexcept>
+#include <vector>
 
 namespace rf::topology {
 
@@ -106,9 +107,15 @@ CrossSectionProperties compute_area_moments(const SectionShape& shape) {
   p.principal_angle = std::atan2(u1.y(), u1.x());
   p.I_1 = eig.eigenvalues()(0);  // int (distance from axis 1)^2
   p.I_2 = eig.eigenvalues()(1);
-  for (const auto& r : shape.regions) {
-    for (const auto& q : r.outer) p.max_radius = std::max(p.max_radius, (q - p.centroid).norm());
-  }
+  const Vec2 u2(-u1.y(), u1.x());
+  Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
+  for (const auto& r : shape.regions)
+    for (const auto& q : r.outer) {
+      p.max_radius = std::max(p.max_radius, (q - p.centroid).norm());
+      const Vec2 a(q.dot(u1), q.dot(u2));
+      lo = lo.cwiseMin(a), hi = hi.cwiseMax(a);
+    }
+  p.max_width = (hi - lo).maxCoeff();
   return p;
 }
 
@@ -202,13 +209,26 @@ double compute_torsion_constant(const SectionShape& shape, const TorsionOptions&
       for (int j = 0; j < 6; ++j) trip.emplace_back(e.n[i], e.n[j], Ke(i, j));
     }
   }
-  // omega is defined up to a constant: fix it at node 0 by a unit diagonal (the load is self-equilibrated,
-  // so the solution is unchanged elsewhere).
+  // omega is defined up to a constant on each connected piece of the section: fix it at one node of each
+  // by a unit diagonal (each piece's load is self-equilibrated, so the solution is unchanged elsewhere).
+  std::vector<int> root(n_nodes);
+  for (int i = 0; i < n_nodes; ++i) root[i] = i;
+  auto find = [&](int i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  for (const Element& e : elements)
+    for (int i = 1; i < 6; ++i) root[find(e.n[i])] = find(e.n[0]);
+  std::vector<char> pinned(n_nodes, 0);
+  for (int i = 0; i < n_nodes; ++i) pinned[find(i)] = 1;
   Eigen::SparseMatrix<double> Kmat(n_nodes, n_nodes);
   Kmat.setFromTriplets(trip.begin(), trip.end());
-  Kmat.prune([](int i, int j, double) { return i != 0 && j != 0; });
-  Kmat.coeffRef(0, 0) = 1.0;
-  f(0) = 0.0;
+  Kmat.prune([&](int i, int j, double) { return !pinned[i] && !pinned[j]; });
+  for (int i = 0; i < n_nodes; ++i)
+    if (pinned[i]) {
+      Kmat.coeffRef(i, i) = 1.0;
+      f(i) = 0.0;
+    }
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Kmat);
   if (solver.info() != Eigen::Success) throw std::runtime_error("torsion solve: factorisation failed");
   const Eigen::VectorXd omega = solver.solve(f);

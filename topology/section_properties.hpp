@@ -10,7 +10,8 @@ struct TorsionOptions {
   int target_triangles = 1000;  // about this many quadratic triangles over the section (boundary may add more)
 };
 
-/// Properties of a section in its 2D frame (y, z); moments are about the centroid. Units: m^2, m^4.
+/// Properties of a section in its 2D frame (y, z); moments are about the centroid, wherever the frame's origin
+/// is. Units: m^2, m^4.
 struct CrossSectionProperties {
   double area = 0.0;
   Vec2 centroid = Vec2::Zero();     // (y, z)
@@ -22,6 +23,7 @@ struct CrossSectionProperties {
   double polar = 0.0;               // I_y + I_z
   double torsion_constant = 0.0;    // Saint-Venant J
   double max_radius = 0.0;          // largest distance of a boundary vertex from the centroid
+  double max_width = 0.0;           // larger of the section's extents along its two principal axes
   int n_triangles = 0;              // of the torsion mesh
 };
 

@@ -33,6 +33,16 @@ SectionStiffness compute_section_stiffness(const CrossSectionProperties& p, cons
   out.shear_coefficient = k;
   section_from_material(s, mat.E, mat.G(), mat.density, out.C, out.M);
   out.C(4, 5) = out.C(5, 4) = -mat.E * p.I_yz;
+  const Vec3 c(0.0, p.centroid.x(), p.centroid.y());
+  if (c.squaredNorm() > 0.0) {
+    Mat6 B = Mat6::Identity();
+    B.block<3, 3>(0, 3) << 0, c.z(), -c.y(), -c.z(), 0, c.x(), c.y(), -c.x(), 0;  // -hat(c)
+    out.C = B.transpose() * out.C * B;
+    const double rA = mat.density * p.area;
+    out.M(3) += rA * c.squaredNorm();
+    out.M(4) += rA * c.z() * c.z();
+    out.M(5) += rA * c.y() * c.y();
+  }
   return out;
 }
 

@@ -15,16 +15,20 @@ struct BeamMaterial {
 };
 
 struct SectionStiffness {
-  Mat6 C = Mat6::Zero();  // EA, k G A, k G A, G J, E I_y, E I_z (+ coupling) in the station frame [N, N m^2]
+  Mat6 C = Mat6::Zero();  // in the station frame about its origin [N, N m, N m^2]
   Vec6 M = Vec6::Zero();  // [rho A, rho A, rho A, rho (I_y + I_z), rho I_y, rho I_z] [kg/m, kg m]
   double shear_coefficient = 0.0;  // k
 };
 
-/// @param p  properties in the station frame. The bending block is E [[I_y, -I_yz], [-I_yz, I_z]] (axial strain
-///           z k_y - y k_z at (y, z)), so a frame that is not principal still gets the right stiffness; in
-///           principal axes C is diagonal. Shear coefficient k (Cowper 1966): the
-/// thick-walled tube value for round sections with a hole, the circle's for round solid ones, the
-/// rectangle's otherwise (shear areas of the sliced shape itself are not computed).
+/// @param p  properties in the station frame; the station origin (the centerline point) may be off the centroid
+///           (p.centroid). The stiffness about the centroid, diag(EA, k G A, k G A, G J) and the bending block
+///           E [[I_y, -I_yz], [-I_yz, I_z]] (axial strain z k_y - y k_z), is carried to the station origin by the
+///           strain map e_centroid = [[I, -hat(c)], [0, I]] e_origin: C = B^T C_c B (the centroid is taken as the
+///           shear centre). In principal axes through the centroid C is diagonal. The mass per length is
+///           diagonal: rotary inertia about the origin by the parallel-axis rule, the first-moment coupling of
+///           an offset is left out.
+/// Shear coefficient k (Cowper 1966): the thick-walled tube value for round sections with a hole, the circle's
+/// for round solid ones, the rectangle's otherwise (shear areas of the sliced shape itself are not computed).
 SectionStiffness compute_section_stiffness(const CrossSectionProperties& p, const BeamMaterial& material,
                                            double round_tolerance = 0.02);
 

@@ -1,0 +1,274 @@
+// tests/topology/extract_beam_test.cpp — parts to beams: generated shapes with known sections and centerlines,
+// the slender real parts of ../shared/data/real, and bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "importer/import_assembly.hpp"
+#include "importer/mass_properties.hpp"
+#include "importer/primitive_meshes.hpp"
+#include "importer/repair_mesh.hpp"
+#include "topology/extract_beam.hpp"
+#include "topology/section_shapes.hpp"
+#include "topology/swept_mesh.hpp"
+
+namespace rf::topology {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ContainsRegex;
+
+importer::Part make_part(const std::string& name, importer::TriMesh mesh) {
+  importer::Part p;
+  p.name = name;
+  p.source_file = name + ".stl";
+  p.repair = importer::repair_mesh(mesh);
+  p.mesh = std::move(mesh);
+  return p;
+}
+
+BeamExtractionOptions options(int n) {
+  BeamExtractionOptions o;
+  o.n_stations = n;
+  o.material = {1.0e6, 0.45, 1100.0};
+  return o;
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+// Area and second moment of a regular n-gon inscribed in a circle of radius r.
+double ngon_area(double r, int n) { return 0.5 * n * r * r * std::sin(2 * M_PI / n); }
+double ngon_I(double r, int n) { return n * std::pow(r, 4) / 24 * (2 + std::cos(2 * M_PI / n)) * std::sin(2 * M_PI / n); }
+
+// Angle of the relative rotation between two frames.
+double angle_between(const Mat3& A, const Mat3& B) {
+  return std::acos(std::clamp(((A.transpose() * B).trace() - 1) / 2, -1.0, 1.0));
+}
+
+void expect_continuous_frames(const ExtractedBeam& b, double max_angle) {
+  for (size_t i = 0; i + 1 < b.stations.size(); ++i) {
+    EXPECT_LT(angle_between(b.stations[i].X_WS.R, b.stations[i + 1].X_WS.R), max_angle) << b.part << " station " << i;
+    EXPECT_GT(b.stations[i].X_WS.R.col(1).dot(b.stations[i + 1].X_WS.R.col(1)), std::cos(max_angle));
+  }
+}
+
+// Tapered cone (truncated), axis along (1, 2, 2)/3: A(s) and I(s) of the 96-gon at r(s), first and last
+// station on the end faces. Within 0.5 %.
+TEST(ExtractBeam, TaperedConeHasLinearRadiusAlongItsAxis) {
+  const double L = 0.3, r0 = 0.02, r1 = 0.01;
+  const Vec3 a(1.0 / 3, 2.0 / 3, 2.0 / 3), start(0.1, -0.2, 0.05);
+  const int n_around = 96;
+  auto mesh = make_swept_tube(straight_path(start, start + L * a), [&](double t) { return r0 + (r1 - r0) * t; },
+                              [](double) { return 0.0; }, n_around, 30);
+  DiagnosticSink sink;
+  const auto beam = extract_beam(make_part("cone", mesh), options(11), sink);
+  ASSERT_TRUE(beam) << sink.format_all();
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(beam->stations.size(), 11u);
+  EXPECT_LT((beam->stations.front().X_WS.p - start).norm(), 1e-6 * L);
+  EXPECT_LT((beam->stations.back().X_WS.p - (start + L * a)).norm(), 1e-6 * L);
+  EXPECT_NEAR(beam->length, L, 1e-6 * L);
+  for (const auto& st : beam->stations) {
+    EXPECT_GT(std::abs(st.X_WS.R.col(0).dot(a)), 1 - 1e-9);
+    const double inset = BeamExtractionOptions{}.end_inset;  // end cuts are taken this fraction inside
+    const double t = std::clamp((st.X_WS.p - start).dot(a) / L, inset, 1 - inset);
+    const double r = r0 + (r1 - r0) * t;
+    EXPECT_LT(rel(st.properties.area, ngon_area(r, n_around)), 5e-3) << "s = " << st.s;
+    EXPECT_LT(rel(st.properties.I_y, ngon_I(r, n_around)), 5e-3) << "s = " << st.s;
+    EXPECT_LT(rel(st.properties.torsion_constant, 2 * ngon_I(r, n_around)), 0.01) << "s = " << st.s;
+    const double E = 1.0e6;
+    EXPECT_NEAR(st.stiffness.C(0, 0), E * st.properties.area, 1e-9 * E * st.properties.area);
+    EXPECT_NEAR(st.stiffness.C(4, 4), E * st.properties.I_y, 1e-9 * E * st.properties.I_y);
+  }
+  expect_continuous_frames(*beam, 1e-6);
+  EXPECT_LT(rel(beam->section_volume, beam->mesh_volume), 0.01);
+}
+
+// Torus segment: a disc of radius r swept along a 60-degree arc of radius R. The centerline is that arc and
+// every cut is normal to it (an oblique cut would be an ellipse of larger area).
+TEST(ExtractBeam, TorusSegmentCenterlineIsTheArcAndCutsAreNormal) {
+  const double R = 0.1, r = 0.008, angle = M_PI / 3;
+  const int n_around = 96;
+  auto mesh = make_swept_tube(arc_path(R, angle), [&](double) { return r; }, [](double) { return 0.0; }, n_around, 120);
+  DiagnosticSink sink;
+  const auto beam = extract_beam(make_part("torus", mesh), options(13), sink);
+  ASSERT_TRUE(beam) << sink.format_all();
+  for (const auto& st : beam->stations) {
+    const Vec3 p = st.X_WS.p;
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), R, 0.01 * r) << "s = " << st.s;
+    EXPECT_NEAR(p.z(), 0.0, 1e-9);
+    const Vec3 radial = Vec3(p.x(), p.y(), 0).normalized();
+    // Interior tangents within 0.1 degree; the end ones come from a one-sided fit (within 1 degree).
+    const bool end = &st == &beam->stations.front() || &st == &beam->stations.back();
+    EXPECT_LT(std::abs(st.X_WS.R.col(0).dot(radial)), end ? 0.017 : 2e-3) << "s = " << st.s;
+    EXPECT_LT(rel(st.properties.area, ngon_area(r, n_around)), 5e-3) << "s = " << st.s;
+  }
+  EXPECT_LT((beam->stations.front().X_WS.p - Vec3(R, 0, 0)).norm(), 0.01 * r);
+  EXPECT_LT((beam->stations.back().X_WS.p - Vec3(R * std::cos(angle), R * std::sin(angle), 0)).norm(), 0.01 * r);
+  EXPECT_LT(rel(beam->length, R * angle), 2e-3);
+  expect_continuous_frames(*beam, 0.2);
+}
+
+// Rectangular bar 4:1: y on the long side at every station, J from the series (Timoshenko & Goodier 1970,
+// §109) within 1 %, moments exact.
+TEST(ExtractBeam, RectangularBarFollowsItsPrincipalAxes) {
+  const double w = 0.02, h = 0.005, L = 0.25;
+  auto mesh = extrude_polygon(rectangle_polygon(w, h), L, 10);
+  DiagnosticSink sink;
+  const auto beam = extract_beam(make_part("bar", mesh), options(6), sink);
+  ASSERT_TRUE(beam) << sink.format_all();
+  for (const auto& st : beam->stations) {
+    EXPECT_GT(std::abs(st.X_WS.R.col(1).x()), 1 - 1e-9);  // y along the 20 mm side (world x)
+    EXPECT_LT(rel(st.properties.I_z, h * w * w * w / 12), 1e-9);
+    EXPECT_LT(rel(st.properties.I_y, w * h * h * h / 12), 1e-9);
+    EXPECT_LT(rel(st.properties.torsion_constant, rectangle_torsion_constant(w, h)), 0.01);
+  }
+  expect_continuous_frames(*beam, 1e-6);
+  EXPECT_NEAR(beam->stations.front().X_WS.p.z(), 0.0, 1e-9);
+  EXPECT_NEAR(beam->stations.back().X_WS.p.z(), L, 1e-9);
+}
+
+TEST(ExtractBeam, TubeSectionsHaveTheirHole) {
+  const double ro = 0.01, ri = 0.007;
+  const int n = 128;
+  auto mesh = make_swept_tube(straight_path(Vec3::Zero(), Vec3(0.2, 0, 0)), [&](double) { return ro; },
+                              [&](double) { return ri; }, n, 20);
+  DiagnosticSink sink;
+  const auto beam = extract_beam(make_part("tube", mesh), options(5), sink);
+  ASSERT_TRUE(beam) << sink.format_all();
+  for (const auto& st : beam->stations) {
+    ASSERT_EQ(st.shape.regions.size(), 1u);
+    EXPECT_EQ(st.shape.regions[0].holes.size(), 1u);
+    const double J = 2 * (ngon_I(ro, n) - ngon_I(ri, n));
+    EXPECT_LT(rel(st.properties.torsion_constant, J), 1e-3);
+  }
+}
+
+TEST(ExtractBeam, StockyPartIsNotABeamAndOthersStillGo) {
+  std::vector<importer::Part> parts;
+  parts.push_back(make_part("block", importer::make_box(Vec3(0.05, 0.04, 0.06))));
+  parts.push_back(make_part("rod", importer::make_cylinder(0.005, 0.1, 32)));
+  auto open = importer::make_cylinder(0.005, 0.1, 32);
+  open.F.conservativeResize(open.n_faces() - 2, 3);
+  parts.push_back(make_part("leaky", open));
+  DiagnosticSink sink;
+  int n_beams = 0;
+  for (const auto& p : parts) n_beams += extract_beam(p, options(5), sink) ? 1 : 0;
+  EXPECT_EQ(n_beams, 1);
+  const std::string all = sink.format_all();
+  EXPECT_THAT(all, ContainsRegex("part 'block' is not slender enough for a beam.*suggest making it a rigid body"));
+  EXPECT_THAT(all, HasSubstr("part 'leaky': the surface is not closed"));
+  EXPECT_THAT(all, Not(HasSubstr("'rod'")));
+}
+
+TEST(ExtractBeam, UserCenterlineOutsideThePartNamesTheStation) {
+  BeamExtractionOptions o = options(4);
+  Centerline c;
+  c.method = "user";
+  c.branches.push_back({{Vec3(0, 0, -0.05), Vec3(0, 0, 0.2)}, -1, -1});
+  o.centerline = c;
+  DiagnosticSink sink;
+  EXPECT_FALSE(extract_beam(make_part("rod", importer::make_cylinder(0.005, 0.1, 32)), o, sink));
+  EXPECT_THAT(sink.format_all(), ContainsRegex("part 'rod', station 3 \\(s = 0.25 m\\): the cutting plane misses"));
+}
+
+// --- real parts --------------------------------------------------------------------------------------------
+
+std::filesystem::path real_data(const std::string& rel_path) {
+  return std::filesystem::path(RODFORGE_SOURCE_DIR) / ".." / "shared" / "data" / "real" / rel_path;
+}
+
+struct RealPart {
+  const char* file;
+  double unit;
+};
+
+class RealSlenderPart : public ::testing::TestWithParam<RealPart> {};
+
+// Physical sense on the slender soft parts (SOURCES.md (a)): a beam comes out, each station's centerline point
+// lies inside the outer boundary of its section, frames turn little between stations, every property is positive,
+// and integrating the section areas gives the mesh volume within 2 %.
+TEST_P(RealSlenderPart, MakesAPhysicallySensibleBeam) {
+  const auto f = real_data(GetParam().file);
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+  importer::ImportOptions io;
+  io.unit = GetParam().unit;
+  DiagnosticSink sink;
+  const importer::Assembly a = importer::import_assembly(f.string(), io, sink);
+  ASSERT_EQ(a.parts.size(), 1u) << sink.format_all();
+  const auto beam = extract_beam(a.parts[0], options(40), sink);
+  ASSERT_TRUE(beam) << sink.format_all();
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  int n_inside = 0;
+  const importer::TriMesh W = importer::world_mesh(a.parts[0]);
+  Eigen::AlignedBox3d part_box(W.V.colwise().minCoeff().transpose(), W.V.colwise().maxCoeff().transpose());
+  part_box.extend(part_box.max() + 1e-9 * part_box.diagonal()).extend(part_box.min() - 1e-9 * part_box.diagonal());
+  for (const auto& st : beam->stations) {
+    EXPECT_GT(st.properties.area, 0.0);
+    EXPECT_GT(st.properties.I_y, 0.0);
+    EXPECT_GT(st.properties.I_z, 0.0);
+    EXPECT_GT(st.properties.torsion_constant, 0.0);
+    EXPECT_LE(st.properties.torsion_constant, st.properties.polar * (1 + 1e-9));
+    // The centerline runs inside the part's box everywhere and inside the section's outline at most
+    // stations: a smooth axis through the centroids passes over notches and the PneuNet's chamber gaps.
+    bool inside = false;
+    for (const auto& r : st.shape.regions) inside = inside || contains(r.outer, Vec2::Zero());
+    EXPECT_TRUE(part_box.contains(st.X_WS.p)) << "station s = " << st.s;
+    n_inside += inside ? 1 : 0;
+    for (int k = 0; k < 6; ++k) EXPECT_GT(st.stiffness.C(k, k), 0.0);
+  }
+  EXPECT_GE(n_inside, 0.8 * beam->stations.size());
+  std::cout << a.parts[0].name << ": centerline inside the outline at " << n_inside << " of " << beam->stations.size()
+            << " stations; section volume / mesh volume " << beam->section_volume / beam->mesh_volume << "\n";
+  expect_continuous_frames(*beam, 0.5);
+  EXPECT_LT(rel(beam->section_volume, beam->mesh_volume), 0.02)
+      << "sections " << beam->section_volume << " mesh " << beam->mesh_volume;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SoftParts, RealSlenderPart,
+    ::testing::Values(RealPart{"SoftRobots/examples/tutorials/CableGripper/details/data/mesh/finger.stl", 1e-3},
+                      RealPart{"SoftRobots/examples/tutorials/Trunk/mesh/trunk.stl", 1e-3},
+                      RealPart{"SoftRobots/examples/tutorials/PneunetGripper/details/data/mesh/pneunetCut.stl", 1e-3},
+                      RealPart{"Cosserat/examples/python3/actuators/mesh/Tige.STL", 1e-3},
+                      RealPart{"SoftRobots/examples/component/constraint/UnilateralPlaneConstraint/mesh/Tentacle.stl",
+                               1e-3}));
+
+// The stocky real fingers (SoftFingerDesign's, about 40 x 60 x 20 mm; SOFTmatics', 35 x 53 x 97 mm) are not
+// beams: the message names the part and suggests a rigid body.
+TEST(ExtractBeamReal, StockyFingersAreRejectedWithARigidSuggestion) {
+  for (const char* file : {"SoftRobots/examples/tutorials/SoftFingerDesign/details/Data/finger.stl",
+                           "softmatics/softmatics_description/meshes/visual/finger.stl"}) {
+    const auto f = real_data(file);
+    if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+    DiagnosticSink sink;
+    const auto a = importer::import_assembly(f.string(), {}, sink);
+    ASSERT_EQ(a.parts.size(), 1u);
+    EXPECT_FALSE(extract_beam(a.parts[0], options(20), sink));
+    EXPECT_THAT(sink.format_all(),
+                ContainsRegex("part '" + a.parts[0].name + "' is not slender enough for a beam.*suggest making it a rigid body"));
+  }
+}
+
+// The PneuNet's chamber network is a second, inward shell: it must come out as holes in the sections that
+// cross it.
+TEST(ExtractBeamReal, PneunetCavityBecomesHoles) {
+  const auto f = real_data("SoftRobots/examples/tutorials/PneunetGripper/details/data/mesh/pneunetCut.stl");
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+  importer::ImportOptions io;
+  io.unit = 1e-3;
+  DiagnosticSink sink;
+  const auto a = importer::import_assembly(f.string(), io, sink);
+  ASSERT_EQ(a.parts.size(), 1u);
+  const auto beam = extract_beam(a.parts[0], options(40), sink);
+  ASSERT_TRUE(beam) << sink.format_all();
+  int with_holes = 0;
+  for (const auto& st : beam->stations)
+    for (const auto& r : st.shape.regions) with_holes += r.holes.empty() ? 0 : 1;
+  EXPECT_GT(with_holes, 10);
+}
+
+}  // namespace
+}  // namespace rf::topology
