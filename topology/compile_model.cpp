@@ -181,8 +181,8 @@ struct Compiler {
     return true;
   }
 
-  bool section_of(const BeamSpec& b, Mat6& C, Vec6& M) {
-    const SectionSpec& s = b.section;
+  bool section_of(const BeamSpec& b, Mat6& C, Vec6& M) { return section_of(b, b.section, C, M); }
+  bool section_of(const BeamSpec& b, const SectionSpec& s, Mat6& C, Vec6& M) {
     if (!s.material.empty()) {
       auto it = spec.materials.find(s.material);
       if (it == spec.materials.end()) {
@@ -210,18 +210,51 @@ struct Compiler {
   void build_beam(const BeamSpec& b, int beam_id) {
     const NamedPoint* start_ref = b.start.ref.empty() ? nullptr : find_point(b.start.ref);
     const NamedPoint* end_ref = (b.end && !b.end->ref.empty()) ? find_point(b.end->ref) : nullptr;
-    const Vec3 start = start_ref ? point_world(*start_ref).p : (b.start.coords ? *b.start.coords : b.points.front());
+    const Vec3 start = start_ref          ? point_world(*start_ref).p
+                       : b.start.coords   ? *b.start.coords
+                       : b.points.empty() ? (b.stations.empty() ? Vec3::Zero() : b.stations.front().position)
+                                          : b.points.front();
     std::optional<Vec3> end;
     if (b.end) end = end_ref ? point_world(*end_ref).p : *b.end->coords;
     std::vector<Vec3> P, T;
-    if (!beam_geometry(b, start, end, P, T)) return;
-    Mat6 C;
-    Vec6 M;
-    if (!section_of(b, C, M)) return;
-    // Frames: the first from the z-axis hint, the others by parallel transport (rotation-minimising).
+    const bool by_station = !b.stations.empty();
+    if (by_station) {
+      // The stations' positions as a polyline of one element per segment (its tangent rule included).
+      BeamSpec poly = b;
+      poly.points.clear();
+      for (const auto& st : b.stations) poly.points.push_back(st.position);
+      poly.points_src = b.stations_src;
+      if (!beam_geometry(poly, poly.points.front(), poly.points.back(), P, T)) return;
+    } else if (!beam_geometry(b, start, end, P, T)) {
+      return;
+    }
+    // Sections: one for the beam, or each element the average of its two stations'.
+    std::vector<Mat6> C_elem(b.elements);
+    std::vector<Vec6> M_elem(b.elements);
+    if (by_station) {
+      std::vector<Mat6> C_st(b.stations.size());
+      std::vector<Vec6> M_st(b.stations.size());
+      for (size_t i = 0; i < b.stations.size(); ++i)
+        if (!section_of(b, b.stations[i].section, C_st[i], M_st[i])) return;
+      for (int e = 0; e < b.elements; ++e) {
+        C_elem[e] = 0.5 * (C_st[e] + C_st[e + 1]);
+        M_elem[e] = 0.5 * (M_st[e] + M_st[e + 1]);
+      }
+    } else {
+      Mat6 C;
+      Vec6 M;
+      if (!section_of(b, C, M)) return;
+      std::fill(C_elem.begin(), C_elem.end(), C);
+      std::fill(M_elem.begin(), M_elem.end(), M);
+    }
+    // Frames: the first from the z-axis hint, the others by parallel transport (rotation-minimising); a
+    // station's own z axis, when given, sets its frame.
     std::vector<SE3> F(P.size());
-    F[0].R = frame_from_tangent(T[0], b.z_axis);
-    for (size_t i = 1; i < P.size(); ++i) F[i].R = rotation_between(T[i - 1], T[i]) * F[i - 1].R;
+    F[0].R = frame_from_tangent(T[0], by_station ? b.stations[0].z_axis : b.z_axis);
+    for (size_t i = 1; i < P.size(); ++i) {
+      F[i].R = rotation_between(T[i - 1], T[i]) * F[i - 1].R;
+      if (by_station && b.stations[i].z_axis) F[i].R = frame_from_tangent(T[i], b.stations[i].z_axis);
+    }
     for (size_t i = 0; i < P.size(); ++i) F[i].p = P[i];
 
     const int N = b.elements;
@@ -255,8 +288,8 @@ struct Compiler {
       m.elem_offsets.push_back((X_NS[i].is_identity(0.0) && X_NS[i + 1].is_identity(0.0)) ? 0 : 1);
       m.elem_length.push_back(L);
       m.elem_strain0.push_back(d0 / L);
-      m.elem_stiffness.push_back(C);
-      m.elem_mass.push_back(M);
+      m.elem_stiffness.push_back(C_elem[i]);
+      m.elem_mass.push_back(M_elem[i]);
       m.elem_beam.push_back(beam_id);
       ++m.n_elements;
     }

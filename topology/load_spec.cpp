@@ -693,9 +693,50 @@ BeamSpec read_beam(Reader& r, const YAML::Node& n, const SourceLoc& at, const st
   BeamSpec b;
   b.src = at;
   MapReader m(r, n, at, ctx,
-              std::vector<std::string>{"name", "start", "end", "points", "arc", "elements", "z_axis", "section"});
+              std::vector<std::string>{"name", "start", "end", "points", "arc", "elements", "z_axis", "section",
+                                       "stations"});
   if (!m.valid()) return b;
   b.name = read_name(r, m, item, names);
+
+  // Station by station: positions, section axes and sections together; nothing else describes the shape.
+  if (m.has("stations")) {
+    for (const char* key : {"start", "end", "points", "arc", "elements", "z_axis", "section"})
+      if (m.has(key)) m.not_allowed(key, "together with 'stations' (each station gives its position and section)");
+    b.stations_src = m.value_loc("stations");
+    const YAML::Node list = m.value("stations");
+    if (!list.IsSequence() || list.size() < 2) {
+      r.error(b.stations_src, m.label("stations") + ": expected a list of at least 2 stations, got " + describe(list));
+      return b;
+    }
+    for (size_t i = 0; i < list.size(); ++i) {
+      const SourceLoc st_at = r.value_loc(list[i], b.stations_src);
+      const std::string st_ctx = m.ctx() + ".stations[" + std::to_string(i) + "]";
+      MapReader sm(r, list[i], st_at, st_ctx, std::vector<std::string>{"position", "z_axis", "section"});
+      if (!sm.valid()) continue;
+      BeamStationSpec st;
+      st.src = st_at;
+      if (sm.require("position"))
+        if (auto v = sm.vec3("position")) st.position = *v;
+      if (sm.has("z_axis")) {
+        st.z_axis = sm.vec3("z_axis");
+        if (st.z_axis && st.z_axis->norm() == 0.0) {
+          r.error(sm.value_loc("z_axis"), sm.label("z_axis") + " must be a nonzero vector");
+          st.z_axis.reset();
+        }
+      }
+      if (sm.require("section")) {
+        st.section = read_section(r, sm.value("section"), sm.value_loc("section"), st_ctx);
+        if (!st.section.material.empty())
+          r.error(sm.value_loc("section"), sm.label("section") + ": a station's section is given explicitly "
+                                                                  "(EA ... EI3 or stiffness), not by material and shape");
+      }
+      if (!b.stations.empty() && st.position == b.stations.back().position)
+        r.error(st_at, st_ctx + ": same position as the previous station (zero-length element)");
+      b.stations.push_back(st);
+    }
+    b.elements = static_cast<int>(b.stations.size()) - 1;
+    return b;
+  }
 
   // Geometry: exactly one of start + end, points, start + arc.
   const bool s = m.has("start"), e = m.has("end"), p = m.has("points"), a = m.has("arc");
@@ -703,8 +744,8 @@ BeamSpec read_beam(Reader& r, const YAML::Node& n, const SourceLoc& at, const st
   if (s && e) forms.push_back("'start' + 'end'");
   if (p) forms.push_back("'points'");
   if (s && a) forms.push_back("'start' + 'arc'");
-  const std::string choices = "give exactly one of 'start' + 'end' (straight), 'points' (polyline) or "
-                              "'start' + 'arc' (circular arc)";
+  const std::string choices = "give exactly one of 'start' + 'end' (straight), 'points' (polyline), "
+                              "'start' + 'arc' (circular arc) or 'stations'";
   if (forms.size() > 1) {
     r.error(m.key_loc(p ? "points" : "arc"), m.prefix() + "two geometry forms given (" + join(forms, " and ") +
                                                  "); " + choices);

@@ -64,6 +64,16 @@ struct ArcSpec {
   double angle = 0.0;         // [rad], from `angle` or `angle_deg`
 };
 
+/// One station of a beam given station by station (`stations:`), e.g. as extracted from a part's surface:
+/// where the centerline passes, how its section is turned, and its own section. Elements join consecutive
+/// stations and take the average of their two sections.
+struct BeamStationSpec {
+  SourceLoc src;
+  Vec3 position = Vec3::Zero();      // `position:` centerline point, world [m]
+  std::optional<Vec3> z_axis;        // `z_axis:` the section's local z axis here (leaned on as the beam's hint)
+  SectionSpec section;               // `section:` explicit form (stiffness, mass_per_length, rotary_inertia)
+};
+
 struct BeamSpec {
   SourceLoc src;
   std::string name;
@@ -77,6 +87,10 @@ struct BeamSpec {
   SourceLoc elements_src;
   std::optional<Vec3> z_axis;        // hint for the section's local z axis; default world z (x for vertical beams)
   SectionSpec section;
+  // Geometry and sections station by station (`stations:`, at least 2), instead of the forms above, of
+  // `elements` (one element per pair of stations) and of `section`.
+  std::vector<BeamStationSpec> stations;
+  SourceLoc stations_src;
 };
 
 struct RigidBodySpec {

@@ -242,3 +242,54 @@ TEST(CompileModel, ReferenceErrorsPointAtTheYaml) {
                              "    elements: 1\n    section: " + std::string(kSection) + "\n"),
               HasSubstr("turns by more than 2.5 rad; use more elements"));
 }
+
+namespace rf::topology {
+namespace {
+
+// A beam given station by station (as `rodforge build` writes it): one element per pair of stations, each
+// taking the mean of its two stations' sections, and a station's z axis setting its frame.
+TEST(CompileModelStations, ElementsAverageTheirStations) {
+  constexpr char kYaml[] = R"(
+beams:
+  - name: taper
+    stations:
+      - {position: [0, 0, 0], z_axis: [0, 1, 0], section: {EA: 3.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 4.0, EI3: 2.0, mass_per_length: 2.0, rotary_inertia: [0.2, 0.1, 0.1]}}
+      - {position: [1, 0, 0], z_axis: [0, 1, 0], section: {EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 2.0, EI3: 1.0, mass_per_length: 1.0, rotary_inertia: [0.1, 0.05, 0.05]}}
+      - {position: [2, 0, 0], z_axis: [0, 1, 0], section: {EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 2.0, EI3: 1.0, mass_per_length: 1.0, rotary_inertia: [0.1, 0.05, 0.05]}}
+supports:
+  - {point: taper.start, type: clamp}
+)";
+  DiagnosticSink sink;
+  const Spec spec = load_spec_from_string(kYaml, "inline.yaml", sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  const solver::Model m = compile_model(spec, sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(m.n_elements, 2);
+  EXPECT_DOUBLE_EQ(m.elem_stiffness[0](0, 0), 2.0);
+  EXPECT_DOUBLE_EQ(m.elem_stiffness[0](4, 4), 3.0);
+  EXPECT_DOUBLE_EQ(m.elem_stiffness[1](4, 4), 2.0);
+  EXPECT_DOUBLE_EQ(m.elem_mass[0](0), 1.5);
+  EXPECT_DOUBLE_EQ(m.elem_length[0], 1.0);
+  // z axis of the sections along world y, so the section y axis is world -z.
+  const SE3 X_W0 = m.node_X0[m.elem_node_a[0]] * m.elem_X_NA[0];
+  EXPECT_NEAR((X_W0.R.col(2) - Vec3::UnitY()).norm(), 0.0, 1e-12);
+}
+
+TEST(CompileModelStations, StationsExcludeOtherGeometryAndSections) {
+  constexpr char kYaml[] = R"(
+beams:
+  - name: b
+    elements: 3
+    stations:
+      - {position: [0, 0, 0], section: {EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 1.0, EI3: 1.0}}
+      - {position: [0, 0, 0], section: {EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 1.0, EI3: 1.0}}
+)";
+  DiagnosticSink sink;
+  load_spec_from_string(kYaml, "inline.yaml", sink);
+  const std::string all = sink.format_all();
+  EXPECT_THAT(all, ::testing::HasSubstr("'elements' is not allowed together with 'stations'"));
+  EXPECT_THAT(all, ::testing::HasSubstr("stations[1]: same position as the previous station"));
+}
+
+}  // namespace
+}  // namespace rf::topology
