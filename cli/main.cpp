@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/run_build.hpp"
 #include "cli/run_inspect.hpp"
 #include "cli/run_solve.hpp"
 #include "cli/run_export.hpp"
@@ -53,6 +54,18 @@ int main(int argc, char** argv) {
   cmd_export->add_option("--frames", export_opt.frames, "per-frame meshes: all or last")->capture_default_str();
   cmd_export->add_flag("-q,--quiet", export_opt.quiet, "no summary on stderr");
 
+  rf::cli::BuildOptions build;
+  auto* cmd_build = app.add_subcommand("build", "extract every soft part of a mesh file as a beam (fast path: principal "
+                                               "axis and sections); write a model file and per-part reports");
+  cmd_build->add_option("file", build.part_file, "mesh file (STL, OBJ, ...)")->required()->check(CLI::ExistingFile);
+  cmd_build->add_option("-o,--out", build.out_dir, "output folder: model.yaml and parts/<beam>/")->required();
+  cmd_build->add_option("--part", build.part, "only this part");
+  cmd_build->add_option("--material", build.material, "E=Pa,nu=-,rho=kg/m^3 (or G=Pa for nu)")->capture_default_str();
+  cmd_build->add_option("--unit", build.unit, "file unit: m, mm, cm, in, or metres per unit");
+  cmd_build->add_option("--stations", build.stations, "stations along each beam")->capture_default_str();
+  cmd_build->add_option("--clamp", build.clamp, "support written at each beam's start, end, or none")->capture_default_str();
+  cmd_build->add_flag("-q,--quiet", build.quiet, "no summary on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -63,6 +76,7 @@ int main(int argc, char** argv) {
     if (*cmd_validate) return rf::cli::run_validate(validate_path);
     if (*cmd_export) return rf::cli::run_export(export_opt);
     if (*cmd_inspect) return rf::cli::run_inspect(inspect);
+    if (*cmd_build) return rf::cli::run_build(build);
   } catch (const std::exception& e) {
     std::cerr << "rodforge: internal error: " << e.what() << "\n";
     return rf::cli::kInternalError;

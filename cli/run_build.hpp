@@ -1,0 +1,23 @@
+// cli/run_build.hpp — the `build` subcommand: a mesh file's soft parts to beams (topology's fast path), written
+// as a model file that `rodforge solve` runs, with a report folder per part.
+#pragma once
+#include <string>
+
+namespace rf::cli {
+
+struct BuildOptions {
+  std::string part_file;             // any mesh file the importer reads
+  std::string out_dir;               // gets model.yaml and parts/<beam>/{stations.csv, outline.svg}
+  std::string part;                  // only this part ("" = every part)
+  std::string material = "E=1e6,nu=0.45,rho=1100";  // E [Pa], nu or G [Pa], rho [kg/m^3]
+  std::string unit;                  // file unit (m, mm, cm, in or metres per unit); "" = metres
+  std::string clamp = "start";       // start | end | none: support written at that end of each beam
+  int stations = 20;
+  bool quiet = false;
+};
+
+/// Exit codes as for solve: 0 when every part became a beam; 2 (input error) when a part could not (the
+/// others are still written) or nothing could be; 3 when outputs cannot be written.
+int run_build(const BuildOptions& options);
+
+}  // namespace rf::cli
