@@ -80,6 +80,42 @@ void mark_material(Cdt& cdt) {
   }
 }
 
+// Douglas-Peucker simplification of a closed loop to within `tol`: a slice of a finely tessellated part has
+// many nearly collinear points, some a hair apart, which would only force a needlessly fine (and slow)
+// section mesh. Moments are still integrated on the exact loop; only the torsion mesh uses this one.
+Polygon2 simplify_loop(const Polygon2& p, double tol) {
+  const size_t n = p.size();
+  if (n <= 4) return p;
+  size_t far = 0;
+  for (size_t i = 1; i < n; ++i)
+    if ((p[i] - p[0]).squaredNorm() > (p[far] - p[0]).squaredNorm()) far = i;
+  std::vector<char> keep(n, 0);
+  keep[0] = keep[far] = 1;
+  std::vector<std::pair<size_t, size_t>> stack{{0, far}, {far, n}};  // index n stands for 0 again
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const Vec2 pa = p[a], pb = p[b % n], ab = pb - pa;
+    double worst = -1.0;
+    size_t at = a;
+    for (size_t i = a + 1; i < b; ++i) {
+      const Vec2 ap = p[i] - pa;
+      const double len2 = ab.squaredNorm();
+      const double d = len2 > 0 ? std::abs(ab.x() * ap.y() - ab.y() * ap.x()) / std::sqrt(len2) : ap.norm();
+      if (d > worst) worst = d, at = i;
+    }
+    if (worst > tol) {
+      keep[at] = 1;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  Polygon2 out;
+  for (size_t i = 0; i < n; ++i)
+    if (keep[i]) out.push_back(p[i]);
+  return out.size() >= 3 ? out : p;
+}
+
 }  // namespace
 
 CrossSectionProperties compute_area_moments(const SectionShape& shape) {
@@ -123,10 +159,10 @@ double compute_torsion_constant(const SectionShape& shape, const TorsionOptions&
   const CrossSectionProperties m = compute_area_moments(shape);
   const Vec2 c = m.centroid;
   Cdt cdt;
+  const double tol = 2e-5 * std::max(m.max_width, std::sqrt(m.area));
   auto insert_loop = [&](const Polygon2& loop) {
     std::vector<K::Point_2> pts;
-    pts.reserve(loop.size());
-    for (const Vec2& q : loop) pts.emplace_back(q.x() - c.x(), q.y() - c.y());
+    for (const Vec2& q : simplify_loop(loop, tol)) pts.emplace_back(q.x() - c.x(), q.y() - c.y());
     cdt.insert_constraint(pts.begin(), pts.end(), true);
   };
   for (const auto& r : shape.regions) {

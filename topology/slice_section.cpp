@@ -48,7 +48,7 @@ SectionCut MeshSlicer::cut(const SectionPlane& plane_in) const {
   const Vec3& n = plane.normal;
   const double near = 1e-8 * impl_->size, shift = 1e-6 * impl_->size;
   for (int attempt = 0; attempt < 8; ++attempt) {
-    const Eigen::ArrayXd d = ((impl_->V.rowwise() - plane.origin.transpose()) * n).cwiseAbs().array();
+    const Eigen::ArrayXd d = ((impl_->V * n).array() - n.dot(plane.origin)).abs();
     if (!((d > 0.0) && (d <= near)).any()) break;  // exactly through a vertex is handled exactly
     plane.origin += shift * n;
   }
