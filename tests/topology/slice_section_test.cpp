@@ -52,6 +52,25 @@ TEST(SliceSection, TubeGivesARegionWithAHole) {
   EXPECT_NEAR(p.centroid.norm(), 0.0, 1e-12);
 }
 
+// A cut of a cylinder tessellated with n segments converges to the circle as n grows: area and second
+// moment within 0.5 % from 64 segments (the n-gon's deficit, (2 pi^2 / 3) / n^2 for the area).
+TEST(SliceSection, CutsOfFinerCylindersConvergeToTheCircle) {
+  const double r = 0.01;
+  double previous_area = 1.0, previous_I = 1.0;
+  for (int n : {16, 32, 64, 128}) {
+    MeshSlicer slicer(importer::make_cylinder(r, 0.1, n));
+    DiagnosticSink sink;
+    SectionCut cut;
+    ASSERT_TRUE(slice_section(slicer, plane_z(0.021), "rod", cut, sink));
+    const auto p = compute_area_moments(cut.shape);
+    const double e_area = std::abs(p.area / (M_PI * r * r) - 1), e_I = std::abs(p.I_y / (M_PI * std::pow(r, 4) / 4) - 1);
+    EXPECT_LT(e_area, previous_area) << n;
+    EXPECT_LT(e_I, previous_I) << n;
+    if (n >= 64) EXPECT_LT(std::max(e_area, e_I), 5e-3) << n;
+    previous_area = e_area, previous_I = e_I;
+  }
+}
+
 TEST(SliceSection, PlaneMissingThePartIsReportedWithItsStation) {
   const auto mesh = importer::make_cylinder(0.01, 0.1, 32);
   MeshSlicer slicer(mesh);
