@@ -142,6 +142,8 @@ std::optional<FastPathCenterline> compute_fast_path_centerline(const importer::T
         A += w * phi * phi.transpose();
         B += w * phi * C[i].transpose();
       }
+      A(2, 2) += 1e-9 * A(0, 0);  // with only two cuts in the window the fit falls back to a line
+      A(1, 1) += 1e-12 * A(0, 0);
       const Eigen::Matrix3d c = A.ldlt().solve(B);
       const double v = (x - xc) / window;
       p = (c.row(0) + v * c.row(1) + v * v * c.row(2)).transpose();
@@ -172,6 +174,12 @@ std::optional<FastPathCenterline> compute_fast_path_centerline(const importer::T
       sample_polyline(line, cum, margin + (cum.back() - 2 * margin) * i / (n - 1.0), P[i], T[i]);
   }
 
+  for (const Vec3& q : line)
+    if (!q.allFinite()) {
+      sink.error({}, "part '" + part + "': the fast path found no usable centroid line (too few sections); "
+                     "give a centerline or use the skeleton");
+      return std::nullopt;
+    }
   CenterlineBranch branch;
   branch.points = line;
   out.length = cumulative_length(line).back();
