@@ -38,7 +38,7 @@ rodforge_test(dynamics_validation_test validation/dynamics_validation_test.cpp r
 rodforge_test(joints_test solver/joints_test.cpp rf_solver)
 rodforge_test(joints_validation_test validation/joints_validation_test.cpp rf_topology rf_solver)
 # topology: section extraction (issue 5)
-foreach(t slice_section section_properties extract_beam)
+foreach(t slice_section section_properties section_stiffness extract_beam)
   rodforge_test(${t}_test topology/${t}_test.cpp rf_topology)
   target_compile_definitions(${t}_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
