@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   cmd_build->add_option("--part", build.part, "only this part");
   cmd_build->add_option("--material", build.material, "E=Pa,nu=-,rho=kg/m^3 (or G=Pa for nu)")->capture_default_str();
   cmd_build->add_option("--unit", build.unit, "file unit: m, mm, cm, in, or metres per unit");
+  cmd_build->add_option("--centerline", build.centerline, "x,y,z;x,y,z;... [m]: this centerline instead of the fast path");
   cmd_build->add_option("--stations", build.stations, "stations along each beam")->capture_default_str();
   cmd_build->add_option("--clamp", build.clamp, "support written at each beam's start, end, or none")->capture_default_str();
   cmd_build->add_flag("-q,--quiet", build.quiet, "no summary on stderr");

@@ -236,6 +236,28 @@ int run_build(const BuildOptions& o) {
     std::cerr << "rodforge build: --stations must be at least 2\n";
     return kInputError;
   }
+  if (!o.centerline.empty()) {
+    topology::Centerline c;
+    c.method = "user";
+    c.branches.emplace_back();
+    std::stringstream ss(o.centerline);
+    std::string point;
+    while (std::getline(ss, point, ';')) {
+      Vec3 v;
+      char comma1 = 0, comma2 = 0;
+      std::istringstream ps(point);
+      if (!(ps >> v.x() >> comma1 >> v.y() >> comma2 >> v.z()) || comma1 != ',' || comma2 != ',' || !v.allFinite()) {
+        std::cerr << "rodforge build: --centerline: '" << point << "' is not x,y,z\n";
+        return kInputError;
+      }
+      c.branches[0].points.push_back(v);
+    }
+    if (c.branches[0].points.size() < 2) {
+      std::cerr << "rodforge build: --centerline needs at least two points\n";
+      return kInputError;
+    }
+    ex.centerline = c;
+  }
   importer::ImportOptions io;
   if (!o.unit.empty()) {
     double unit = 1.0;
@@ -255,6 +277,11 @@ int run_build(const BuildOptions& o) {
     for (const auto& p : assembly.parts) names.push_back(p.name);
     const std::string guess = closest_match(o.part, names);
     sink.error({o.part_file, 0, 0}, "no part named '" + o.part + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
+  }
+  if (ex.centerline && parts.size() > 1) {
+    std::cerr << "rodforge build: --centerline is for one part; " << o.part_file << " has " << parts.size()
+              << " (choose one with --part)\n";
+    return kInputError;
   }
   std::vector<std::pair<std::string, topology::ExtractedBeam>> beams;
   std::set<std::string> used;

@@ -89,6 +89,20 @@ TEST(BuildCli, StockyPartIsNamedAndTheSlenderOneStillWritten) {
   EXPECT_EQ(run("validate " + (d / "out" / "model.yaml").string()).exit_code, 0);
 }
 
+// A given centerline replaces the fast path: the stations lie on it, here along the rod's axis between
+// x = 0.02 and 0.18 m.
+TEST(BuildCli, GivenCenterlineIsUsed) {
+  const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "centerline");
+  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  const auto b = run("build " + (d / "rod.obj").string() + " --stations 5 --centerline '0.02,0,0;0.18,0,0' -o " +
+                     (d / "out").string());
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_THAT(b.output, ContainsRegex("part 'rod': beam of 5 stations, length 0.16 m"));
+  const std::string csv = rf::test::read_text(d / "out" / "parts" / "rod" / "stations.csv");
+  EXPECT_THAT(csv, HasSubstr("\n0,0,0.02,0,0,"));
+  EXPECT_THAT(csv, ContainsRegex("4,0\\.16[0-9]*,0\\.1[78][0-9]*,0,0,"));
+}
+
 TEST(BuildCli, BadMaterialIsAnInputError) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "material");
   std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
