@@ -8,3 +8,5 @@ target_link_libraries(bench_dynamics PRIVATE rf_topology rf_solver benchmark::be
 target_compile_definitions(bench_dynamics PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(bench_export bench_export.cpp)
 target_link_libraries(bench_export PRIVATE rf_exporter rf_topology rf_solver benchmark::benchmark)
+add_executable(bench_topology bench_topology.cpp)
+target_link_libraries(bench_topology PRIVATE rf_topology rf_importer benchmark::benchmark)

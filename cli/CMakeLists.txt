@@ -15,3 +15,5 @@ target_sources(rf_cli PRIVATE run_export.cpp)
 target_link_libraries(rf_cli PRIVATE nlohmann_json::nlohmann_json)
 # `plot` subcommand: result tables of several runs against each other
 target_sources(rf_cli PRIVATE run_plot.cpp)
+# `build` subcommand (topology, issue 5)
+target_sources(rf_cli PRIVATE run_build.cpp)
