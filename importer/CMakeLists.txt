@@ -4,6 +4,8 @@ add_library(rf_importer
   import_assembly.cpp
   mass_properties.cpp
   primitive_meshes.cpp
+  check_ply.cpp
+  read_in_child.cpp
   read_assimp.cpp
   read_urdf.cpp
   step_module.cpp

@@ -54,6 +54,12 @@ struct ImportOptions {
   int union_resolution = 256;
   bool prefer_urdf_inertials = true;
 
+  /// Mesh and scene files are read by assimp in a child process (importer/read_in_child.hpp), stopped after
+  /// `read_time_limit` seconds (<= 0: never), so that a corrupted file that crashes assimp or makes it loop
+  /// gives a message instead of ending or hanging the program.
+  bool isolate_reader = true;
+  double read_time_limit = 120.0;
+
   /// Largest coordinate magnitude accepted (file units); beyond it a part is rejected as corrupt.
   double max_coordinate = 1e9;
 };

@@ -1,6 +1,9 @@
 // importer/read_assimp.cpp — assimp scenes to Parts and Frames (the only file that includes assimp).
 #include "importer/read_assimp.hpp"
 
+#include "importer/check_ply.hpp"
+#include "importer/read_in_child.hpp"
+
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
@@ -8,8 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 
 namespace rf::importer {
@@ -153,26 +157,26 @@ Assembly from_scene(const aiScene* scene, const Assimp::Importer& imp, const std
   return std::move(w.out);
 }
 
-// Inputs that make assimp 5.2.5 loop forever, rejected before it sees them (found by fuzz/ and tests).
-bool reject_known_hangs(const char* data, size_t size, const std::string& file, DiagnosticSink& sink) {
-  const std::string head(data, std::min<size_t>(size, 1 << 16));
-  if (head.rfind("ply", 0) == 0 && head.find("end_header") == std::string::npos) {
-    sink.error({file}, "PLY header has no 'end_header' in its first 64 KiB (truncated or corrupted file)");
-    return true;
-  }
-  return false;
+// assimp 5.2.5's PLY reader loops forever on a header without "end_header" and runs past short bodies
+// (found by fuzz/fuzz_mesh_import); PLY files are checked first (importer/check_ply.cpp), in this process.
+bool reject_bad_ply(const char* data, size_t size, const std::string& file, DiagnosticSink& sink) {
+  return looks_like_ply(data, size) && !check_ply(data, size, file, sink);
 }
 
-}  // namespace
+bool reject_bad_ply_file(const std::string& path, DiagnosticSink& sink) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(1 << 16, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<size_t>(std::max<std::streamsize>(0, in.gcount())));
+  if (!looks_like_ply(bytes.data(), bytes.size())) return false;
+  in.clear();  // the check walks the whole body
+  in.seekg(0);
+  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return reject_bad_ply(bytes.data(), bytes.size(), path, sink);
+}
 
-Assembly read_assimp(const std::string& path, const ImportOptions& options, DiagnosticSink& sink) {
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::string head(1 << 16, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(std::max<std::streamsize>(0, in.gcount())));
-    if (reject_known_hangs(head.data(), head.size(), path, sink)) return {};
-  }
+// The assimp part of a read: what runs in the child process when options.isolate_reader.
+Assembly read_file_here(const std::string& path, const ImportOptions& options, DiagnosticSink& sink) {
   Assimp::Importer imp;
   configure(imp, options);
   const int errors_before = sink.error_count();
@@ -181,19 +185,35 @@ Assembly read_assimp(const std::string& path, const ImportOptions& options, Diag
   return from_scene(scene, imp, path, sink);
 }
 
-Assembly read_assimp_from_memory(const void* data, size_t size, const std::string& hint, const std::string& name,
-                                 const ImportOptions& options, DiagnosticSink& sink) {
-  if (size == 0) {
-    sink.error({name}, "the file is empty");
-    return {};
-  }
-  if (reject_known_hangs(static_cast<const char*>(data), size, name, sink)) return {};
+Assembly read_memory_here(const void* data, size_t size, const std::string& hint, const std::string& name,
+                          const ImportOptions& options, DiagnosticSink& sink) {
   Assimp::Importer imp;
   configure(imp, options);
   const int errors_before = sink.error_count();
   const aiScene* scene = post_process(imp, imp.ReadFileFromMemory(data, size, 0, hint.c_str()), name, sink);
   if (!scene && sink.error_count() > errors_before) return {};
   return from_scene(scene, imp, name, sink);
+}
+
+}  // namespace
+
+Assembly read_assimp(const std::string& path, const ImportOptions& options, DiagnosticSink& sink) {
+  if (reject_bad_ply_file(path, sink)) return {};
+  if (!options.isolate_reader) return read_file_here(path, options, sink);
+  return read_in_child([&](DiagnosticSink& s) { return read_file_here(path, options, s); }, path,
+                       options.read_time_limit, sink);
+}
+
+Assembly read_assimp_from_memory(const void* data, size_t size, const std::string& hint, const std::string& name,
+                                 const ImportOptions& options, DiagnosticSink& sink) {
+  if (size == 0) {
+    sink.error({name}, "the file is empty");
+    return {};
+  }
+  if (reject_bad_ply(static_cast<const char*>(data), size, name, sink)) return {};
+  if (!options.isolate_reader) return read_memory_here(data, size, hint, name, options, sink);
+  return read_in_child([&](DiagnosticSink& s) { return read_memory_here(data, size, hint, name, options, s); }, name,
+                       options.read_time_limit, sink);
 }
 
 }  // namespace rf::importer

@@ -127,10 +127,18 @@ END-ISO-10303-21;
 }
 
 // Found by the fuzzer (a mutation of tests/importer/data/tetra.ply): a face with no index made assimp's
-// Triangulate abort().
+// Triangulate abort(). The PLY check now stops this file earlier, at the first face line without its indices.
 TEST(BadInput, PlyFaceWithoutIndicesIsRejectedNotAborted) {
   const auto f = std::string(RODFORGE_SOURCE_DIR) + "/tests/importer/data/corrupt_face_ply.bin";
-  EXPECT_THAT(import_errors(f), ContainsRegex("corrupt_face_ply.bin: error: corrupted mesh 0: face 3 has no vertices"));
+  EXPECT_THAT(import_errors(f), ContainsRegex("corrupt_face_ply.bin:18: error: PLY element 'face' \\(header line 8\\) "
+                                              "instance 4 of 4: list length 'element' is not a whole number"));
+  // A well-formed file with an empty face passes the PLY check and reaches the check before Triangulate.
+  const auto dir = temp_dir("emptyface");
+  const auto g = write_file(dir, "empty_face.ply",
+                            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                            "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+  EXPECT_THAT(import_errors(g.string()), ContainsRegex("empty_face.ply: error: corrupted mesh 0: face 1 has no vertices"));
 }
 
 TEST(BadInput, FromMemoryNeverThrows) {
