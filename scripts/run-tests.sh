@@ -4,12 +4,15 @@
 #   1. installs missing Debian packages (scripts/setup.sh)
 #   2. builds Release in build/ (tests + benchmarks) and runs ctest there
 #   3. builds RelWithDebInfo with ASan+UBSan in build-asan/ and runs ctest there
+#   4. builds the mesh-import fuzzer with clang in build-fuzz/ and runs it for FUZZ_SECONDS
+#      (fuzz/run-fuzz.sh; a crash, a hang or an out-of-memory fails the run)
 # Every phase runs even if an earlier test phase failed (a failed build skips
 # only its own tests); the script exits nonzero if anything failed.
 #
 # Usage: bash scripts/run-tests.sh
 #   JOBS=N           build and ctest parallelism (default 2)
 #   CTEST_TIMEOUT=S  per-test timeout in seconds (default 600)
+#   FUZZ_SECONDS=S   fuzzing time (default 50; 0 skips the phase)
 set -uo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,8 +20,10 @@ cd "${ROOT}" || exit 1
 
 JOBS="${JOBS:-2}"
 CTEST_TIMEOUT="${CTEST_TIMEOUT:-600}"
+FUZZ_SECONDS="${FUZZ_SECONDS:-50}"
 [[ "${JOBS}" =~ ^[1-9][0-9]*$ ]] || { echo "JOBS must be a positive integer (got '${JOBS}')" >&2; exit 2; }
 [[ "${CTEST_TIMEOUT}" =~ ^[1-9][0-9]*$ ]] || { echo "CTEST_TIMEOUT must be a positive integer (got '${CTEST_TIMEOUT}')" >&2; exit 2; }
+[[ "${FUZZ_SECONDS}" =~ ^[0-9]+$ ]] || { echo "FUZZ_SECONDS must be a whole number (got '${FUZZ_SECONDS}')" >&2; exit 2; }
 
 LOGDIR="$(mktemp -d "${TMPDIR:-/tmp}/rodforge-tests.XXXXXX")"
 trap 'rm -rf -- "${LOGDIR}"' EXIT
@@ -107,6 +112,13 @@ if run_phase "build: ASan+UBSan RelWithDebInfo (build-asan/)" configure_and_buil
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
   skip_phase "test: ASan+UBSan (build-asan/)" "build failed"
+fi
+
+if ((FUZZ_SECONDS > 0)); then
+  run_phase "fuzz: mesh import, ${FUZZ_SECONDS}s (build-fuzz/)" env JOBS="${JOBS}" bash "${ROOT}/fuzz/run-fuzz.sh" "${FUZZ_SECONDS}"
+else
+  banner "fuzz: mesh import (skipped: FUZZ_SECONDS=0)"
+  RESULTS+=("fuzz: SKIPPED (FUZZ_SECONDS=0)")
 fi
 
 banner "summary ($((SECONDS - START))s total)"
