@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
                                                    "without solving again");
   cmd_export->add_option("results", export_opt.results_dir, "output folder of `rodforge solve`")->required();
   cmd_export->add_option("-f,--format", export_opt.formats,
-                         "formats, comma separated: vtk, glb, gltf, stl, obj, ply, 3mf, csv, report")->delimiter(',');
+                         "formats, comma separated: vtk, glb, gltf, stl, obj, ply, 3mf, csv, report, png")->delimiter(',');
   cmd_export->add_option("-o,--out", export_opt.out_dir, "write here instead of into the results folder");
   cmd_export->add_option("--frames", export_opt.frames, "per-frame meshes: all or last")->capture_default_str();
   cmd_export->add_flag("-q,--quiet", export_opt.quiet, "no summary on stderr");

@@ -89,7 +89,7 @@ class TableReader {
 }  // namespace
 
 const std::vector<std::string>& export_formats() {
-  static const std::vector<std::string> f = {"vtk", "glb", "gltf", "stl", "obj", "ply", "3mf", "csv", "report"};
+  static const std::vector<std::string> f = {"vtk", "glb", "gltf", "stl", "obj", "ply", "3mf", "csv", "report", "png"};
   return f;
 }
 
@@ -168,7 +168,8 @@ int run_export(const ExportOptions& opt) {
   w.tables = has("csv");
   w.vtk = has("vtk");
   w.animation = has("glb");
-  w.report = has("report");
+  w.report = has("report") || has("png");  // png: the plots as SVG and PNG, and the report
+  w.png_plots = has("png") || spec.outputs.png_plots;
   for (const char* f : {"stl", "obj", "ply", "3mf", "gltf", "glb"})
     if (has(f)) w.mesh_formats.push_back(f);
   w.meshes_last_frame_only = opt.frames == "last";

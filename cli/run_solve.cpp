@@ -127,6 +127,7 @@ int run_solve(const SolveOptions& opt) {
   try {
     exporter::WriterOptions wopt;
     wopt.all_steps = spec.outputs.all_steps;
+    wopt.png_plots = spec.outputs.png_plots;
     wopt.points = spec.outputs.points;  // points.csv and the plots follow the model's outputs section
     exporter::ResultWriter writer(model, opt.out_dir, wopt);
     if (spec.analysis.type == "dynamic") return run_dynamic(opt, spec, model, writer, t0, progress);

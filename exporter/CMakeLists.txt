@@ -11,6 +11,11 @@ add_library(rf_exporter
   gltf_writer.cpp
   mesh_writer.cpp
   report.cpp
+  svg_to_png.cpp
 )
 target_link_libraries(rf_exporter PUBLIC rf_solver PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
+# PNG copies of the plots: librsvg renders the SVG we write (only exporter/svg_to_png.cpp includes it).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
+target_link_libraries(rf_exporter PRIVATE PkgConfig::RSVG)
 rodforge_warnings(rf_exporter)

@@ -10,6 +10,7 @@
 #include "exporter/gltf_writer.hpp"
 #include "exporter/mesh_writer.hpp"
 #include "exporter/report.hpp"
+#include "exporter/svg_to_png.hpp"
 #include "exporter/vtk_writer.hpp"
 #include "solver/lie/so3.hpp"
 
@@ -444,7 +445,19 @@ void ResultWriter::finish(const RunSummary& run_in) {
     auto add_fig = [&](const std::string& file, const std::string& svg) {
       write_file_atomically(out_ / "plots" / file, svg);
       figs << "<figure>" << svg << "<figcaption><a href=\"plots/" << html_escape(file) << "\">" << html_escape(file)
-           << "</a></figcaption></figure>\n";
+           << "</a>";
+      if (options_.png_plots) {
+        const std::string png = std::filesystem::path(file).replace_extension(".png").string();
+        std::string bytes;
+        try {
+          bytes = svg_to_png(svg);
+        } catch (const std::runtime_error& e) {
+          throw OutputError("cannot write " + (out_ / "plots" / png).string() + ": " + e.what());
+        }
+        write_file_atomically(out_ / "plots" / png, bytes);
+        figs << " <a href=\"plots/" << html_escape(png) << "\">PNG</a>";
+      }
+      figs << "</figcaption></figure>\n";
     };
     // Still of the deformed geometry at the last frame (at most ~20000 triangles drawn).
     StillScene still;

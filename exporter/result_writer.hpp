@@ -38,6 +38,8 @@ struct WriterOptions {
   bool vtk = true;         // ParaView series: beams.pvd, surfaces.pvd and vtk/*.vtu
   bool animation = true;   // animation.glb: the whole run, morph-target animated
   bool report = true;      // plots/*.svg and report.html
+  bool png_plots = false;  // with report: plots/*.png next to every SVG (same drawing, rendered by librsvg), for
+                           // viewers and documents that show no SVG
   std::vector<std::string> mesh_formats;  // deformed meshes per stored frame, in meshes/FORMAT/: any of
                                           // mesh_formats() = stl, obj, ply, 3mf, gltf, glb (default none)
   bool meshes_last_frame_only = false;    // mesh_formats for the last frame only

@@ -39,6 +39,8 @@ PACKAGES=(
   liburdfdom-dev
   clang
   python3-vtk9
+  librsvg2-dev
+  libpng-dev
 )
 
 log() { printf '[setup] %s\n' "$*"; }

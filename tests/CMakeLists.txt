@@ -31,6 +31,8 @@ target_compile_definitions(inspect_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:
 # exporter (issue 6): outputs read back by VTK (python3-vtk9), the Khronos glTF validator and assimp
 rodforge_test(exporter_test exporter/exporter_test.cpp rf_exporter rf_topology rf_solver assimp::assimp nlohmann_json::nlohmann_json)
 target_compile_definitions(exporter_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(PNG REQUIRED)  # libpng decodes the PNG plots (libpng-dev)
+rodforge_test(svg_to_png_test exporter/svg_to_png_test.cpp rf_exporter PNG::PNG)
 rodforge_test(export_cli_test exporter/export_cli_test.cpp nlohmann_json::nlohmann_json)
 add_dependencies(export_cli_test rodforge)
 target_compile_definitions(export_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

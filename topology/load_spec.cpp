@@ -1027,7 +1027,7 @@ void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, Analysis
 
 void read_outputs(Reader& r, const YAML::Node& n, const SourceLoc& at, OutputSpec& out) {
   out.src = at;
-  MapReader m(r, n, at, "outputs", std::vector<std::string>{"points", "all_steps"});
+  MapReader m(r, n, at, "outputs", std::vector<std::string>{"points", "all_steps", "png_plots"});
   if (!m.valid()) return;
   if (m.has("points")) {
     out.points_src = m.value_loc("points");
@@ -1044,6 +1044,7 @@ void read_outputs(Reader& r, const YAML::Node& n, const SourceLoc& at, OutputSpe
     }
   }
   out.all_steps = m.boolean("all_steps").value_or(out.all_steps);
+  out.png_plots = m.boolean("png_plots").value_or(out.png_plots);
 }
 
 void read_materials(Reader& r, const YAML::Node& n, const SourceLoc& at, Spec& spec) {

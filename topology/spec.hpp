@@ -162,6 +162,7 @@ struct OutputSpec {
   std::vector<std::string> points;   // named points for summary.json; empty = every named point
   SourceLoc points_src;
   bool all_steps = true;             // write every converged increment to nodes.csv (else only the last)
+  bool png_plots = false;            // plots/*.png next to every plots/*.svg
 };
 
 /// A whole model file.

@@ -89,6 +89,35 @@ TEST(ExportCli, ReExportsStoredResultsWithoutSolving) {
   expect_no_temporaries(other);
 }
 
+// Every plots/NAME.svg gets a plots/NAME.png (decoded and checked in svg_to_png_test) when asked: by the model
+// file's outputs.png_plots, or by `rodforge export --format png`. Not by default.
+TEST(ExportCli, PngPlotsNextToEverySvgWhenAsked) {
+  auto expect_pngs = [](const fs::path& plots) {
+    int n_svg = 0;
+    for (const auto& e : fs::directory_iterator(plots)) {
+      if (e.path().extension() != ".svg") continue;
+      ++n_svg;
+      const fs::path png = fs::path(e.path()).replace_extension(".png");
+      ASSERT_TRUE(fs::exists(png)) << png;
+      EXPECT_EQ(read(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+    }
+    EXPECT_EQ(n_svg, 5);  // deformed, displacement of arm.start and arm.end, forces and moments of arm
+  };
+  const Solved s = solve("png");
+  EXPECT_FALSE(fs::exists(s.out / "plots/deformed.png"));
+  ProcessResult r = run("export " + s.out.string() + " --format png");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_pngs(s.out / "plots");
+  EXPECT_THAT(read(s.out / "report.html"), HasSubstr("<a href=\"plots/deformed.png\">PNG</a>"));
+  expect_no_temporaries(s.out);
+
+  std::ofstream(s.model, std::ios::app) << "  png_plots: true\n";  // the sample ends with its outputs section
+  const fs::path out2 = s.dir / "out2";
+  r = run("solve " + s.model.string() + " -o " + out2.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_pngs(out2 / "plots");
+}
+
 TEST(ExportCli, UnknownFormatListsTheKnownOnes) {
   const Solved s = solve("format");
   const ProcessResult r = run("export " + s.out.string() + " --format vtk,fbx");
