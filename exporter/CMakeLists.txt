@@ -18,4 +18,6 @@ target_link_libraries(rf_exporter PUBLIC rf_solver PRIVATE nlohmann_json::nlohma
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 target_link_libraries(rf_exporter PRIVATE PkgConfig::RSVG)
+find_package(ZLIB REQUIRED)  # VTK's zlib-compressed appended arrays for the surface series
+target_link_libraries(rf_exporter PRIVATE ZLIB::ZLIB)
 rodforge_warnings(rf_exporter)

@@ -49,6 +49,7 @@ struct ResultWriter::Extra {
   std::vector<std::pair<double, std::string>> pvd_beams, pvd_surfaces;
   std::vector<std::int32_t> beam_conn, beam_offsets, surf_conn, surf_offsets, surf_part_point, surf_part_cell;
   std::vector<std::uint8_t> beam_types, surf_types;
+  std::vector<std::string> surf_zlib;  // surf_conn, _offsets, _types, _part_point, _part_cell in zlib_blocks form
   std::vector<int> station_elem;                        // (stations) element whose frame is used
   std::vector<double> station_s, station_arc;           // (stations) 0 or 1 along it; arc length along the beam
   std::vector<int> station_beam;
@@ -375,9 +376,18 @@ void ResultWriter::write_frame(const FrameData& f, bool last) {
     pc.offsets = x.surf_offsets.data();
     pc.types = x.surf_types.data();
     pc.field_data = {{"TimeValue", f.time}};
+    // Two thirds of a surface file (cells, part numbers) are the same in every frame: compressed once, copied.
+    if (x.surf_zlib.empty()) {
+      auto z = [](const auto& v) { return zlib_blocks(v.data(), v.size() * sizeof(v[0]), 6); };
+      x.surf_zlib = {z(x.surf_conn), z(x.surf_offsets), z(x.surf_types), z(x.surf_part_point), z(x.surf_part_cell)};
+    }
+    pc.zlib = true;
+    pc.connectivity_zlib = &x.surf_zlib[0];
+    pc.offsets_zlib = &x.surf_zlib[1];
+    pc.types_zlib = &x.surf_zlib[2];
     pc.point_data = {{"displacement", "Float32", 3, disp.data(), nv, {}},
-                     {"part", "Int32", 1, x.surf_part_point.data(), nv, {}}};
-    pc.cell_data = {{"part", "Int32", 1, x.surf_part_cell.data(), pc.n_cells, {}}};
+                     {"part", "Int32", 1, x.surf_part_point.data(), nv, {}, &x.surf_zlib[3]}};
+    pc.cell_data = {{"part", "Int32", 1, x.surf_part_cell.data(), pc.n_cells, {}, &x.surf_zlib[4]}};
     const std::string name = frame_name("vtk/surfaces_", f.step, ".vtu");
     write_vtu(out_ / name, pc);
     x.pvd_surfaces.emplace_back(f.time, name);

@@ -35,8 +35,8 @@ struct Placer {
     if (part.kind == SkinPart::Kind::Rigid) return X_WN[part.v_target[i]].act(part.v_local[i]);
     const int e = part.v_target[i];
     const double s = part.v_s[i];
-    if (e != last_e || s != last_s) {  // rings of generated surfaces share (e, s): one exp per ring
-      H = element_frame(ef, e, s);
+    if (e != last_e || s != last_s) {  // rings of generated surfaces share (e, s): one frame per ring
+      H = section_frame(ef, e, s);
       last_e = e;
       last_s = s;
     }
@@ -117,6 +117,47 @@ void compute_element_frames(const solver::Model& m, const std::vector<SE3>& X_WN
     out.H_A[e] = H_A;
     out.d[e] = lie::log_se3(H_A.inverse() * H_B);
   }
+  out.helix.resize(m.n_elements);
+  for (int e = 0; e < m.n_elements; ++e) compute_helix(out.H_A[e], out.d[e], out.helix[e]);
+}
+
+void compute_helix(const SE3& H_A, const Vec6& d, ElementFrames::Helix& h) {
+  const Vec3 u = d.head<3>(), w = d.tail<3>();
+  h.theta = w.norm();
+  h.a = h.theta > 0.0 ? Vec3(w / h.theta) : Vec3::UnitX();
+  const Vec3 a_u = h.a.cross(u);
+  h.RA_K = H_A.R * lie::hat3(h.a);
+  h.RA_a = H_A.R * h.a;
+  h.RA_u = H_A.R * u;
+  h.RA_a_u = H_A.R * a_u;
+  h.RA_a_a_u = H_A.R * h.a.cross(a_u);
+}
+
+// exp(s [u; theta a]) with phi = s theta and K = hat(a): R = I + sin(phi) K + (1 - cos(phi)) K^2 (Rodrigues,
+// K^2 = a a^T - I), p = V(s w) s u = s u + (1 - cos(phi))/theta K u + (s - sin(phi)/theta) K^2 u (the SO(3)
+// left Jacobian written with a unit axis). For small phi the coefficients lose digits to cancellation and come
+// from their series instead (the first omitted terms are below 1e-17 relative at phi < 1e-3).
+SE3 section_frame(const ElementFrames& ef, int e, double s) {
+  const ElementFrames::Helix& h = ef.helix[e];
+  const double phi = s * h.theta;
+  double sin_phi, one_minus_cos, c_au, c_aau;
+  if (std::abs(phi) < 1e-3) {
+    const double phi2 = phi * phi;
+    sin_phi = phi * (1.0 - phi2 / 6.0 * (1.0 - phi2 / 20.0));
+    one_minus_cos = 0.5 * phi2 * (1.0 - phi2 / 12.0 * (1.0 - phi2 / 30.0));
+    c_au = 0.5 * s * phi * (1.0 - phi2 / 12.0 * (1.0 - phi2 / 30.0));
+    c_aau = s * phi2 / 6.0 * (1.0 - phi2 / 20.0 * (1.0 - phi2 / 42.0));
+  } else {
+    sin_phi = std::sin(phi);
+    one_minus_cos = 1.0 - std::cos(phi);
+    c_au = one_minus_cos / h.theta;
+    c_aau = s - sin_phi / h.theta;
+  }
+  const SE3& H_A = ef.H_A[e];
+  SE3 H;
+  H.R = (1.0 - one_minus_cos) * H_A.R + sin_phi * h.RA_K + (one_minus_cos * h.RA_a) * h.a.transpose();
+  H.p = H_A.p + s * h.RA_u + c_au * h.RA_a_u + c_aau * h.RA_a_a_u;
+  return H;
 }
 
 SE3 element_frame(const ElementFrames& ef, int e, double s) {

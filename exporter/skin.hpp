@@ -100,11 +100,24 @@ Skin default_skin(const solver::Model& model, const std::vector<BeamSection>& se
 struct ElementFrames {
   std::vector<SE3> H_A;    // (n_elements) section frame at the start
   std::vector<Vec6> d;     // (n_elements) log(H_A^-1 H_B)
+  /// (n_elements) d = [u; theta a] prepared for the closed form of H_A exp(s d) (section_frame): theta = |w|,
+  /// the unit axis a (any unit vector when theta = 0), and, multiplied by R_A: hat(a), a, u, a x u, a x (a x u).
+  struct Helix {
+    double theta = 0.0;
+    Mat3 RA_K;
+    Vec3 RA_a, RA_u, RA_a_u, RA_a_a_u, a;
+  };
+  std::vector<Helix> helix;
 };
+/// Fills `h` from an element's start frame and twist (compute_element_frames does it for every element).
+void compute_helix(const SE3& H_A, const Vec6& d, ElementFrames::Helix& h);
 void compute_element_frames(const solver::Model& model, const std::vector<SE3>& X_WN, ElementFrames& out);
 
 /// Section frame at station s of element e: H_A exp(s d).
 SE3 element_frame(const ElementFrames& ef, int e, double s);
+/// The same pose from the per-element helix data: one sincos instead of a general SE(3) exponential (the
+/// skin evaluates it once per vertex and frame), equal to element_frame to rounding.
+SE3 section_frame(const ElementFrames& ef, int e, double s);
 
 /// Places `part` at node poses X_WN (with `ef` computed for them); out gets #V positions.
 void place_part(const SkinPart& part, const std::vector<SE3>& X_WN, const ElementFrames& ef,

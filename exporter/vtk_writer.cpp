@@ -1,6 +1,9 @@
-// exporter/vtk_writer.cpp — .vtu (raw appended binary) and .pvd.
+// exporter/vtk_writer.cpp — .vtu (raw appended binary, or zlib blocks) and .pvd.
 #include "exporter/vtk_writer.hpp"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -33,9 +36,32 @@ std::string xml_escape(const std::string& s) {
 struct Block {
   const void* data;
   std::uint64_t bytes;
+  std::string zlib;  // zlib mode: the whole appended array (header and blocks), when not given pre-encoded
+  const std::string* encoded = nullptr;
 };
 
+constexpr std::uint64_t kZlibBlock = 1u << 20;
+
 }  // namespace
+
+std::string zlib_blocks(const void* data, std::uint64_t bytes, int level) {
+  const std::uint64_t n_blocks = (bytes + kZlibBlock - 1) / kZlibBlock;
+  std::vector<std::uint64_t> header = {n_blocks, kZlibBlock, bytes % kZlibBlock};
+  std::string body;
+  body.reserve(level == 0 ? bytes + bytes / 1000 + 64 * (n_blocks + 1) : bytes / 4);
+  std::vector<Bytef> out(compressBound(static_cast<uLong>(kZlibBlock)));
+  for (std::uint64_t b = 0; b < n_blocks; ++b) {
+    const std::uint64_t len = std::min(kZlibBlock, bytes - b * kZlibBlock);
+    uLongf out_len = static_cast<uLongf>(out.size());
+    if (compress2(out.data(), &out_len, static_cast<const Bytef*>(data) + b * kZlibBlock, static_cast<uLong>(len),
+                  level) != Z_OK)
+      throw std::runtime_error("zlib could not compress a VTK array");
+    header.push_back(out_len);
+    body.append(reinterpret_cast<const char*>(out.data()), out_len);
+  }
+  std::string all(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
+  return all + body;
+}
 
 void write_vtu(const std::filesystem::path& path, const VtuPiece& pc) {
   std::vector<Block> blocks;
@@ -43,17 +69,24 @@ void write_vtu(const std::filesystem::path& path, const VtuPiece& pc) {
   std::ostringstream xml;
   auto array = [&](const VtuArray& a, const std::string& indent) {
     const std::uint64_t bytes = static_cast<std::uint64_t>(a.count) * a.components * type_size(a.type);
+    Block block{a.data, bytes, {}, nullptr};
+    if (pc.zlib) {
+      if (a.zlib) block.encoded = a.zlib;
+      else block.zlib = zlib_blocks(a.data, bytes, 0);
+    }
+    const std::uint64_t stored = !pc.zlib ? sizeof(std::uint64_t) + bytes
+                                          : (block.encoded ? block.encoded->size() : block.zlib.size());
     xml << indent << "<DataArray type=\"" << a.type << "\" Name=\"" << xml_escape(a.name) << "\" NumberOfComponents=\""
         << a.components << "\"";
     for (std::size_t k = 0; k < a.component_names.size(); ++k)
       xml << " ComponentName" << k << "=\"" << xml_escape(a.component_names[k]) << "\"";
     xml << " format=\"appended\" offset=\"" << offset << "\"/>\n";
-    blocks.push_back({a.data, bytes});
-    offset += sizeof(std::uint64_t) + bytes;
+    blocks.push_back(std::move(block));
+    offset += stored;
   };
   xml << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-         "  <UnstructuredGrid>\n";
+         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\""
+      << (pc.zlib ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n  <UnstructuredGrid>\n";
   if (!pc.field_data.empty()) {
     xml << "    <FieldData>\n";
     xml.precision(17);
@@ -71,9 +104,9 @@ void write_vtu(const std::filesystem::path& path, const VtuPiece& pc) {
   array({"Points", "Float32", 3, pc.points, pc.n_points, {}}, "        ");
   xml << "      </Points>\n      <Cells>\n";
   const std::size_t n_conn = pc.n_cells ? static_cast<std::size_t>(pc.offsets[pc.n_cells - 1]) : 0;
-  array({"connectivity", "Int32", 1, pc.connectivity, n_conn, {}}, "        ");
-  array({"offsets", "Int32", 1, pc.offsets, pc.n_cells, {}}, "        ");
-  array({"types", "UInt8", 1, pc.types, pc.n_cells, {}}, "        ");
+  array({"connectivity", "Int32", 1, pc.connectivity, n_conn, {}, pc.connectivity_zlib}, "        ");
+  array({"offsets", "Int32", 1, pc.offsets, pc.n_cells, {}, pc.offsets_zlib}, "        ");
+  array({"types", "UInt8", 1, pc.types, pc.n_cells, {}, pc.types_zlib}, "        ");
   xml << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
 
   AtomicFile f(path);
@@ -81,8 +114,14 @@ void write_vtu(const std::filesystem::path& path, const VtuPiece& pc) {
   const std::string head = xml.str();
   os.write(head.data(), static_cast<std::streamsize>(head.size()));
   for (const Block& b : blocks) {
-    os.write(reinterpret_cast<const char*>(&b.bytes), sizeof(b.bytes));  // x86-64 and aarch64: little-endian
-    if (b.bytes) os.write(static_cast<const char*>(b.data), static_cast<std::streamsize>(b.bytes));
+    if (b.encoded) {
+      os.write(b.encoded->data(), static_cast<std::streamsize>(b.encoded->size()));
+    } else if (pc.zlib) {
+      os.write(b.zlib.data(), static_cast<std::streamsize>(b.zlib.size()));
+    } else {
+      os.write(reinterpret_cast<const char*>(&b.bytes), sizeof(b.bytes));  // x86-64 and aarch64: little-endian
+      if (b.bytes) os.write(static_cast<const char*>(b.data), static_cast<std::streamsize>(b.bytes));
+    }
   }
   os << "\n  </AppendedData>\n</VTKFile>\n";
   f.commit();

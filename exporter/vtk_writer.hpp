@@ -2,7 +2,9 @@
 //
 // Written by hand rather than through VTK: linking VTK (Debian's libvtk9-dev pulls in Qt, MPI and ~1 GB
 // of dependencies) for two small, stable XML formats would dwarf rodforge itself. The files use raw
-// appended binary data (little-endian, UInt64 block headers), the fastest form VTK reads; the tests read
+// appended binary data (little-endian, UInt64 block headers), the fastest form VTK reads, or for the large
+// surface series zlib blocks (VtuPiece::zlib) so that arrays equal in every frame are written compressed
+// once and copied, and the rest stored as they are (deflate level 0, a copy); the tests read
 // every .vtu, and every file a .pvd lists, back with VTK's vtkXMLUnstructuredGridReader (python3-vtk9).
 #pragma once
 #include <cstdint>
@@ -22,6 +24,7 @@ struct VtuArray {
   const void* data = nullptr;
   std::size_t count = 0;
   std::vector<std::string> component_names;  // optional, shown by ParaView
+  const std::string* zlib = nullptr;          // with VtuPiece::zlib: the array already in zlib_blocks() form
 };
 
 /// An unstructured grid: points (Float32 xyz), cells by connectivity/offsets (Int32) and VTK cell types.
@@ -34,7 +37,15 @@ struct VtuPiece {
   const std::uint8_t* types = nullptr;        // (n_cells) VTK_LINE = 3, VTK_TRIANGLE = 5
   std::vector<VtuArray> point_data, cell_data;
   std::vector<std::pair<std::string, double>> field_data;  // e.g. TimeValue
+  /// compressor="vtkZLibDataCompressor": every array in zlib blocks, taken from its `zlib` bytes when given
+  /// (connectivity_zlib etc. for the cells), else stored uncompressed (level 0) from `data`.
+  bool zlib = false;
+  const std::string *connectivity_zlib = nullptr, *offsets_zlib = nullptr, *types_zlib = nullptr;
 };
+
+/// `bytes` bytes at `data` as VTK's zlib-compressed appended array: UInt64 header (block count, block size,
+/// size of a partial last block, compressed size of each block) and the zlib streams; level 0..9.
+std::string zlib_blocks(const void* data, std::uint64_t bytes, int level);
 
 /// Writes a .vtu file atomically. Throws OutputError.
 void write_vtu(const std::filesystem::path& path, const VtuPiece& piece);

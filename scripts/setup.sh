@@ -41,6 +41,7 @@ PACKAGES=(
   python3-vtk9
   librsvg2-dev
   libpng-dev
+  zlib1g-dev
 )
 
 log() { printf '[setup] %s\n' "$*"; }

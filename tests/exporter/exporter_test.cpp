@@ -14,12 +14,14 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <random>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "exporter/mesh_writer.hpp"
 #include "exporter/result_writer.hpp"
 #include "exporter/skin.hpp"
+#include "exporter/vtk_writer.hpp"
 #include "solver/lie/se3.hpp"
 #include "tests/test_utils/solve_sample.hpp"
 #include "topology/compile_model.hpp"
@@ -139,6 +141,41 @@ TEST(Skin, UnloadedRunReproducesTheInputMeshesExactly) {
   EXPECT_EQ(place(m, tube, m.node_X0), tube.X_ref);
   // Binding: every CAD vertex lies in the section plane of its station.
   for (std::size_t i = 0; i < V.size(); ++i) EXPECT_NEAR(soft.v_local[i].x(), 0.0, 1e-12) << i;
+}
+
+// The skin's closed form of H_A exp(s d) (one sincos per vertex) against the general SE(3) exponential, for
+// element twists from none through the small-angle series switch (phi = 1e-3) to nearly half a turn.
+TEST(Skin, SectionFrameClosedFormMatchesTheExponential) {
+  const solver::Model m = compile(kBeamAndBody);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (double scale : {0.0, 1e-9, 1e-5, 2e-4, 1e-3, 5e-3, 0.1, 0.5}) {
+    std::vector<SE3> X = m.node_X0;
+    for (auto& x : X) {
+      Vec6 xi;
+      for (int k = 0; k < 6; ++k) xi(k) = scale * unit(rng);
+      x = x * lie::exp_se3(xi);
+    }
+    exporter::ElementFrames ef;
+    exporter::compute_element_frames(m, X, ef);
+    for (int e = 0; e < m.n_elements; ++e)
+      for (double st : {0.0, 1e-3, 0.25, 0.5, 0.9, 1.0}) {
+        const SE3 want = exporter::element_frame(ef, e, st), got = exporter::section_frame(ef, e, st);
+        EXPECT_LT((got.R - want.R).cwiseAbs().maxCoeff(), 1e-14) << scale << " " << e << " " << st;
+        EXPECT_LT((got.p - want.p).cwiseAbs().maxCoeff(), 1e-14) << scale << " " << e << " " << st;
+      }
+  }
+  // and at the series switch itself, on one element turned by phi = 1e-3 (1 - 1e-12) and 1e-3 (1 + 1e-12)
+  exporter::ElementFrames ef;
+  exporter::compute_element_frames(m, m.node_X0, ef);
+  for (double theta : {1e-3 * (1 - 1e-12), 1e-3 * (1 + 1e-12), 3.1}) {
+    ef.d[0] << 0.1, 0.2, -0.05, theta * 0.6, 0.0, theta * 0.8;
+    exporter::ElementFrames fresh = ef;
+    exporter::compute_helix(fresh.H_A[0], fresh.d[0], fresh.helix[0]);
+    const SE3 want = exporter::element_frame(fresh, 0, 1.0), got = exporter::section_frame(fresh, 0, 1.0);
+    EXPECT_LT((got.R - want.R).cwiseAbs().maxCoeff(), 1e-14) << theta;
+    EXPECT_LT((got.p - want.p).cwiseAbs().maxCoeff(), 1e-14) << theta;
+  }
 }
 
 TEST(Skin, PureRigidMotionMovesEveryVertexByThatMotion) {
@@ -299,6 +336,59 @@ TEST_F(WrittenRun, ParaViewSeriesReadByVtk) {
     }
   // The reference frame: zero displacement everywhere.
   EXPECT_EQ(j["files"][3]["point_data"]["displacement"]["range"][1], 0.0);
+}
+
+// A surface piece in zlib blocks, large enough for several blocks per array (1 MiB each), some arrays
+// pre-compressed (as the series does for the cells) and the rest stored: VTK reads back every value.
+TEST(VtuZlib, MultiBlockCompressedPieceReadBackByVtk) {
+  REQUIRE_TOOL(have_vtk(), "python3-vtk9 (/usr/bin/python3 -c 'import vtk')");
+  const std::size_t nv = 90000, nc = 100000;  // points 1.08 MB, connectivity 1.2 MB: two blocks each
+  std::vector<float> pts(3 * nv), disp(3 * nv);
+  for (std::size_t i = 0; i < 3 * nv; ++i) pts[i] = static_cast<float>(i % 1013) * 0.25f, disp[i] = -pts[i];
+  std::vector<std::int32_t> conn(3 * nc), offsets(nc), part(nv);
+  std::vector<std::uint8_t> types(nc, 5);
+  long long checksum = 0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    for (int k = 0; k < 3; ++k) {
+      conn[3 * c + k] = static_cast<std::int32_t>((c * 7 + k * 13) % nv);
+      checksum += static_cast<long long>(c % 7 + 1) * (k + 1) * conn[3 * c + k];
+    }
+    offsets[c] = static_cast<std::int32_t>(3 * (c + 1));
+  }
+  for (std::size_t i = 0; i < nv; ++i) part[i] = static_cast<std::int32_t>(i % 3);
+  const std::string conn_z = exporter::zlib_blocks(conn.data(), conn.size() * 4, 6);
+  const std::string offsets_z = exporter::zlib_blocks(offsets.data(), offsets.size() * 4, 6);
+  EXPECT_LT(conn_z.size(), conn.size() * 4);
+  exporter::VtuPiece pc;
+  pc.zlib = true;
+  pc.n_points = nv;
+  pc.points = pts.data();
+  pc.n_cells = nc;
+  pc.connectivity = conn.data();
+  pc.connectivity_zlib = &conn_z;
+  pc.offsets = offsets.data();
+  pc.offsets_zlib = &offsets_z;
+  pc.types = types.data();  // stored
+  pc.point_data = {{"displacement", "Float32", 3, disp.data(), nv, {}}, {"part", "Int32", 1, part.data(), nv, {}}};
+  const fs::path dir = temp_dir("vtu_zlib");
+  exporter::write_vtu(dir / "big.vtu", pc);
+  std::string out;
+  const int rc = run(kPython + " " + RODFORGE_SOURCE_DIR + "/tests/exporter/read_vtk.py --values " +
+                         (dir / "big.vtu").string() + " 2>/dev/null",
+                     out);
+  const auto j = nlohmann::json::parse(out);
+  ASSERT_EQ(rc, 0) << j["errors"].dump(1);
+  const auto& f = j["files"][0];
+  ASSERT_EQ(f["points"].get<std::size_t>(), nv);
+  ASSERT_EQ(f["cells"].get<std::size_t>(), nc);
+  EXPECT_EQ(f["cell_types"], nlohmann::json::array({5}));
+  EXPECT_EQ(f["connectivity_checksum"].get<long long>(), checksum);
+  for (std::size_t i = 0; i < nv; i += 997)
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(f["xyz"][i][k].get<double>(), pts[3 * i + k]) << i;
+      ASSERT_EQ(f["point_data"]["displacement"]["values"][i][k].get<double>(), disp[3 * i + k]) << i;
+    }
+  EXPECT_EQ(f["point_data"]["part"]["values"][nv - 1][0].get<double>(), static_cast<double>((nv - 1) % 3));
 }
 
 TEST_F(WrittenRun, GltfFilesPassTheKhronosValidator) {

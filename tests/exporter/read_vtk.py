@@ -57,6 +57,13 @@ def main(argv):
         if grid.GetNumberOfCells():
             types = set(grid.GetCellType(c) for c in range(grid.GetNumberOfCells()))
             entry["cell_types"] = sorted(types)
+            if values:  # a checksum of the connectivity: sum over cells c and corners k of (c % 7 + 1) (k + 1) id
+                ids = vtk.vtkIdList()
+                total = 0
+                for c in range(grid.GetNumberOfCells()):
+                    grid.GetCellPoints(c, ids)
+                    total += (c % 7 + 1) * sum((k + 1) * ids.GetId(k) for k in range(ids.GetNumberOfIds()))
+                entry["connectivity_checksum"] = total
         out["files"].append(entry)
 
     for f in files:
