@@ -37,10 +37,11 @@ const fs::path& big_stl() {
   return file;
 }
 
-void BM_ImportStl1M(benchmark::State& state) {
+void import_stl_1m(benchmark::State& state, bool isolate_reader) {
   const std::string file = big_stl().string();
   rf::importer::ImportOptions opt;
   opt.unit = 1.0;
+  opt.isolate_reader = isolate_reader;
   int faces = 0, vertices = 0;
   for (auto _ : state) {
     rf::DiagnosticSink sink;
@@ -55,7 +56,12 @@ void BM_ImportStl1M(benchmark::State& state) {
   state.counters["triangles"] = faces;
   state.counters["vertices"] = vertices;
 }
-BENCHMARK(BM_ImportStl1M)->Unit(benchmark::kMillisecond)->Iterations(3);
+// As rodforge reads: assimp in a child process (importer/read_in_child), its CPU time not in the CPU column.
+void BM_ImportStl1M(benchmark::State& state) { import_stl_1m(state, true); }
+// assimp in this process, to see what the child process costs.
+void BM_ImportStl1MInProcess(benchmark::State& state) { import_stl_1m(state, false); }
+BENCHMARK(BM_ImportStl1M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_ImportStl1MInProcess)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 // The repair pass alone on the same soup (no file reading), to see where the time goes.
 void BM_RepairSoup1M(benchmark::State& state) {

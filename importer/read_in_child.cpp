@@ -4,6 +4,8 @@
 #include "importer/read_in_child.hpp"
 
 #include <poll.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,29 +15,62 @@
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 
 namespace rf::importer {
 namespace {
 
 constexpr uint32_t kEndMark = 0x52464f4b;  // "RFOK": the child wrote everything
 
+bool write_all(int fd, const char* p, size_t size) {
+  for (size_t at = 0; at < size;) {
+    const ssize_t n = ::write(fd, p + at, size - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    at += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+// Writes straight to the result file: small items through a buffer, mesh arrays directly from the matrices
+// (a 1M-triangle STL is 100 MB; an in-between copy of it costs more than the reading on a loaded machine).
 class Writer {
  public:
+  explicit Writer(int fd) : fd_(fd) {}
   void u32(uint32_t v) { raw(&v, sizeof v); }
   void str(const std::string& s) { u32(static_cast<uint32_t>(s.size())); raw(s.data(), s.size()); }
   void doubles(const double* p, size_t n) { raw(p, n * sizeof(double)); }
   void pose(const SE3& X) { doubles(X.R.data(), 9); doubles(X.p.data(), 3); }
   void raw(const void* p, size_t n) {
-    if (n > 0) bytes.append(static_cast<const char*>(p), n);  // an empty Eigen matrix has no data pointer
+    if (n == 0) return;  // an empty Eigen matrix has no data pointer
+    if (n > (1u << 16)) {
+      flush();
+      ok_ = ok_ && write_all(fd_, static_cast<const char*>(p), n);
+      return;
+    }
+    buf_.append(static_cast<const char*>(p), n);
+    if (buf_.size() > (1u << 16)) flush();
   }
-  std::string bytes;
+  bool finish() {
+    flush();
+    return ok_;
+  }
+
+ private:
+  void flush() {
+    ok_ = ok_ && write_all(fd_, buf_.data(), buf_.size());
+    buf_.clear();
+  }
+  int fd_;
+  std::string buf_;
+  bool ok_ = true;
 };
 
 class Reader {
  public:
-  explicit Reader(const std::string& b) : b_(b) {}
+  Reader(const char* data, size_t size) : b_(data, size) {}
   uint32_t u32() { uint32_t v; raw(&v, sizeof v); return v; }
-  std::string str() { const uint32_t n = u32(); need(n); std::string s = b_.substr(at_, n); at_ += n; return s; }
+  std::string str() { const uint32_t n = u32(); need(n); std::string s(b_.substr(at_, n)); at_ += n; return s; }
   void doubles(double* p, size_t n) { raw(p, n * sizeof(double)); }
   void pose(SE3& X) { doubles(X.R.data(), 9); doubles(X.p.data(), 3); }
   void raw(void* p, size_t n) {
@@ -49,12 +84,12 @@ class Reader {
   void need(size_t n) const {
     if (b_.size() - at_ < n) throw std::runtime_error("incomplete");
   }
-  const std::string& b_;
+  std::string_view b_;
   size_t at_ = 0;
 };
 
-std::string serialise(const Assembly& a, const DiagnosticSink& sink) {
-  Writer w;
+bool serialise(const Assembly& a, const DiagnosticSink& sink, int fd) {
+  Writer w(fd);
   w.u32(static_cast<uint32_t>(sink.diagnostics().size()));
   for (const Diagnostic& d : sink.diagnostics()) {
     w.u32(d.severity == Severity::Error ? 1u : 0u);
@@ -81,13 +116,13 @@ std::string serialise(const Assembly& a, const DiagnosticSink& sink) {
     w.pose(f.X_WF);
   }
   w.u32(kEndMark);
-  return std::move(w.bytes);
+  return w.finish();
 }
 
 // Fills `a` and `sink` from the child's bytes; false when they stop short (the child died while writing).
-bool deserialise(const std::string& bytes, Assembly& a, DiagnosticSink& sink) {
+bool deserialise(const char* data, size_t size, Assembly& a, DiagnosticSink& sink) {
   try {
-    Reader r(bytes);
+    Reader r(data, size);
     DiagnosticSink got;
     for (uint32_t n = r.u32(), k = 0; k < n; ++k) {
       const bool error = r.u32() != 0;
@@ -107,7 +142,7 @@ bool deserialise(const std::string& bytes, Assembly& a, DiagnosticSink& sink) {
       r.pose(p.X_WP);
       r.doubles(p.scale.data(), 3);
       const uint32_t nv = r.u32(), nf = r.u32();
-      if (bytes.size() / 24 < nv || bytes.size() / 12 < nf) return false;  // counts beyond what was sent
+      if (size / 24 < nv || size / 12 < nf) return false;  // counts beyond what was sent
       p.mesh.V.resize(nv, 3);
       p.mesh.F.resize(nf, 3);
       r.doubles(p.mesh.V.data(), static_cast<size_t>(p.mesh.V.size()));
@@ -131,7 +166,7 @@ bool deserialise(const std::string& bytes, Assembly& a, DiagnosticSink& sink) {
   }
 }
 
-[[noreturn]] void run_child(const std::function<Assembly(DiagnosticSink&)>& read, const std::string& file, int fd) {
+[[noreturn]] void run_child(const std::function<Assembly(DiagnosticSink&)>& read, const std::string& file, int result_fd) {
   // Crashes end the child with their signal, for the parent to report: no sanitizer or fuzzer handler
   // (inherited from the parent) should treat them as the parent's.
   for (int s : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) ::signal(s, SIG_DFL);
@@ -142,39 +177,38 @@ bool deserialise(const std::string& bytes, Assembly& a, DiagnosticSink& sink) {
   } catch (const std::exception& e) {
     sink.error({file}, std::string("reading failed: ") + e.what());
   }
-  const std::string bytes = serialise(a, sink);
-  for (size_t at = 0; at < bytes.size();) {
-    const ssize_t n = ::write(fd, bytes.data() + at, bytes.size() - at);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) ::_exit(3);
-    at += static_cast<size_t>(n);
-  }
-  ::_exit(0);  // no atexit handlers, no leak check: the parent owns the process's lifetime
+  // _exit: no atexit handlers, no leak check; the parent owns the process's lifetime.
+  ::_exit(serialise(a, sink, result_fd) ? 0 : 3);
 }
 
 }  // namespace
 
+// The result goes through an in-memory file (memfd) that the child writes straight from its matrices and the
+// parent maps once the child has exited, so a large mesh (100 MB for a 1M-triangle STL) is copied once more
+// in all, with no pipe round trips; the pipe only tells the parent when the child ends.
 Assembly read_in_child(const std::function<Assembly(DiagnosticSink&)>& read, const std::string& file,
                        double time_limit_seconds, DiagnosticSink& sink) {
+  const int result_fd = ::memfd_create("rodforge-read", MFD_CLOEXEC);
+  if (result_fd < 0) return read(sink);
   int fds[2];
-  if (::pipe(fds) != 0) return read(sink);
+  if (::pipe(fds) != 0) {
+    ::close(result_fd);
+    return read(sink);
+  }
   const pid_t pid = ::fork();
   if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
+    for (int fd : {fds[0], fds[1], result_fd}) ::close(fd);
     return read(sink);
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(read, file, fds[1]);
+    run_child(read, file, result_fd);  // fds[1] stays open until the child ends
   }
   ::close(fds[1]);
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration<double>(time_limit_seconds > 0 ? time_limit_seconds : 1e9);
-  std::string bytes;
   bool timed_out = false;
-  char buf[1 << 16];
-  for (;;) {
+  for (;;) {  // until the child's end of the pipe closes (it exited or died) or the deadline
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (left <= 0) {
       timed_out = true;
@@ -184,16 +218,25 @@ Assembly read_in_child(const std::function<Assembly(DiagnosticSink&)>& read, con
     const int ready = ::poll(&p, 1, static_cast<int>(std::min(left * 1000.0 + 1.0, 1e9)));
     if (ready < 0 && errno == EINTR) continue;
     if (ready == 0) continue;  // the deadline is checked at the top
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    char c;
+    const ssize_t n = ::read(fds[0], &c, 1);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // end of file: the child closed the pipe (finished or died)
-    bytes.append(buf, static_cast<size_t>(n));
+    if (n <= 0) break;  // end of file
   }
   ::close(fds[0]);
   if (timed_out) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  // The result is read in place from the in-memory file (mapped, so the 100 MB of a large mesh are not copied
+  // once more before they go into the matrices).
+  struct stat st {};
+  const bool have_size = !timed_out && ::fstat(result_fd, &st) == 0 && st.st_size > 0;
+  // MAP_POPULATE: one fault-in of the whole file instead of one page fault per 64 KiB.
+  void* map = have_size ? ::mmap(nullptr, static_cast<size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE,
+                                 result_fd, 0)
+                        : MAP_FAILED;
+  ::close(result_fd);
   Assembly a;
   if (timed_out) {
     sink.error({file}, "reading stopped after " + std::to_string(static_cast<int>(time_limit_seconds)) +
@@ -201,11 +244,13 @@ Assembly read_in_child(const std::function<Assembly(DiagnosticSink&)>& read, con
   } else if (WIFSIGNALED(status)) {
     sink.error({file}, std::string("the mesh reader (assimp) crashed on this file (") + ::strsignal(WTERMSIG(status)) +
                            "); the file is corrupted or uses something assimp cannot read");
-  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !deserialise(bytes, a, sink)) {
+  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || map == MAP_FAILED ||
+             !deserialise(static_cast<const char*>(map), static_cast<size_t>(st.st_size), a, sink)) {
     sink.error({file}, "the mesh reader (assimp) failed on this file (exit status " +
                            std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
     a = {};
   }
+  if (map != MAP_FAILED) ::munmap(map, static_cast<size_t>(st.st_size));
   return a;
 }
 
