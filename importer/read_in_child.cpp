@@ -166,7 +166,8 @@ bool deserialise(const char* data, size_t size, Assembly& a, DiagnosticSink& sin
   }
 }
 
-[[noreturn]] void run_child(const std::function<Assembly(DiagnosticSink&)>& read, const std::string& file, int result_fd) {
+[[noreturn]] void run_child(const std::function<Assembly(DiagnosticSink&)>& read, const std::string& file, int result_fd,
+                            int done_fd) {
   // Crashes end the child with their signal, for the parent to report: no sanitizer or fuzzer handler
   // (inherited from the parent) should treat them as the parent's.
   for (int s : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) ::signal(s, SIG_DFL);
@@ -177,15 +178,19 @@ bool deserialise(const char* data, size_t size, Assembly& a, DiagnosticSink& sin
   } catch (const std::exception& e) {
     sink.error({file}, std::string("reading failed: ") + e.what());
   }
-  // _exit: no atexit handlers, no leak check; the parent owns the process's lifetime.
-  ::_exit(serialise(a, sink, result_fd) ? 0 : 3);
+  if (!serialise(a, sink, result_fd)) ::_exit(3);
+  // "Done" before exiting: the parent reads the result while this process's memory is torn down.
+  const char done = 'k';
+  while (::write(done_fd, &done, 1) < 0 && errno == EINTR) {
+  }
+  ::_exit(0);  // no atexit handlers, no leak check: the parent owns the process's lifetime
 }
 
 }  // namespace
 
 // The result goes through an in-memory file (memfd) that the child writes straight from its matrices and the
-// parent maps once the child has exited, so a large mesh (100 MB for a 1M-triangle STL) is copied once more
-// in all, with no pipe round trips; the pipe only tells the parent when the child ends.
+// parent maps when the child says it is done (one byte on the pipe, or the pipe's end when the child dies),
+// so a large mesh (100 MB for a 1M-triangle STL) is copied once more in all, with no pipe round trips.
 Assembly read_in_child(const std::function<Assembly(DiagnosticSink&)>& read, const std::string& file,
                        double time_limit_seconds, DiagnosticSink& sink) {
   const int result_fd = ::memfd_create("rodforge-read", MFD_CLOEXEC);
@@ -202,13 +207,13 @@ Assembly read_in_child(const std::function<Assembly(DiagnosticSink&)>& read, con
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(read, file, result_fd);  // fds[1] stays open until the child ends
+    run_child(read, file, result_fd, fds[1]);
   }
   ::close(fds[1]);
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration<double>(time_limit_seconds > 0 ? time_limit_seconds : 1e9);
-  bool timed_out = false;
-  for (;;) {  // until the child's end of the pipe closes (it exited or died) or the deadline
+  bool timed_out = false, done = false;
+  for (;;) {  // until the child says done, its end of the pipe closes (it died) or the deadline
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (left <= 0) {
       timed_out = true;
@@ -221,17 +226,21 @@ Assembly read_in_child(const std::function<Assembly(DiagnosticSink&)>& read, con
     char c;
     const ssize_t n = ::read(fds[0], &c, 1);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // end of file
+    done = n == 1;
+    if (n <= 0 || done) break;  // done, or end of file
   }
   ::close(fds[0]);
   if (timed_out) ::kill(pid, SIGKILL);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  auto reap = [&] {
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  };
+  if (!done) reap();  // a child that is done is reaped after its result is read
   // The result is read in place from the in-memory file (mapped, so the 100 MB of a large mesh are not copied
   // once more before they go into the matrices).
   struct stat st {};
-  const bool have_size = !timed_out && ::fstat(result_fd, &st) == 0 && st.st_size > 0;
+  const bool have_size = done && ::fstat(result_fd, &st) == 0 && st.st_size > 0;
   // MAP_POPULATE: one fault-in of the whole file instead of one page fault per 64 KiB.
   void* map = have_size ? ::mmap(nullptr, static_cast<size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE,
                                  result_fd, 0)
@@ -241,16 +250,17 @@ Assembly read_in_child(const std::function<Assembly(DiagnosticSink&)>& read, con
   if (timed_out) {
     sink.error({file}, "reading stopped after " + std::to_string(static_cast<int>(time_limit_seconds)) +
                            " s (the reader did not finish: a corrupted file, or raise the import time limit)");
-  } else if (WIFSIGNALED(status)) {
+  } else if (!done && WIFSIGNALED(status)) {
     sink.error({file}, std::string("the mesh reader (assimp) crashed on this file (") + ::strsignal(WTERMSIG(status)) +
                            "); the file is corrupted or uses something assimp cannot read");
-  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || map == MAP_FAILED ||
+  } else if (!done || map == MAP_FAILED ||
              !deserialise(static_cast<const char*>(map), static_cast<size_t>(st.st_size), a, sink)) {
     sink.error({file}, "the mesh reader (assimp) failed on this file (exit status " +
                            std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
     a = {};
   }
   if (map != MAP_FAILED) ::munmap(map, static_cast<size_t>(st.st_size));
+  if (done) reap();
   return a;
 }
 
