@@ -150,6 +150,7 @@ int run_solve(const SolveOptions& opt) {
   try {
     exporter::WriterOptions wopt;
     wopt.all_steps = spec.outputs.all_steps;
+    wopt.png_plots = spec.outputs.png_plots;
     wopt.points = spec.outputs.points;  // points.csv and the plots follow the model's outputs section
     wopt.dynamics = spec.analysis.type == "dynamic";
     exporter::ResultWriter writer(model, opt.out_dir, wopt);

@@ -10,6 +10,7 @@
 #include "exporter/gltf_writer.hpp"
 #include "exporter/mesh_writer.hpp"
 #include "exporter/report.hpp"
+#include "exporter/svg_to_png.hpp"
 #include "exporter/vtk_writer.hpp"
 #include "solver/lie/so3.hpp"
 
@@ -48,6 +49,7 @@ struct ResultWriter::Extra {
   std::vector<std::pair<double, std::string>> pvd_beams, pvd_surfaces;
   std::vector<std::int32_t> beam_conn, beam_offsets, surf_conn, surf_offsets, surf_part_point, surf_part_cell;
   std::vector<std::uint8_t> beam_types, surf_types;
+  std::vector<std::string> surf_zlib;  // surf_conn, _offsets, _types, _part_point, _part_cell in zlib_blocks form
   std::vector<int> station_elem;                        // (stations) element whose frame is used
   std::vector<double> station_s, station_arc;           // (stations) 0 or 1 along it; arc length along the beam
   std::vector<int> station_beam;
@@ -386,9 +388,18 @@ void ResultWriter::write_frame(const FrameData& f, bool last) {
     pc.offsets = x.surf_offsets.data();
     pc.types = x.surf_types.data();
     pc.field_data = {{"TimeValue", f.time}};
+    // Two thirds of a surface file (cells, part numbers) are the same in every frame: compressed once, copied.
+    if (x.surf_zlib.empty()) {
+      auto z = [](const auto& v) { return zlib_blocks(v.data(), v.size() * sizeof(v[0]), 6); };
+      x.surf_zlib = {z(x.surf_conn), z(x.surf_offsets), z(x.surf_types), z(x.surf_part_point), z(x.surf_part_cell)};
+    }
+    pc.zlib = true;
+    pc.connectivity_zlib = &x.surf_zlib[0];
+    pc.offsets_zlib = &x.surf_zlib[1];
+    pc.types_zlib = &x.surf_zlib[2];
     pc.point_data = {{"displacement", "Float32", 3, disp.data(), nv, {}},
-                     {"part", "Int32", 1, x.surf_part_point.data(), nv, {}}};
-    pc.cell_data = {{"part", "Int32", 1, x.surf_part_cell.data(), pc.n_cells, {}}};
+                     {"part", "Int32", 1, x.surf_part_point.data(), nv, {}, &x.surf_zlib[3]}};
+    pc.cell_data = {{"part", "Int32", 1, x.surf_part_cell.data(), pc.n_cells, {}, &x.surf_zlib[4]}};
     const std::string name = frame_name("vtk/surfaces_", f.step, ".vtu");
     write_vtu(out_ / name, pc);
     x.pvd_surfaces.emplace_back(f.time, name);
@@ -456,7 +467,19 @@ void ResultWriter::finish(const RunSummary& run_in) {
     auto add_fig = [&](const std::string& file, const std::string& svg) {
       write_file_atomically(out_ / "plots" / file, svg);
       figs << "<figure>" << svg << "<figcaption><a href=\"plots/" << html_escape(file) << "\">" << html_escape(file)
-           << "</a></figcaption></figure>\n";
+           << "</a>";
+      if (options_.png_plots) {
+        const std::string png = std::filesystem::path(file).replace_extension(".png").string();
+        std::string bytes;
+        try {
+          bytes = svg_to_png(svg);
+        } catch (const std::runtime_error& e) {
+          throw OutputError("cannot write " + (out_ / "plots" / png).string() + ": " + e.what());
+        }
+        write_file_atomically(out_ / "plots" / png, bytes);
+        figs << " <a href=\"plots/" << html_escape(png) << "\">PNG</a>";
+      }
+      figs << "</figcaption></figure>\n";
     };
     // Still of the deformed geometry at the last frame (at most ~20000 triangles drawn).
     StillScene still;

@@ -39,6 +39,9 @@ PACKAGES=(
   liburdfdom-dev
   clang
   python3-vtk9
+  librsvg2-dev
+  libpng-dev
+  zlib1g-dev
 )
 
 log() { printf '[setup] %s\n' "$*"; }
