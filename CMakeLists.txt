@@ -28,6 +28,13 @@ find_package(assimp REQUIRED)
 find_package(KLU REQUIRED)
 find_package(urdfdom REQUIRED)               # importer: URDF (liburdfdom-dev)
 find_package(OpenCASCADE QUIET)              # importer: STEP (libocct-data-exchange-dev); optional
+# topology: skeletons, remeshing, AABB queries (libcgal-dev, header-only since CGAL 5.0). The skeleton's
+# Laplacian solves need CGAL's Eigen support (CGAL::Eigen3_support defines CGAL_EIGEN3_ENABLED).
+find_package(CGAL 5.5 REQUIRED)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "CGAL's Eigen support (CGAL::Eigen3_support) is required for the skeleton")
+endif()
 
 add_subdirectory(common)
 add_subdirectory(solver)

@@ -37,3 +37,6 @@ target_compile_definitions(export_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:r
 rodforge_test(dynamics_validation_test validation/dynamics_validation_test.cpp rf_topology rf_solver)
 rodforge_test(joints_test solver/joints_test.cpp rf_solver)
 rodforge_test(joints_validation_test validation/joints_validation_test.cpp rf_topology rf_solver)
+# topology: skeleton centerlines (issue 5); the real parts come from ../shared/data/real
+rodforge_test(skeleton_centerline_test topology/skeleton_centerline_test.cpp rf_skeleton rf_importer)
+target_compile_definitions(skeleton_centerline_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,3 +6,18 @@ add_library(rf_topology
 )
 target_link_libraries(rf_topology PUBLIC rf_common rf_solver PRIVATE yaml-cpp)
 rodforge_warnings(rf_topology)
+
+# rf_skeleton: the CGAL part of the topology stage (skeleton centerlines, point-in-solid queries), its own
+# library so that CGAL's headers and flags reach only these units; skeleton_centerline.cpp, the only unit
+# with CGAL's skeletonization, takes about a minute and over a gigabyte to compile.
+add_library(rf_skeleton
+  skeleton_centerline.cpp
+  skeleton_graph.cpp
+  centerline_polyline.cpp
+  inside_surface.cpp
+)
+target_link_libraries(rf_skeleton PUBLIC rf_common PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+rodforge_warnings(rf_skeleton)
+target_link_libraries(rf_topology PUBLIC rf_skeleton)
+# GCC 12 reports a false -Wdangling-pointer inside CGAL's remeshing (std::set nodes of locals it owns).
+set_source_files_properties(skeleton_centerline.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)
