@@ -19,5 +19,12 @@ add_library(rf_skeleton
 target_link_libraries(rf_skeleton PUBLIC rf_common PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 rodforge_warnings(rf_skeleton)
 target_link_libraries(rf_topology PUBLIC rf_skeleton)
-# GCC 12 reports a false -Wdangling-pointer inside CGAL's remeshing (std::set nodes of locals it owns).
-set_source_files_properties(skeleton_centerline.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)
+# GCC 12 reports false -Wdangling-pointer (std::set nodes in CGAL's remeshing) and -Wmaybe-uninitialized
+# (boost::optional in Side_of_triangle_mesh) from inside CGAL.
+set(skeleton_unit_options -Wno-dangling-pointer -Wno-maybe-uninitialized)
+if(RODFORGE_SANITIZE)
+  # With ASan + UBSan at -O2 this unit took 8 minutes and 4.8 GB to compile; -O1 keeps the sanitizers'
+  # checks and makes it affordable (docs/benchmarks.md, section Skeleton).
+  list(APPEND skeleton_unit_options -O1)
+endif()
+set_source_files_properties(skeleton_centerline.cpp PROPERTIES COMPILE_OPTIONS "${skeleton_unit_options}")

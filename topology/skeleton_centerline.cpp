@@ -165,26 +165,37 @@ class Extraction {
     for (auto v : CGAL::make_range(boost::vertices(skeleton))) {
       const Point& p = skeleton[v].point;
       double size = 0.0;
-      for (auto mv : skeleton[v].vertices) size = std::max(size, std::sqrt(CGAL::squared_distance(p, mesh.point(mv))));
-      if (skeleton[v].vertices.empty()) size = std::sqrt(tree.squared_distance(p));
+      Vec3 centroid = Vec3::Zero();
+      for (auto mv : skeleton[v].vertices) {
+        size = std::max(size, std::sqrt(CGAL::squared_distance(p, mesh.point(mv))));
+        centroid += to_vec(mesh.point(mv));
+      }
+      if (skeleton[v].vertices.empty()) {
+        size = std::sqrt(tree.squared_distance(p));
+        centroid = to_vec(p);
+      } else {
+        centroid /= double(skeleton[v].vertices.size());
+      }
       g.points.push_back(to_vec(p));
       g.section_size.push_back(2.0 * size);
+      g.surface_centroid.push_back(centroid);
     }
     for (auto e : CGAL::make_range(boost::edges(skeleton)))
       g.edges.push_back({int(boost::source(e, skeleton)), int(boost::target(e, skeleton))});
     return g;
   }
 
-  /// The polyline prolonged to the surface along its end tangent, after cutting `trim` of arc length off
-  /// its end; the tangent is averaged over the `window` before the cut. Empty when the ray exits farther
-  /// than `reach` (grazing a side wall) or not at all.
-  std::vector<Vec3> extended(const std::vector<Vec3>& pts, double trim, double window, double reach,
+  /// The polyline prolonged to the surface along direction `t` from its end, or (t zero) along its end
+  /// tangent after cutting `trim` of arc length off, the tangent averaged over the `window` before the cut.
+  /// Empty when the ray exits farther than `reach` (grazing a side wall) or not at all.
+  std::vector<Vec3> extended(const std::vector<Vec3>& pts, Vec3 t, double trim, double window, double reach,
                              const Tree& tree, const CGAL::Side_of_triangle_mesh<Mesh, Kernel>& inside) {
     std::vector<Vec3> kept = pts;
     const double length = polyline_length(pts);
-    while (kept.size() > 2 && length - polyline_length(kept) < trim && polyline_length(kept) > trim + window)
+    while (t.isZero() && kept.size() > 2 && length - polyline_length(kept) < trim &&
+           polyline_length(kept) > trim + window)
       kept.pop_back();
-    const Vec3 t = end_tangent(kept, window);
+    if (t.isZero()) t = end_tangent(kept, window);
     const Point p = to_point(kept.back());
     if (t.isZero() || inside(p) != CGAL::ON_BOUNDED_SIDE) return {};
     const auto hit = tree.first_intersection(Kernel::Ray_3(p, to_point(kept.back() + t)));
@@ -195,17 +206,32 @@ class Extraction {
   }
 
   /// Extends the polyline's last point to the surface (skeletons stop about a radius short of a tip).
-  /// The skeleton's last radius often curls towards a corner of the end face, so the tangent is taken both
-  /// at the end and a radius before it, and the ray that reaches farther along the part wins.
-  bool extend_to_surface(std::vector<Vec3>& pts, double radius, const Tree& tree,
+  /// Three rays are tried: the end tangent, the tangent a radius before the end (the skeleton's last
+  /// radius often curls towards a corner of the end face), and towards the centroid of the surface points
+  /// that collapsed into the end (`tip_centroid`, around and beyond it). The one that reaches farthest
+  /// along the part's local axis (the tangent over four radii) wins, the earlier on a tie, so that a step
+  /// or a ramp near the tip does not stop the centerline short.
+  bool extend_to_surface(std::vector<Vec3>& pts, const Vec3& tip_centroid, double radius, const Tree& tree,
                          const CGAL::Side_of_triangle_mesh<Mesh, Kernel>& inside) {
-    std::vector<Vec3> best;
-    for (double trim : {0.0, radius}) {
-      std::vector<Vec3> e = extended(pts, trim, 2.0 * radius, 6.0 * radius, tree, inside);
-      if (!e.empty() && (best.empty() || polyline_length(e) > polyline_length(best))) best = std::move(e);
+    const double reach = 6.0 * radius;
+    const Vec3 axis = end_tangent(pts, 4.0 * radius), end = pts.back(), to_tip = tip_centroid - end;
+    std::vector<std::vector<Vec3>> candidates;
+    candidates.push_back(extended(pts, Vec3::Zero(), 0.0, 2.0 * radius, reach, tree, inside));
+    candidates.push_back(extended(pts, Vec3::Zero(), radius, 2.0 * radius, reach, tree, inside));
+    if (to_tip.norm() > 0.1 * radius)
+      candidates.push_back(extended(pts, to_tip.normalized(), 0.0, 0.0, reach, tree, inside));
+    const std::vector<Vec3>* best = nullptr;
+    double best_reach = 0.0;
+    for (const auto& c : candidates) {
+      if (c.empty()) continue;
+      const double along = (c.back() - end).dot(axis);
+      if (!best || along > best_reach + 0.01 * radius) {
+        best = &c;
+        best_reach = along;
+      }
     }
-    if (best.empty()) return false;
-    pts = std::move(best);
+    if (!best) return false;
+    pts = *best;
     return true;
   }
 
@@ -281,11 +307,11 @@ class Extraction {
       const double margin = 0.05 * median_size, radius = 0.5 * median_size;
       n_pulled += pull_inside(pts, margin, on_surface, tree, inside);
       if (opt_.extend_ends) {
-        auto extend = [&] { return extend_to_surface(pts, radius, tree, inside); };
-        if (b.end_junction < 0 && !extend()) ++n_not_extended;
+        auto extend = [&](const Vec3& tip) { return extend_to_surface(pts, tip, radius, tree, inside); };
+        if (b.end_junction < 0 && !extend(b.surface_centroid.back())) ++n_not_extended;
         if (b.start_junction < 0) {
           std::reverse(pts.begin(), pts.end());
-          if (!extend()) ++n_not_extended;
+          if (!extend(b.surface_centroid.front())) ++n_not_extended;
           std::reverse(pts.begin(), pts.end());
         }
       }
@@ -315,7 +341,12 @@ class Extraction {
       out.branches.clear();
       return out;
     }
+    // A junction moved inside by pull_inside moved alike in every branch that meets there.
     out.junctions = sb.junctions;
+    for (const CenterlineBranch& cb : out.branches) {
+      if (cb.start_junction >= 0) out.junctions[cb.start_junction] = cb.points.front();
+      if (cb.end_junction >= 0) out.junctions[cb.end_junction] = cb.points.back();
+    }
     return out;
   }
 

@@ -201,6 +201,8 @@ SkeletonBranches skeleton_branches(const SkeletonGraph& graph, double prune_fact
   const int n = static_cast<int>(graph.points.size());
   if (graph.section_size.size() != graph.points.size())
     throw std::invalid_argument("skeleton_branches: one section size per skeleton vertex expected");
+  if (!graph.surface_centroid.empty() && graph.surface_centroid.size() != graph.points.size())
+    throw std::invalid_argument("skeleton_branches: one surface centroid per skeleton vertex expected");
   SkeletonBranches out;
   if (n == 0) return out;
   std::vector<std::set<int>> adj(n);
@@ -262,6 +264,7 @@ SkeletonBranches skeleton_branches(const SkeletonGraph& graph, double prune_fact
     for (int v : s.vertices) {
       b.points.push_back(graph.points[v]);
       b.section_size.push_back(graph.section_size[v]);
+      if (!graph.surface_centroid.empty()) b.surface_centroid.push_back(graph.surface_centroid[v]);
     }
     b.start_junction = junction(s.front());
     b.end_junction = junction(s.back());

@@ -13,9 +13,12 @@ namespace rf::topology {
 
 /// Vertices with the local section size (twice the largest distance from the vertex to the surface points
 /// that collapsed into it: a diameter) and undirected edges.
+/// Optionally, per vertex, the centroid of the surface points that collapsed into it: at a free end it lies
+/// towards the tip, which tells where to extend the centerline.
 struct SkeletonGraph {
   std::vector<Vec3> points;
   std::vector<double> section_size;
+  std::vector<Vec3> surface_centroid;  // empty, or one per vertex
   std::vector<std::array<int, 2>> edges;
 };
 
@@ -23,6 +26,7 @@ struct SkeletonGraph {
 struct SkeletonBranch {
   std::vector<Vec3> points;
   std::vector<double> section_size;  // per point
+  std::vector<Vec3> surface_centroid;  // per point when the graph has them
   int start_junction = -1;           // index in SkeletonBranches::junctions, -1 at a free end
   int end_junction = -1;
 };

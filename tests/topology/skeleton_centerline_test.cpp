@@ -246,6 +246,7 @@ TEST(SkeletonCenterline, YOfThreeCapsulesHasThreeBranchesAndOneJunction) {
   EXPECT_LT(c.junctions[0].norm(), r);  // near the common centre
   for (const auto& b : c.branches) {
     EXPECT_TRUE((b.start_junction == 0) != (b.end_junction == 0)) << "each arm joins the junction once";
+    EXPECT_TRUE((b.start_junction == 0 ? b.points.front() : b.points.back()).isApprox(c.junctions[0]));
     const Vec3 free_end = b.start_junction < 0 ? b.points.front() : b.points.back();
     double to_tip = 1e9;
     for (const Vec3& t : tips) to_tip = std::min(to_tip, (free_end - (t + r * t.normalized())).norm());
@@ -403,7 +404,9 @@ TEST(SkeletonRealParts, CableGripperFingerReachesItsFullLength) {
   const auto& q = p.centerline.branches[0].points;
   EXPECT_NEAR(std::max(q.front().x(), q.back().x()), 0.0, 0.02 * 0.1034);
   EXPECT_NEAR(std::min(q.front().x(), q.back().x()), -0.1034, 0.02 * 0.1034);
-  EXPECT_NEAR(total_length(p.centerline), 0.1034, 0.05 * 0.1034);
+  // Skeleton wiggles and the jog make it longer than its extent, but not by much.
+  EXPECT_GT(total_length(p.centerline), 0.98 * 0.1034);
+  EXPECT_LT(total_length(p.centerline), 1.10 * 0.1034);
   expect_inside(p.outer, p.centerline, 1e-6);
 }
 
