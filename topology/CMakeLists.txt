@@ -23,8 +23,8 @@ target_link_libraries(rf_topology PUBLIC rf_skeleton)
 # (boost::optional in Side_of_triangle_mesh) from inside CGAL.
 set(skeleton_unit_options -Wno-dangling-pointer -Wno-maybe-uninitialized)
 if(RODFORGE_SANITIZE)
-  # With ASan + UBSan at -O2 this unit took 8 minutes and 4.8 GB to compile; -O1 keeps the sanitizers'
-  # checks and makes it affordable (docs/benchmarks.md, section Skeleton).
-  list(APPEND skeleton_unit_options -O1)
+  # With ASan + UBSan and full debug information this unit took 6-8 minutes and 4.8 GB to compile (-O1
+  # did not help); line tables (-g1) still give symbolised sanitizer reports (docs/benchmarks.md, Skeleton).
+  list(APPEND skeleton_unit_options -g1)
 endif()
 set_source_files_properties(skeleton_centerline.cpp PROPERTIES COMPILE_OPTIONS "${skeleton_unit_options}")
