@@ -296,7 +296,7 @@ class Extraction {
     const double fine = 0.002 * diag;  // smoothing resolution, well below any requested spacing
     const double spacing = opt_.spacing > 0.0 ? opt_.spacing : 0.01 * diag;
     const double on_surface = 1e-9 * diag;
-    double longest = 0.0, thickness = 0.0;
+    double longest = 0.0, total = 0.0, thickness = 0.0;
     int n_not_extended = 0, n_pulled = 0;
     for (SkeletonBranch& b : sb.branches) {
       std::vector<double> sizes = b.section_size;
@@ -316,6 +316,7 @@ class Extraction {
         }
       }
       const double length = polyline_length(pts);
+      total += length;
       if (length > longest) {
         longest = length;
         thickness = median_size;
@@ -335,8 +336,9 @@ class Extraction {
     if (n_not_extended > 0)
       warning(std::to_string(n_not_extended) + " free end(s) of the centerline could not be extended to the " +
               "surface along their tangent and stop about a section radius short of the tip");
-    if (longest < opt_.min_slenderness * thickness) {
-      error("the part is not slender enough for a beam: its longest branch is " + fmt(longest) + " long and " +
+    // All branches together: a side branch that survived pruning must not make a slender part look compact.
+    if (total < opt_.min_slenderness * thickness) {
+      error("the part is not slender enough for a beam: its centerline is " + fmt(total) + " long in all and " +
             fmt(thickness) + " thick (less than " + fmt(opt_.min_slenderness) + " x); model it as a rigid body");
       out.branches.clear();
       return out;

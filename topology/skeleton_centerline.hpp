@@ -22,8 +22,8 @@ struct SkeletonOptions {
   /// (twice the largest distance from it to the surface points that collapsed into it) is a ridge or a
   /// corner, not an arm (the PneuNet's chambers give such branches).
   double prune_factor = 1.0;
-  /// The part is a beam only if its longest branch is at least min_slenderness x that branch's median
-  /// section size; otherwise it is reported as not slender (model it as a rigid body).
+  /// The part is a beam only if its centerline (all branches) is at least min_slenderness x the median
+  /// section size of its longest branch; otherwise it is reported as not slender (model it as rigid).
   double min_slenderness = 3.0;
   /// Taubin smoothing passes on the finely resampled skeleton (fixed ends and junctions).
   int smoothing_passes = 10;
