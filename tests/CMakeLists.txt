@@ -55,3 +55,6 @@ endforeach()
 rodforge_test(build_cli_test cli/build_cli_test.cpp rf_topology nlohmann_json::nlohmann_json)
 add_dependencies(build_cli_test rodforge)
 target_compile_definitions(build_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# topology: skeleton centerlines (issue 5); the real parts come from ../shared/data/real
+rodforge_test(skeleton_centerline_test topology/skeleton_centerline_test.cpp rf_skeleton rf_importer)
+target_compile_definitions(skeleton_centerline_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

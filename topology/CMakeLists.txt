@@ -17,3 +17,25 @@ target_sources(rf_topology PRIVATE
 )
 target_link_libraries(rf_topology PUBLIC rf_common rf_solver rf_importer PRIVATE yaml-cpp CGAL::CGAL)
 rodforge_warnings(rf_topology)
+
+# rf_skeleton: the CGAL part of the topology stage (skeleton centerlines, point-in-solid queries), its own
+# library so that CGAL's headers and flags reach only these units; skeleton_centerline.cpp, the only unit
+# with CGAL's skeletonization, takes about a minute and over a gigabyte to compile.
+add_library(rf_skeleton
+  skeleton_centerline.cpp
+  skeleton_graph.cpp
+  centerline_polyline.cpp
+  inside_surface.cpp
+)
+target_link_libraries(rf_skeleton PUBLIC rf_common PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+rodforge_warnings(rf_skeleton)
+target_link_libraries(rf_topology PUBLIC rf_skeleton)
+# GCC 12 reports false -Wdangling-pointer (std::set nodes in CGAL's remeshing) and -Wmaybe-uninitialized
+# (boost::optional in Side_of_triangle_mesh) from inside CGAL.
+set(skeleton_unit_options -Wno-dangling-pointer -Wno-maybe-uninitialized)
+if(RODFORGE_SANITIZE)
+  # With ASan + UBSan and full debug information this unit took 6-8 minutes and 4.8 GB to compile (-O1
+  # did not help); line tables (-g1) still give symbolised sanitizer reports (docs/benchmarks.md, Skeleton).
+  list(APPEND skeleton_unit_options -g1)
+endif()
+set_source_files_properties(skeleton_centerline.cpp PROPERTIES COMPILE_OPTIONS "${skeleton_unit_options}")
