@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "cli/parse_unit.hpp"
 #include "cli/run_solve.hpp"
 #include "exporter/atomic_file.hpp"
 #include "importer/import_assembly.hpp"
@@ -26,23 +27,6 @@ std::string num(double x) {
   return buf;
 }
 std::string vec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
-
-bool parse_unit(const std::string& u, double& out) {
-  if (u == "m") out = 1.0;
-  else if (u == "mm") out = 1e-3;
-  else if (u == "cm") out = 1e-2;
-  else if (u == "in") out = 0.0254;
-  else {
-    try {
-      size_t n = 0;
-      out = std::stod(u, &n);
-      return n == u.size() && out > 0;
-    } catch (...) {
-      return false;
-    }
-  }
-  return true;
-}
 
 // "E=1e6,nu=0.45,rho=1100" (or G= instead of nu=) -> material; false with a message on error.
 bool parse_material(const std::string& text, topology::BeamMaterial& mat, std::string& error) {

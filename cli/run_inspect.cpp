@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/parse_unit.hpp"
 #include "cli/run_solve.hpp"
 #include "common/diagnostics.hpp"
 #include "importer/import_assembly.hpp"
@@ -28,23 +29,6 @@ nlohmann::json jpose(const SE3& X) {
   const Quat q(X.R);
   const double s = q.w() < 0 ? -1.0 : 1.0;
   return {{"p", jvec(X.p)}, {"q_wxyz", {s * q.w(), s * q.x(), s * q.y(), s * q.z()}}};
-}
-
-bool parse_unit(const std::string& u, double& out) {
-  if (u == "m") out = 1.0;
-  else if (u == "mm") out = 1e-3;
-  else if (u == "cm") out = 1e-2;
-  else if (u == "in") out = 0.0254;
-  else {
-    try {
-      size_t n = 0;
-      out = std::stod(u, &n);
-      return n == u.size() && out > 0;
-    } catch (...) {
-      return false;
-    }
-  }
-  return true;
 }
 
 nlohmann::json to_json(const importer::Assembly& a, const DiagnosticSink& sink, const std::string& path) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "exporter/atomic_file.hpp"
+#include "exporter/report.hpp"  // html_escape: the same escaping serves XML attributes
 
 namespace rf::exporter {
 namespace {
@@ -19,19 +20,6 @@ std::size_t type_size(const std::string& t) {
   throw std::invalid_argument("unknown VTK data type " + t);
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
-    }
-  }
-  return r;
-}
 
 struct Block {
   const void* data;
@@ -76,10 +64,10 @@ void write_vtu(const std::filesystem::path& path, const VtuPiece& pc) {
     }
     const std::uint64_t stored = !pc.zlib ? sizeof(std::uint64_t) + bytes
                                           : (block.encoded ? block.encoded->size() : block.zlib.size());
-    xml << indent << "<DataArray type=\"" << a.type << "\" Name=\"" << xml_escape(a.name) << "\" NumberOfComponents=\""
+    xml << indent << "<DataArray type=\"" << a.type << "\" Name=\"" << html_escape(a.name) << "\" NumberOfComponents=\""
         << a.components << "\"";
     for (std::size_t k = 0; k < a.component_names.size(); ++k)
-      xml << " ComponentName" << k << "=\"" << xml_escape(a.component_names[k]) << "\"";
+      xml << " ComponentName" << k << "=\"" << html_escape(a.component_names[k]) << "\"";
     xml << " format=\"appended\" offset=\"" << offset << "\"/>\n";
     blocks.push_back(std::move(block));
     offset += stored;
@@ -91,7 +79,7 @@ void write_vtu(const std::filesystem::path& path, const VtuPiece& pc) {
     xml << "    <FieldData>\n";
     xml.precision(17);
     for (const auto& [name, value] : pc.field_data)
-      xml << "      <DataArray type=\"Float64\" Name=\"" << xml_escape(name)
+      xml << "      <DataArray type=\"Float64\" Name=\"" << html_escape(name)
           << "\" NumberOfTuples=\"1\" format=\"ascii\">" << value << "</DataArray>\n";
     xml << "    </FieldData>\n";
   }
@@ -133,7 +121,7 @@ void write_pvd(const std::filesystem::path& path, const std::vector<std::pair<do
   x << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
        "  <Collection>\n";
   for (const auto& [t, file] : entries)
-    x << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << xml_escape(file) << "\"/>\n";
+    x << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << html_escape(file) << "\"/>\n";
   x << "  </Collection>\n</VTKFile>\n";
   write_file_atomically(path, x.str());
 }
