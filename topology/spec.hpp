@@ -185,6 +185,18 @@ struct OutputSpec {
   bool png_plots = false;            // plots/*.png next to every plots/*.svg
 };
 
+/// A CAD surface carried by the model (`surfaces:`), to be deformed with it in the outputs: a triangle mesh
+/// in world coordinates at the reference state, bound to a beam (a soft part) or a rigid body.
+struct SurfaceSpec {
+  SourceLoc src;
+  std::string name;                  // the part's name, kept in the deformed meshes
+  std::string mesh;                  // mesh file, relative to the model file's folder
+  SourceLoc mesh_src;
+  std::string beam;                  // bound to this beam, or
+  std::string body;                  // to this rigid body (exactly one of the two)
+  SourceLoc target_src;
+};
+
 /// A whole model file.
 struct Spec {
   std::string file;                  // path it was read from (for messages)
@@ -197,6 +209,7 @@ struct Spec {
   std::vector<LoadSpec> loads;
   AnalysisSpec analysis;
   OutputSpec outputs;
+  std::vector<SurfaceSpec> surfaces;
 };
 
 /// Reads a model file strictly: unknown keys, wrong types, missing required fields and non-physical
