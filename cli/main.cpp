@@ -1,6 +1,7 @@
 // cli/main.cpp — the rodforge command line (CLI11); wiring only.
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/run_build.hpp"
@@ -8,6 +9,7 @@
 #include "cli/run_solve.hpp"
 #include "cli/run_export.hpp"
 #include "cli/run_plot.hpp"
+#include "cli/run_project.hpp"
 
 #ifndef RODFORGE_VERSION
 #define RODFORGE_VERSION "unknown"
@@ -70,7 +72,7 @@ int main(int argc, char** argv) {
   rf::cli::BuildOptions build;
   auto* cmd_build = app.add_subcommand("build", "extract every soft part of a mesh file as a beam (fast path: principal "
                                                "axis and sections); write a model file and per-part reports");
-  cmd_build->add_option("file", build.part_file, "mesh file (STL, OBJ, ...)")->required()->check(CLI::ExistingFile);
+  cmd_build->add_option("file", build.part_file, "project file (.yaml) or mesh file (STL, OBJ, ...)")->required()->check(CLI::ExistingFile);
   cmd_build->add_option("-o,--out", build.out_dir, "output folder: model.yaml and parts/<beam>/")->required();
   cmd_build->add_option("--part", build.part, "only this part");
   cmd_build->add_option("--material", build.material, "E=Pa,nu=-,rho=kg/m^3 (or G=Pa for nu)")->capture_default_str();
@@ -79,6 +81,16 @@ int main(int argc, char** argv) {
   cmd_build->add_option("--stations", build.stations, "stations along each beam")->capture_default_str();
   cmd_build->add_option("--clamp", build.clamp, "support written at each beam's start, end, or none")->capture_default_str();
   cmd_build->add_flag("-q,--quiet", build.quiet, "no summary on stderr");
+  std::vector<std::string> build_set;
+  cmd_build->add_option("--set", build_set, "project file: NAME=VALUE overrides a parameter (repeatable)");
+
+  rf::cli::ProjectOptions project;
+  auto* cmd_run = app.add_subcommand("run", "a project file from CAD to results in one go: import, extract beams and "
+                                             "bodies, place joints, supports and loads, solve, export");
+  cmd_run->add_option("project", project.project_path, "project file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd_run->add_option("-o,--out", project.out_dir, "output folder: results, and the built model in OUT/model/")->required();
+  cmd_run->add_option("--set", project.set, "NAME=VALUE overrides a parameter of the project (repeatable)");
+  cmd_run->add_flag("-q,--quiet", project.quiet, "no progress or summary on stderr");
 
   try {
     app.parse(argc, argv);
@@ -87,11 +99,25 @@ int main(int argc, char** argv) {
   }
   try {
     if (*cmd_solve) return rf::cli::run_solve(solve);
-    if (*cmd_validate) return rf::cli::run_validate(validate_path);
+    if (*cmd_validate)
+      return rf::cli::is_project_file(validate_path) ? rf::cli::run_validate_project(validate_path)
+                                                     : rf::cli::run_validate(validate_path);
     if (*cmd_export) return rf::cli::run_export(export_opt);
     if (*cmd_plot) return rf::cli::run_plot(plot_opt);
     if (*cmd_inspect) return rf::cli::run_inspect(inspect);
-    if (*cmd_build) return rf::cli::run_build(build);
+    if (*cmd_run) return rf::cli::run_project(project);
+    if (*cmd_build) {
+      const std::string ext = std::filesystem::path(build.part_file).extension().string();
+      if (ext == ".yaml" || ext == ".yml") {
+        rf::cli::ProjectOptions p;
+        p.project_path = build.part_file;
+        p.out_dir = build.out_dir;
+        p.set = build_set;
+        p.quiet = build.quiet;
+        return rf::cli::run_build_project(p);
+      }
+      return rf::cli::run_build(build);
+    }
   } catch (const std::exception& e) {
     std::cerr << "rodforge: internal error: " << e.what() << "\n";
     return rf::cli::kInternalError;

@@ -112,6 +112,8 @@ std::string model_yaml(const std::vector<std::pair<std::string, topology::Extrac
   return y.str();
 }
 
+}  // namespace
+
 std::string stations_csv(const topology::ExtractedBeam& b) {
   std::ostringstream c;
   c << "station,s[m],x[m],y[m],z[m],area[m^2],Iy[m^4],Iz[m^4],Iyz[m^4],J[m^4],centroid_y[m],centroid_z[m],"
@@ -201,8 +203,6 @@ std::string outline_svg(const topology::ExtractedBeam& b) {
   s << "</svg>\n";
   return s.str();
 }
-
-}  // namespace
 
 int run_build(const BuildOptions& o) {
   topology::BeamExtractionOptions ex;

@@ -3,6 +3,8 @@
 #pragma once
 #include <string>
 
+#include "topology/extract_beam.hpp"
+
 namespace rf::cli {
 
 struct BuildOptions {
@@ -21,5 +23,9 @@ struct BuildOptions {
 /// Exit codes as for solve: 0 when every part became a beam; 2 (input error) when a part could not (the
 /// others are still written) or nothing could be; 3 when outputs cannot be written.
 int run_build(const BuildOptions& options);
+
+/// Per-part reports of an extracted beam: the station table (CSV) and a side view with sections (SVG).
+std::string stations_csv(const topology::ExtractedBeam& beam);
+std::string outline_svg(const topology::ExtractedBeam& beam);
 
 }  // namespace rf::cli

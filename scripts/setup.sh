@@ -37,6 +37,7 @@ PACKAGES=(
   libocct-visualization-dev
   libtbb-dev
   liburdfdom-dev
+  libmuparser-dev
   clang
   python3-vtk9
   librsvg2-dev

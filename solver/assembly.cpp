@@ -125,8 +125,21 @@ Workspace make_workspace(const Model& m) {
   return ws;
 }
 
-void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool tangent, Workspace& ws) {
+void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool tangent, Workspace& ws,
+                             const DriveTime& when) {
   ws.g.setZero();
+  const std::vector<Vec6>* rest = &m.elem_strain0;
+  if (!m.actuations.empty()) {
+    ws.elem_rest_strain = m.elem_strain0;
+    for (const BeamActuation& act : m.actuations) {
+      const double level = (!std::isnan(when.time) && act.profile >= 0)
+                               ? when.load_factor * m.profiles[act.profile].value(when.time)
+                               : when.load_factor;
+      for (size_t k = 0; k < act.elements.size(); ++k)
+        ws.elem_rest_strain[act.elements[k]] += level * act.rest_strain_shift[k];
+    }
+    rest = &ws.elem_rest_strain;
+  }
   if (tangent) std::fill(ws.K.valuePtr(), ws.K.valuePtr() + ws.K.nonZeros(), 0.0);
   ws.max_relative_angle = 0.0;
   ws.force_roundoff = 0.0;
@@ -136,9 +149,9 @@ void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool 
     const int a = m.elem_node_a[e], b = m.elem_node_b[e];
     const bool offsets = m.elem_offsets[e] != 0;
     if (!offsets) {
-      compute_beam_element(X_WN[a], X_WN[b], m.elem_length[e], m.elem_strain0[e], m.elem_stiffness[e], tangent, out);
+      compute_beam_element(X_WN[a], X_WN[b], m.elem_length[e], (*rest)[e], m.elem_stiffness[e], tangent, out);
     } else {
-      compute_beam_element(X_WN[a] * m.elem_X_NA[e], X_WN[b] * m.elem_X_NB[e], m.elem_length[e], m.elem_strain0[e],
+      compute_beam_element(X_WN[a] * m.elem_X_NA[e], X_WN[b] * m.elem_X_NB[e], m.elem_length[e], (*rest)[e],
                            m.elem_stiffness[e], tangent, out);
       // Node increments map to section increments by Ad(X_NS^-1) (constant): g = T^T g', K = T^T K' T.
       Mat12 T = Mat12::Zero();
@@ -153,7 +166,7 @@ void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool 
     // Stiff axial/shear terms make the strain a difference of nearly equal numbers (d/L - eps0): the
     // residual cannot drop below about eps |C| |d/L|, which the convergence test must allow for.
     ws.force_roundoff += 16.0 * 2.2e-16 * m.elem_stiffness[e].cwiseAbs().maxCoeff() *
-                         (out.strain + m.elem_strain0[e]).cwiseAbs().maxCoeff();
+                         (out.strain + (*rest)[e]).cwiseAbs().maxCoeff();
     ws.g.segment<6>(6 * a) += out.g.head<6>();
     ws.g.segment<6>(6 * b) += out.g.tail<6>();
     if (!tangent) continue;

@@ -27,6 +27,7 @@ struct Workspace {
   Eigen::VectorXd g;                   // (n_dof) internal forces, node body frames
   std::vector<Vec6> elem_strain;       // (n_elements) strain minus reference strain, section frame
   std::vector<Vec6> elem_stress;       // (n_elements) section forces and moments
+  std::vector<Vec6> elem_rest_strain;  // (n_elements when the model has actuations) eps0 + actuation shifts
   double max_relative_angle = 0.0;     // largest element end-to-end rotation [rad]
   double force_roundoff = 0.0;         // estimate of the rounding error in g: sum of eps |C| |d/L| [N]
 
@@ -65,8 +66,10 @@ ProfileValue drive_value(const Model& model, const Joint& joint, const DriveTime
 /// Sizes everything from the model and builds the sparse pattern.
 Workspace make_workspace(const Model& model);
 
-/// Internal forces ws.g and, when tangent, resets ws.K and adds the element stiffnesses.
-void compute_internal_forces(const Model& model, const std::vector<SE3>& X_WN, bool tangent, Workspace& ws);
+/// Internal forces ws.g and, when tangent, resets ws.K and adds the element stiffnesses. `when` sets the level
+/// of the beam actuations (as loads: load_factor in statics, load_factor times the profile at `time` in dynamics).
+void compute_internal_forces(const Model& model, const std::vector<SE3>& X_WN, bool tangent, Workspace& ws,
+                             const DriveTime& when = {});
 
 /// External forces ws.f at load factor lambda and, when tangent, adds -d(ws.f)/dq to ws.K.
 /// In dynamics, pass the time: each load is then also scaled by its profile at t.

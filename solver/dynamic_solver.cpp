@@ -101,7 +101,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   // (a pseudo-inverse where a node has no inertia in some direction: those accelerations start at 0);
   // with joints, the accelerations and multipliers of [[M, B^T], [B, 0]] (from rest: B v_dot = 0).
   double t = 0.0;
-  compute_internal_forces(m, X, false, ws);
+  compute_internal_forces(m, X, false, ws, {t});
   compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
   compute_external_forces(m, X, 1.0, false, ws, t);
   bool initial_done = false;
@@ -240,7 +240,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
         motion = std::max(motion, std::sqrt(hdq.head<3>().squaredNorm() * inv_l * inv_l + hdq.tail<3>().squaredNorm()));
       }
       ws.tangent_right = &T;
-      compute_internal_forces(m, Xn, refresh, ws);
+      compute_internal_forces(m, Xn, refresh, ws, {t1});
       compute_constraints(m, Xn, lam1, refresh, ws, {t1});
       compute_joint_springs(m, Xn, &v1, refresh, gp, ws, {t1});
       compute_external_forces(m, Xn, 1.0, refresh, ws, t1);
@@ -345,7 +345,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     ++res.steps;
     const double d0 = dissipation_rate;
     update_joint_coordinates(m, X, ws);
-    compute_internal_forces(m, X, false, ws);
+    compute_internal_forces(m, X, false, ws, {t});
     compute_constraints(m, X, lam, false, ws, {t});
     compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
     compute_external_forces(m, X, 1.0, false, ws, t);

@@ -12,6 +12,12 @@ Model frozen_at(const Model& model, double t) {
     l.moment *= factor;
     l.profile = -1;
   }
+  for (BeamActuation& a : m.actuations) {
+    if (a.profile < 0) continue;
+    const double factor = model.profiles[a.profile].value(t);
+    for (Vec6& shift : a.rest_strain_shift) shift *= factor;
+    a.profile = -1;
+  }
   // Drives keep their profile slot, now a constant: statics uses load_factor times its final value.
   for (Joint& j : m.joints) {
     if (j.profile < 0) continue;

@@ -24,6 +24,16 @@ struct NodalLoad {
   int profile = -1;           // index in Model::profiles (dynamics), -1 = constant
 };
 
+/// Active stress in beam elements (a pneumatic chamber's pressure, an embedded muscle or cable): the section
+/// carries sigma = C (eps - eps0) - level sigma_a, sigma_a constant in the section frame. Kept as the shift of the
+/// rest strain it amounts to, C^-1 sigma_a per element, so that the element and its tangent are unchanged. Being an
+/// internal stress it is self-equilibrated in every configuration, unlike end loads standing in for it.
+struct BeamActuation {
+  std::vector<int> elements;
+  std::vector<Vec6> rest_strain_shift;  // (elements.size()) C_e^-1 sigma_a at level 1
+  int profile = -1;                     // index in Model::profiles (dynamics), -1 = constant
+};
+
 /// A named frame for loads, supports and outputs ("arm.end", "hub").
 struct NamedPoint {
   std::string name;
@@ -74,6 +84,7 @@ struct Model {
   std::vector<NodalLoad> loads;
   std::vector<TimeProfile> profiles;
   std::vector<NamedPoint> points;
+  std::vector<BeamActuation> actuations;  // scaled by the load factor and their profile, as loads are
 
   double characteristic_length = 1.0;  // [m], scales moments and rotations in convergence norms
   std::string title;

@@ -146,7 +146,7 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
 
   const Eigen::VectorXd* lam_now = &lam;  // multipliers used by evaluate()
   auto evaluate = [&](const std::vector<SE3>& Xs, double lambda, bool tangent) {
-    compute_internal_forces(m, Xs, tangent, ws);
+    compute_internal_forces(m, Xs, tangent, ws, {NAN, lambda});
     compute_constraints(m, Xs, *lam_now, tangent, ws, {NAN, lambda});
     compute_joint_springs(m, Xs, nullptr, tangent, 0.0, ws, {NAN, lambda});
     compute_external_forces(m, Xs, lambda, tangent, ws);

@@ -572,6 +572,30 @@ struct Compiler {
             add_load(m.body_node[b], m.body_X_NB[b], m.body_mass[b] * l.value, Vec3::Zero(), false);
           break;
         }
+        case LoadSpec::Kind::ActiveStress: {
+          auto it = beam_id.find(l.beam);
+          if (it == beam_id.end()) {
+            std::string msg = who + ": unknown beam '" + l.beam + "'";
+            const std::string s = closest_match(l.beam, m.beam_name);
+            if (!s.empty()) msg += " (did you mean '" + s + "'?)";
+            sink.error(l.target_src, msg);
+            break;
+          }
+          const int adr = m.beam_elem_adr[it->second], num = m.beam_elem_num[it->second];
+          const int last = l.last_station < 0 ? num : l.last_station;
+          if (last > num) {
+            sink.error(l.stations_src, who + ": stations: beam '" + l.beam + "' has stations 0 to " + std::to_string(num));
+            break;
+          }
+          solver::BeamActuation act;
+          act.profile = current_profile;
+          for (int e = adr + l.first_station; e < adr + last; ++e) {
+            act.elements.push_back(e);
+            act.rest_strain_shift.push_back(m.elem_stiffness[e].ldlt().solve(l.stress));
+          }
+          m.actuations.push_back(std::move(act));
+          break;
+        }
         case LoadSpec::Kind::DistributedForce:
         case LoadSpec::Kind::DistributedMoment: {
           auto it = beam_id.find(l.beam);

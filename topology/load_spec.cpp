@@ -4,6 +4,7 @@
 // DiagnosticSink with file:line:col, the item's path and name, and a suggestion for a misspelt key.
 // Nothing is resolved here: cross-references between items are compile_model's job.
 #include "topology/spec.hpp"
+#include "topology/load_spec_yaml.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -1145,7 +1146,8 @@ std::optional<solver::TimeProfile> read_time_profile(Reader& r, const YAML::Node
 LoadSpec read_load(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx) {
   LoadSpec load;
   load.src = at;
-  MapReader m(r, n, at, ctx, std::vector<std::string>{"type", "point", "beam", "value", "follower", "profile"});
+  MapReader m(r, n, at, ctx,
+              std::vector<std::string>{"type", "point", "beam", "value", "follower", "profile", "stress", "stations"});
   if (!m.valid()) return load;
   if (m.has("profile")) {
     load.profile_src = m.value_loc("profile");
@@ -1156,7 +1158,8 @@ LoadSpec read_load(Reader& r, const YAML::Node& n, const SourceLoc& at, const st
       {"moment", LoadSpec::Kind::PointMoment},
       {"gravity", LoadSpec::Kind::Gravity},
       {"distributed_force", LoadSpec::Kind::DistributedForce},
-      {"distributed_moment", LoadSpec::Kind::DistributedMoment}};
+      {"distributed_moment", LoadSpec::Kind::DistributedMoment},
+      {"active_stress", LoadSpec::Kind::ActiveStress}};
   std::vector<std::string> names;
   for (const auto& k : kKinds) names.push_back(k.first);
   const auto type = m.choice("type", names, true);
@@ -1190,6 +1193,27 @@ LoadSpec read_load(Reader& r, const YAML::Node& n, const SourceLoc& at, const st
     m.ref("point", kPointName);
     m.ref("beam", "a beam name");
   }
+  if (type && load.kind == LoadSpec::Kind::ActiveStress) {
+    // An internal stress of the section: no value, no follower flag (it lives in the section frame).
+    for (const char* key : {"value", "follower"})
+      if (m.has(key)) m.not_allowed(key, "for an active_stress load (give 'stress': [N, V2, V3, T, M2, M3])");
+    if (m.require("stress"))
+      if (const auto s = read_numbers(r, m.value("stress"), m.value_loc("stress"), m.label("stress"), 6))
+        load.stress = *s;
+    if (m.has("stations")) {
+      load.stations_src = m.value_loc("stations");
+      if (const auto k = read_numbers(r, m.value("stations"), load.stations_src, m.label("stations"), 2)) {
+        if ((*k)[0] != std::floor((*k)[0]) || (*k)[1] != std::floor((*k)[1]) || (*k)[0] < 0 || (*k)[1] <= (*k)[0])
+          r.error(load.stations_src, m.label("stations") + ": expected [first, last], whole station indices with "
+                                                           "first < last");
+        else
+          load.first_station = static_cast<int>((*k)[0]), load.last_station = static_cast<int>((*k)[1]);
+      }
+    }
+    return load;
+  }
+  if (m.has("stress")) m.not_allowed("stress", "here (it is for an active_stress load)");
+  if (m.has("stations")) m.not_allowed("stations", "here (it is for an active_stress load)");
   if (const auto v = m.vec3("value", true)) load.value = *v;
   if (!(type && load.kind == LoadSpec::Kind::Gravity))
     if (const auto f = m.boolean("follower")) load.follower = *f;
@@ -1378,10 +1402,11 @@ struct DocumentProbe : YAML::EventHandler {
 
 }  // namespace
 
-Spec load_spec_from_string(const std::string& yaml, const std::string& name, DiagnosticSink& sink) {
-  Spec spec;
-  spec.file = name;
+std::optional<YAML::Node> parse_yaml_document(const std::string& yaml, const std::string& name, DiagnosticSink& sink,
+                                              const std::string& what) {
   Reader r{name, sink};
+  const std::string empty = "the " + what + " is empty; expected a map of sections (title, materials, beams, "
+                            "rigid_bodies, supports, loads, analysis, outputs)";
   YAML::Node root;
   try {
     // Syntax first, over every document, without building nodes (see DocumentProbe for why).
@@ -1395,36 +1420,51 @@ Spec load_spec_from_string(const std::string& yaml, const std::string& name, Dia
         const std::string token = at.pos >= 0 && static_cast<size_t>(at.pos) < yaml.size()
                                       ? std::string(1, yaml[static_cast<size_t>(at.pos)]) : std::string();
         r.error(r.loc(at), "YAML syntax error: unexpected '" + token + "'");
-        return spec;
+        return std::nullopt;
       }
     }
     if (probe.starts.empty()) {
-      r.error(SourceLoc{name}, "the model file is empty; expected a map of sections (title, materials, beams, "
-                               "rigid_bodies, supports, loads, analysis, outputs)");
-      return spec;
+      r.error(SourceLoc{name}, empty);
+      return std::nullopt;
     }
     if (probe.starts.size() > 1)
       r.error(r.loc(probe.starts[1]), "the file holds " + std::to_string(probe.starts.size()) +
-                                          " YAML documents; a model file holds exactly one");
+                                          " YAML documents; a " + what + " holds exactly one");
     root = YAML::Load(yaml);  // the first document only
   } catch (const YAML::Exception& e) {  // ParserException and its kin carry the place of the problem
     r.error(r.loc(e.mark), "YAML syntax error: " + e.msg);
-    return spec;
+    return std::nullopt;
   } catch (const std::exception& e) {
     r.error(SourceLoc{name}, std::string("cannot parse the file: ") + e.what());
-    return spec;
+    return std::nullopt;
   }
   if (root.IsNull()) {
-    r.error(SourceLoc{name, 1, 1}, "the model file is empty; expected a map of sections (title, materials, beams, "
-                                   "rigid_bodies, supports, loads, analysis, outputs)");
-    return spec;
+    r.error(SourceLoc{name, 1, 1}, empty);
+    return std::nullopt;
   }
+  return root;
+}
+
+Spec load_spec_from_node(const YAML::Node& root, const std::string& name, DiagnosticSink& sink) {
+  Spec spec;
+  spec.file = name;
+  Reader r{name, sink};
   try {
     read_model(r, root, spec);
   } catch (const std::exception& e) {  // a yaml-cpp surprise must not escape as a crash
     r.error(SourceLoc{name}, std::string("internal error while reading the model: ") + e.what());
   }
   return spec;
+}
+
+Spec load_spec_from_string(const std::string& yaml, const std::string& name, DiagnosticSink& sink) {
+  const std::optional<YAML::Node> root = parse_yaml_document(yaml, name, sink, "model file");
+  if (!root) {
+    Spec spec;
+    spec.file = name;
+    return spec;
+  }
+  return load_spec_from_node(*root, name, sink);
 }
 
 Spec load_spec(const std::string& path, DiagnosticSink& sink) {

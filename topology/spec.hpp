@@ -137,7 +137,7 @@ struct SupportSpec {
 
 struct LoadSpec {
   SourceLoc src;
-  enum class Kind { PointForce, PointMoment, Gravity, DistributedForce, DistributedMoment } kind = Kind::PointForce;
+  enum class Kind { PointForce, PointMoment, Gravity, DistributedForce, DistributedMoment, ActiveStress } kind = Kind::PointForce;
   std::string point;                 // PointForce / PointMoment
   std::string beam;                  // Distributed*: the beam's name
   SourceLoc target_src;
@@ -145,6 +145,11 @@ struct LoadSpec {
   bool follower = false;             // true: components in the point's (section's) frame, turning with it
   solver::TimeProfile profile;       // time history in dynamics (`profile:`); constant by default
   SourceLoc profile_src;
+  // ActiveStress: `stress:` [N, V2, V3, T, M2, M3] in the section frame, carried by the elements between
+  // `stations: [first, last]` of `beam` (default the whole beam).
+  Vec6 stress = Vec6::Zero();
+  int first_station = 0, last_station = -1;
+  SourceLoc stations_src;
 };
 
 struct StaticAnalysisSpec {

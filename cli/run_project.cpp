@@ -1,0 +1,123 @@
+// cli/run_project.cpp — orchestration of the project commands: tagging::resolve_project, then the files of
+// `build`, then `solve` on what was built.
+#include "cli/run_project.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli/run_build.hpp"
+#include "cli/run_solve.hpp"
+#include "exporter/atomic_file.hpp"
+#include "tagging/resolve_project.hpp"
+#include "topology/compile_model.hpp"
+
+namespace rf::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool parse_overrides(const std::vector<std::string>& set, std::map<std::string, double>& out) {
+  for (const auto& s : set) {
+    const auto eq = s.find('=');
+    double v = 0.0;
+    size_t used = 0;
+    bool ok = eq != std::string::npos && eq > 0;
+    if (ok) {
+      try {
+        v = std::stod(s.substr(eq + 1), &used);
+        ok = used == s.size() - eq - 1 && std::isfinite(v);
+      } catch (...) {
+        ok = false;
+      }
+    }
+    if (!ok) {
+      std::cerr << "rodforge: --set '" << s << "': expected NAME=NUMBER\n";
+      return false;
+    }
+    out[s.substr(0, eq)] = v;
+  }
+  return true;
+}
+
+// Resolves and compiles the project (so that every error shows before anything is written).
+bool resolve(const ProjectOptions& o, tagging::ResolvedProject& project) {
+  tagging::ResolveOptions ro;
+  if (!parse_overrides(o.set, ro.parameter_overrides)) return false;
+  DiagnosticSink sink;
+  project = tagging::resolve_project(o.project_path, ro, sink);
+  if (!sink.has_errors()) topology::compile_model(project.spec, sink);
+  for (const auto& d : sink.diagnostics()) std::cerr << d.format() << "\n";
+  if (sink.has_errors()) {
+    std::cerr << "rodforge: " << sink.error_count() << (sink.error_count() == 1 ? " error" : " errors") << " in '"
+              << o.project_path << "'; nothing written\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool is_project_file(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && (root["parameters"] || root["geometry"] || root["parts"]);
+  } catch (...) {
+    return false;  // the model reader reports what is wrong with it
+  }
+}
+
+int run_validate_project(const std::string& path) {
+  ProjectOptions o;
+  o.project_path = path;
+  tagging::ResolvedProject project;
+  if (!resolve(o, project)) return kInputError;
+  std::cout << path << ": valid project (" << project.spec.beams.size() << " beams, " << project.spec.bodies.size()
+            << " rigid bodies, " << project.spec.joints.size() << " joints, " << project.spec.supports.size()
+            << " supports, " << project.spec.loads.size() << " loads)\n";
+  return kOk;
+}
+
+int run_build_project(const ProjectOptions& o) {
+  tagging::ResolvedProject project;
+  if (!resolve(o, project)) return kInputError;
+  try {
+    const fs::path out(o.out_dir);
+    exporter::ensure_directory(out);
+    for (const auto& [name, b] : project.beams) {
+      const fs::path dir = out / "parts" / name;
+      exporter::ensure_directory(dir);
+      exporter::write_file_atomically(dir / "stations.csv", stations_csv(b));
+      exporter::write_file_atomically(dir / "outline.svg", outline_svg(b));
+    }
+    std::ostringstream choices;
+    for (const auto& c : project.choices) choices << c << "\n";
+    exporter::write_file_atomically(out / "choices.txt", choices.str());
+    exporter::write_file_atomically(out / "model.yaml", tagging::emit_model(project, out.string()));
+  } catch (const exporter::OutputError& e) {
+    std::cerr << "rodforge build: " << e.what() << "\n";
+    return kOutputError;
+  }
+  if (!o.quiet) {
+    for (const auto& c : project.choices) std::cerr << "  " << c << "\n";
+    std::cerr << "wrote " << (fs::path(o.out_dir) / "model.yaml").string() << "\n";
+  }
+  return kOk;
+}
+
+int run_project(const ProjectOptions& o) {
+  ProjectOptions build = o;
+  build.out_dir = (fs::path(o.out_dir) / "model").string();
+  if (const int rc = run_build_project(build); rc != kOk) return rc;
+  SolveOptions solve;
+  solve.model_path = (fs::path(build.out_dir) / "model.yaml").string();
+  solve.out_dir = o.out_dir;
+  solve.quiet = o.quiet;
+  return run_solve(solve);
+}
+
+}  // namespace rf::cli

@@ -1,0 +1,30 @@
+// cli/run_project.hpp — project files: `rodforge build project.yaml` (resolve into an explicit model file and
+// per-part reports) and `rodforge run project.yaml` (build, solve and export in one go).
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rf::cli {
+
+struct ProjectOptions {
+  std::string project_path;
+  std::string out_dir;
+  std::vector<std::string> set;   // NAME=VALUE parameter overrides
+  bool quiet = false;
+};
+
+/// Writes OUT/model.yaml, OUT/choices.txt (what was decided) and OUT/parts/<beam>/{stations.csv,outline.svg}.
+/// Nothing is written when the project has errors. Exit codes as for solve.
+int run_build_project(const ProjectOptions& options);
+
+/// Builds into OUT/model/, then solves OUT/model/model.yaml into OUT (tables, VTK, GLB, plots, report).
+int run_project(const ProjectOptions& options);
+
+/// `validate` of a project file: resolves and compiles it, prints every problem; writes nothing.
+int run_validate_project(const std::string& path);
+
+/// Whether a YAML file is a project file (has a parameters, geometry or parts section) rather than a model.
+bool is_project_file(const std::string& path);
+
+}  // namespace rf::cli
