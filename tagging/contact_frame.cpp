@@ -58,19 +58,8 @@ double diagonal(const std::vector<Vec3>& V) {
 
 }  // namespace
 
-std::vector<Vec3> vertex_normals(const std::vector<Vec3>& V, const std::vector<std::array<int, 3>>& F) {
-  std::vector<Vec3> N(V.size(), Vec3::Zero());
-  for (const auto& f : F) {
-    const Vec3 n = (V[f[1]] - V[f[0]]).cross(V[f[2]] - V[f[0]]);  // length: twice the area
-    for (int k : f) N[k] += n;
-  }
-  for (auto& n : N)
-    if (n.norm() > 0) n.normalize();
-  return N;
-}
-
-ContactFrame find_contact_frame(const std::vector<Vec3>& V_a, const std::vector<Vec3>& N_a, const std::vector<Vec3>& V_b,
-                                const std::vector<Vec3>& N_b, double band_fraction) {
+ContactFrame find_contact_frame(const std::vector<Vec3>& V_a, const Triangles& F_a, const std::vector<Vec3>& V_b,
+                                const Triangles& F_b, double band_fraction) {
   ContactFrame out;
   if (V_a.empty() || V_b.empty()) return out;
   const double size = std::min(diagonal(V_a), diagonal(V_b));
@@ -94,16 +83,21 @@ ContactFrame find_contact_frame(const std::vector<Vec3>& V_a, const std::vector<
   const double limit = gap + band;
   Vec3 sum = Vec3::Zero();
   Mat3 scatter = Mat3::Zero();
-  auto take = [&](const std::vector<Vec3>& V, const std::vector<Vec3>& N, const std::vector<double>& d) {
+  auto take = [&](const std::vector<Vec3>& V, const Triangles& F, const std::vector<double>& d) {
     for (size_t i = 0; i < V.size(); ++i)
       if (d[i] <= limit) {
         sum += V[i];
-        scatter += N[i] * N[i].transpose();
         ++out.n_region_vertices;
       }
+    for (const auto& f : F) {
+      if (d[f[0]] > limit || d[f[1]] > limit || d[f[2]] > limit) continue;
+      const Vec3 n2 = (V[f[1]] - V[f[0]]).cross(V[f[2]] - V[f[0]]);  // twice the area times the normal
+      const double a2 = n2.norm();
+      if (a2 > 0) scatter += n2 * n2.transpose() / a2;                // area-weighted n n^T (times 2)
+    }
   };
-  take(V_a, N_a, d_a);
-  take(V_b, N_b, d_b);
+  take(V_a, F_a, d_a);
+  take(V_b, F_b, d_b);
   out.position = sum / out.n_region_vertices;
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(scatter);
   const Vec3 lambda = eig.eigenvalues();  // ascending

@@ -18,15 +18,16 @@ struct ContactFrame {
   double axis_quality = 0.0;     // 1 - lambda_min / lambda_mid of the normals' scatter: near 1 for a cylinder
 };
 
-/// The closest region between two surfaces (world vertices and per-vertex unit normals): every vertex of either
-/// part within `gap + band` of the other part, with `band` = `band_fraction` of the smaller part's bounding-box
-/// diagonal. The axis is the direction most nearly perpendicular to the region's normals (the smallest
-/// eigenvector of sum n n^T), given when that eigenvalue is below 10 % of the middle one. Nearest vertices are
-/// found through a uniform hash grid, so the cost is linear in the vertex counts.
-ContactFrame find_contact_frame(const std::vector<Vec3>& V_a, const std::vector<Vec3>& N_a, const std::vector<Vec3>& V_b,
-                                const std::vector<Vec3>& N_b, double band_fraction = 0.02);
+using Triangles = std::vector<std::array<int, 3>>;
 
-/// Area-weighted vertex normals of a triangle mesh (zero for unused vertices).
-std::vector<Vec3> vertex_normals(const std::vector<Vec3>& V, const std::vector<std::array<int, 3>>& F);
+/// The closest region between two triangle surfaces (world vertices): every vertex of either part within
+/// `gap + band` of the other part, with `band` = `band_fraction` of the smaller part's bounding-box diagonal.
+/// The axis is the direction most nearly perpendicular to the normals of the region's faces (those with all
+/// three vertices in it), area-weighted: the smallest eigenvector of sum a n n^T, given when that eigenvalue is
+/// below 10 % of the middle one. Face normals rather than vertex normals, so that the rim of a bore (vertices
+/// shared with the end faces) does not tilt the estimate. Nearest vertices are found through a uniform hash
+/// grid, so the cost is linear in the vertex counts.
+ContactFrame find_contact_frame(const std::vector<Vec3>& V_a, const Triangles& F_a, const std::vector<Vec3>& V_b,
+                                const Triangles& F_b, double band_fraction = 0.02);
 
 }  // namespace rf::tagging

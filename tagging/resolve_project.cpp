@@ -424,7 +424,10 @@ class Resolver {
         reverse_beam(*beam);
       Item it;
       it.kind = Item::Kind::Beam;
-      it.name = given_name.empty() ? item_name(p->name, used_) : claim(given_name, sel["name"]);
+      // Named as the user says, else after its URDF link, else after the part.
+      it.name = !given_name.empty()      ? claim(given_name, sel["name"])
+                : !p->urdf_link.empty() ? item_name(p->urdf_link, used_)
+                                        : item_name(p->name, used_);
       it.parts = {p};
       it.beam = static_cast<int>(out_.beams.size());
       it.selected_at = loc(sel);
@@ -651,15 +654,16 @@ class Resolver {
     return nearest_end(it, *x);
   }
 
-  std::pair<std::vector<Vec3>, std::vector<Vec3>> surface_of(const Item& it) const {
-    std::vector<Vec3> V, N;
+  std::pair<std::vector<Vec3>, Triangles> surface_of(const Item& it) const {
+    std::vector<Vec3> V;
+    Triangles F;
     for (const importer::Part* p : it.parts) {
+      const int base = static_cast<int>(V.size());
       const auto Vp = world_vertices(*p);
-      const auto Np = vertex_normals(Vp, faces(*p));
       V.insert(V.end(), Vp.begin(), Vp.end());
-      N.insert(N.end(), Np.begin(), Np.end());
+      for (const auto& f : faces(*p)) F.push_back({f[0] + base, f[1] + base, f[2] + base});
     }
-    return {V, N};
+    return {V, F};
   }
 
   // --- joints -------------------------------------------------------------------------------------------
@@ -722,9 +726,9 @@ class Resolver {
           error(c, ctx + ": contact needs parts as a and b (the joint is placed where their surfaces meet)");
           continue;
         }
-        const auto [Va, Na] = surface_of(*a);
-        const auto [Vb, Nb] = surface_of(*b);
-        const ContactFrame cf = find_contact_frame(Va, Na, Vb, Nb);
+        const auto [Va, Fa] = surface_of(*a);
+        const auto [Vb, Fb] = surface_of(*b);
+        const ContactFrame cf = find_contact_frame(Va, Fa, Vb, Fb);
         if (cf.n_region_vertices == 0) {
           error(c, ctx + ": parts '" + j["a"].Scalar() + "' and '" + j["b"].Scalar() + "' have no closest region");
           continue;

@@ -58,3 +58,7 @@ target_compile_definitions(build_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:ro
 # topology: skeleton centerlines (issue 5); the real parts come from ../shared/data/real
 rodforge_test(skeleton_centerline_test topology/skeleton_centerline_test.cpp rf_skeleton rf_importer)
 target_compile_definitions(skeleton_centerline_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# tagging (issue 7): project files, and the active stress that pneumatic actuation resolves into
+rodforge_test(actuation_validation_test validation/actuation_validation_test.cpp rf_topology rf_solver)
+rodforge_test(project_test tagging/project_test.cpp rf_tagging rf_topology rf_solver)
+target_compile_definitions(project_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -496,6 +496,34 @@ struct Compiler {
     }
     // Greedy in the given order: keep a row when it adds rank to the rows kept before it.
     std::vector<int> keep;
+    std::set<int> reported_joint;
+    // Whether row r (being dropped) and every other row of its joint add nothing: none of the joint's rows
+    // before r was kept, and none after r would be (tested against the rows kept so far plus the other joints').
+    auto whole_joint_redundant = [&](int r, const std::vector<int>& kept) {
+      const int joint = m.constraints[r].joint;
+      for (int k : kept)
+        if (m.constraints[k].joint == joint) return false;
+      Eigen::MatrixXd others(n_free, 0);
+      for (int q = 0; q < nc; ++q)
+        if (m.constraints[q].joint != joint) {
+          others.conservativeResize(Eigen::NoChange, others.cols() + 1);
+          others.col(others.cols() - 1) = Bt.col(q);
+        }
+      Eigen::MatrixXd rows(n_free, 0);
+      for (int q = 0; q < nc; ++q)
+        if (m.constraints[q].joint == joint) {
+          rows.conservativeResize(Eigen::NoChange, rows.cols() + 1);
+          rows.col(rows.cols() - 1) = Bt.col(q);
+        }
+      if (others.cols() == 0) return rows.norm() == 0.0;
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_o(others);
+      Eigen::MatrixXd both(n_free, others.cols() + rows.cols());
+      both << others, rows;
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_b(both);
+      qr_o.setThreshold(1e-8);  // the relative tolerance of the row-by-row test above
+      qr_b.setThreshold(1e-8);
+      return qr_b.rank() == qr_o.rank();
+    };
     Eigen::MatrixXd basis(n_free, 0);
     for (int r = 0; r < nc; ++r) {
       Eigen::VectorXd col = Bt.col(r);
@@ -513,6 +541,14 @@ struct Compiler {
                                                " is already fixed by the other joints, supports and drives: the "
                                                "model is over-constrained (remove a drive or a joint, or make one "
                                                "flexible)");
+      } else if (whole_joint_redundant(r, keep)) {
+        // Every row of this joint repeats others: the joint is a duplicate (two joints on the same pair, a
+        // joint to ground on a clamped part), which says the model is not what its author meant.
+        const solver::ConstraintRow& row = m.constraints[r];
+        if (reported_joint.insert(row.joint).second)
+          sink.error(m.joint_src[row.joint], "joint '" + m.joints[row.joint].name + "' adds no constraint: every "
+                                                 "direction it holds is already held by the other joints and supports "
+                                                 "(it over-constrains its parts; remove it or make it flexible)");
       } else {
         const solver::ConstraintRow& row = m.constraints[r];
         const std::string& jn = m.joints[row.joint].name;

@@ -31,23 +31,33 @@ bool have_ajv() { return fs::exists(kNode) && fs::exists(kSource / "tools/node_m
     }                                                                                        \
   } while (0)
 
-rf::test::ProcessResult ajv(const std::string& files) {
+rf::test::ProcessResult ajv(const std::string& files, const std::string& schema = "model") {
   return rf::test::run_command(kNode + " " + (kSource / "tools/validate_model_schema.js").string() + " " +
-                               (kSource / "schemas/model.schema.json").string() + " " + files);
+                               (kSource / "schemas" / (schema + ".schema.json")).string() + " " + files);
 }
 
 }  // namespace
 
 TEST(Schema, EverySampleIsValidForTheIndependentValidator) {
   REQUIRE_AJV();
-  std::string files;
-  int n = 0;
+  // Project files (samples/*/project.yaml) against the project schema, every other sample against the model's.
+  std::string models, projects;
+  int n_models = 0, n_projects = 0;
   for (const auto& e : fs::recursive_directory_iterator(kSource / "samples"))
-    if (e.path().extension() == ".yaml") files += " " + e.path().string(), ++n;
-  ASSERT_GT(n, 10);
-  const auto r = ajv(files);
+    if (e.path().extension() == ".yaml") {
+      if (e.path().filename() == "project.yaml")
+        projects += " " + e.path().string(), ++n_projects;
+      else
+        models += " " + e.path().string(), ++n_models;
+    }
+  ASSERT_GT(n_models, 10);
+  ASSERT_GE(n_projects, 1);
+  const auto r = ajv(models);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), n) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), n_models) << r.output;
+  const auto p = ajv(projects, "project");
+  EXPECT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_EQ(std::count(p.output.begin(), p.output.end(), '\n'), n_projects) << p.output;
 }
 
 TEST(Schema, SchemaAndReaderAgreeOnValidAndInvalidFiles) {

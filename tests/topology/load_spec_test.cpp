@@ -971,7 +971,7 @@ loads:
                           "inline.yaml:6:5: error: loads[1]: missing required key 'beam'",
                           "inline.yaml:11:5: error: loads[2]: 'follower' is not allowed for gravity",
                           "inline.yaml:12:11: error: loads[3]: unknown type 'torque'; valid: force, moment, gravity, "
-                          "distributed_force, distributed_moment",
+                          "distributed_force, distributed_moment, active_stress",
                           "inline.yaml:15:5: error: loads[4]: missing required key 'type'",
                           "inline.yaml:15:5: error: loads[4]: missing required key 'value'"));
 }

@@ -1,0 +1,297 @@
+// tests/tagging/project_test.cpp — project files resolved into explicit models: parameters, part selection and
+// roles, joints placed from points, markers, URDF joints and contact, supports in regions, bending actuation,
+// and the messages of bad projects.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "importer/primitive_meshes.hpp"
+#include "solver/static_solver.hpp"
+#include "tagging/contact_frame.hpp"
+#include "tagging/parameters.hpp"
+#include "tagging/resolve_project.hpp"
+#include "topology/compile_model.hpp"
+#include "topology/swept_mesh.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rf::DiagnosticSink;
+using rf::Vec3;
+using ::testing::HasSubstr;
+
+// A fresh folder per test.
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("rodforge_project_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+rf::importer::TriMesh moved(rf::importer::TriMesh m, const Vec3& offset) {
+  for (int i = 0; i < m.n_vertices(); ++i) m.V.row(i) += offset.transpose();
+  return m;
+}
+
+// OBJ with one named object per mesh (each becomes a part).
+void write_obj(const fs::path& path, const std::vector<std::pair<std::string, rf::importer::TriMesh>>& meshes) {
+  std::ofstream s(path);
+  s.precision(17);
+  int base = 1;
+  for (const auto& [name, m] : meshes) {
+    s << "o " << name << "\n";
+    for (int i = 0; i < m.n_vertices(); ++i) s << "v " << m.V(i, 0) << " " << m.V(i, 1) << " " << m.V(i, 2) << "\n";
+    for (int f = 0; f < m.n_faces(); ++f)
+      s << "f " << m.F(f, 0) + base << " " << m.F(f, 1) + base << " " << m.F(f, 2) + base << "\n";
+    base += m.n_vertices();
+  }
+}
+
+rf::tagging::ResolvedProject resolve(const fs::path& dir, const std::string& yaml, DiagnosticSink& sink,
+                                     const std::map<std::string, double>& overrides = {}) {
+  const fs::path file = dir / "project.yaml";
+  std::ofstream(file) << yaml;
+  rf::tagging::ResolveOptions o;
+  o.parameter_overrides = overrides;
+  return rf::tagging::resolve_project(file.string(), o, sink);
+}
+
+// ---- parameters ---------------------------------------------------------------------------------------------
+
+TEST(Parameters, ExpressionsOfEarlierParametersAreSubstitutedEverywhere) {
+  YAML::Node root = YAML::Load(
+      "parameters:\n  L: 0.2\n  n: 4\n  half: \"${L / 2}\"\n"
+      "beams:\n  - name: arm_${n}\n    end: [\"${2 * half}\", 0, \"${sin(_pi / 2)}\"]\n    elements: ${n}\n");
+  DiagnosticSink sink;
+  const auto values = rf::tagging::substitute_parameters(root, "p.yaml", {{"n", 6}}, sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  EXPECT_DOUBLE_EQ(values.at("half"), 0.1);
+  EXPECT_FALSE(root["parameters"]);
+  EXPECT_EQ(root["beams"][0]["name"].Scalar(), "arm_6");  // the override wins
+  EXPECT_DOUBLE_EQ(root["beams"][0]["end"][0].as<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(root["beams"][0]["end"][2].as<double>(), 1.0);
+  EXPECT_EQ(root["beams"][0]["end"][2].Tag(), "?");  // a number now, although it was quoted
+  EXPECT_EQ(root["beams"][0]["elements"].Scalar(), "6");
+}
+
+TEST(Parameters, UnknownNamesAndBadExpressionsAreReportedAtTheirPlace) {
+  YAML::Node root = YAML::Load("parameters:\n  length: 1\nbeams:\n  - end: [\"${lenght}\", 0, 0]\n    elements: ${2 *}\n");
+  DiagnosticSink sink;
+  rf::tagging::substitute_parameters(root, "p.yaml", {{"widht", 2}}, sink);
+  const std::string all = sink.format_all();
+  EXPECT_THAT(all, HasSubstr("p.yaml:4:11: error: unknown parameter 'lenght' (did you mean 'length'?)"));
+  EXPECT_THAT(all, HasSubstr("p.yaml:5:15: error: bad expression '2 *'"));
+  EXPECT_THAT(all, HasSubstr("--set widht: the file has no parameter 'widht'"));
+}
+
+// ---- contact frames -----------------------------------------------------------------------------------------
+
+// A shaft in a bushing: the region where they come closest is the bore, and its normals are radial, so the
+// axis is the shaft's.
+TEST(ContactFrame, ShaftInABushingGivesTheBoreCentreAndItsAxis) {
+  const auto shaft = rf::topology::make_swept_tube(
+      rf::topology::straight_path(Vec3(0, 0, -0.02), Vec3(0, 0, 0.02)), [](double) { return 0.004; },
+      [](double) { return 0.0; }, 48, 16);
+  const auto bushing = rf::topology::make_swept_tube(
+      rf::topology::straight_path(Vec3(0, 0, -0.005), Vec3(0, 0, 0.005)), [](double) { return 0.012; },
+      [](double) { return 0.0041; }, 48, 8);
+  auto to_vectors = [](const rf::importer::TriMesh& m) {
+    std::vector<Vec3> V(m.n_vertices());
+    std::vector<std::array<int, 3>> F(m.n_faces());
+    for (int i = 0; i < m.n_vertices(); ++i) V[i] = m.V.row(i).transpose();
+    for (int f = 0; f < m.n_faces(); ++f) F[f] = {m.F(f, 0), m.F(f, 1), m.F(f, 2)};
+    return std::make_pair(V, F);
+  };
+  const auto [Va, Fa] = to_vectors(shaft);
+  const auto [Vb, Fb] = to_vectors(bushing);
+  const rf::tagging::ContactFrame c = rf::tagging::find_contact_frame(Va, Fa, Vb, Fb);
+  EXPECT_NEAR(c.gap, 0.0001, 2e-6);  // radial clearance 0.1 mm (vertices of both 48-gons line up)
+  EXPECT_LT(c.position.norm(), 1e-4);
+  ASSERT_TRUE(c.axis.has_value());
+  EXPECT_GT(std::abs(c.axis->z()), 0.999);
+}
+
+// ---- projects -----------------------------------------------------------------------------------------------
+
+const char* const kMaterials = "materials:\n  rubber: {E: 2.0e6, nu: 0.45, density: 1100}\n  alu: {E: 70e9, nu: 0.33, density: 2700}\n";
+
+// A rigid block with a soft rod sticking out of it along x, touching at x = 0.
+void write_block_and_rod(const fs::path& dir) {
+  write_obj(dir / "arm.obj", {{"block", moved(rf::importer::make_box(Vec3(0.04, 0.04, 0.04)), Vec3(-0.02, 0, 0))},
+                              {"rod", rf::topology::make_swept_tube(
+                                          rf::topology::straight_path(Vec3(0, 0, 0), Vec3(0.2, 0, 0)),
+                                          [](double) { return 0.005; }, [](double) { return 0.0; }, 48, 20)}});
+}
+
+TEST(Project, PartsBecomeBodiesAndBeamsJoinedWhereTheyTouch) {
+  const fs::path dir = temp_dir("block_rod");
+  write_block_and_rod(dir);
+  DiagnosticSink sink;
+  const auto p = resolve(dir, std::string("geometry: [{file: arm.obj}]\n") + kMaterials +
+                                  "parts:\n  - {select: block, role: rigid, material: alu}\n"
+                                  "  - {select: rod, role: soft, material: rubber, stations: 11}\n"
+                                  "joints:\n  - {name: weld, type: fixed, a: block, b: rod, contact: true}\n"
+                                  "supports:\n  - {part: block, type: clamp}\n"
+                                  "loads:\n  - {type: force, part: rod, end: end, value: [0, 0, -0.01]}\n",
+                         sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(p.spec.bodies.size(), 1u);
+  ASSERT_EQ(p.spec.beams.size(), 1u);
+  // The block: 2700 kg/m^3 x (4 cm)^3 at its centre, principal moments m a^2 / 6.
+  const auto& body = p.spec.bodies[0];
+  // (assimp keeps vertices in single precision: relative 1e-7)
+  EXPECT_NEAR(body.mass, 2700 * 6.4e-5, 1e-6 * body.mass);
+  EXPECT_NEAR((body.position - Vec3(-0.02, 0, 0)).norm(), 0.0, 1e-7 * 0.04);
+  EXPECT_NEAR(body.inertia(0, 0), body.mass * 0.04 * 0.04 / 6, 1e-6 * body.inertia(0, 0));
+  // The joint sits on the contact face (x = 0) and attaches to the rod's end there.
+  ASSERT_EQ(p.spec.joints.size(), 1u);
+  const auto& j = p.spec.joints[0];
+  ASSERT_TRUE(j.position.has_value());
+  EXPECT_NEAR(j.position->x(), 0.0, 1e-3);
+  EXPECT_EQ(j.a, "block");
+  EXPECT_THAT(j.b, ::testing::AnyOf("rod.start", "rod.end"));
+  const std::string far_end = j.b == "rod.start" ? "rod.end" : "rod.start";
+  ASSERT_EQ(p.spec.loads.size(), 1u);
+  EXPECT_EQ(p.spec.supports[0].point, "block");
+  // The model compiles and solves: the rod bends as a cantilever from the block (no drift of the block).
+  rf::solver::Model m = rf::topology::compile_model(p.spec, sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  const auto r = rf::solver::solve_static(m, {});
+  ASSERT_TRUE(r.converged) << r.message;
+  // The written model reads back into the same spec.
+  const std::string text = rf::tagging::emit_model(p, (dir / "out").string());
+  DiagnosticSink again;
+  const auto spec2 = rf::topology::load_spec_from_string(text, (dir / "out" / "model.yaml").string(), again);
+  ASSERT_FALSE(again.has_errors()) << again.format_all() << text;
+  ASSERT_EQ(spec2.beams.size(), 1u);
+  EXPECT_EQ(spec2.beams[0].stations.size(), 11u);
+  EXPECT_EQ(spec2.joints[0].b, j.b);
+  EXPECT_EQ(*spec2.joints[0].position, *j.position);  // numbers written to round trip exactly
+}
+
+TEST(Project, SupportsInABoxOrNearAPlaneHoldTheStationsThere) {
+  const fs::path dir = temp_dir("regions");
+  write_block_and_rod(dir);
+  DiagnosticSink sink;
+  const auto p = resolve(dir, std::string("geometry: arm.obj\n") + kMaterials +
+                                  "parts:\n  - {select: rod, role: soft, material: rubber, stations: 21, start_near: [0, 0, 0]}\n"
+                                  "  - {select: block, role: rigid, material: alu}\n"
+                                  "supports:\n  - {part: rod, inside_box: {min: [-1, -1, -1], max: [0.025, 1, 1]}, type: clamp}\n"
+                                  "  - {part: rod, near_plane: {point: [0.2, 0, 0], normal: [1, 0, 0], distance: 0.001}, type: pin}\n",
+                         sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  // Stations every 10 mm from x = 0 (start_near puts station 0 there): 0, 10 and 20 mm lie in the box.
+  std::vector<std::string> points;
+  for (const auto& s : p.spec.supports) points.push_back(s.point);
+  EXPECT_THAT(points, ::testing::ElementsAre("rod.0", "rod.1", "rod.2", "rod.20"));
+  EXPECT_EQ(p.spec.supports.back().kind, rf::topology::SupportSpec::Kind::Pin);
+}
+
+TEST(Project, MarkersAndUrdfJointsPlaceJoints) {
+  const fs::path dir = temp_dir("urdf");
+  write_obj(dir / "link.obj", {{"body", rf::importer::make_box(Vec3(0.1, 0.02, 0.02))}});
+  std::ofstream(dir / "arm.urdf") << R"(<robot name="arm">
+  <link name="base"><inertial><mass value="2"/><origin xyz="0 0 0"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><geometry><mesh filename="link.obj"/></geometry></visual></link>
+  <link name="arm"><inertial><mass value="0.5"/><origin xyz="0 0 0"/><inertia ixx="0.001" iyy="0.002" izz="0.002" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0.05 0 0"/><geometry><mesh filename="link.obj"/></geometry></visual></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0.05 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+</robot>
+)";
+  DiagnosticSink sink;
+  const auto p = resolve(dir, std::string("geometry: [{file: arm.urdf}]\n") + kMaterials +
+                                  "parts:\n  - {select: base, role: rigid}\n  - {select: arm, role: soft, material: rubber}\n"
+                                  "joints:\n  - {name: shoulder, stiffness: 5}\n"
+                                  "supports:\n  - {part: base, type: clamp}\n",
+                         sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(p.spec.joints.size(), 1u);
+  const auto& j = p.spec.joints[0];
+  EXPECT_EQ(j.type, "revolute");
+  EXPECT_DOUBLE_EQ(j.stiffness, 5.0);
+  EXPECT_EQ(j.a, "base");
+  ASSERT_TRUE(j.position.has_value());
+  EXPECT_NEAR((*j.position - Vec3(0.05, 0, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(j.axis.z(), 1.0, 1e-12);
+  // The soft link (a 10 cm bar from the joint at x = 0.05 to 0.15) attaches at its end at the joint.
+  const auto& S = p.spec.beams[0].stations;
+  const Vec3 near_end = j.b == "arm.start" ? S.front().position : S.back().position;
+  EXPECT_NEAR(near_end.x(), 0.05, 1e-3);
+  // The rigid base takes the URDF inertial (no material given).
+  EXPECT_DOUBLE_EQ(p.spec.bodies[0].mass, 2.0);
+  EXPECT_THAT(p.choices, ::testing::Contains(HasSubstr("URDF inertial of link 'base'")));
+}
+
+TEST(Project, BendingActuationTakesTheChamberFromTheCavity) {
+  const fs::path dir = temp_dir("finger");
+  fs::copy_file(fs::path(RODFORGE_SOURCE_DIR) / "samples" / "soft_finger" / "finger.stl", dir / "finger.stl");
+  DiagnosticSink sink;
+  const auto p = resolve(dir, std::string("parameters: {p: 60e3}\ngeometry: [{file: finger.stl, unit: mm}]\n") +
+                                  kMaterials +
+                                  "parts:\n  - {select: '*', name: finger, role: soft, material: rubber, stations: 21, start_near: [0, 0, 0]}\n"
+                                  "supports:\n  - {part: finger, end: start, type: clamp}\n"
+                                  "loads:\n  - {type: bending_actuation, part: finger, pressure: '${p}'}\n",
+                         sink, {{"p", 50e3}});
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(p.spec.loads.size(), 1u);
+  const auto& l = p.spec.loads[0];
+  EXPECT_EQ(l.kind, rf::topology::LoadSpec::Kind::ActiveStress);
+  // Chamber 8 x 4 mm, 3 mm from the centroid of the hollow 16 x 12 mm section (make_geometry.py): p A and
+  // p A e, the moment about the section axis normal to the offset.
+  const double A = 32e-6, e = 3e-3, pressure = 50e3;
+  // (The fast-path centerline bends a little where the chamber starts and ends, as the centroid moves by
+  // 0.5 mm there; its cuts lean by a fraction of a degree and cut the chamber 1e-4 larger.)
+  EXPECT_NEAR(l.stress(0), pressure * A, 2e-4 * pressure * A);
+  EXPECT_NEAR(l.stress.tail<3>().norm(), pressure * A * e, 1e-3 * pressure * A * e);
+  // The cavity runs from x = 5 to 75 mm: stations every 4 mm, so 8 to 72 mm are cut through it.
+  EXPECT_EQ(l.first_station, 2);
+  EXPECT_EQ(l.last_station, 18);
+}
+
+// ---- bad projects -------------------------------------------------------------------------------------------
+
+TEST(Project, BadProjectsNameTheItemAndItsPlace) {
+  const fs::path dir = temp_dir("bad");
+  write_block_and_rod(dir);
+  auto errors = [&](const std::string& yaml) {
+    DiagnosticSink sink;
+    const auto p = resolve(dir, "geometry: arm.obj\n" + std::string(kMaterials) + yaml, sink);
+    if (!sink.has_errors()) rf::topology::compile_model(p.spec, sink);
+    EXPECT_TRUE(sink.has_errors()) << yaml;
+    return sink.format_all();
+  };
+  EXPECT_THAT(errors("parts:\n  - {select: rob, role: soft, material: rubber}\n"),
+              HasSubstr("project.yaml:6:14: error: parts[0]: 'rob' matches no part (did you mean 'rod'?)"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\n  - {select: 'r*', role: rigid, material: alu}\n"),
+              HasSubstr("part 'rod' is already selected at line 6 (a part has exactly one role)"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft}\n"), HasSubstr("parts[0]: a soft part needs a material"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubbr}\n"),
+              HasSubstr("unknown material 'rubbr' (did you mean 'rubber'?)"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: squishy, material: rubber}\n"),
+              HasSubstr("role must be soft, rigid or ground"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\nsupports:\n  - {part: rod, type: clamp}\n"),
+              HasSubstr("'rod' is a soft part: say where to hold it"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\nsupports:\n  - {part: rood, end: start}\n"),
+              HasSubstr("supports[0]: no part 'rood' (did you mean 'rod'?)"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\nsupports:\n"
+                     "  - {part: rod, inside_box: {min: [1, 1, 1], max: [2, 2, 2]}}\n"),
+              HasSubstr("no station of soft part 'rod' lies inside the box"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\njoints:\n  - {type: revolute, a: ground, b: rod, marker: hinge}\n"),
+              HasSubstr("no marker frame 'hinge' in the geometry"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber, stations: '${n}'}\n"),
+              HasSubstr("unknown parameter 'n' (the file has no parameters section)"));
+  EXPECT_THAT(errors("partz: []\n"), HasSubstr("unknown section 'partz' (did you mean 'parts'?)"));
+  // Two fixed joints between the same pair over-constrain it trivially.
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\n  - {select: block, role: rigid, material: alu}\n"
+                     "joints:\n  - {name: j1, type: fixed, a: block, b: rod, contact: true}\n"
+                     "  - {name: j2, type: fixed, a: block, b: rod, contact: true}\n"
+                     "supports:\n  - {part: block, type: clamp}\n"),
+              HasSubstr("joint 'j2' adds no constraint"));
+}
+
+}  // namespace
