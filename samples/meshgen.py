@@ -164,3 +164,35 @@ def quat_from_z(axis):
     v = cross((0.0, 0.0, 1.0), a)
     s = math.sqrt(2 * (1 + c))
     return (v[0] / s, v[1] / s, v[2] / s, s / 2)
+
+
+def bar(p, q, width):
+    """Square bar of side `width` from point p to point q (its centre of gravity at their midpoint)."""
+    d = [b - a for a, b in zip(p, q)]
+    length = math.sqrt(sum(c * c for c in d))
+    t = [c / length for c in d]
+    a = (0.0, 0.0, 1.0) if abs(t[2]) < 0.9 else (1.0, 0.0, 0.0)
+    u = cross(t, a)
+    n = math.sqrt(sum(c * c for c in u))
+    u = [c / n for c in u]
+    w = cross(t, u)
+    h = width / 2
+    V = [tuple(pc + s * length * tc + i * h * uc + j * h * wc for pc, tc, uc, wc in zip(p, t, u, w))
+         for s in (0.0, 1.0) for i in (-1, 1) for j in (-1, 1)]
+    # Corner order as in box(): index = 4 s + 2 i + j, with (t, u, w) right-handed like (x, y, z).
+    _, F = box((1, 1, 1))
+    return V, F
+
+
+def prism(polygon, z0, z1):
+    """A counter-clockwise plane polygon [(x, y), ...] extruded from z0 to z1 (centroid at the polygon's)."""
+    n = len(polygon)
+    V = [(x, y, z0) for x, y in polygon] + [(x, y, z1) for x, y in polygon]
+    F = []
+    for k in range(1, n - 1):  # caps (the polygon is convex)
+        F.append((0, k + 1, k))
+        F.append((n, n + k, n + k + 1))
+    for k in range(n):
+        a, b = k, (k + 1) % n
+        F += [(a, b, n + b), (a, n + b, n + a)]
+    return V, F

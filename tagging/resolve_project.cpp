@@ -301,7 +301,8 @@ class Resolver {
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node sel = list[i];
       const std::string ctx = "parts[" + std::to_string(i) + "]";
-      if (!check_keys(sel, ctx, {"select", "role", "material", "name", "stations", "elements", "centerline", "start_near"}))
+      if (!check_keys(sel, ctx, {"select", "role", "material", "name", "stations", "elements", "centerline", "start_near", "mass",
+                           "inertia"}))
         continue;
       if (!sel["select"] || !sel["role"]) {
         error(sel, ctx + ": missing required key '" + std::string(!sel["select"] ? "select" : "role") + "'");
@@ -349,6 +350,9 @@ class Resolver {
         if (!mat) continue;
       }
       const std::string given_name = sel["name"] ? sel["name"].Scalar() : "";
+      if (role != "rigid")
+        for (const char* k : {"mass", "inertia"})
+          if (sel[k]) error(sel[k], ctx + ": '" + k + "' is for rigid parts");
       if (role == "soft") add_soft(sel, ctx, matched, mat, given_name);
       else if (role == "rigid") add_rigid(sel, ctx, matched, mat, given_name);
       else add_ground(sel, matched);
@@ -497,8 +501,8 @@ class Resolver {
         com = urdf->com_W;
         I = urdf->I_com_W;
         source = "the URDF inertial of link '" + urdf->link + "'";
-      } else if (!mat) {
-        error(sel, ctx + ": rigid part '" + members[0]->name + "' needs a material (or a URDF link inertial)");
+      } else if (!mat && !sel["mass"]) {
+        error(sel, ctx + ": rigid part '" + members[0]->name + "' needs a material, a mass, or a URDF link inertial");
         continue;
       } else {
         std::vector<const importer::MassProperties*> mp;
@@ -512,7 +516,7 @@ class Resolver {
           mp.push_back(&*p->mass);
         }
         if (mp.empty()) continue;
-        const double scale = mat->density / 1000.0;  // imported at 1000 kg/m^3
+        const double scale = mat ? mat->density / 1000.0 : 1.0;  // imported at 1000 kg/m^3; a given mass rescales
         for (const auto* m : mp) {
           mass += scale * m->mass;
           com += scale * m->mass * m->com_W;
@@ -523,21 +527,39 @@ class Resolver {
           I += scale * (m->I_com_W + m->mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
         }
         source = std::to_string(members.size()) + " closed surface" + (members.size() > 1 ? "s" : "") + " (" +
-                 mp[0]->method + ") at " + num_short(mat->density) + " kg/m^3";
+                 mp[0]->method + ")" + (mat ? " at " + num_short(mat->density) + " kg/m^3" : "");
       }
       if (!(mass > 0)) {
         error(sel, ctx + ": rigid body '" + it.name + "' has no mass (" + source + ")");
         continue;
       }
-      // Principal axes, right-handed.
+      // Given values win over the geometry's: a mass scales the inertia with it (as another density would);
+      // an inertia [Ixx, Iyy, Izz] is taken about the centre of gravity in world axes.
+      if (sel["mass"]) {
+        const auto m = number(sel["mass"], ctx + ": mass");
+        if (!m || !(*m > 0)) {
+          if (m) error(sel["mass"], ctx + ": mass must be positive");
+          continue;
+        }
+        I *= *m / mass;
+        mass = *m;
+        source += ", mass given";
+      }
+      std::optional<Vec3> given_inertia;
+      if (sel["inertia"]) {
+        given_inertia = vec3(sel["inertia"], ctx + ": inertia");
+        if (!given_inertia) continue;
+        source += ", inertia given";
+      }
+      // Principal axes, right-handed (world axes for a given inertia).
       const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (I + I.transpose()));
-      Mat3 R = eig.eigenvectors();
+      Mat3 R = given_inertia ? Mat3::Identity() : Mat3(eig.eigenvectors());
       if (R.determinant() < 0) R.col(2) *= -1.0;
       const Quat q(R);
       YAML::Node body;
       body["name"] = it.name;
       body["mass"] = number_node(mass);
-      body["inertia"] = vec_node(eig.eigenvalues().cwiseMax(1e-30));
+      body["inertia"] = vec_node(given_inertia ? *given_inertia : Vec3(eig.eigenvalues().cwiseMax(1e-30)));
       body["position"] = vec_node(com);
       YAML::Node quat(YAML::NodeType::Sequence);
       for (double c : {q.w(), q.x(), q.y(), q.z()}) quat.push_back(num(c));
@@ -700,7 +722,7 @@ class Resolver {
         referenced_urdf_.insert(uj->name);
         fill_from_urdf(j, *uj, ctx);
         position = uj->X_WJ.p;
-        if (!axis) axis = (uj->X_WJ.R * uj->axis_J).normalized();
+        if (!axis && uj->axis_J.norm() > 0) axis = (uj->X_WJ.R * uj->axis_J).normalized();
         frame_from = "URDF joint '" + uj->name + "'";
         j.remove("urdf");
       } else if (const YAML::Node m = j["marker"]) {
@@ -805,7 +827,7 @@ class Resolver {
       j["a"] = point_of(items_[pa->second], x, j, "URDF joint '" + uj.name + "'");
       j["b"] = point_of(items_[pb->second], x, j, "URDF joint '" + uj.name + "'");
       j["position"] = vec_node(x);
-      j["axis"] = vec_node((uj.X_WJ.R * uj.axis_J).normalized());
+      if (uj.axis_J.norm() > 0) j["axis"] = vec_node((uj.X_WJ.R * uj.axis_J).normalized());  // none for fixed
       list.push_back(j);
       added = true;
       out_.choices.push_back("URDF joint '" + uj.name + "': " + j["type"].Scalar() + " between " + j["a"].Scalar() +
