@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -319,30 +320,39 @@ class Resolver {
         for (size_t k = 0; k < sel["select"].size(); ++k) globs.push_back(sel["select"][k].Scalar());
       else
         globs.push_back(sel["select"].Scalar());
+      // A name (no wildcard) takes its part or says it is taken; a pattern takes the parts that the entries
+      // above left, so that `select: '*'` can mean "everything else".
       std::vector<const importer::Part*> matched;
+      bool clash = false;
       for (const auto& glob : globs) {
+        const bool wildcard = glob.find_first_of("*?[") != std::string::npos;
         size_t before = matched.size();
-        for (const auto& p : assembly_.parts)
-          if (fnmatch(glob.c_str(), p.name.c_str(), 0) == 0 ||
-              (!p.urdf_link.empty() && fnmatch(glob.c_str(), p.urdf_link.c_str(), 0) == 0))
-            if (std::find(matched.begin(), matched.end(), &p) == matched.end()) matched.push_back(&p);
-        if (matched.size() == before) {
+        int n_taken = 0;
+        for (const auto& p : assembly_.parts) {
+          if (fnmatch(glob.c_str(), p.name.c_str(), 0) != 0 &&
+              (p.urdf_link.empty() || fnmatch(glob.c_str(), p.urdf_link.c_str(), 0) != 0))
+            continue;
+          if (std::find(matched.begin(), matched.end(), &p) != matched.end()) continue;
+          if (auto it = taken.find(&p); it != taken.end()) {
+            ++n_taken;
+            if (wildcard) continue;
+            error(sel["select"], ctx + ": part '" + p.name + "' is already selected at line " +
+                                     std::to_string(it->second.line) + " (a part has exactly one role)");
+            clash = true;
+            continue;
+          }
+          matched.push_back(&p);
+        }
+        if (matched.size() == before && !clash) {
           const std::string guess = closest_match(glob, all_names);
           error(sel["select"], ctx + ": '" + glob + "' matches no part" +
-                                   (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                                   (all_names.empty() ? "; the project imports no geometry"
-                                                      : "; parts: " + join(all_names)));
+                                   (n_taken > 0 ? " that the entries above have not selected already"
+                                                : (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                                                      (all_names.empty() ? "; the project imports no geometry"
+                                                                         : "; parts: " + join(all_names))));
         }
       }
-      bool clash = false;
-      for (const importer::Part* p : matched) {
-        if (auto it = taken.find(p); it != taken.end()) {
-          error(sel["select"], ctx + ": part '" + p->name + "' is already selected at line " +
-                                   std::to_string(it->second.line) + " (a part has exactly one role)");
-          clash = true;
-        }
-        taken[p] = loc(sel);
-      }
+      for (const importer::Part* p : matched) taken[p] = loc(sel);
       if (clash || matched.empty()) continue;
       std::optional<Material> mat;
       if (sel["material"]) {
@@ -595,7 +605,11 @@ class Resolver {
     if (x.kind != Item::Kind::Ground) alias_[x.name] = k;
     for (const importer::Part* p : x.parts) {
       alias_[p->name] = k;
-      if (!p->urdf_link.empty()) alias_[p->urdf_link] = k;
+      if (!p->urdf_link.empty()) {
+        auto& items = link_items_[p->urdf_link];
+        if (std::find(items.begin(), items.end(), k) == items.end()) items.push_back(k);
+        alias_[p->urdf_link] = k;
+      }
     }
   }
 
@@ -651,8 +665,20 @@ class Resolver {
   }
 
   // --- references to parts ------------------------------------------------------------------------------
-  const Item* find_item(const YAML::Node& ref) const {
+  // The item a name stands for. A URDF link whose parts became several items (a soft tube and the rigid
+  // housings at its ends) stands for the one nearest `near` (a joint's origin), when given.
+  const Item* find_item(const YAML::Node& ref, const std::optional<Vec3>& near = std::nullopt) const {
     if (!ref || !ref.IsScalar()) return nullptr;
+    if (near)
+      if (const auto l = link_items_.find(ref.Scalar()); l != link_items_.end() && l->second.size() > 1) {
+        const Item* best = nullptr;
+        double best_d = std::numeric_limits<double>::infinity();
+        for (int k : l->second)
+          for (const importer::Part* p : items_[k].parts)
+            for (const Vec3& v : world_vertices(*p))
+              if ((v - *near).norm() < best_d) best_d = (v - *near).norm(), best = &items_[k];
+        return best;
+      }
     const auto it = alias_.find(ref.Scalar());
     return it == alias_.end() ? nullptr : &items_[it->second];
   }
@@ -777,7 +803,7 @@ class Resolver {
       if (x_axis) j["x_axis"] = vec_node(*x_axis);
       for (const char* side : {"a", "b"}) {
         const YAML::Node ref = j[side];
-        if (const Item* it = find_item(ref)) j[side] = point_of(*it, position, ref, ctx);
+        if (const Item* it = find_item(ref, position)) j[side] = point_of(*it, position, ref, ctx);
       }
       if (!frame_from.empty())
         out_.choices.push_back(ctx + ": frame from " + frame_from + ", origin " + fmt_vec(*position) +
@@ -824,8 +850,8 @@ class Resolver {
       j["name"] = uj.name;
       fill_from_urdf(j, uj, "URDF joint '" + uj.name + "'");
       const Vec3 x = uj.X_WJ.p;
-      j["a"] = point_of(items_[pa->second], x, j, "URDF joint '" + uj.name + "'");
-      j["b"] = point_of(items_[pb->second], x, j, "URDF joint '" + uj.name + "'");
+      j["a"] = point_of(*find_item(YAML::Node(uj.parent_link), x), x, j, "URDF joint '" + uj.name + "'");
+      j["b"] = point_of(*find_item(YAML::Node(uj.child_link), x), x, j, "URDF joint '" + uj.name + "'");
       j["position"] = vec_node(x);
       if (uj.axis_J.norm() > 0) j["axis"] = vec_node((uj.X_WJ.R * uj.axis_J).normalized());  // none for fixed
       list.push_back(j);
@@ -1194,6 +1220,7 @@ class Resolver {
   importer::Assembly assembly_;
   std::vector<Item> items_;
   std::map<std::string, int> alias_;
+  std::map<std::string, std::vector<int>> link_items_;  // URDF link -> the items its parts became
   std::set<std::string> used_;
   std::set<std::string> referenced_urdf_;
   std::vector<YAML::Node> bodies_;

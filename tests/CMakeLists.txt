@@ -65,3 +65,5 @@ target_compile_definitions(project_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_S
 rodforge_test(project_samples_test cli/project_samples_test.cpp)
 add_dependencies(project_samples_test rodforge)
 target_compile_definitions(project_samples_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rodforge_test(real_projects_test tagging/real_projects_test.cpp rf_tagging rf_topology rf_solver)
+target_compile_definitions(real_projects_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -267,8 +267,10 @@ TEST(Project, BadProjectsNameTheItemAndItsPlace) {
   };
   EXPECT_THAT(errors("parts:\n  - {select: rob, role: soft, material: rubber}\n"),
               HasSubstr("project.yaml:6:14: error: parts[0]: 'rob' matches no part (did you mean 'rod'?)"));
-  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\n  - {select: 'r*', role: rigid, material: alu}\n"),
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\n  - {select: rod, role: rigid, material: alu}\n"),
               HasSubstr("part 'rod' is already selected at line 6 (a part has exactly one role)"));
+  EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubber}\n  - {select: 'r*', role: rigid, material: alu}\n"),
+              HasSubstr("'r*' matches no part that the entries above have not selected already"));
   EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft}\n"), HasSubstr("parts[0]: a soft part needs a material"));
   EXPECT_THAT(errors("parts:\n  - {select: rod, role: soft, material: rubbr}\n"),
               HasSubstr("unknown material 'rubbr' (did you mean 'rubber'?)"));
