@@ -12,8 +12,8 @@ cd "${ROOT}"
 JOBS="${JOBS:-2}"
 [[ "${JOBS}" =~ ^[1-9][0-9]*$ ]] || { echo "JOBS must be a positive integer (got '${JOBS}')" >&2; exit 2; }
 
-SAMPLE="samples/benchmarks/cantilever_tip_load.yaml"
-OUT="out/cantilever_tip_load"
+SAMPLE="samples/soft_finger/project.yaml"   # CAD (finger.stl) to results in one command
+OUT="out/soft_finger"
 BUILD="build"
 
 banner() { printf '\n==== %s ====\n' "$*"; }
@@ -38,18 +38,20 @@ banner "build: ${BUILD}/ (-j${JOBS})"
 cmake --build "${BUILD}" --target rodforge -j"${JOBS}"   # the program only; run-tests.sh builds the rest
 
 [[ -x "${BUILD}/cli/rodforge" ]] || die "${BUILD}/cli/rodforge was not built."
-[[ -f "${SAMPLE}" ]] || die "sample model ${SAMPLE} not found."
+[[ -f "${SAMPLE}" ]] || die "sample project ${SAMPLE} not found."
 
-banner "solve: ${SAMPLE}"
+banner "run: ${SAMPLE}"
 mkdir -p out
-"${BUILD}/cli/rodforge" solve "${SAMPLE}" -o "${OUT}"
+"${BUILD}/cli/rodforge" run "${SAMPLE}" -o "${OUT}"
 
-for f in summary.json tables/nodes.csv; do
+for f in summary.json tables/nodes.csv tables/points.csv model/model.yaml report.html; do
   [[ -f "${OUT}/${f}" ]] || die "expected result ${OUT}/${f} was not written."
 done
 
 banner "done"
 echo "Results are in ${ROOT}/${OUT}/"
 echo "  summary:     ${ROOT}/${OUT}/summary.json"
-echo "  node table:  ${ROOT}/${OUT}/tables/nodes.csv"
+echo "  tip:         ${ROOT}/${OUT}/tables/points.csv (the finger tip at every load step)"
+echo "  model:       ${ROOT}/${OUT}/model/model.yaml (the project resolved: beam stations, loads)"
+echo "  report:      ${ROOT}/${OUT}/report.html"
 echo "(see docs/outputs.md for the meaning of every file and column)"
