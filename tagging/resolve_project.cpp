@@ -108,7 +108,7 @@ class Resolver {
     append_items(root);
     if (const YAML::Node j = root["joints"]) resolve_joints(j);
     add_urdf_joints(root);
-    if (const YAML::Node s = root["supports"]) root["supports"] = resolve_supports(s);
+    if (const YAML::Node s = root["supports"]) root["supports"] = resolve_supports(s, root);
     if (const YAML::Node l = root["loads"]) root["loads"] = resolve_loads(l);
   }
 
@@ -888,7 +888,7 @@ class Resolver {
     return out;
   }
 
-  YAML::Node resolve_supports(const YAML::Node& list) {
+  YAML::Node resolve_supports(const YAML::Node& list, YAML::Node& root) {
     if (!list.IsSequence()) return list;
     YAML::Node out(YAML::NodeType::Sequence);
     for (size_t i = 0; i < list.size(); ++i) {
@@ -898,7 +898,7 @@ class Resolver {
         out.push_back(s);
         continue;
       }
-      if (!check_keys(s, ctx, {"part", "end", "inside_box", "near_plane", "type"})) continue;
+      if (!check_keys(s, ctx, {"part", "end", "inside_box", "near_plane", "type", "motion", "axis", "along"})) continue;
       const Item* it = find_item(s["part"]);
       if (!it) {
         unknown_part(s["part"], ctx);
@@ -971,6 +971,40 @@ class Resolver {
       } else {
         error(s, ctx + ": '" + s["part"].Scalar() + "' is a soft part: say where to hold it (end: start|end, "
                        "inside_box or near_plane)");
+        continue;
+      }
+      if (s["motion"]) {
+        // Prescribed motion: a driven joint to the ground that holds every other direction.
+        if (points.size() != 1 || !s["axis"]) {
+          error(s, ctx + ": a prescribed motion moves one point (a rigid part, or a soft part's end) along or about "
+                         "an 'axis'");
+          continue;
+        }
+        const std::string along = s["along"] ? s["along"].Scalar() : "translation";
+        if (along != "translation" && along != "rotation") {
+          error(s["along"], ctx + ": along must be translation or rotation, not '" + along + "'");
+          continue;
+        }
+        if (s["type"]) {
+          error(s["type"], ctx + ": 'type' is for held points; a prescribed motion holds all but its own direction");
+          continue;
+        }
+        YAML::Node j;
+        j["name"] = "move_" + std::to_string(i);
+        j["type"] = along == "translation" ? "prismatic" : "revolute";
+        j["a"] = "ground";
+        j["b"] = points[0];
+        j["axis"] = s["axis"];
+        j["motion"] = s["motion"];
+        YAML::Node joints = root["joints"] ? root["joints"] : YAML::Node(YAML::NodeType::Sequence);
+        joints.push_back(j);
+        root["joints"] = joints;
+        out_.choices.push_back(ctx + ": prescribed " + along + " of " + points[0] + " (joint 'move_" + std::to_string(i) +
+                               "' to the ground)");
+        continue;
+      }
+      if (s["axis"] || s["along"]) {
+        error(s["axis"] ? s["axis"] : s["along"], ctx + ": 'axis' and 'along' go with 'motion'");
         continue;
       }
       for (const auto& p : points) {

@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "importer/primitive_meshes.hpp"
+#include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
+#include "topology/analysis_options.hpp"
 #include "tagging/contact_frame.hpp"
 #include "tagging/parameters.hpp"
 #include "tagging/resolve_project.hpp"
@@ -189,6 +191,37 @@ TEST(Project, SupportsInABoxOrNearAPlaneHoldTheStationsThere) {
   for (const auto& s : p.spec.supports) points.push_back(s.point);
   EXPECT_THAT(points, ::testing::ElementsAre("rod.0", "rod.1", "rod.2", "rod.20"));
   EXPECT_EQ(p.spec.supports.back().kind, rf::topology::SupportSpec::Kind::Pin);
+}
+
+// A prescribed motion of a part is a driven joint to the ground: the block rises by the profile, nothing else
+// moves.
+TEST(Project, PrescribedMotionOfAPartFollowsItsProfile) {
+  const fs::path dir = temp_dir("motion");
+  write_block_and_rod(dir);
+  DiagnosticSink sink;
+  const auto p = resolve(dir, std::string("geometry: arm.obj\n") + kMaterials +
+                                  "parts:\n  - {select: block, role: rigid, material: alu}\n"
+                                  "  - {select: rod, role: soft, material: rubber, stations: 6}\n"
+                                  "joints:\n  - {name: weld, type: fixed, a: block, b: rod, contact: true}\n"
+                                  "supports:\n  - {part: block, motion: {type: smooth, start: 0, end: 0.5, to: 0.02}, "
+                                  "axis: [0, 0, 1]}\n"
+                                  "analysis: {type: dynamic, duration: 0.5, step: 0.01}\n",
+                         sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(p.spec.joints.size(), 2u);
+  const auto& j = p.spec.joints[1];
+  EXPECT_EQ(j.name, "move_0");
+  EXPECT_EQ(j.type, "prismatic");
+  EXPECT_EQ(j.a, "ground");
+  EXPECT_EQ(j.b, "block");
+  ASSERT_TRUE(j.motion.has_value());
+  rf::solver::Model m = rf::topology::compile_model(p.spec, sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  const auto r = rf::solver::solve_dynamic(m, rf::topology::dynamic_options(p.spec.analysis.dynamics), nullptr);
+  ASSERT_TRUE(r.completed) << r.message;
+  const int body_node = m.body_node[0];
+  EXPECT_NEAR(r.X_WN[body_node].p.z() - m.node_X0[body_node].p.z(), 0.02, 1e-9);
+  EXPECT_NEAR(r.X_WN[body_node].p.x(), m.node_X0[body_node].p.x(), 1e-9);
 }
 
 TEST(Project, MarkersAndUrdfJointsPlaceJoints) {
