@@ -2,6 +2,9 @@
 # loads placed on parts) resolved into the explicit model of the topology stage.
 add_library(rf_tagging
   parameters.cpp
+  project_yaml.cpp
+  bending_actuation.cpp
+  beam_yaml.cpp
   contact_frame.cpp
   resolve_project.cpp
 )

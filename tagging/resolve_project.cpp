@@ -16,6 +16,8 @@
 #include <sstream>
 
 #include "importer/import_assembly.hpp"
+#include "tagging/beam_yaml.hpp"
+#include "tagging/bending_actuation.hpp"
 #include "tagging/contact_frame.hpp"
 #include "tagging/parameters.hpp"
 #include "topology/load_spec_yaml.hpp"
@@ -28,32 +30,6 @@ using topology::Vec2;
 
 // ----------------------------------------------------------------------------------------------------------
 // Small YAML helpers. Generated nodes carry no mark; user nodes keep theirs.
-
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-YAML::Node number_node(double x) { return YAML::Node(num(x)); }
-YAML::Node vec_node(const Vec3& v) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  for (int i = 0; i < 3; ++i) n.push_back(num(v(i)));
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  return n;
-}
-
-std::string fmt_vec(const Vec3& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x(), v.y(), v.z());
-  return buf;
-}
-
-std::string join(const std::vector<std::string>& w, size_t limit = 12) {
-  std::string s;
-  for (size_t i = 0; i < w.size() && i < limit; ++i) s += (i ? ", " : "") + w[i];
-  if (w.size() > limit) s += ", ... (" + std::to_string(w.size()) + " in all)";
-  return s;
-}
 
 // A part name as a model item name: letters, digits, '_' and '-', not starting with a digit, unique.
 std::string item_name(const std::string& part, std::set<std::string>& used) {
@@ -89,7 +65,7 @@ struct Item {
 class Resolver {
  public:
   Resolver(std::string file, std::string dir, DiagnosticSink& sink, ResolvedProject& out)
-      : file_(std::move(file)), dir_(std::move(dir)), sink_(sink), out_(out) {}
+      : file_(file), dir_(std::move(dir)), sink_(sink), out_(out), y_(std::move(file), sink) {}
 
   void run(YAML::Node& root, const ResolveOptions& options) {
     if (!root.IsMap()) {
@@ -114,12 +90,9 @@ class Resolver {
 
  private:
   // --- messages -----------------------------------------------------------------------------------------
-  SourceLoc loc(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    return {file_, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0};
-  }
-  void error(const YAML::Node& at, const std::string& msg) { sink_.error(loc(at), msg); }
-  void warning(const YAML::Node& at, const std::string& msg) { sink_.warning(loc(at), msg); }
+  SourceLoc loc(const YAML::Node& n) const { return y_.loc(n); }
+  void error(const YAML::Node& at, const std::string& msg) { y_.error(at, msg); }
+  void warning(const YAML::Node& at, const std::string& msg) { y_.warning(at, msg); }
 
   void check_top_level_keys(const YAML::Node& root) {
     static const std::vector<std::string> kKeys = {"title",  "parameters", "geometry", "materials", "parts",
@@ -130,53 +103,16 @@ class Resolver {
       if (std::find(kKeys.begin(), kKeys.end(), k) != kKeys.end()) continue;
       const std::string guess = closest_match(k, kKeys);
       error(it->first, "unknown section '" + k + "'" +
-                           (guess.empty() ? " (sections: " + join(kKeys) + ")" : " (did you mean '" + guess + "'?)"));
+                           (guess.empty() ? " (sections: " + join_names(kKeys) + ")" : " (did you mean '" + guess + "'?)"));
     }
   }
 
   // Reads a map's keys against a list; reports unknown ones with a suggestion.
   bool check_keys(const YAML::Node& n, const std::string& ctx, const std::vector<std::string>& known) {
-    if (!n.IsMap()) {
-      error(n, ctx + ": expected a map");
-      return false;
-    }
-    bool ok = true;
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      if (std::find(known.begin(), known.end(), k) != known.end()) continue;
-      const std::string guess = closest_match(k, known);
-      error(it->first, ctx + ": unknown key '" + k + "'" +
-                           (guess.empty() ? " (valid keys: " + join(known) + ")" : " (did you mean '" + guess + "'?)"));
-      ok = false;
-    }
-    return ok;
+    return y_.check_keys(n, ctx, known);
   }
-
-  std::optional<double> number(const YAML::Node& n, const std::string& label) {
-    if (n.IsScalar()) {
-      try {
-        size_t used = 0;
-        const double v = std::stod(n.Scalar(), &used);
-        if (used == n.Scalar().size() && std::isfinite(v)) return v;
-      } catch (...) {
-      }
-    }
-    error(n, label + ": expected a finite number");
-    return std::nullopt;
-  }
-  std::optional<Vec3> vec3(const YAML::Node& n, const std::string& label) {
-    if (!n.IsSequence() || n.size() != 3) {
-      error(n, label + ": expected a list of 3 numbers");
-      return std::nullopt;
-    }
-    Vec3 v;
-    for (int i = 0; i < 3; ++i) {
-      const auto x = number(n[i], label);
-      if (!x) return std::nullopt;
-      v(i) = *x;
-    }
-    return v;
-  }
+  std::optional<double> number(const YAML::Node& n, const std::string& label) { return y_.number(n, label); }
+  std::optional<Vec3> vec3(const YAML::Node& n, const std::string& label) { return y_.vec3(n, label); }
 
   // --- geometry -----------------------------------------------------------------------------------------
   void read_geometry(const YAML::Node& g) {
@@ -270,7 +206,7 @@ class Resolver {
     if (!m || !m.IsMap()) {
       const std::string guess = closest_match(name, known);
       error(ref, "parts: unknown material '" + name + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                     (known.empty() ? "; the project has no materials section" : "; known: " + join(known)));
+                     (known.empty() ? "; the project has no materials section" : "; known: " + join_names(known)));
       return std::nullopt;
     }
     Material mat;
@@ -349,7 +285,7 @@ class Resolver {
                                    (n_taken > 0 ? " that the entries above have not selected already"
                                                 : (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
                                                       (all_names.empty() ? "; the project imports no geometry"
-                                                                         : "; parts: " + join(all_names))));
+                                                                         : "; parts: " + join_names(all_names))));
         }
       }
       for (const importer::Part* p : matched) taken[p] = loc(sel);
@@ -447,39 +383,14 @@ class Resolver {
       it.selected_at = loc(sel);
       out_.choices.push_back("part '" + p->name + "': soft, beam '" + it.name + "' of " +
                              std::to_string(beam->stations.size()) + " stations (" + beam->centerline.method +
-                             "), length " + num_short(beam->length) + " m, sections hold " +
-                             num_short(100.0 * beam->section_volume / beam->mesh_volume) + " % of the volume");
+                             "), length " + short_number(beam->length) + " m, sections hold " +
+                             short_number(100.0 * beam->section_volume / beam->mesh_volume) + " % of the volume");
       out_.beams.emplace_back(it.name, std::move(*beam));
       out_.surfaces.push_back({p->name, it.name, true, world_mesh(*p)});
       register_item(std::move(it));
     }
   }
 
-  // The same beam run the other way: stations reversed, each frame turned half a turn about its z axis
-  // (x -> -x, y -> -y), the stiffness transformed with it (C' = T C T, T = diag(Q, Q), Q = diag(-1, -1, 1)).
-  static void reverse_beam(topology::ExtractedBeam& b) {
-    std::reverse(b.stations.begin(), b.stations.end());
-    const Vec3 q(-1.0, -1.0, 1.0);
-    Vec6 t;
-    t << q, q;
-    for (auto& st : b.stations) {
-      st.s = b.length - st.s;
-      st.X_WS.R = st.X_WS.R * q.asDiagonal();
-      st.stiffness.C = t.asDiagonal() * st.stiffness.C * t.asDiagonal();
-      for (auto& r : st.shape.regions) {
-        for (auto& v : r.outer) v.x() = -v.x();
-        std::reverse(r.outer.begin(), r.outer.end());  // mirrored: keep counter-clockwise
-        for (auto& h : r.holes) {
-          for (auto& v : h) v.x() = -v.x();
-          std::reverse(h.begin(), h.end());
-        }
-      }
-      st.properties.centroid.x() = -st.properties.centroid.x();
-      st.properties.I_yz = -st.properties.I_yz;
-      st.properties.principal_angle = -st.properties.principal_angle;
-    }
-    for (auto& br : b.centerline.branches) std::reverse(br.points.begin(), br.points.end());
-  }
 
   void add_rigid(const YAML::Node& sel, const std::string& ctx, const std::vector<const importer::Part*>& parts,
                  const std::optional<Material>& mat, const std::string& given_name) {
@@ -537,7 +448,7 @@ class Resolver {
           I += scale * (m->I_com_W + m->mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
         }
         source = std::to_string(members.size()) + " closed surface" + (members.size() > 1 ? "s" : "") + " (" +
-                 mp[0]->method + ")" + (mat ? " at " + num_short(mat->density) + " kg/m^3" : "");
+                 mp[0]->method + ")" + (mat ? " at " + short_number(mat->density) + " kg/m^3" : "");
       }
       if (!(mass > 0)) {
         error(sel, ctx + ": rigid body '" + it.name + "' has no mass (" + source + ")");
@@ -572,11 +483,11 @@ class Resolver {
       body["inertia"] = vec_node(given_inertia ? *given_inertia : Vec3(eig.eigenvalues().cwiseMax(1e-30)));
       body["position"] = vec_node(com);
       YAML::Node quat(YAML::NodeType::Sequence);
-      for (double c : {q.w(), q.x(), q.y(), q.z()}) quat.push_back(num(c));
+      for (double c : {q.w(), q.x(), q.y(), q.z()}) quat.push_back(exact_number(c));
       quat.SetStyle(YAML::EmitterStyle::Flow);
       body["orientation"] = quat;
       bodies_.push_back(body);
-      out_.choices.push_back("rigid body '" + it.name + "': mass " + num_short(mass) + " kg at " + fmt_vec(com) +
+      out_.choices.push_back("rigid body '" + it.name + "': mass " + short_number(mass) + " kg at " + fmt_vec(com) +
                              " from " + source);
       for (const importer::Part* p : members) out_.surfaces.push_back({p->name, it.name, false, world_mesh(*p)});
       register_item(std::move(it));
@@ -619,11 +530,6 @@ class Resolver {
     for (int i = 0; i < m.n_vertices(); ++i) m.V.row(i) = V[i].transpose();
     return m;
   }
-  static std::string num_short(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", x);
-    return buf;
-  }
 
   void append_items(YAML::Node& root) {
     if (!out_.beams.empty()) {
@@ -638,31 +544,6 @@ class Resolver {
     }
   }
 
-  static YAML::Node beam_node(const std::string& name, const topology::ExtractedBeam& b) {
-    YAML::Node n;
-    n["name"] = name;
-    YAML::Node stations(YAML::NodeType::Sequence);
-    for (const auto& st : b.stations) {
-      YAML::Node s;
-      s["position"] = vec_node(st.X_WS.p);
-      s["z_axis"] = vec_node(st.X_WS.R.col(2));
-      YAML::Node sec;
-      YAML::Node C(YAML::NodeType::Sequence);
-      for (int i = 0; i < 6; ++i) {
-        YAML::Node row(YAML::NodeType::Sequence);
-        for (int j = 0; j < 6; ++j) row.push_back(num(0.5 * (st.stiffness.C(i, j) + st.stiffness.C(j, i))));
-        row.SetStyle(YAML::EmitterStyle::Flow);
-        C.push_back(row);
-      }
-      sec["stiffness"] = C;
-      sec["mass_per_length"] = number_node(st.stiffness.M(0));
-      sec["rotary_inertia"] = vec_node(st.stiffness.M.tail<3>());
-      s["section"] = sec;
-      stations.push_back(s);
-    }
-    n["stations"] = stations;
-    return n;
-  }
 
   // --- references to parts ------------------------------------------------------------------------------
   // The item a name stands for. A URDF link whose parts became several items (a soft tube and the rigid
@@ -759,7 +640,7 @@ class Resolver {
           const std::string guess = closest_match(m.Scalar(), names);
           error(m, ctx + ": no marker frame '" + m.Scalar() + "' in the geometry" +
                        (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                       (names.empty() ? "; the geometry has no marker frames (empty nodes)" : "; markers: " + join(names)));
+                       (names.empty() ? "; the geometry has no marker frames (empty nodes)" : "; markers: " + join_names(names)));
           continue;
         }
         position = f->X_WF.p;
@@ -787,13 +668,13 @@ class Resolver {
         if (!axis && needs_axis) {
           if (!cf.axis) {
             error(c, ctx + ": the contact region of '" + j["a"].Scalar() + "' and '" + j["b"].Scalar() +
-                         "' is not cylindrical enough to infer an axis (quality " + num_short(cf.axis_quality) +
+                         "' is not cylindrical enough to infer an axis (quality " + short_number(cf.axis_quality) +
                          "); give 'axis'");
             continue;
           }
           axis = *cf.axis;
         }
-        frame_from = "contact of '" + j["a"].Scalar() + "' and '" + j["b"].Scalar() + "' (gap " + num_short(cf.gap) +
+        frame_from = "contact of '" + j["a"].Scalar() + "' and '" + j["b"].Scalar() + "' (gap " + short_number(cf.gap) +
                      " m, " + std::to_string(cf.n_region_vertices) + " vertices" +
                      (cf.axis && !j["axis"] ? ", cylinder axis inferred" : "") + ")";
         j.remove("contact");
@@ -940,7 +821,7 @@ class Resolver {
           continue;
         }
         inside = [p0 = *p0, n = nrm->normalized(), d = *d](const Vec3& x) { return std::abs(n.dot(x - p0)) <= d; };
-        where = "within " + num_short(*d) + " m of the plane through " + fmt_vec(*p0);
+        where = "within " + short_number(*d) + " m of the plane through " + fmt_vec(*p0);
       }
       std::vector<std::string> points;
       if (it->kind == Item::Kind::Body) {
@@ -1076,24 +957,6 @@ class Resolver {
     return out;
   }
 
-  static Vec2 polygon_centroid(const topology::Polygon2& p) {
-    double a = 0.0;
-    Vec2 c = Vec2::Zero();
-    for (size_t i = 0; i < p.size(); ++i) {
-      const Vec2& u = p[i];
-      const Vec2& v = p[(i + 1) % p.size()];
-      const double w = u.x() * v.y() - v.x() * u.y();
-      a += w;
-      c += w * (u + v);
-    }
-    return a != 0.0 ? Vec2(c / (3.0 * a)) : p.front();
-  }
-
-  // A pneumatic bending actuator, as the internal stress its pressure makes: the material around a chamber of
-  // area A at offset e from the centerline carries the gas's push on the end walls, a tension p A along the
-  // section's x axis and a moment p A (e x X), in every section between the walls. As an active stress
-  // (loads: type active_stress) it stays self-equilibrated however the part bends; end forces standing in for
-  // it would not (their lines of action part as the actuator curls), nor would a dead moment.
   void bending_actuation(const YAML::Node& l, const std::string& ctx, YAML::Node& out) {
     if (!check_keys(l, ctx, {"type", "part", "moment", "pressure", "chamber_area", "lever_arm", "from", "to", "profile",
                              "axial_force"}))
@@ -1111,146 +974,13 @@ class Resolver {
       error(l["part"], ctx + ": bending_actuation acts on a soft part; '" + l["part"].Scalar() + "' is not one");
       return;
     }
-    // Given in world directions at the reference state (moment, lever_arm) and turned into each station's
-    // section frame; or, with only a pressure, the chamber taken from the holes in the part's sections.
-    std::optional<Vec3> moment_W, lever_W;
-    double axial = 0.0, pressure = 0.0, area = 0.0;
-    if (l["moment"]) {
-      if (l["pressure"] || l["chamber_area"] || l["lever_arm"]) {
-        error(l["moment"], ctx + ": give moment, or pressure (with chamber_area and lever_arm, or neither), not both");
-        return;
-      }
-      moment_W = vec3(l["moment"], ctx + ": moment");
-      if (!moment_W) return;
-      if (l["axial_force"]) {
-        const auto f = number(l["axial_force"], ctx + ": axial_force");
-        if (!f) return;
-        axial = *f;
-      }
-    } else {
-      if (!l["pressure"] || (l["chamber_area"] && !l["lever_arm"]) || (!l["chamber_area"] && l["lever_arm"])) {
-        error(l, ctx + ": bending_actuation needs moment [N m, world axes], or pressure [Pa] (with chamber_area and "
-                       "lever_arm, or neither to take the chamber from the part's cavity)");
-        return;
-      }
-      const auto p = number(l["pressure"], ctx + ": pressure");
-      if (!p) return;
-      pressure = *p;
-      if (l["chamber_area"]) {
-        const auto A = number(l["chamber_area"], ctx + ": chamber_area");
-        lever_W = vec3(l["lever_arm"], ctx + ": lever_arm");
-        if (!A || !lever_W) return;
-        if (!(*A > 0)) {
-          error(l["chamber_area"], ctx + ": chamber_area must be positive");
-          return;
-        }
-        area = *A;
-      }
-    }
-    const auto& S = beam_of(*it).stations;
-    const int n = static_cast<int>(S.size());
-    auto station_at = [&](const char* key, double fallback) -> std::optional<int> {
-      double f = fallback;
-      if (l[key]) {
-        const auto x = number(l[key], ctx + ": " + key);
-        if (!x) return std::nullopt;
-        if (*x < 0 || *x > 1) {
-          error(l[key], ctx + ": " + key + " is a fraction of the part's length, in [0, 1]");
-          return std::nullopt;
-        }
-        f = *x;
-      }
-      // The station nearest that fraction of the arc length.
-      const double s = f * S.back().s;
-      int best = 0;
-      for (int k = 1; k < n; ++k)
-        if (std::abs(S[k].s - s) < std::abs(S[best].s - s)) best = k;
-      return best;
-    };
-    auto k0 = station_at("from", 0.0), k1 = station_at("to", 1.0);
-    if (!k0 || !k1) return;
-    // A chamber taken from the cavity acts where the cavity is: its end walls lie at the first and last
-    // stations cut through it, unless from/to say otherwise.
-    if (pressure != 0.0 && !lever_W) {
-      std::vector<int> cut;
-      for (int k = *k0; k <= *k1; ++k)
-        for (const auto& region : S[k].shape.regions)
-          if (!region.holes.empty()) {
-            cut.push_back(k);
-            break;
-          }
-      if (!cut.empty()) {
-        if (!l["from"]) k0 = cut.front();
-        if (!l["to"]) k1 = cut.back();
-      }
-    }
-    if (*k0 >= *k1) {
-      error(l, ctx + ": the actuated length is empty (from must be before to along the part)");
-      return;
-    }
-    // The cavity: mean hole area and hole-centroid offset from the section centroid over the actuated stations.
-    Vec2 lever_local = Vec2::Zero();
-    if (pressure != 0.0 && !lever_W) {
-      int count = 0;
-      for (int k = *k0; k <= *k1; ++k) {
-        double hole_area = 0.0;
-        Vec2 moment_sum = Vec2::Zero();
-        for (const auto& region : S[k].shape.regions)
-          for (const auto& h : region.holes) {
-            const double a = std::abs(topology::signed_area(h));
-            hole_area += a;
-            moment_sum += a * polygon_centroid(h);
-          }
-        if (hole_area <= 0.0) continue;
-        area += hole_area;
-        lever_local += moment_sum / hole_area - S[k].properties.centroid;
-        ++count;
-      }
-      if (count == 0) {
-        error(l, ctx + ": no cavity in the sections of '" + it->name + "' between stations " + std::to_string(*k0) +
-                     " and " + std::to_string(*k1) + ": give chamber_area and lever_arm");
-        return;
-      }
-      area /= count;
-      lever_local /= count;
-    }
-    // World directions turn into the section frame of the actuated length's middle station (the frames of a
-    // straight or planar-bent part all agree there).
-    const Mat3& R = S[(*k0 + *k1) / 2].X_WS.R;
-    Vec3 m_local = Vec3::Zero();
-    double f_axial = axial;
-    if (moment_W) {
-      m_local = R.transpose() * *moment_W;
-    } else {
-      const Vec3 e = lever_W ? Vec3(R.transpose() * *lever_W) : Vec3(0.0, lever_local.x(), lever_local.y());
-      f_axial = pressure * area;
-      m_local = f_axial * Vec3(0.0, e.y(), e.z()).cross(Vec3::UnitX());
-    }
-    YAML::Node act;
-    act["type"] = "active_stress";
-    act["beam"] = it->name;
-    YAML::Node range(YAML::NodeType::Sequence);
-    range.push_back(std::to_string(*k0));
-    range.push_back(std::to_string(*k1));
-    range.SetStyle(YAML::EmitterStyle::Flow);
-    act["stations"] = range;
-    YAML::Node stress(YAML::NodeType::Sequence);
-    for (double c : {f_axial, 0.0, 0.0, m_local.x(), m_local.y(), m_local.z()}) stress.push_back(num(c));
-    stress.SetStyle(YAML::EmitterStyle::Flow);
-    act["stress"] = stress;
-    if (l["profile"]) act["profile"] = l["profile"];
-    out.push_back(act);
-    out_.choices.push_back(ctx + ": bending actuation of '" + it->name + "' between stations " + std::to_string(*k0) +
-                           " and " + std::to_string(*k1) + ": active moment " + fmt_vec(m_local) +
-                           " N m and axial force " + num_short(f_axial) + " N (section frame)" +
-                           (pressure != 0.0 && !lever_W ? ", chamber from the cavity: area " + num_short(area) +
-                                                              " m^2, offset " + fmt_vec(Vec3(0, lever_local.x(), lever_local.y())) + " m"
-                                                        : ""));
+    if (auto load = resolve_bending_actuation(l, ctx, it->name, beam_of(*it), y_, out_.choices)) out.push_back(*load);
   }
 
   std::string file_, dir_;
   DiagnosticSink& sink_;
   ResolvedProject& out_;
+  ProjectYaml y_;
   importer::Assembly assembly_;
   std::vector<Item> items_;
   std::map<std::string, int> alias_;

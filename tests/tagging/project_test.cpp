@@ -13,6 +13,7 @@
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
 #include "topology/analysis_options.hpp"
+#include "tagging/beam_yaml.hpp"
 #include "tagging/contact_frame.hpp"
 #include "tagging/parameters.hpp"
 #include "tagging/resolve_project.hpp"
@@ -327,6 +328,45 @@ TEST(Project, BadProjectsNameTheItemAndItsPlace) {
                      "  - {name: j2, type: fixed, a: block, b: rod, contact: true}\n"
                      "supports:\n  - {part: block, type: clamp}\n"),
               HasSubstr("joint 'j2' adds no constraint"));
+}
+
+}  // namespace
+
+namespace {
+
+// A beam turned around is the same beam: positions reversed, frames turned half a turn about z (still proper
+// rotations), stiffness T C T; turned twice it is the original, bit for bit.
+TEST(BeamYaml, ReversedBeamIsTheSameBeamRunTheOtherWay) {
+  const fs::path dir = temp_dir("reverse");
+  write_block_and_rod(dir);
+  DiagnosticSink sink;
+  const auto p = resolve(dir, std::string("geometry: arm.obj\n") + kMaterials +
+                                  "parts:\n  - {select: rod, role: soft, material: rubber, stations: 6}\n"
+                                  "  - {select: block, role: rigid, material: alu}\n",
+                         sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  const rf::topology::ExtractedBeam original = p.beams[0].second;
+  rf::topology::ExtractedBeam b = original;
+  rf::tagging::reverse_beam(b);
+  const size_t n = b.stations.size();
+  rf::Vec6 t;
+  t << -1, -1, 1, -1, -1, 1;
+  for (size_t i = 0; i < n; ++i) {
+    const auto& r = b.stations[i];
+    const auto& o = original.stations[n - 1 - i];
+    EXPECT_EQ(r.X_WS.p, o.X_WS.p);
+    EXPECT_NEAR(r.s, original.length - o.s, 1e-15);
+    EXPECT_NEAR(r.X_WS.R.determinant(), 1.0, 1e-12);
+    EXPECT_NEAR((r.X_WS.R.col(0) + o.X_WS.R.col(0)).norm(), 0.0, 1e-15);  // the tangent turns round
+    EXPECT_EQ(r.X_WS.R.col(2), o.X_WS.R.col(2));
+    EXPECT_LT((r.stiffness.C - t.asDiagonal() * o.stiffness.C * t.asDiagonal()).norm(), 1e-12 * o.stiffness.C.norm());
+  }
+  rf::tagging::reverse_beam(b);
+  for (size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(b.stations[i].X_WS.R, original.stations[i].X_WS.R);
+    EXPECT_EQ(b.stations[i].stiffness.C, original.stations[i].stiffness.C);
+    EXPECT_EQ(b.stations[i].shape.regions[0].outer, original.stations[i].shape.regions[0].outer);
+  }
 }
 
 }  // namespace
