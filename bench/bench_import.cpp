@@ -9,6 +9,7 @@
 
 #include "importer/import_assembly.hpp"
 #include "importer/primitive_meshes.hpp"
+#include "importer/read_assimp.hpp"
 #include "importer/repair_mesh.hpp"
 
 namespace {
@@ -37,11 +38,10 @@ const fs::path& big_stl() {
   return file;
 }
 
-void import_stl_1m(benchmark::State& state, bool isolate_reader) {
+void BM_ImportStl1M(benchmark::State& state) {
   const std::string file = big_stl().string();
   rf::importer::ImportOptions opt;
   opt.unit = 1.0;
-  opt.isolate_reader = isolate_reader;
   int faces = 0, vertices = 0;
   for (auto _ : state) {
     rf::DiagnosticSink sink;
@@ -56,12 +56,22 @@ void import_stl_1m(benchmark::State& state, bool isolate_reader) {
   state.counters["triangles"] = faces;
   state.counters["vertices"] = vertices;
 }
-// As rodforge reads: assimp in a child process (importer/read_in_child), its CPU time not in the CPU column.
-void BM_ImportStl1M(benchmark::State& state) { import_stl_1m(state, true); }
-// assimp in this process, to see what the child process costs.
-void BM_ImportStl1MInProcess(benchmark::State& state) { import_stl_1m(state, false); }
+// Read, repair and mass properties, as rodforge does: the binary STL is read in this process
+// (importer/read_binary_stl.cpp).
 BENCHMARK(BM_ImportStl1M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
-BENCHMARK(BM_ImportStl1MInProcess)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+// Reading the same file with assimp in a child process (importer/read_in_child), how every other format is
+// read: what the direct reader saves (the child's CPU time is not in the CPU column).
+void BM_ReadStl1MAssimpInChild(benchmark::State& state) {
+  const std::string file = big_stl().string();
+  rf::importer::ImportOptions opt;
+  for (auto _ : state) {
+    rf::DiagnosticSink sink;
+    const auto a = rf::importer::read_assimp(file, opt, sink);
+    if (sink.has_errors() || a.parts.size() != 1) state.SkipWithError(sink.format_all().c_str());
+  }
+}
+BENCHMARK(BM_ReadStl1MAssimpInChild)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 // The repair pass alone on the same soup (no file reading), to see where the time goes.
 void BM_RepairSoup1M(benchmark::State& state) {

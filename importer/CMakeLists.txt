@@ -7,6 +7,7 @@ add_library(rf_importer
   check_ply.cpp
   read_in_child.cpp
   read_assimp.cpp
+  read_binary_stl.cpp
   read_urdf.cpp
   step_module.cpp
   repair_mesh.cpp)

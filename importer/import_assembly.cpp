@@ -10,6 +10,7 @@
 
 #include "importer/mass_properties.hpp"
 #include "importer/read_assimp.hpp"
+#include "importer/read_binary_stl.hpp"
 #include "importer/read_step.hpp"
 #include "importer/read_urdf.hpp"
 #include "importer/repair_mesh.hpp"
@@ -97,8 +98,13 @@ Assembly read_geometry_file(const std::string& path, const ImportOptions& option
     case FileKind::Mesh: break;
   }
   // A known mesh signature that contradicts the extension: read from memory with the right hint.
-  const std::string sniffed = sniff_mesh_format(head_of(path, 512), size);
+  const std::string head = head_of(path, 512);
+  const std::string sniffed = sniff_mesh_format(head, size);
   const bool same = sniffed == e || (sniffed == "glb" && e == "gltf");
+  if (is_exact_binary_stl(head.data(), head.size(), size)) {  // read here: see importer/read_binary_stl.cpp
+    if (e != "stl") sink.warning({path}, "the content is stl, not '." + e + "'; reading it as stl");
+    return read_binary_stl_file(path, sink);
+  }
   if (!sniffed.empty() && !same && size < (1ull << 31)) {
     sink.warning({path}, "the content is " + sniffed + ", not '." + e + "'; reading it as " + sniffed);
     std::ifstream in(path, std::ios::binary);
@@ -212,7 +218,10 @@ Assembly import_assembly(const std::string& path, const ImportOptions& options, 
 
 Assembly import_mesh_from_memory(const void* data, size_t size, const std::string& hint, const std::string& name,
                                  const ImportOptions& options, DiagnosticSink& sink) {
-  Assembly a = read_assimp_from_memory(data, size, hint, name, options, sink);
+  const bool stl_hint = hint.empty() || lower(hint) == "stl";
+  Assembly a = stl_hint && is_exact_binary_stl(static_cast<const char*>(data), size, size)
+                   ? read_binary_stl(static_cast<const char*>(data), size, name, sink)
+                   : read_assimp_from_memory(data, size, hint, name, options, sink);
   apply_unit(a, options.unit.value_or(1.0));
   process_parts(a, options, options.unit.has_value(), sink);
   return a;

@@ -1,0 +1,85 @@
+// importer/read_binary_stl.cpp — binary STL straight into a TriMesh.
+//
+// Hand-written instead of going through assimp on purpose: a file of exactly 84 + 50 n bytes has a fixed
+// layout that a reader checking its size cannot overrun or loop on, so it needs no child process
+// (importer/read_in_child) — and handing a 1-million-triangle scene back from the child cost about 2 s of
+// the 3 s budget (docs/benchmarks.md). Every other format, ASCII STL included, still goes through assimp.
+#include "importer/read_binary_stl.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace rf::importer {
+namespace {
+
+uint32_t u32_le(const unsigned char* p) {
+  return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 | static_cast<uint32_t>(p[2]) << 16 |
+         static_cast<uint32_t>(p[3]) << 24;
+}
+
+float f32_le(const unsigned char* p) {
+  const uint32_t bits = u32_le(p);
+  float x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+}  // namespace
+
+bool is_exact_binary_stl(const char* head, size_t head_size, uintmax_t size) {
+  if (head_size < 84 || size < 84) return false;
+  const uint64_t n = u32_le(reinterpret_cast<const unsigned char*>(head) + 80);
+  return 84 + 50 * n == size;
+}
+
+Assembly read_binary_stl(const char* data, size_t size, const std::string& file, DiagnosticSink& sink) {
+  Assembly out;
+  if (!is_exact_binary_stl(data, size, size)) {
+    sink.error({file}, "not a binary STL (the size is not 84 + 50 x the triangle count)");
+    return out;
+  }
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+  const uint32_t count = u32_le(bytes + 80);
+  if (count > static_cast<uint32_t>(std::numeric_limits<int>::max() / 3)) {  // corner indices must fit an int
+    sink.error({file}, "the binary STL holds " + std::to_string(count) + " triangles, more than can be indexed");
+    return out;
+  }
+  const int n = static_cast<int>(count);
+  if (n == 0) {
+    sink.error({file}, "the binary STL holds no triangle; an empty mesh is not a model");
+    return out;
+  }
+  Part part;
+  part.name = std::filesystem::path(file).stem().string();
+  if (part.name.empty()) part.name = "stl";
+  part.source_file = file;
+  part.mesh.V.resize(3 * static_cast<Eigen::Index>(n), 3);
+  part.mesh.F.resize(n, 3);
+  for (int t = 0; t < n; ++t) {
+    const unsigned char* rec = bytes + 84 + 50 * static_cast<size_t>(t) + 12;  // skip the normal
+    for (int k = 0; k < 3; ++k) {
+      const int v = 3 * t + k;
+      for (int c = 0; c < 3; ++c) part.mesh.V(v, c) = f32_le(rec + 12 * k + 4 * c);
+      part.mesh.F(t, k) = v;
+    }
+  }
+  out.parts.push_back(std::move(part));
+  return out;
+}
+
+Assembly read_binary_stl_file(const std::string& path, DiagnosticSink& sink) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  std::string bytes(ec ? 0 : static_cast<size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in || ec) {
+    sink.error({path}, "cannot read the file");
+    return {};
+  }
+  return read_binary_stl(bytes.data(), bytes.size(), path, sink);
+}
+
+}  // namespace rf::importer
