@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string hint = kHints[data[0] % (sizeof(kHints) / sizeof(kHints[0]))];
   rf::DiagnosticSink sink;
   rf::importer::ImportOptions options;
-  options.union_resolution = 32;  // keep each input fast
+  options.union_max_slabs = 256;  // keep each input fast
   options.read_time_limit = 5;    // below libFuzzer's -timeout, so only a hang in our code is reported
   (void)rf::importer::import_mesh_from_memory(data + 1, size - 1, hint, "fuzz-input", options, sink);
   return 0;

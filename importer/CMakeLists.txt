@@ -3,6 +3,7 @@
 add_library(rf_importer
   import_assembly.cpp
   mass_properties.cpp
+  union_mass_properties.cpp
   primitive_meshes.cpp
   check_ply.cpp
   read_in_child.cpp

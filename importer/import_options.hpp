@@ -49,9 +49,10 @@ struct ImportOptions {
   OpenPartFallback open_part = OpenPartFallback::None;
   double shell_thickness = 1e-3;      // m, for OpenPartFallback::ThinShell
   double given_mass = 0.0;            // kg, for OpenPartFallback::Given
-  /// Closed shells that overlap: integrate their union (on a ray grid of `union_resolution`^2 rays)
-  /// instead of summing their volumes. URDF links with an <inertial> use that instead (with a warning).
-  int union_resolution = 256;
+  /// Closed shells that overlap: integrate their union (exactly, over at most `union_max_slabs` slabs between
+  /// vertex levels; importer/union_mass_properties.cpp) instead of summing their volumes. URDF links with an
+  /// <inertial> use that instead (with a warning).
+  int union_max_slabs = 100000;
   bool prefer_urdf_inertials = true;
 
   /// Mesh and scene files are read by assimp in a child process (importer/read_in_child.hpp), stopped after

@@ -1,4 +1,4 @@
-// importer/mass_properties.cpp — closed-polyhedron, thin-shell and overlapping-union mass properties.
+// importer/mass_properties.cpp — closed-polyhedron and thin-shell mass properties, and the choice of method per part.
 // Hand-written: none of our dependencies computes inertia of a triangle mesh (assimp does not; CGAL only
 // gives volume), and the closed-form polyhedral integrals are short.
 #include "importer/mass_properties.hpp"
@@ -109,116 +109,6 @@ MassProperties compute_thin_shell_mass_properties(const TriMesh& mesh, double th
   return mp;
 }
 
-MassProperties compute_union_mass_properties(const TriMesh& mesh, const std::vector<int>& shell_of_face,
-                                             const std::vector<int>& group_of_shell, double density,
-                                             int resolution) {
-  MassProperties mp;
-  mp.method = "closed polyhedron (union of overlapping shells, ray grid)";
-  const int n = std::max(8, resolution);
-  const Vec3 lo = mesh.V.colwise().minCoeff().transpose(), hi = mesh.V.colwise().maxCoeff().transpose();
-  const Vec3 c = 0.5 * (lo + hi);
-  const double dx = (hi.x() - lo.x()) / n, dy = (hi.y() - lo.y()) / n;
-  if (!(dx > 0) || !(dy > 0)) return mp;
-  // Ray (i, j) passes through x_i = lo.x + (i + 0.5 + e) dx; the small e keeps rays off regular vertex grids.
-  const double e = 1e-3 * 0.6180339887;
-  auto ray_x = [&](int i) { return lo.x() + (i + 0.5 + e) * dx; };
-  auto ray_y = [&](int j) { return lo.y() + (j + 0.5 + e) * dy; };
-  // Bin faces by the rays their xy box covers (compressed rows).
-  std::vector<int> count(static_cast<size_t>(n) * n + 1, 0);
-  auto ray_range = [&](int f, int& i0, int& i1, int& j0, int& j1) {
-    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-    for (int k = 0; k < 3; ++k) {
-      xmin = std::min(xmin, mesh.V(mesh.F(f, k), 0));
-      xmax = std::max(xmax, mesh.V(mesh.F(f, k), 0));
-      ymin = std::min(ymin, mesh.V(mesh.F(f, k), 1));
-      ymax = std::max(ymax, mesh.V(mesh.F(f, k), 1));
-    }
-    i0 = std::clamp(static_cast<int>(std::ceil((xmin - lo.x()) / dx - 0.5 - e)), 0, n - 1);
-    i1 = std::clamp(static_cast<int>(std::floor((xmax - lo.x()) / dx - 0.5 - e)), 0, n - 1);
-    j0 = std::clamp(static_cast<int>(std::ceil((ymin - lo.y()) / dy - 0.5 - e)), 0, n - 1);
-    j1 = std::clamp(static_cast<int>(std::floor((ymax - lo.y()) / dy - 0.5 - e)), 0, n - 1);
-  };
-  for (int f = 0; f < mesh.n_faces(); ++f) {
-    int i0, i1, j0, j1;
-    ray_range(f, i0, i1, j0, j1);
-    for (int i = i0; i <= i1; ++i)
-      for (int j = j0; j <= j1; ++j) ++count[static_cast<size_t>(i) * n + j + 1];
-  }
-  for (size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
-  std::vector<int> faces(count.back()), fill(count.begin(), count.end() - 1);
-  for (int f = 0; f < mesh.n_faces(); ++f) {
-    int i0, i1, j0, j1;
-    ray_range(f, i0, i1, j0, j1);
-    for (int i = i0; i <= i1; ++i)
-      for (int j = j0; j <= j1; ++j) faces[fill[static_cast<size_t>(i) * n + j]++] = f;
-  }
-  const double A = dx * dy;
-  double V = 0, Sx = 0, Sy = 0, Sz = 0, Sxx = 0, Syy = 0, Szz = 0, Sxy = 0, Sxz = 0, Syz = 0;
-  std::vector<std::pair<int, double>> hits;           // (group, z)
-  std::vector<std::pair<double, double>> intervals;   // inside intervals of every group
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double x = ray_x(i), y = ray_y(j);
-      hits.clear();
-      for (int k = count[static_cast<size_t>(i) * n + j]; k < count[static_cast<size_t>(i) * n + j + 1]; ++k) {
-        const int f = faces[k];
-        const Vec3 a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), d = mesh.V.row(mesh.F(f, 2));
-        const double det = (b.x() - a.x()) * (d.y() - a.y()) - (b.y() - a.y()) * (d.x() - a.x());
-        if (det == 0.0) continue;
-        const double wb = ((x - a.x()) * (d.y() - a.y()) - (y - a.y()) * (d.x() - a.x())) / det;
-        const double wd = ((b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x())) / det;
-        if (wb < 0 || wd < 0 || wb + wd > 1) continue;
-        hits.push_back({group_of_shell[shell_of_face[f]], a.z() + wb * (b.z() - a.z()) + wd * (d.z() - a.z())});
-      }
-      if (hits.size() < 2) continue;
-      std::sort(hits.begin(), hits.end());
-      intervals.clear();
-      for (size_t k = 0; k < hits.size();) {  // pair hits of one group by parity
-        size_t m = k;
-        while (m < hits.size() && hits[m].first == hits[k].first) ++m;
-        for (size_t q = k; q + 1 < m; q += 2) intervals.push_back({hits[q].second, hits[q + 1].second});
-        k = m;
-      }
-      std::sort(intervals.begin(), intervals.end());
-      const double xc = x - c.x(), yc = y - c.y();
-      for (size_t k = 0; k < intervals.size();) {  // merge overlapping intervals, then integrate exactly in z
-        double z0 = intervals[k].first, z1 = intervals[k].second;
-        size_t m = k + 1;
-        while (m < intervals.size() && intervals[m].first <= z1) z1 = std::max(z1, intervals[m++].second);
-        k = m;
-        z0 -= c.z();
-        z1 -= c.z();
-        const double L = z1 - z0, m1 = 0.5 * (z1 * z1 - z0 * z0), m2 = (z1 * z1 * z1 - z0 * z0 * z0) / 3.0;
-        V += A * L;
-        Sx += A * L * xc;
-        Sy += A * L * yc;
-        Sz += A * m1;
-        Sxx += A * L * (xc * xc + dx * dx / 12.0);
-        Syy += A * L * (yc * yc + dy * dy / 12.0);
-        Szz += A * m2;
-        Sxy += A * L * xc * yc;
-        Sxz += A * m1 * xc;
-        Syz += A * m1 * yc;
-      }
-    }
-  mp.volume = V;
-  mp.mass = density * V;
-  for (int f = 0; f < mesh.n_faces(); ++f) {
-    const Vec3 a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), d = mesh.V.row(mesh.F(f, 2));
-    mp.area += 0.5 * (b - a).cross(d - a).norm();
-  }
-  if (V <= 0) {
-    mp.com_W = c;
-    return mp;
-  }
-  const Vec3 g(Sx / V, Sy / V, Sz / V);
-  Mat3 S;
-  S << Sxx, Sxy, Sxz, Sxy, Syy, Syz, Sxz, Syz, Szz;
-  mp.I_com_W = inertia_from_second_moment(density * (S - V * g * g.transpose()));
-  mp.com_W = g + c;
-  return mp;
-}
-
 TriMesh world_mesh(const Part& part) {
   TriMesh w;
   w.V.resize(part.mesh.V.rows(), 3);
@@ -233,11 +123,12 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
                                                            const LinkInertial* link_inertial,
                                                            DiagnosticSink& sink) {
   const SourceLoc loc{part.source_file};
+  const std::string who = "part '" + part.name + "': ";
   const RepairReport& rep = part.repair;
   if (part.mesh.n_faces() == 0) return std::nullopt;
   const TriMesh W = world_mesh(part);
   auto from_inertial = [&](const std::string& why) {
-    sink.warning(loc, "part '" + part.name + "': " + why + "; using the <inertial> of URDF link '" +
+    sink.warning(loc, who + why + "; using the <inertial> of URDF link '" +
                           link_inertial->link + "' (mass " + fmt(link_inertial->mass) + " kg) instead");
     MassProperties mp;
     mp.method = "urdf inertial";
@@ -258,16 +149,21 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
         for (int guard = 0; rep.shells[g].parent >= 0 && guard < 1000; ++guard) g = rep.shells[g].parent;
         group[s] = g;
       }
-      MassProperties mp =
-          compute_union_mass_properties(W, face_shells(W), group, options.density, options.union_resolution);
-      sink.warning(loc, "part '" + part.name + "': " + why + "; mass properties integrated over their union on a " +
-                            std::to_string(options.union_resolution) + "^2 ray grid (volume " + fmt(mp.volume) +
-                            " m^3)");
+      bool exact = true;
+      MassProperties mp = compute_union_mass_properties(W, face_shells(W), group, options.density,
+                                                        options.union_max_slabs, &exact);
+      sink.warning(loc, who + why + "; mass properties integrated over their union (volume " +
+                            fmt(mp.volume) + " m^3, " +
+                            (exact ? std::string("exact for the polyhedra up to a second-order error where two "
+                                                 "shells' crossing curve has a vertex")
+                                   : "approximate: more than " + std::to_string(options.union_max_slabs) +
+                                         " vertex levels, slabs merged") +
+                            ")");
       return mp;
     }
     MassProperties mp = compute_polyhedron_mass_properties(W, options.density);
     if (!(mp.volume > 0)) {
-      sink.warning(loc, "part '" + part.name + "': closed surface encloses no volume (" + fmt(mp.volume) +
+      sink.warning(loc, who + "closed surface encloses no volume (" + fmt(mp.volume) +
                             " m^3); no mass properties");
       return std::nullopt;
     }
@@ -279,13 +175,13 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
   if (link_inertial && options.prefer_urdf_inertials) return from_inertial(why.str());
   switch (options.open_part) {
     case OpenPartFallback::None:
-      sink.warning(loc, "part '" + part.name + "': " + why.str() +
+      sink.warning(loc, who + why.str() +
                             ", so it has no volume; no mass properties (choose a fallback: --open-part thin-shell "
                             "with --thickness, or --open-part given with --mass)");
       return std::nullopt;
     case OpenPartFallback::ThinShell: {
       MassProperties mp = compute_thin_shell_mass_properties(W, options.shell_thickness, options.density);
-      sink.warning(loc, "part '" + part.name + "': " + why.str() + "; mass properties of a thin shell " +
+      sink.warning(loc, who + why.str() + "; mass properties of a thin shell " +
                             fmt(options.shell_thickness) + " m thick");
       return mp;
     }
@@ -296,7 +192,7 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
       mp.mass = options.given_mass;
       mp.volume = 0.0;
       mp.method = "given";
-      sink.warning(loc, "part '" + part.name + "': " + why.str() + "; using the given mass " +
+      sink.warning(loc, who + why.str() + "; using the given mass " +
                             fmt(options.given_mass) + " kg spread over its surface");
       return mp;
     }

@@ -18,14 +18,16 @@ MassProperties compute_polyhedron_mass_properties(const TriMesh& mesh, double de
 /// inertia from the exact second moments of each triangle (membrane approximation).
 MassProperties compute_thin_shell_mass_properties(const TriMesh& mesh, double thickness, double density);
 
-/// Mass properties of the union of closed shells that may overlap: the solid is integrated along a grid of
-/// `resolution` x `resolution` rays parallel to z; along each ray the inside intervals of every group of
-/// nested shells (a shell with its voids) are merged, and the z integrals are exact. Error is O(1/resolution)
-/// at the silhouette (about 0.5 % at 256 for smooth parts).
+/// Mass properties of the union of closed shells that may overlap (and intersect themselves): the solid is
+/// integrated exactly over slabs between consecutive vertex y levels (Gauss-Legendre in y and x, exact
+/// integrals in z; importer/union_mass_properties.cpp says why this is exact for polyhedra). Along each
+/// vertical line the inside intervals of every group of nested shells (a shell with its voids) are merged.
+/// Not exact only in slabs holding a vertex of the curve where two shells cross (second order in the slab
+/// width), and when there are more than `max_slabs` vertex levels (then slabs are merged and `*exact` is false).
 /// @param shell_of_face  shell index of each face (#F); @param group_of_shell  top-level shell of each shell.
 MassProperties compute_union_mass_properties(const TriMesh& mesh, const std::vector<int>& shell_of_face,
                                              const std::vector<int>& group_of_shell, double density,
-                                             int resolution);
+                                             int max_slabs = 100000, bool* exact = nullptr);
 
 /// The part's mesh in world coordinates: p_W = X_WP (scale .* p_P); faces reversed for a mirroring scale.
 TriMesh world_mesh(const Part& part);

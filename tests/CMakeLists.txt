@@ -20,7 +20,7 @@ target_compile_definitions(cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge
 rodforge_test(compile_model_test topology/compile_model_test.cpp rf_topology rf_solver)
 target_compile_definitions(compile_model_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # importer (issue 4)
-foreach(t mass_properties read_binary_stl repair_mesh read_formats bad_input real_data read_step read_urdf check_ply read_in_child)
+foreach(t mass_properties union_mass_properties read_binary_stl repair_mesh read_formats bad_input real_data read_step read_urdf check_ply read_in_child)
   rodforge_test(${t}_test importer/${t}_test.cpp rf_importer)
   target_compile_definitions(${t}_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

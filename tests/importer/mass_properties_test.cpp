@@ -142,10 +142,11 @@ TEST(PartMassProperties, OverlappingShellsUseTheirUnion) {
   opt.density = 1.0;
   const auto mp = compute_part_mass_properties(part, opt, nullptr, sink);
   ASSERT_TRUE(mp);
-  EXPECT_NEAR(mp->volume, 1.5, 1.5 * 5e-3);
-  EXPECT_NEAR(mp->com_W.x(), 0.25, 5e-3);
-  EXPECT_NEAR(mp->I_com_W(0, 0), 1.5 * 2.0 / 12.0, 5e-3);               // (1 + 1) / 12 per unit mass
-  EXPECT_NEAR(mp->I_com_W(1, 1), 1.5 * (1.5 * 1.5 + 1.0) / 12.0, 1e-2);  // 1.5 x 1 x 1 box
+  // Exact (importer/union_mass_properties.cpp): the union is the 1.5 x 1 x 1 box.
+  EXPECT_NEAR(mp->volume, 1.5, 1e-14);
+  EXPECT_NEAR(mp->com_W.x(), 0.25, 1e-14);
+  EXPECT_NEAR(mp->I_com_W(0, 0), 1.5 * 2.0 / 12.0, 1e-14);               // (1 + 1) / 12 per unit mass
+  EXPECT_NEAR(mp->I_com_W(1, 1), 1.5 * (1.5 * 1.5 + 1.0) / 12.0, 1e-14);  // 1.5 x 1 x 1 box
   ASSERT_EQ(sink.diagnostics().size(), 1u);
   EXPECT_NE(sink.diagnostics()[0].format().find("two_cubes.stl: warning: part 'two_cubes': 2 closed shells overlap"),
             std::string::npos)
