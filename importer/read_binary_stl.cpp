@@ -7,8 +7,11 @@
 #include "importer/read_binary_stl.hpp"
 
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
-#include <fstream>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <limits>
 
 namespace rf::importer {
@@ -70,16 +73,25 @@ Assembly read_binary_stl(const char* data, size_t size, const std::string& file,
 }
 
 Assembly read_binary_stl_file(const std::string& path, DiagnosticSink& sink) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  const uintmax_t size = std::filesystem::file_size(path, ec);
-  std::string bytes(ec ? 0 : static_cast<size_t>(size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!in || ec) {
+  // Mapped, not read into a buffer: a 1-million-triangle file is 50 MB that would be zeroed and copied.
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0 || st.st_size <= 0) {
+    if (fd >= 0) ::close(fd);
     sink.error({path}, "cannot read the file");
     return {};
   }
-  return read_binary_stl(bytes.data(), bytes.size(), path, sink);
+  const size_t size = static_cast<size_t>(st.st_size);
+  void* data = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (data == MAP_FAILED) {
+    sink.error({path}, "cannot map the file into memory");
+    return {};
+  }
+  ::madvise(data, size, MADV_SEQUENTIAL);
+  Assembly a = read_binary_stl(static_cast<const char*>(data), size, path, sink);
+  ::munmap(data, size);
+  return a;
 }
 
 }  // namespace rf::importer

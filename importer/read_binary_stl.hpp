@@ -19,7 +19,7 @@ bool is_exact_binary_stl(const char* head, size_t head_size, uintmax_t size);
 /// Normals and attribute bytes are ignored, as assimp ignores them. A file with no triangle is an error.
 Assembly read_binary_stl(const char* data, size_t size, const std::string& file, DiagnosticSink& sink);
 
-/// The same from a file (read whole into memory).
+/// The same from a file (mapped into memory).
 Assembly read_binary_stl_file(const std::string& path, DiagnosticSink& sink);
 
 }  // namespace rf::importer
