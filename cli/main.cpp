@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   cmd_inspect->add_option("--urdf-geometry", inspect.urdf_geometry, "URDF: visual, collision or both")->capture_default_str();
   cmd_inspect->add_option("--package", inspect.packages, "URDF: package folder, NAME=DIR (repeatable)")->delimiter(',');
   cmd_inspect->add_flag("--no-repair", inspect.no_repair, "report the meshes as read, without welding or orienting");
+  cmd_inspect->add_option("--union-slabs", inspect.union_slabs, "overlapping shells: slab levels integrated exactly")
+      ->capture_default_str()->check(CLI::PositiveNumber);
 
   rf::cli::ExportOptions export_opt;
   auto* cmd_export = app.add_subcommand("export", "re-export the results of an earlier solve in other formats, "

@@ -159,6 +159,7 @@ int run_inspect(const InspectOptions& o) {
   io.step_fuse_solids = o.fuse_solids;
   io.package_dirs = o.packages;
   io.repair = !o.no_repair;
+  io.union_max_slabs = o.union_slabs;
   const importer::Assembly a = importer::import_assembly(o.path, io, sink);
   if (o.json) {
     std::cout << to_json(a, sink, o.path).dump(2) << "\n";

@@ -19,6 +19,7 @@ struct InspectOptions {
   std::string urdf_geometry = "both";  // visual | collision | both
   std::map<std::string, std::string> packages;  // package name -> folder
   bool no_repair = false;
+  int union_slabs = 1024;         // overlapping shells: slab levels integrated exactly (ImportOptions)
 };
 
 int run_inspect(const InspectOptions& options);

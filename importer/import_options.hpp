@@ -49,10 +49,10 @@ struct ImportOptions {
   OpenPartFallback open_part = OpenPartFallback::None;
   double shell_thickness = 1e-3;      // m, for OpenPartFallback::ThinShell
   double given_mass = 0.0;            // kg, for OpenPartFallback::Given
-  /// Closed shells that overlap: integrate their union (exactly, over at most `union_max_slabs` slabs between
-  /// vertex levels; importer/union_mass_properties.cpp) instead of summing their volumes. URDF links with an
-  /// <inertial> use that instead (with a warning).
-  int union_max_slabs = 100000;
+  /// Closed shells that overlap: integrate their union instead of summing their volumes (exact for up to
+  /// `union_max_slabs` + 1 slab levels; above, slabs are merged and the result is said to be approximate;
+  /// importer/union_mass_properties.cpp). URDF links with an <inertial> use that instead (with a warning).
+  int union_max_slabs = 1024;
   bool prefer_urdf_inertials = true;
 
   /// Mesh and scene files are read by assimp in a child process (importer/read_in_child.hpp), stopped after

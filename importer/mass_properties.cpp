@@ -4,6 +4,7 @@
 #include "importer/mass_properties.hpp"
 
 #include <algorithm>
+#include <string>
 #include <cmath>
 #include <sstream>
 
@@ -150,15 +151,15 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
         group[s] = g;
       }
       bool exact = true;
-      MassProperties mp = compute_union_mass_properties(W, face_shells(W), group, options.density,
+      const std::vector<int> shell_of_face = face_shells(W);
+      MassProperties mp = compute_union_mass_properties(W, shell_of_face, group, options.density,
                                                         options.union_max_slabs, &exact);
-      sink.warning(loc, who + why + "; mass properties integrated over their union (volume " +
-                            fmt(mp.volume) + " m^3, " +
-                            (exact ? std::string("exact for the polyhedra up to a second-order error where two "
-                                                 "shells' crossing curve has a vertex")
-                                   : "approximate: more than " + std::to_string(options.union_max_slabs) +
-                                         " vertex levels, slabs merged") +
-                            ")");
+      const std::string accuracy =
+          exact ? "exact for the polyhedra"
+                : "approximate: more than " + std::to_string(options.union_max_slabs) +
+                      " slab levels, merged; raise --union-slabs for an exact result";
+      sink.warning(loc, who + why + "; mass properties integrated over their union (volume " + fmt(mp.volume) +
+                            " m^3, " + accuracy + ")");
       return mp;
     }
     MassProperties mp = compute_polyhedron_mass_properties(W, options.density);

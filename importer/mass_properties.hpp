@@ -18,16 +18,16 @@ MassProperties compute_polyhedron_mass_properties(const TriMesh& mesh, double de
 /// inertia from the exact second moments of each triangle (membrane approximation).
 MassProperties compute_thin_shell_mass_properties(const TriMesh& mesh, double thickness, double density);
 
-/// Mass properties of the union of closed shells that may overlap (and intersect themselves): the solid is
-/// integrated exactly over slabs between consecutive vertex y levels (Gauss-Legendre in y and x, exact
-/// integrals in z; importer/union_mass_properties.cpp says why this is exact for polyhedra). Along each
-/// vertical line the inside intervals of every group of nested shells (a shell with its voids) are merged.
-/// Not exact only in slabs holding a vertex of the curve where two shells cross (second order in the slab
-/// width), and when there are more than `max_slabs` vertex levels (then slabs are merged and `*exact` is false).
+/// Mass properties of the union of closed shells that may overlap: the sum of the groups of nested shells
+/// (a shell with its voids; polyhedron formula) minus what they count twice, which is integrated over slabs
+/// between the y levels of the vertices and of the points where two groups' surfaces cross (Gauss-Legendre in
+/// y and x, exact integrals in z): exact for polyhedra (importer/union_mass_properties.cpp says why), except
+/// where faces of three groups meet inside a slab (third order in the slab width), and when there are more
+/// than `max_slabs` + 1 levels (then slabs are merged, the error is second order, and `*exact` is false).
 /// @param shell_of_face  shell index of each face (#F); @param group_of_shell  top-level shell of each shell.
 MassProperties compute_union_mass_properties(const TriMesh& mesh, const std::vector<int>& shell_of_face,
                                              const std::vector<int>& group_of_shell, double density,
-                                             int max_slabs = 100000, bool* exact = nullptr);
+                                             int max_slabs = 1024, bool* exact = nullptr);
 
 /// The part's mesh in world coordinates: p_W = X_WP (scale .* p_P); faces reversed for a mirroring scale.
 TriMesh world_mesh(const Part& part);

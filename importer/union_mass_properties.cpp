@@ -1,5 +1,5 @@
-// importer/union_mass_properties.cpp — mass properties of the union of overlapping closed shells, by exact
-// integration over slabs between the vertices' y levels.
+// importer/union_mass_properties.cpp — mass properties of the union of overlapping closed shells: the sum of
+// the shells (polyhedron formula) minus what they count twice, integrated exactly over slabs.
 //
 // Hand-written: the exact alternative, a mesh boolean (CGAL corefine_and_compute_union), needs shells that do
 // not intersect themselves, which robot meshes often do, and minutes of compile time. The integration here is
@@ -16,6 +16,7 @@
 #include "importer/mass_properties.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 
 namespace rf::importer {
@@ -31,11 +32,26 @@ struct Moments {  // integrals over the solid, coordinates relative to the box c
   double V = 0, Sx = 0, Sy = 0, Sz = 0, Sxx = 0, Syy = 0, Szz = 0, Sxy = 0, Sxz = 0, Syz = 0;
 };
 
-// The union of the inside intervals along the vertical line (x, y) of the segments in `active`, integrated
-// in z exactly and added with weight w. Intervals pair the hits of each group by parity (a shell with its voids).
-void add_line(const std::vector<const Segment*>& active, double x, double y, double w,
-              std::vector<std::pair<int, double>>& hits, std::vector<std::pair<double, double>>& intervals,
-              Moments& m) {
+void add_interval(double z0, double z1, double x, double y, double w, Moments& m) {
+  const double L = w * (z1 - z0), m1 = w * 0.5 * (z1 * z1 - z0 * z0), m2 = w * (z1 * z1 * z1 - z0 * z0 * z0) / 3.0;
+  m.V += L;
+  m.Sx += L * x;
+  m.Sy += L * y;
+  m.Sz += m1;
+  m.Sxx += L * x * x;
+  m.Syy += L * y * y;
+  m.Szz += m2;
+  m.Sxy += L * x * y;
+  m.Sxz += m1 * x;
+  m.Syz += m1 * y;
+}
+
+// What the groups' inside intervals along the vertical line (x, y) count more than once: the sum of every
+// group's intervals minus their union, integrated in z exactly and added with weight w to `excess`.
+// Intervals pair the hits of each group by parity (a shell with its voids).
+void add_line_excess(const std::vector<const Segment*>& active, double x, double y, double w,
+                     std::vector<std::pair<int, double>>& hits, std::vector<std::pair<double, double>>& intervals,
+                     Moments& excess) {
   hits.clear();
   for (const Segment* s : active) hits.push_back({s->group, s->z_at(x)});
   std::sort(hits.begin(), hits.end());
@@ -43,7 +59,10 @@ void add_line(const std::vector<const Segment*>& active, double x, double y, dou
   for (size_t k = 0; k < hits.size();) {
     size_t e = k;
     while (e < hits.size() && hits[e].first == hits[k].first) ++e;
-    for (size_t q = k; q + 1 < e; q += 2) intervals.push_back({hits[q].second, hits[q + 1].second});
+    for (size_t q = k; q + 1 < e; q += 2) {
+      intervals.push_back({hits[q].second, hits[q + 1].second});
+      add_interval(hits[q].second, hits[q + 1].second, x, y, w, excess);
+    }
     k = e;
   }
   std::sort(intervals.begin(), intervals.end());
@@ -53,28 +72,40 @@ void add_line(const std::vector<const Segment*>& active, double x, double y, dou
     size_t e = k + 1;
     while (e < intervals.size() && intervals[e].first <= z1) z1 = std::max(z1, intervals[e++].second);
     k = e;
-    const double L = w * (z1 - z0), m1 = w * 0.5 * (z1 * z1 - z0 * z0), m2 = w * (z1 * z1 * z1 - z0 * z0 * z0) / 3.0;
-    m.V += L;
-    m.Sx += L * x;
-    m.Sy += L * y;
-    m.Sz += m1;
-    m.Sxx += L * x * x;
-    m.Syy += L * y * y;
-    m.Szz += m2;
-    m.Sxy += L * x * y;
-    m.Sxz += m1 * x;
-    m.Syz += m1 * y;
+    add_interval(z0, z1, x, y, -w, excess);
   }
 }
 
+// Whether, along the vertical line through hits `z` (of groups `group`), some z lies inside two groups at
+// once (each group's inside toggles at its hits). `order` is scratch.
+bool groups_overlap_at(const std::vector<double>& z, const std::vector<int>& group, std::vector<int>& order,
+                       std::vector<std::pair<int, bool>>& inside) {
+  order.resize(z.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int i, int j) { return z[i] < z[j]; });
+  inside.clear();  // (group, inside now)
+  int n_inside = 0;
+  for (int i : order) {
+    auto it = std::find_if(inside.begin(), inside.end(), [&](const auto& e) { return e.first == group[i]; });
+    if (it == inside.end()) it = inside.insert(inside.end(), {group[i], false});
+    it->second = !it->second;
+    n_inside += it->second ? 1 : -1;
+    if (n_inside >= 2) return true;
+  }
+  return false;
+}
+
 struct PlaneWorkspace {  // reused from plane to plane: no allocation in the inner loops
-  std::vector<double> events, cuts;
+  std::vector<double> events, cuts, za, zb, zm;
+  std::vector<int> group, order;
+  std::vector<std::pair<int, bool>> inside;
   std::vector<const Segment*> active;
   std::vector<std::pair<int, double>> hits;
   std::vector<std::pair<double, double>> intervals;
 };
 
-// Exact integral over x of the union's cross-section in the plane y, weighted by wy.
+// Exact integral over x of the overcount (add_line_excess) in the plane y, weighted by wy. Only where
+// segments of two groups are over each other can anything be counted twice.
 void add_plane(std::vector<Segment>& segs, double y, double wy, PlaneWorkspace& ws, Moments& m) {
   std::vector<double>& events = ws.events;
   events.clear();
@@ -99,18 +130,37 @@ void add_plane(std::vector<Segment>& segs, double y, double wy, PlaneWorkspace& 
       ++next;
     }
     if (active.size() < 2) continue;
+    const size_t n = active.size();
+    ws.za.resize(n);
+    ws.zb.resize(n);
+    ws.zm.resize(n);
+    ws.group.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      ws.za[i] = active[i]->z_at(a);
+      ws.zb[i] = active[i]->z_at(b);
+      ws.zm[i] = 0.5 * (ws.za[i] + ws.zb[i]);
+      ws.group[i] = active[i]->group;
+    }
     cuts.assign({a, b});
-    for (size_t i = 0; i < active.size(); ++i)  // where two segments cross, the union changes shape
-      for (size_t j = i + 1; j < active.size(); ++j) {
-        const double da = active[i]->z_at(a) - active[j]->z_at(a), db = active[i]->z_at(b) - active[j]->z_at(b);
-        if ((da < 0 && db > 0) || (da > 0 && db < 0)) cuts.push_back(a + (b - a) * da / (da - db));
+    bool groups_cross = false;
+    for (size_t i = 0; i < n; ++i)  // where two segments cross, the union changes shape
+      for (size_t j = i + 1; j < n; ++j) {
+        const double da = ws.za[i] - ws.za[j], db = ws.zb[i] - ws.zb[j];
+        if ((da < 0 && db > 0) || (da > 0 && db < 0)) {
+          cuts.push_back(a + (b - a) * da / (da - db));
+          groups_cross |= ws.group[i] != ws.group[j];
+        }
       }
+    // Without a crossing of two groups' surfaces the z order of the hits of different groups is the same
+    // all along (a, b): if no two groups overlap in the middle, they overlap nowhere here. This skips
+    // nearly all the work on parts whose shells only touch in a small region.
+    if (!groups_cross && !groups_overlap_at(ws.zm, ws.group, ws.order, ws.inside)) continue;
     std::sort(cuts.begin(), cuts.end());
     for (size_t c = 0; c + 1 < cuts.size(); ++c) {
       const double p = cuts[c], q = cuts[c + 1], mid = 0.5 * (p + q), h = q - p;
       if (!(h > 0)) continue;
-      add_line(active, mid - g * h, y, 0.5 * h * wy, ws.hits, ws.intervals, m);
-      add_line(active, mid + g * h, y, 0.5 * h * wy, ws.hits, ws.intervals, m);
+      add_line_excess(active, mid - g * h, y, 0.5 * h * wy, ws.hits, ws.intervals, m);
+      add_line_excess(active, mid + g * h, y, 0.5 * h * wy, ws.hits, ws.intervals, m);
     }
   }
 }
@@ -199,8 +249,30 @@ MassProperties compute_union_mass_properties(const TriMesh& mesh, const std::vec
     levels = std::move(merged);
     if (exact) *exact = false;
   }
+  // Only where the y ranges of two groups overlap can the union differ from the sum of the groups.
+  std::vector<std::pair<double, int>> group_range_ends;
+  {
+    std::vector<double> g_lo, g_hi;
+    for (int f = 0; f < nf; ++f) {
+      const int gr = group_of_face[f];
+      if (gr >= static_cast<int>(g_lo.size())) {
+        g_lo.resize(gr + 1, INFINITY);
+        g_hi.resize(gr + 1, -INFINITY);
+      }
+      g_lo[gr] = std::min(g_lo[gr], ylo[f]);
+      g_hi[gr] = std::max(g_hi[gr], yhi[f]);
+    }
+    for (size_t gr = 0; gr < g_lo.size(); ++gr)
+      if (g_lo[gr] < g_hi[gr]) {
+        group_range_ends.push_back({g_lo[gr], +1});
+        group_range_ends.push_back({g_hi[gr], -1});
+      }
+    std::sort(group_range_ends.begin(), group_range_ends.end());
+  }
+  int groups_here = 0;
+  size_t next_end = 0;
   const double gl_node[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, gl_weight[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
-  Moments m;
+  Moments m;  // the overcount of the sum of the groups
   std::vector<int> active;
   std::vector<Segment> segs;
   PlaneWorkspace ws;
@@ -212,6 +284,10 @@ MassProperties compute_union_mass_properties(const TriMesh& mesh, const std::vec
       if (yhi[order[next]] > y0) active.push_back(order[next]);
       ++next;
     }
+    const double y_mid = 0.5 * (y0 + y1);
+    while (next_end < group_range_ends.size() && group_range_ends[next_end].first <= y_mid)
+      groups_here += group_range_ends[next_end++].second;
+    if (groups_here < 2) continue;
     for (int q = 0; q < 3; ++q) {
       const double y = y0 + half * (1.0 + gl_node[q]);
       segs.clear();
@@ -235,16 +311,23 @@ MassProperties compute_union_mass_properties(const TriMesh& mesh, const std::vec
       add_plane(segs, y, half * gl_weight[q], ws, m);
     }
   }
-  mp.volume = m.V;
-  mp.mass = density * m.V;
-  if (!(m.V > 0)) {
+  // The union: the sum of the groups (exact, by the polyhedron formula over all faces) minus the overcount.
+  const MassProperties sum = compute_polyhedron_mass_properties(mesh, 1.0);
+  const Vec3 d = sum.com_W - c;
+  const Mat3 C_sum = 0.5 * sum.I_com_W.trace() * Mat3::Identity() - sum.I_com_W;  // I = tr(C) 1 - C
+  const double V = sum.volume - m.V;
+  Vec3 S1 = sum.volume * d - Vec3(m.Sx, m.Sy, m.Sz);
+  Mat3 S_excess;
+  S_excess << m.Sxx, m.Sxy, m.Sxz, m.Sxy, m.Syy, m.Syz, m.Sxz, m.Syz, m.Szz;
+  const Mat3 S2 = C_sum + sum.volume * d * d.transpose() - S_excess;
+  mp.volume = V;
+  mp.mass = density * V;
+  if (!(V > 0)) {
     mp.com_W = c;
     return mp;
   }
-  const Vec3 g(m.Sx / m.V, m.Sy / m.V, m.Sz / m.V);
-  Mat3 S;
-  S << m.Sxx, m.Sxy, m.Sxz, m.Sxy, m.Syy, m.Syz, m.Sxz, m.Syz, m.Szz;
-  const Mat3 C = density * (S - m.V * g * g.transpose());
+  const Vec3 g = S1 / V;
+  const Mat3 C = density * (S2 - V * g * g.transpose());
   mp.I_com_W = C.trace() * Mat3::Identity() - C;
   mp.com_W = g + c;
   return mp;

@@ -45,12 +45,12 @@ TriMesh concatenate(const TriMesh& a, const TriMesh& b) {
   return m;
 }
 
-MassProperties union_of(const TriMesh& m, double density, bool* exact = nullptr) {
+MassProperties union_of(const TriMesh& m, double density, bool* exact = nullptr, int max_slabs = 100000) {
   int n_shells = 0;
   const std::vector<int> shell = face_shells(m, &n_shells);
   std::vector<int> group(n_shells);
   for (int s = 0; s < n_shells; ++s) group[s] = s;
-  return compute_union_mass_properties(m, shell, group, density, 100000, exact);
+  return compute_union_mass_properties(m, shell, group, density, max_slabs, exact);
 }
 
 TEST(UnionMassProperties, TwoOverlappingBoxesAreExact) {
@@ -133,6 +133,25 @@ TEST(UnionMassProperties, TwoOverlappingSpheresConvergeToTheLensFormula) {
     EXPECT_LE(error, bound) << "n = " << n;
     EXPECT_LT(error, 0.3 * previous_error) << "n = " << n << ": not converging (second order gives 0.25)";
     previous_error = error;
+  }
+}
+
+TEST(UnionMassProperties, MergedSlabsAreSaidAndStayClose) {
+  // Past max_slabs the levels are merged and the overlap's share is no longer integrated exactly: faces
+  // start and end inside merged slabs, where the cross-section has kinks. Only the overcount is affected
+  // (the sum of the groups stays exact). Measured here (the relative volume error): 1.1e-4 at 16 slabs,
+  // 1.8e-5 at 32, 3.9e-7 at 64, 8.7e-7 at 128 and 256: not monotone, so no convergence order is claimed;
+  // the importer says the result is approximate, and 64 slabs or more keep this pair within 2e-6.
+  TriMesh a = make_sphere(0.05, 32), b = a;
+  b.V.col(0).array() += 0.06;
+  const TriMesh m = concatenate(a, b);
+  bool exact = false;
+  const double V_exact = union_of(m, 1.0, &exact).volume;
+  ASSERT_TRUE(exact);
+  for (int slabs : {64, 128, 256}) {
+    const double V = union_of(m, 1.0, &exact, slabs).volume;
+    EXPECT_FALSE(exact);
+    EXPECT_NEAR(V, V_exact, 2e-6 * V_exact) << slabs << " slabs";
   }
 }
 
