@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "importer/mass_properties.hpp"
+#include "importer/part_label.hpp"
 #include "importer/read_assimp.hpp"
 #include "importer/read_binary_stl.hpp"
 #include "importer/read_step.hpp"
@@ -120,7 +121,7 @@ void process_parts(Assembly& assembly, const ImportOptions& options, bool unit_k
   kept.reserve(assembly.parts.size());
   for (Part& part : assembly.parts) {
     const SourceLoc loc{part.source_file};
-    const std::string who = "part '" + part.name + "': ";
+    const std::string who = part_label(part.name, part.source_file);
     // Coordinates: NaN/inf and magnitudes that would overflow the mass integrals make a part unusable.
     int n_bad = 0;
     double max_abs = 0.0;

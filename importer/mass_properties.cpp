@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "importer/part_label.hpp"
 #include "importer/repair_mesh.hpp"
 
 namespace rf::importer {
@@ -124,7 +125,7 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
                                                            const LinkInertial* link_inertial,
                                                            DiagnosticSink& sink) {
   const SourceLoc loc{part.source_file};
-  const std::string who = "part '" + part.name + "': ";
+  const std::string who = part_label(part.name, part.source_file);
   const RepairReport& rep = part.repair;
   if (part.mesh.n_faces() == 0) return std::nullopt;
   const TriMesh W = world_mesh(part);

@@ -2,6 +2,7 @@
 #include "importer/read_assimp.hpp"
 
 #include "importer/check_ply.hpp"
+#include "importer/part_label.hpp"
 #include "importer/read_in_child.hpp"
 
 #include <assimp/Importer.hpp>
@@ -130,7 +131,7 @@ struct SceneWalker {
       part.source_file = file;
       part.X_WP = X_WN;
       part.scale = scale;
-      if (bad) sink.error({file}, "part '" + part.name + "': " + std::to_string(bad) + " faces index missing vertices");
+      if (bad) sink.error({file}, part_label(part.name, file) + std::to_string(bad) + " faces index missing vertices");
       out.parts.push_back(std::move(part));
     }
     for (unsigned c = 0; c < node->mNumChildren; ++c)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "importer/import_assembly.hpp"
+#include "importer/part_label.hpp"
 #include "importer/primitive_meshes.hpp"
 #include "importer/read_step.hpp"
 #include "tests/importer/importer_test_utils.hpp"
@@ -67,6 +68,18 @@ TEST(BadInput, NanInfiniteAndGiganticCoordinates) {
   box.V *= 1e30;
   const auto big = write_file(dir, "huge.stl", test::binary_stl(box));
   EXPECT_THAT(import_errors(big.string()), ContainsRegex("huge.stl: error: part 'huge': coordinates reach 5e\\+29"));
+}
+
+// A part named after its file (an OBJ object "finger.obj", a STEP product named like its file) is not named
+// twice: "finger.obj: error: part 'finger.obj': ..." says the same thing two times.
+TEST(BadInput, PartNamedAfterItsFileIsNamedOnce) {
+  const auto f = write_file(temp_dir("named"), "finger.obj",
+                            "o finger.obj\nv nan 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  EXPECT_THAT(import_errors(f.string()),
+              ContainsRegex("finger.obj: error: 3 coordinates are NaN or infinite; part dropped"));
+  EXPECT_EQ(part_label("finger.obj", "/some/dir/finger.obj"), "");
+  EXPECT_EQ(part_label("finger", "/some/dir/finger.obj"), "part 'finger': ");
+  EXPECT_EQ(part_label("arm/finger.obj", "finger.obj"), "part 'arm/finger.obj': ");
 }
 
 TEST(BadInput, ZeroAreaMesh) {
