@@ -170,6 +170,84 @@ TEST(ReadStl, UnitOptionConvertsMillimetresAndTheHeuristicWarns) {
   EXPECT_NEAR(a.parts[0].mass->volume, 2e-5, 1e-12);
 }
 
+// FBX: assimp 5.2.5's FBX exporter writes files its own reader rejects, so the round trip above cannot cover
+// it; this is a minimal ASCII FBX 7.4 written by hand (a tetrahedron model under a parent node, with
+// translations), the layout Autodesk's SDK writes: Objects (Geometry, Model), then Connections (child, parent).
+constexpr char kFbx[] = R"(; FBX 7.4.0 project file
+FBXHeaderExtension:  {
+	FBXHeaderVersion: 1003
+	FBXVersion: 7400
+}
+GlobalSettings:  {
+	Version: 1000
+	Properties70:  {
+		P: "UpAxis", "int", "Integer", "",2
+		P: "UnitScaleFactor", "double", "Number", "",1
+	}
+}
+Objects:  {
+	Geometry: 1000, "Geometry::tet", "Mesh" {
+		Vertices: *12 {
+			a: 0,0,0,1,0,0,0,1,0,0,0,1
+		}
+		PolygonVertexIndex: *12 {
+			a: 0,2,-2,0,1,-4,1,2,-4,0,3,-3
+		}
+		GeometryVersion: 124
+	}
+	Model: 2000, "Model::arm", "Null" {
+		Version: 232
+		Properties70:  {
+			P: "Lcl Translation", "Lcl Translation", "", "A",1,0,0
+		}
+	}
+	Model: 3000, "Model::tet", "Mesh" {
+		Version: 232
+		Properties70:  {
+			P: "Lcl Translation", "Lcl Translation", "", "A",0,2,0
+		}
+	}
+}
+Connections:  {
+	C: "OO",2000,0
+	C: "OO",3000,2000
+	C: "OO",1000,3000
+}
+)";
+
+TEST(ReadFbx, HandWrittenAsciiFbxKeepsNodesAndPlacement) {
+  const auto f = write_file(temp_dir("fbx"), "tet.fbx", kFbx);
+  DiagnosticSink sink;
+  const Assembly a = import_assembly(f.string(), {}, sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(a.parts.size(), 1u) << sink.format_all();
+  const Part& tet = a.parts[0];
+  EXPECT_NE(tet.name.find("arm/tet"), std::string::npos) << tet.name;  // the node path
+  ASSERT_TRUE(tet.mass);
+  EXPECT_NEAR(tet.mass->volume, 1.0 / 6.0, 1e-12);
+  // Centroid of the unit tetrahedron (1/4, 1/4, 1/4), moved by both translations.
+  EXPECT_LE((tet.mass->com_W - Vec3(1.25, 2.25, 0.25)).norm(), 1e-9);
+  EXPECT_NE(a.find_frame("arm"), nullptr);  // the empty parent node is kept as a frame
+}
+
+// A 3MF with no geometry "loads" in assimp as a scene without meshes: that is an error, not an empty model.
+TEST(Read3mf, EmptyPackageIsAnError) {
+  const auto dir = temp_dir("empty3mf");
+  const std::string file = (dir / "empty.3mf").string();
+  {
+    aiScene scene;
+    scene.mRootNode = new aiNode("root");
+    scene.mNumMaterials = 1;
+    scene.mMaterials = new aiMaterial*[1]{new aiMaterial};
+    Assimp::Exporter ex;
+    ASSERT_EQ(ex.Export(&scene, "3mf", file), aiReturn_SUCCESS) << ex.GetErrorString();
+  }
+  DiagnosticSink sink;
+  const Assembly a = import_assembly(file, {}, sink);
+  EXPECT_TRUE(a.parts.empty());
+  EXPECT_NE(sink.format_all().find("empty.3mf: error: "), std::string::npos) << sink.format_all();
+}
+
 }  // namespace
 }  // namespace rf::importer
 

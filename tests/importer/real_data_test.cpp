@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "importer/import_assembly.hpp"
 #include "importer/mass_properties.hpp"
 #include "importer/read_step.hpp"
@@ -118,6 +120,28 @@ TEST(RealData, ColladaAssemblyHas21BodiesAndACameraFrame) {
   EXPECT_FALSE(a.frames.empty());
 }
 
+// The largest difference between the box of a link's visual parts and the box of its collision part (m).
+double visual_collision_box_gap(const Assembly& a, int* n_compared) {
+  double gap = 0.0;
+  *n_compared = 0;
+  for (const auto& vis : a.parts) {
+    if (vis.role != "visual") continue;
+    Vec3 vlo = Vec3::Constant(INFINITY), vhi = -vlo;
+    for (const auto& p : a.parts)
+      if (p.role == "visual" && p.urdf_link == vis.urdf_link) {
+        vlo = vlo.cwiseMin(test::box_min(world_mesh(p)));
+        vhi = vhi.cwiseMax(test::box_max(world_mesh(p)));
+      }
+    for (const auto& col : a.parts)
+      if (col.role == "collision" && col.urdf_link == vis.urdf_link) {
+        const TriMesh W = world_mesh(col);
+        gap = std::max({gap, (test::box_min(W) - vlo).cwiseAbs().maxCoeff(), (test::box_max(W) - vhi).cwiseAbs().maxCoeff()});
+        ++*n_compared;
+      }
+  }
+  return gap;
+}
+
 // UR5: visual DAE (Z-up) and collision STL of each link must coincide in the link frame, and the joints
 // are kept with their axes and limits.
 TEST(RealData, Ur5VisualMatchesCollisionAndJointsAreKept) {
@@ -136,26 +160,47 @@ TEST(RealData, Ur5VisualMatchesCollisionAndJointsAreKept) {
   ASSERT_TRUE(elbow->lower && elbow->upper);
   EXPECT_NEAR(elbow->axis_J.y(), 1.0, 1e-12);
   int compared = 0;
-  for (const auto& vis : a.parts) {
-    if (vis.role != "visual") continue;
-    // Box of every visual part of the link against the link's collision part.
-    Vec3 vlo = Vec3::Constant(INFINITY), vhi = -vlo;
-    for (const auto& p : a.parts)
-      if (p.role == "visual" && p.urdf_link == vis.urdf_link) {
-        vlo = vlo.cwiseMin(test::box_min(world_mesh(p)));
-        vhi = vhi.cwiseMax(test::box_max(world_mesh(p)));
-      }
-    for (const auto& col : a.parts)
-      if (col.role == "collision" && col.urdf_link == vis.urdf_link) {
-        const TriMesh W = world_mesh(col);
-        EXPECT_LE((test::box_min(W) - vlo).cwiseAbs().maxCoeff(), 3e-3) << vis.urdf_link;
-        EXPECT_LE((test::box_max(W) - vhi).cwiseAbs().maxCoeff(), 3e-3) << vis.urdf_link;
-        ++compared;
-      }
-  }
+  EXPECT_LE(visual_collision_box_gap(a, &compared), 3e-3);
   EXPECT_GE(compared, 7);
   // Overlapping collision shells: the URDF inertial is used, and said.
   EXPECT_THAT(sink.format_all(), ContainsRegex("upperarm.stl: warning: part 'upper_arm_link/collision': .* closed shells overlap.*<inertial> of URDF link 'upper_arm_link'"));
+  // assimp's default (rotating the Z-up DAE files to Y-up) is what breaks it: the boxes then differ by
+  // centimetres, so the option that keeps the file's axes is what the match above rests on.
+  ImportOptions yup;
+  yup.keep_file_axes = false;
+  DiagnosticSink sink_yup;
+  int compared_yup = 0;
+  EXPECT_GT(visual_collision_box_gap(import_ok(f.string(), yup, sink_yup), &compared_yup), 0.02);
+  EXPECT_EQ(compared_yup, compared);
+}
+
+// UR5 collision meshes are several overlapping closed shells: without the URDF inertials their union is
+// integrated, which must lie between the largest shell and the sum of the shells (what summing would give).
+TEST(RealData, Ur5OverlappingCollisionShellsGiveTheirUnion) {
+  const auto f = real_data("example-robot-data/robots/ur_description/urdf/ur5_robot.urdf");
+  RF_REQUIRE_REAL(f);
+  ImportOptions opt;
+  opt.urdf_geometry = UrdfGeometry::Collision;
+  opt.prefer_urdf_inertials = false;
+  DiagnosticSink sink;
+  const Assembly a = import_ok(f.string(), opt, sink);
+  int n_unions = 0;
+  for (const Part& p : a.parts) {
+    if (p.repair.n_overlapping_shells == 0) continue;
+    ++n_unions;
+    ASSERT_TRUE(p.mass) << p.name;
+    EXPECT_EQ(p.mass->method, "closed polyhedron (union of overlapping shells)") << p.name;
+    double sum = 0.0, largest = 0.0;
+    for (const auto& sh : p.repair.shells) {
+      sum += sh.signed_volume;  // voids count negative
+      largest = std::max(largest, sh.signed_volume);
+    }
+    const double scale3 = std::abs(p.scale.prod());  // shell volumes are in part units
+    EXPECT_LT(p.mass->volume, sum * scale3) << p.name;
+    EXPECT_GT(p.mass->volume, largest * scale3) << p.name;
+  }
+  EXPECT_GE(n_unions, 3);
+  EXPECT_THAT(sink.format_all(), ContainsRegex("closed shells overlap.*integrated over their union"));
 }
 
 TEST(RealData, StepChamberMatchesItsStlTessellation) {
