@@ -3,10 +3,12 @@
 add_library(rf_importer
   import_assembly.cpp
   mass_properties.cpp
+  union_mass_properties.cpp
   primitive_meshes.cpp
   check_ply.cpp
   read_in_child.cpp
   read_assimp.cpp
+  read_binary_stl.cpp
   read_urdf.cpp
   step_module.cpp
   repair_mesh.cpp)
