@@ -963,6 +963,41 @@ SupportSpec read_support(Reader& r, const YAML::Node& n, const SourceLoc& at, co
   return sup;
 }
 
+// `surfaces:` item: {name, mesh, beam | body}. The mesh must exist (relative to the model file's folder);
+// the beam or body name is checked against this file's items in read_model, once they are all read.
+SurfaceSpec read_surface(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx) {
+  SurfaceSpec sur;
+  sur.src = at;
+  MapReader m(r, n, at, ctx, std::vector<std::string>{"name", "mesh", "beam", "body"});
+  if (!m.valid()) return sur;
+  if (const auto name = m.string("name", true)) {
+    sur.name = *name;
+    if (name->empty()) r.error(m.value_loc("name"), m.label("name") + " must not be empty");
+  }
+  if (const auto mesh = m.string("mesh", true)) {
+    sur.mesh = *mesh;
+    sur.mesh_src = m.value_loc("mesh");
+    std::filesystem::path file(*mesh);
+    if (file.is_relative() && !r.file.empty()) file = std::filesystem::path(r.file).parent_path() / file;
+    std::error_code ec;
+    if (mesh->empty())
+      r.error(sur.mesh_src, m.label("mesh") + " must name a mesh file");
+    else if (!std::filesystem::is_regular_file(file, ec))
+      r.error(sur.mesh_src, m.label("mesh") + ": no such file '" + file.string() + "' (relative paths are taken from "
+                                "the model file's folder)");
+  }
+  if (m.has("beam") && m.has("body")) {
+    m.not_allowed("body", "together with 'beam' (a surface is bound to one beam or one rigid body)");
+  } else if (!m.has("beam") && !m.has("body")) {
+    m.missing("beam' or 'body", " (the beam a soft part is skinned onto, or the rigid body a rigid part moves with)");
+  } else if (m.has("beam")) {
+    if (const auto b = m.ref("beam", "a beam name")) sur.beam = *b, sur.target_src = m.value_loc("beam");
+  } else {
+    if (const auto b = m.ref("body", "a rigid body name")) sur.body = *b, sur.target_src = m.value_loc("body");
+  }
+  return sur;
+}
+
 // Knots (t, value) of a `table` or `spline` profile from a CSV file: two columns, an optional header
 // line, '#' comments; every problem names the file and line.
 bool read_profile_csv(Reader& r, const std::string& path, const SourceLoc& at, const std::string& label,
@@ -1310,6 +1345,46 @@ void for_each_item(Reader& r, MapReader& top, const std::string& key, F item) {
   }
 }
 
+// Every surface names a beam or rigid body of this file, and each beam carries at most one surface (its
+// soft part; rigid bodies may carry several).
+void check_surface_targets(Reader& r, const Spec& spec) {
+  std::vector<std::string> beams, bodies;
+  for (const auto& b : spec.beams) beams.push_back(b.name);
+  for (const auto& b : spec.bodies) bodies.push_back(b.name);
+  auto has = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
+  std::map<std::string, size_t> beam_surface;
+  for (size_t i = 0; i < spec.surfaces.size(); ++i) {
+    const SurfaceSpec& s = spec.surfaces[i];
+    const std::string ctx = "surfaces[" + std::to_string(i) + "]" + (s.name.empty() ? "" : " '" + s.name + "'");
+    const bool to_beam = !s.beam.empty();
+    const std::string& target = to_beam ? s.beam : s.body;
+    if (target.empty()) continue;  // already reported
+    const auto& own = to_beam ? beams : bodies;
+    const auto& other = to_beam ? bodies : beams;
+    if (has(own, target)) {
+      if (to_beam) {
+        const auto [it, first] = beam_surface.emplace(target, i);
+        if (!first)
+          r.error(s.target_src, ctx + ": beam '" + target + "' already carries surfaces[" + std::to_string(it->second) +
+                                    "]; a beam is skinned with one soft part");
+      }
+      continue;
+    }
+    if (has(other, target)) {
+      r.error(s.target_src, ctx + ": '" + target + "' is a " + (to_beam ? "rigid body" : "beam") + ", not a " +
+                                (to_beam ? "beam (write 'body: " : "rigid body (write 'beam: ") + target + "')");
+      continue;
+    }
+    const std::string guess = closest_match(target, own);
+    r.error(s.target_src, ctx + ": unknown " + (to_beam ? "beam" : "rigid body") + " '" + target + "'" +
+                              (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                              (own.empty() ? std::string("; the model has no ") + (to_beam ? "beams" : "rigid bodies")
+                                           : "; known: " + join(own)));
+  }
+}
+
 void read_model(Reader& r, const YAML::Node& root, Spec& spec) {
   const SourceLoc at = r.value_loc(root, SourceLoc{r.file, 1, 1});
   if (!root.IsMap()) {
@@ -1319,7 +1394,7 @@ void read_model(Reader& r, const YAML::Node& root, Spec& spec) {
   }
   MapReader top(r, root, at, "",
                 std::vector<std::string>{"title", "materials", "beams", "rigid_bodies", "supports", "loads",
-                                         "joints", "analysis", "outputs"});
+                                         "joints", "analysis", "outputs", "surfaces"});
   if (const auto t = top.string("title")) spec.title = *t;
   if (top.has("materials")) read_materials(r, top.value("materials"), top.value_loc("materials"), spec);
 
@@ -1343,6 +1418,10 @@ void read_model(Reader& r, const YAML::Node& root, Spec& spec) {
   });
   if (top.has("analysis")) read_analysis(r, top.value("analysis"), top.value_loc("analysis"), spec.analysis);
   if (top.has("outputs")) read_outputs(r, top.value("outputs"), top.value_loc("outputs"), spec.outputs);
+  for_each_item(r, top, "surfaces", [&](const YAML::Node& n, size_t i, const SourceLoc& loc) {
+    spec.surfaces.push_back(read_surface(r, n, loc, item_ctx("surfaces", i, n)));
+  });
+  check_surface_targets(r, spec);
 
   // Material names are the one cross-reference checked here: they live in this file's own table.
   std::vector<std::string> known;

@@ -88,8 +88,15 @@ TEST(Schema, SchemaAndReaderAgreeOnValidAndInvalidFiles) {
        false},
       {"knot_not_a_pair", body + "joints: [{name: j, type: revolute, a: ground, b: disc, "
                                  "motion: {type: table, points: [[0, 0, 1], [1, 1]]}}]\n" + dyn, false},
+      // surfaces: the mesh files exist (bar.stl is written next to the cases below)
+      {"surface_on_beam", beam + body + "surfaces: [{name: skin, mesh: bar.stl, beam: arm}, {name: shell, mesh: bar.stl, body: disc}]\n", true},
+      {"surface_beam_and_body", beam + body + "surfaces: [{name: skin, mesh: bar.stl, beam: arm, body: disc}]\n", false},
+      {"surface_neither", beam + "surfaces: [{name: skin, mesh: bar.stl}]\n", false},
+      {"surface_unknown_key", beam + "surfaces: [{name: skin, mesh: bar.stl, beam: arm, rigid: true}]\n", false},
+      {"surface_no_mesh", beam + "surfaces: [{name: skin, beam: arm}]\n", false},
   };
   const fs::path dir = rf::test::fresh_temp_dir("rodforge_schema_test", "agree");
+  std::ofstream(dir / "bar.stl") << "solid bar\nendsolid bar\n";
   std::string files;
   for (const Case& c : cases) {
     std::ofstream(dir / (c.name + ".yaml")) << c.yaml;

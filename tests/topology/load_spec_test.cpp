@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "topology/spec.hpp"
 
 namespace rf::topology {
@@ -1165,6 +1167,101 @@ outputs: {points: [arm.end], all_steps: true}
       EXPECT_NO_THROW(load_spec_from_string(mangled, "inline.yaml", sink2));
     }
   }
+}
+
+}  // namespace
+}  // namespace rf::topology
+
+// ---------------------------------------------------------------------------------------------
+// surfaces: CAD meshes bound to a beam or a rigid body; mesh paths are relative to the model file.
+
+namespace rf::topology {
+namespace {
+
+constexpr char kTwoItems[] = R"(
+beams:
+  - name: arm
+    start: [0, 0, 0]
+    end: [1, 0, 0]
+    elements: 4
+    section: {EA: 1, GA2: 1, GA3: 1, GJ: 1, EI2: 1, EI3: 1}
+rigid_bodies:
+  - {name: hub, mass: 1, inertia: [1, 1, 1], position: [0, 0, 0]}
+surfaces:
+)";
+
+// Writes `yaml` as DIR/model.yaml next to an (empty) DIR/parts/arm.stl and loads it from there.
+Loaded load_in_dir(const std::string& yaml, std::string* path_out = nullptr) {
+  const auto dir = std::filesystem::temp_directory_path() / ("rodforge_surfaces_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "parts");
+  std::ofstream(dir / "parts" / "arm.stl") << "solid x\nendsolid x\n";
+  const auto path = (dir / "model.yaml").string();
+  std::ofstream(path) << yaml;
+  if (path_out) *path_out = path;
+  Loaded l;
+  l.spec = load_spec(path, l.sink);
+  return l;
+}
+
+TEST(LoadSpecSurfaces, ReadsBeamAndBodySurfaces) {
+  const Loaded l = load_in_dir(std::string(kTwoItems) +
+                               "  - {name: arm_skin, mesh: parts/arm.stl, beam: arm}\n"
+                               "  - {name: hub_shell, mesh: parts/arm.stl, body: hub}\n");
+  ASSERT_FALSE(l.sink.has_errors()) << l.sink.format_all();
+  ASSERT_EQ(l.spec.surfaces.size(), 2u);
+  EXPECT_EQ(l.spec.surfaces[0].name, "arm_skin");
+  EXPECT_EQ(l.spec.surfaces[0].mesh, "parts/arm.stl");
+  EXPECT_EQ(l.spec.surfaces[0].beam, "arm");
+  EXPECT_EQ(l.spec.surfaces[0].body, "");
+  EXPECT_EQ(l.spec.surfaces[1].body, "hub");
+  EXPECT_EQ(l.spec.surfaces[1].mesh_src.line, 12);
+}
+
+TEST(LoadSpecSurfaces, ReportsEachProblemAtItsPlace) {
+  std::string path;
+  {
+    const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/arm.stl, beam: arm, colour: red}\n", &path);
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), MatchesRegex(".*model.yaml:11:47: error: surfaces\\[0\\] 's': unknown key 'colour'.*"));
+  }
+  {
+    const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/arm.stl, beam: arm, body: hub}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":11:47: error: surfaces[0] 's': 'body' is not allowed together with 'beam'"));
+  }
+  {
+    const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/arm.stl}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":11:5: error: surfaces[0] 's': missing required key 'beam' or 'body'"));
+  }
+  {
+    const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/nothere.stl, beam: arm}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":11:21: error: surfaces[0] 's': mesh: no such file '"));
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("parts/nothere.stl'"));
+  }
+  {
+    const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/arm.stl, beam: amr}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":11:42: error: surfaces[0] 's': unknown beam 'amr' (did you mean 'arm'?)"));
+  }
+  {
+    const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/arm.stl, beam: hub}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("'hub' is a rigid body, not a beam (write 'body: hub')"));
+  }
+  {
+    const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/arm.stl, beam: arm}\n"
+                                                          "  - {name: t, mesh: parts/arm.stl, beam: arm}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":12:42: error: surfaces[1] 't': beam 'arm' already carries surfaces[0]"));
+  }
+  {
+    const Loaded l = load_in_dir(std::string(kTwoItems) + "  name: s\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("surfaces: expected a list"));
+  }
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
 }
 
 }  // namespace
