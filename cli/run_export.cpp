@@ -189,6 +189,10 @@ int run_export(const ExportOptions& opt) {
         for (int t : p.v_target)
           if (t < 0 || t >= (p.kind == exporter::SkinPart::Kind::Rigid ? model.n_nodes : model.n_elements))
             throw std::runtime_error("skin '" + skin_file.string() + "' does not match the model");
+      for (const auto& p : skin->parts)
+        for (int n : p.v_blend_node)
+          if (n < -1 || n >= model.n_nodes)
+            throw std::runtime_error("skin '" + skin_file.string() + "' does not match the model");
       w.skin = skin;
     }
   } catch (const std::exception& e) {

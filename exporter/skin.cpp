@@ -40,7 +40,10 @@ struct Placer {
       last_e = e;
       last_s = s;
     }
-    return H.act(part.v_local[i]);
+    const Vec3 x = H.act(part.v_local[i]);
+    if (part.v_blend_node.empty() || part.v_blend_node[i] < 0) return x;
+    const double w = part.v_blend_w[i];
+    return (1.0 - w) * x + w * X_WN[part.v_blend_node[i]].act(part.v_blend_local[i]);
   }
 };
 
@@ -184,8 +187,26 @@ SkinPart bind_rigid_part(const solver::Model& m, int body, std::string name, std
   return p;
 }
 
+BeamJunctions beam_junctions(const solver::Model& m, int beam) {
+  check_beam(m, beam);
+  BeamJunctions j;
+  const int adr = m.beam_elem_adr[beam], num = m.beam_elem_num[beam];
+  if (num <= 0) return j;
+  j.start_node = m.elem_node_a[adr];
+  j.end_node = m.elem_node_b[adr + num - 1];
+  for (const auto& joint : m.joints) {
+    if (joint.node_a < 0 || joint.node_b < 0) continue;  // the ground: nothing moves there to blend with
+    for (auto [own, partner] : {std::pair{&j.start_node, &j.start_partner}, std::pair{&j.end_node, &j.end_partner}}) {
+      if (*partner >= 0) continue;
+      if (joint.node_a == *own && joint.node_b != *own) *partner = joint.node_b;
+      else if (joint.node_b == *own && joint.node_a != *own) *partner = joint.node_a;
+    }
+  }
+  return j;
+}
+
 SkinPart bind_beam_part(const solver::Model& m, int beam, std::string name, std::vector<Vec3> X_ref,
-                        std::vector<std::array<std::uint32_t, 3>> F) {
+                        std::vector<std::array<std::uint32_t, 3>> F, const BeamBindOptions& options) {
   check_beam(m, beam);
   SkinPart p;
   p.name = std::move(name);
@@ -196,15 +217,18 @@ SkinPart bind_beam_part(const solver::Model& m, int beam, std::string name, std:
   ElementFrames ef0;
   compute_element_frames(m, m.node_X0, ef0);
   const int adr = m.beam_elem_adr[beam], num = m.beam_elem_num[beam];
-  // Stations k = 0..num: section origins at element starts, and the end of the last element.
+  if (num <= 0) throw std::invalid_argument("beam '" + m.beam_name[beam] + "' has no elements to bind to");
+  // Stations k = 0..num: section origins at element starts, and the end of the last element; arc length
+  // at each element's start.
   std::vector<Vec3> station(num + 1);
-  double h = 0.0;
+  std::vector<double> arc(num + 1, 0.0);
   for (int k = 0; k < num; ++k) {
     station[k] = ef0.H_A[adr + k].p;
-    h += m.elem_length[adr + k];
+    arc[k + 1] = arc[k] + m.elem_length[adr + k];
   }
   station[num] = element_frame(ef0, adr + num - 1, 1.0).p;
-  h = std::max(h / num, 1e-12);
+  const double beam_length = arc[num];
+  const double h = std::max(beam_length / num, 1e-12);
   // Uniform hash grid of the stations, so each lookup costs O(1) on average.
   auto key = [](long ix, long iy, long iz) {
     return (static_cast<std::uint64_t>(ix) * 73856093u) ^ (static_cast<std::uint64_t>(iy) * 19349663u) ^
@@ -230,36 +254,91 @@ SkinPart bind_beam_part(const solver::Model& m, int beam, std::string name, std:
             }
           }
       if (best >= 0 && static_cast<double>(r) * h >= best_d) return best;
-      if (r > 1000000) return 0;
+      if (r >= 3) break;  // far from every station (shells grow as r^2): look at all of them instead
     }
+    for (int k = 0; k <= num; ++k) {
+      const double d = (station[k] - x).norm();
+      if (d < best_d) best_d = d, best = k;
+    }
+    return best;
+  };
+  // The section plane of element e through x: l(s) = exp(-s d) H_A^-1 x has dl/ds = -(u + w x l), so Newton
+  // on l.x(s) = 0 is s += l.x / (u.x + (w x l).x). Returns false when the root is not in [0, 1]; s and l are
+  // then the nearest end's.
+  auto solve_station = [&](int e, const Vec3& x, double& s, Vec3& l) {
+    const Vec3 u = ef0.d[e].head<3>(), w = ef0.d[e].tail<3>();
+    s = 0.5;
+    bool inside = false;
+    for (int it = 0; it < 50; ++it) {
+      l = section_frame(ef0, e, s).inverse().act(x);
+      const double slope = u.x() + w.cross(l).x();
+      if (!(std::abs(slope) > 1e-12 * m.elem_length[e])) break;  // plane parallel to the axis: give up on e
+      const double s_new = s + l.x() / slope;
+      if (!std::isfinite(s_new)) break;
+      const double s_clamped = std::clamp(s_new, 0.0, 1.0);
+      const bool converged = std::abs(s_new - s) < 1e-13;
+      s = s_clamped;
+      if (converged) {
+        inside = s_new == s_clamped;
+        break;
+      }
+    }
+    if (s < 1e-12) s = 0.0;  // on an element's end face: exactly there, so neighbours and blending agree
+    if (s > 1.0 - 1e-12) s = 1.0;
+    l = section_frame(ef0, e, s).inverse().act(x);
+    return inside || std::abs(l.x()) <= 1e-12 * (m.elem_length[e] + l.norm());
   };
   p.v_target.resize(p.X_ref.size());
   p.v_s.resize(p.X_ref.size());
   p.v_local.resize(p.X_ref.size());
+  std::vector<double> v_arc(p.X_ref.size());  // arc length of the vertex's section; -1 / L+1 on end caps
   for (std::size_t i = 0; i < p.X_ref.size(); ++i) {
     const Vec3& x = p.X_ref[i];
     const int k = nearest(x);
     int best_e = -1;
-    double best_s = 0.0, best_err = 1e300;
+    bool best_inside = false;
+    double best_s = 0.0, best_r = 1e300;
     Vec3 best_l = Vec3::Zero();
-    for (int e : {adr + k - 1, adr + k}) {
-      if (e < adr || e >= adr + num) continue;
-      const double L = m.elem_length[e];
-      double s = 0.5;
+    for (int e = adr + std::max(0, k - 2); e <= adr + std::min(num - 1, k + 1); ++e) {
+      double s;
       Vec3 l;
-      for (int it = 0; it < 20; ++it) {  // the vertex lies in the section plane at s: l.x = 0
-        l = element_frame(ef0, e, s).inverse().act(x);
-        const double s_new = std::clamp(s + l.x() / L, 0.0, 1.0);
-        if (std::abs(s_new - s) < 1e-14) break;
-        s = s_new;
-      }
-      l = element_frame(ef0, e, s).inverse().act(x);
-      const double err = std::abs(l.x());
-      if (err < best_err) best_err = err, best_e = e, best_s = s, best_l = l;
+      const bool inside = solve_station(e, x, s, l);
+      // Prefer a section that contains x; among those (or among none), the one nearest the centreline.
+      const double r = inside ? l.tail<2>().norm() : l.norm();
+      if ((inside && !best_inside) || (inside == best_inside && r < best_r))
+        best_e = e, best_s = s, best_l = l, best_r = r, best_inside = inside;
     }
     p.v_target[i] = best_e;
     p.v_s[i] = best_s;
     p.v_local[i] = best_l;
+    const double t = arc[best_e - adr] + best_s * m.elem_length[best_e];
+    v_arc[i] = best_inside ? t : (best_s <= 0.0 ? -1.0 : beam_length + 1.0);  // end caps: "beyond" the face
+  }
+  // Blending near joined ends: w = smoothstep(1 - d / blend_length), d the distance from the end face.
+  const BeamJunctions junction = beam_junctions(m, beam);
+  if (options.blend && (junction.start_partner >= 0 || junction.end_partner >= 0)) {
+    double radius[2] = {0.0, 0.0};  // largest section radius of the part in the first / last element
+    for (std::size_t i = 0; i < p.X_ref.size(); ++i) {
+      const double r = p.v_local[i].tail<2>().norm();
+      if (p.v_target[i] == adr) radius[0] = std::max(radius[0], r);
+      if (p.v_target[i] == adr + num - 1) radius[1] = std::max(radius[1], r);
+    }
+    const int partner[2] = {junction.start_partner, junction.end_partner};
+    double length[2];
+    for (int end = 0; end < 2; ++end)
+      length[end] = options.blend_length > 0.0 ? options.blend_length : std::min(radius[end], 0.5 * beam_length);
+    p.v_blend_node.assign(p.X_ref.size(), -1);
+    p.v_blend_w.assign(p.X_ref.size(), 0.0);
+    p.v_blend_local.assign(p.X_ref.size(), Vec3::Zero());
+    for (std::size_t i = 0; i < p.X_ref.size(); ++i) {
+      const double d[2] = {std::max(0.0, v_arc[i]), std::max(0.0, beam_length - v_arc[i])};
+      const int end = (partner[0] >= 0 && (partner[1] < 0 || d[0] <= d[1])) ? 0 : 1;
+      if (partner[end] < 0 || !(length[end] > 0.0) || d[end] >= length[end]) continue;
+      const double t = 1.0 - d[end] / length[end];
+      p.v_blend_node[i] = partner[end];
+      p.v_blend_w[i] = t * t * (3.0 - 2.0 * t);
+      p.v_blend_local[i] = m.node_X0[partner[end]].inverse().act(p.X_ref[i]);
+    }
   }
   finish_binding(m, p);
   return p;
@@ -378,7 +457,9 @@ void place_part(const SkinPart& part, const std::vector<SE3>& X_WN, const Elemen
 
 // ---- storage
 namespace {
-constexpr char kSkinMagic[8] = {'R', 'F', 'S', 'K', 'I', 'N', '1', '\n'};
+// Version 2 adds the junction blending arrays; version 1 files (without them) are still read.
+constexpr char kSkinMagic[8] = {'R', 'F', 'S', 'K', 'I', 'N', '2', '\n'};
+constexpr char kSkinMagicV1[8] = {'R', 'F', 'S', 'K', 'I', 'N', '1', '\n'};
 
 template <class T>
 void put(std::ostream& os, const T& v) {
@@ -420,6 +501,13 @@ void save_skin(const std::filesystem::path& path, const Skin& skin) {
     put_array(os, s);
     put_array(os, p.v_local);
     put_array(os, p.v_bound_ref);
+    const bool blended = !p.v_blend_node.empty();
+    put(os, static_cast<std::uint8_t>(blended));
+    if (blended) {
+      put_array(os, p.v_blend_node);
+      put_array(os, p.v_blend_w);
+      put_array(os, p.v_blend_local);
+    }
   }
   f.commit();
 }
@@ -430,7 +518,9 @@ Skin load_skin(const std::filesystem::path& path) {
   if (!is) throw fail("cannot open it");
   char magic[8];
   is.read(magic, 8);
-  if (!is || std::memcmp(magic, kSkinMagic, 8) != 0) throw fail("not a rodforge skin file (or another version)");
+  const bool v1 = is && std::memcmp(magic, kSkinMagicV1, 8) == 0;
+  if (!is || (!v1 && std::memcmp(magic, kSkinMagic, 8) != 0))
+    throw fail("not a rodforge skin file (or a version newer than this program reads)");
   std::uint32_t n_parts = 0;
   get(is, n_parts);
   Skin skin;
@@ -457,6 +547,13 @@ Skin load_skin(const std::filesystem::path& path) {
     get_array(is, p.v_s, nv);
     get_array(is, p.v_local, nv);
     get_array(is, p.v_bound_ref, nv);
+    std::uint8_t blended = 0;
+    if (!v1) get(is, blended);
+    if (blended) {
+      get_array(is, p.v_blend_node, nv);
+      get_array(is, p.v_blend_w, nv);
+      get_array(is, p.v_blend_local, nv);
+    }
     for (const auto& t : p.F)
       if (t[0] >= nv || t[1] >= nv || t[2] >= nv) throw fail("triangle index out of range in part '" + p.name + "'");
     skin.parts.push_back(std::move(p));

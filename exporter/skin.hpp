@@ -13,8 +13,11 @@
 // bind time, so an unloaded frame gives back the input vertices bit for bit.
 //
 // Junctions: consecutive elements of a plain beam share their end section frame, so their surfaces meet
-// without a seam; blending across joints and between CAD soft parts needs the topology stage (issue 6,
-// left for later).
+// without a seam. Where a beam end is joined to another node (a rigid body or another beam, through a
+// joint), a soft part's vertices within a blend length of that end move with a blend of the section frame
+// and the other node: x = (1 - w) H(s) l + w X_WN[j] l_j, w = 1 at the end face falling smoothly to 0, so
+// the soft surface meets the rigid part it touches without a tear whatever the joint does. A clamp holds
+// the end section itself, so nothing is blended there.
 //
 // Beams without a CAD surface get one generated from their section (see beam_surface()).
 #pragma once
@@ -66,6 +69,10 @@ struct SkinPart {
   std::vector<double> v_s;                 // (#V) station in [0, 1] along the element (Beam only)
   std::vector<Vec3> v_local;               // (#V) coordinates in the node frame (Rigid) or section frame at s
   std::vector<Vec3> v_bound_ref;           // (#V) the binding evaluated at the reference poses
+  // Junction blending (Beam only; all empty when no vertex is blended):
+  std::vector<int> v_blend_node;           // (#V) node blended with, -1 none
+  std::vector<double> v_blend_w;           // (#V) its weight w in [0, 1]
+  std::vector<Vec3> v_blend_local;         // (#V) coordinates in that node's frame
 };
 
 /// Every part of a model, in output order.
@@ -79,11 +86,27 @@ struct Skin {
 SkinPart bind_rigid_part(const solver::Model& model, int body, std::string name, std::vector<Vec3> X_ref,
                          std::vector<std::array<std::uint32_t, 3>> F);
 
-/// Binds a mesh around beam `beam` (a soft part without topology information): each vertex goes to the
-/// element and station whose section plane contains it (found from the nearest node through a hash grid,
-/// then a few Newton steps on s), with no blending between elements.
+/// The nodes a beam's ends are joined to through joints (-1: none, or the ground): where a soft part
+/// blends (see the header comment).
+struct BeamJunctions {
+  int start_node = -1, end_node = -1;  // the beam's own end nodes
+  int start_partner = -1, end_partner = -1;
+};
+BeamJunctions beam_junctions(const solver::Model& model, int beam);
+
+struct BeamBindOptions {
+  bool blend = true;          // blend near joined ends (beam_junctions)
+  double blend_length = 0.0;  // [m] along the beam; 0: the largest section radius of the part at that end
+                              // (at most half the beam's length)
+};
+
+/// Binds a mesh around beam `beam` (a soft part): each vertex goes to the element and station whose section
+/// plane contains it (candidates: the elements around the nearest station, from a hash grid; exact Newton on
+/// s; where several sections contain it, as on the inside of a bend, the nearest to the centreline).
+/// Vertices beyond the end faces (end caps) are rigid with the end section. Consecutive elements share
+/// their end frame, so the binding is continuous across element ends. Blending near joined ends as above.
 SkinPart bind_beam_part(const solver::Model& model, int beam, std::string name, std::vector<Vec3> X_ref,
-                        std::vector<std::array<std::uint32_t, 3>> F);
+                        std::vector<std::array<std::uint32_t, 3>> F, const BeamBindOptions& options = {});
 
 /// Generates and binds the surface of beam `beam` from its section: `segments` vertices around a round
 /// section (4 corners for a rectangle), `rings_per_element` + 1 rings per element (shared at element
