@@ -12,6 +12,7 @@
 
 #include "cli/parse_unit.hpp"
 #include "cli/run_solve.hpp"
+#include "cli/write_part_surface.hpp"
 #include "exporter/atomic_file.hpp"
 #include "importer/import_assembly.hpp"
 #include "topology/extract_beam.hpp"
@@ -268,6 +269,7 @@ int run_build(const BuildOptions& o) {
     return kInputError;
   }
   std::vector<std::pair<std::string, topology::ExtractedBeam>> beams;
+  std::vector<const importer::Part*> beam_part;  // (beams) the part each beam was extracted from
   std::set<std::string> used;
   int n_failed = 0;
   for (const importer::Part* p : parts) {
@@ -282,6 +284,7 @@ int run_build(const BuildOptions& o) {
                    100.0 * beam->section_volume / beam->mesh_volume);
     }
     beams.emplace_back(item_name(p->name, used), std::move(*beam));
+    beam_part.push_back(p);
   }
   if (!sink.diagnostics().empty()) std::cerr << sink.format_all();
   if (beams.empty()) {
@@ -291,13 +294,17 @@ int run_build(const BuildOptions& o) {
   try {
     const fs::path out(o.out_dir);
     exporter::ensure_directory(out);
-    for (const auto& [name, b] : beams) {
+    std::vector<BuiltSurface> surfaces;
+    for (size_t i = 0; i < beams.size(); ++i) {
+      const auto& [name, b] = beams[i];
       const fs::path dir = out / "parts" / name;
       exporter::ensure_directory(dir);
       exporter::write_file_atomically(dir / "stations.csv", stations_csv(b));
       exporter::write_file_atomically(dir / "outline.svg", outline_svg(b));
+      write_part_surface(*beam_part[i], dir / "surface.ply");
+      surfaces.push_back({beam_part[i]->name, "parts/" + name + "/surface.ply", name});
     }
-    exporter::write_file_atomically(out / "model.yaml", model_yaml(beams, o));
+    exporter::write_file_atomically(out / "model.yaml", model_yaml(beams, o) + surfaces_yaml(surfaces));
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge build: " << e.what() << "\n";
     return kOutputError;

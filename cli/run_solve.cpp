@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cli/bind_surfaces.hpp"
 #include "exporter/result_writer.hpp"
 #include "exporter/write_energy.hpp"
 #include "exporter/write_joints.hpp"
@@ -153,6 +154,15 @@ int run_solve(const SolveOptions& opt) {
     wopt.png_plots = spec.outputs.png_plots;
     wopt.points = spec.outputs.points;  // points.csv and the plots follow the model's outputs section
     wopt.dynamics = spec.analysis.type == "dynamic";
+    {  // CAD surfaces of the model file, bound once and stored with the results (geometry/skin.rfskin)
+      DiagnosticSink sink;
+      wopt.skin = bind_surfaces(spec, model, wopt, sink);
+      print_diagnostics(sink);
+      if (sink.has_errors()) {
+        std::cerr << "rodforge: the surfaces of '" << opt.model_path << "' cannot be read\n";
+        return kInputError;
+      }
+    }
     exporter::ResultWriter writer(model, opt.out_dir, wopt);
     if (spec.analysis.type == "dynamic") return run_dynamic(opt, spec, model, writer, t0, progress);
     std::unique_ptr<exporter::JointTableWriter> joints;

@@ -58,3 +58,8 @@ target_compile_definitions(build_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:ro
 # topology: skeleton centerlines (issue 5); the real parts come from ../shared/data/real
 rodforge_test(skeleton_centerline_test topology/skeleton_centerline_test.cpp rf_skeleton rf_importer)
 target_compile_definitions(skeleton_centerline_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# exporter (issue 6): CAD soft parts through build and solve, and the binding's junction blending
+rodforge_test(skin_cli_test exporter/skin_cli_test.cpp rf_topology assimp::assimp nlohmann_json::nlohmann_json)
+add_dependencies(skin_cli_test rodforge)
+target_compile_definitions(skin_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rodforge_test(skin_binding_test exporter/skin_binding_test.cpp rf_exporter rf_topology rf_solver)
