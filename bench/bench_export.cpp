@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "exporter/result_writer.hpp"
@@ -47,6 +48,17 @@ std::vector<SE3> frame_poses(const solver::Model& m, int k, int n_frames) {
   return X;
 }
 
+// Bytes this process has passed to write() so far (/proc/self/io "wchar"): with the final files' size
+// it shows whether anything was written twice (the GLB's morph targets used to be, via a temporary file).
+double bytes_written_so_far() {
+  std::ifstream io("/proc/self/io");
+  std::string key;
+  double value = 0.0;
+  while (io >> key >> value)
+    if (key == "wchar:") return value;
+  return 0.0;
+}
+
 void run_export(benchmark::State& state, bool cad) {
   const solver::Model& m = model();
   const int n_frames = 100;
@@ -65,6 +77,7 @@ void run_export(benchmark::State& state, bool cad) {
   std::vector<std::vector<SE3>> frames;
   for (int k = 0; k < n_frames; ++k) frames.push_back(frame_poses(m, k, n_frames));
   const fs::path out = fs::temp_directory_path() / ("rodforge_bench_export_" + std::to_string(::getpid()));
+  const double wchar_before = bytes_written_so_far();
   for (auto _ : state) {
     exporter::WriterOptions o;
     o.skin = skin;
@@ -88,7 +101,8 @@ void run_export(benchmark::State& state, bool cad) {
   std::uintmax_t bytes = 0;
   for (const auto& e : fs::recursive_directory_iterator(out))
     if (e.is_regular_file()) bytes += e.file_size();
-  state.counters["MB_written"] = static_cast<double>(bytes) / 1e6;
+  state.counters["MB_written"] = static_cast<double>(bytes) / 1e6;  // size of the files
+  state.counters["MB_write_calls"] = (bytes_written_so_far() - wchar_before) / 1e6;  // bytes passed to write()
   fs::remove_all(out);
 }
 

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <limits>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "exporter/atomic_file.hpp"
@@ -36,6 +37,13 @@ struct BufferBuilder {
     views.push_back(v);
     segments.push_back(s);
     size += s.bytes;  // every piece is a multiple of 4 bytes: no padding needed
+    return static_cast<int>(views.size()) - 1;
+  }
+  /// A view of bytes placed elsewhere in the buffer (the frames at its start), not a segment to write.
+  int view_at(std::uint64_t offset, std::uint64_t bytes, int target) {
+    json v = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}};
+    if (target) v["target"] = target;
+    views.push_back(v);
     return static_cast<int>(views.size()) - 1;
   }
   int accessor(int view, int component, std::size_t count, const char* type, const json& min = nullptr,
@@ -179,11 +187,21 @@ void write_gltf_meshes(const std::filesystem::path& path, const std::vector<Gltf
 
 GltfAnimationWriter::GltfAnimationWriter(std::filesystem::path path, std::vector<std::string> names,
                                          std::vector<const std::vector<std::array<std::uint32_t, 3>>*> F,
-                                         std::vector<std::vector<Eigen::Vector3f>> reference)
+                                         std::vector<std::vector<Eigen::Vector3f>> reference, int max_frames)
     : path_(std::move(path)), names_(std::move(names)), F_(std::move(F)), ref_(std::move(reference)) {
   tmp_ = path_;
   tmp_ += ".frames.tmp." + std::to_string(::getpid());
   frames_.open(tmp_, std::ios::binary | std::ios::in | std::ios::out | std::ios::trunc);
+  if (!frames_) throw OutputError("cannot write '" + tmp_.string() + "': " + std::strerror(errno));
+  // Room for the JSON: a bound per part (mesh, node, sampler, channel, names written twice and escaped at
+  // most 6x) and per morph target (view ~90 bytes, accessor with float min/max ~250, target, name, weight),
+  // generously rounded up; it costs ~0.1 MB per 250 frames, against hundreds of MB of targets.
+  reserved_frames_ = std::max(max_frames, 2);
+  std::uint64_t room = 8192;
+  for (const auto& n : names_) room += 2048 + 12 * n.size() + static_cast<std::uint64_t>(reserved_frames_) * 512;
+  json_reserved_ = (room + 3) / 4 * 4;
+  frames_base_ = 12 + 8 + json_reserved_ + 8;
+  frames_.seekp(static_cast<std::streamoff>(frames_base_));
   if (!frames_) throw OutputError("cannot write '" + tmp_.string() + "': " + std::strerror(errno));
 }
 
@@ -228,62 +246,106 @@ void GltfAnimationWriter::finish(int max_frames, double time_scale) {
     kept.push_back(k);
   }
   const std::size_t nt = kept.size();
-  std::vector<std::uint64_t> part_bytes(ref_.size()), frame_offset(n, 0);
+  std::vector<std::uint64_t> part_bytes(ref_.size());
   std::uint64_t frame_bytes = 0;
   for (std::size_t p = 0; p < ref_.size(); ++p) frame_bytes += (part_bytes[p] = ref_[p].size() * 12);
+  // In place when every frame is kept (dropped ones with repeated times are left unreferenced in the buffer)
+  // and the reservation holds them; else the kept frames are copied into a new file.
+  const bool in_place = n == keep.size() && n <= static_cast<std::size_t>(reserved_frames_);
 
-  json doc = base_document();
-  BufferBuilder buf;
-  json meshes = json::array(), nodes = json::array(), roots = json::array();
   std::vector<float> weights(nt * nt, 0.0f);
   for (std::size_t j = 0; j < nt; ++j) weights[j * nt + j] = 1.0f;
-  for (std::size_t p = 0; p < ref_.size(); ++p) {
-    const auto b = bounds(reinterpret_cast<const float*>(ref_[p].data()), ref_[p].size());
-    const int iv = buf.view({F_[p]->data(), F_[p]->size() * 12, -1}, kElementArrayBuffer);
-    const int ia = buf.accessor(iv, kUInt, F_[p]->size() * 3, "SCALAR");
-    const int pv = buf.view({ref_[p].data(), part_bytes[p], -1}, kArrayBuffer);
-    const int pa = buf.accessor(pv, kFloat, ref_[p].size(), "VEC3", vec3(b, 0), vec3(b, 3));
-    json targets = json::array(), target_names = json::array();
-    std::uint64_t within = 0;
-    for (std::size_t q = 0; q < p; ++q) within += part_bytes[q];
-    for (std::size_t j = 0; j < nt; ++j) {
-      const std::size_t k = kept[j];
-      const auto& mm = minmax_[k * ref_.size() + p];
-      const int tv = buf.view({nullptr, part_bytes[p], static_cast<std::int64_t>(k * frame_bytes + within)}, kArrayBuffer);
-      targets.push_back({{"POSITION", buf.accessor(tv, kFloat, ref_[p].size(), "VEC3", vec3(mm, 0), vec3(mm, 3))}});
-      target_names.push_back("frame " + std::to_string(k));
-    }
-    json w = json::array();
-    for (std::size_t j = 0; j < nt; ++j) w.push_back(j + 1 == nt ? 1.0 : 0.0);  // still: the last frame
-    json prim = {{"attributes", {{"POSITION", pa}}}, {"indices", ia}, {"material", 0}};
-    if (nt) prim["targets"] = targets;
-    json mesh = {{"name", names_[p]}, {"primitives", json::array({prim})}};
-    if (nt) {
-      mesh["weights"] = w;
-      mesh["extras"] = {{"targetNames", target_names}};
-    }
-    meshes.push_back(mesh);
-    roots.push_back(nodes.size());
-    nodes.push_back({{"name", names_[p]}, {"mesh", meshes.size() - 1}});
-  }
-  if (nt >= 2 && !ref_.empty()) {
-    const int tv = buf.view({t.data(), nt * 4, -1}, 0);
-    const int ta = buf.accessor(tv, kFloat, nt, "SCALAR", json::array({t.front()}), json::array({t.back()}));
-    const int wv = buf.view({weights.data(), weights.size() * 4, -1}, 0);
-    const int wa = buf.accessor(wv, kFloat, weights.size(), "SCALAR");
-    json samplers = json::array(), channels = json::array();
+  auto build = [&](bool place_frames_first) {
+    json doc = base_document();
+    BufferBuilder buf;
+    if (place_frames_first) buf.size = n * frame_bytes;  // the frames occupy the buffer's start
+    json meshes = json::array(), nodes = json::array(), roots = json::array();
     for (std::size_t p = 0; p < ref_.size(); ++p) {
-      samplers.push_back({{"input", ta}, {"output", wa}, {"interpolation", "LINEAR"}});
-      channels.push_back({{"sampler", p}, {"target", {{"node", p}, {"path", "weights"}}}});
+      const auto b = bounds(reinterpret_cast<const float*>(ref_[p].data()), ref_[p].size());
+      const int iv = buf.view({F_[p]->data(), F_[p]->size() * 12, -1}, kElementArrayBuffer);
+      const int ia = buf.accessor(iv, kUInt, F_[p]->size() * 3, "SCALAR");
+      const int pv = buf.view({ref_[p].data(), part_bytes[p], -1}, kArrayBuffer);
+      const int pa = buf.accessor(pv, kFloat, ref_[p].size(), "VEC3", vec3(b, 0), vec3(b, 3));
+      json targets = json::array(), target_names = json::array();
+      std::uint64_t within = 0;
+      for (std::size_t q = 0; q < p; ++q) within += part_bytes[q];
+      for (std::size_t j = 0; j < nt; ++j) {
+        const std::size_t k = kept[j];
+        const auto& mm = minmax_[k * ref_.size() + p];
+        const std::uint64_t at = k * frame_bytes + within;  // within the frames
+        const int tv = place_frames_first
+                           ? buf.view_at(at, part_bytes[p], kArrayBuffer)
+                           : buf.view({nullptr, part_bytes[p], static_cast<std::int64_t>(frames_base_ + at)}, kArrayBuffer);
+        targets.push_back({{"POSITION", buf.accessor(tv, kFloat, ref_[p].size(), "VEC3", vec3(mm, 0), vec3(mm, 3))}});
+        target_names.push_back("frame " + std::to_string(k));
+      }
+      json w = json::array();
+      for (std::size_t j = 0; j < nt; ++j) w.push_back(j + 1 == nt ? 1.0 : 0.0);  // still: the last frame
+      json prim = {{"attributes", {{"POSITION", pa}}}, {"indices", ia}, {"material", 0}};
+      if (nt) prim["targets"] = targets;
+      json mesh = {{"name", names_[p]}, {"primitives", json::array({prim})}};
+      if (nt) {
+        mesh["weights"] = w;
+        mesh["extras"] = {{"targetNames", target_names}};
+      }
+      meshes.push_back(mesh);
+      roots.push_back(nodes.size());
+      nodes.push_back({{"name", names_[p]}, {"mesh", meshes.size() - 1}});
     }
-    doc["animations"] = json::array({{{"name", "run"}, {"samplers", samplers}, {"channels", channels}}});
+    if (nt >= 2 && !ref_.empty()) {
+      const int tv = buf.view({t.data(), nt * 4, -1}, 0);
+      const int ta = buf.accessor(tv, kFloat, nt, "SCALAR", json::array({t.front()}), json::array({t.back()}));
+      const int wv = buf.view({weights.data(), weights.size() * 4, -1}, 0);
+      const int wa = buf.accessor(wv, kFloat, weights.size(), "SCALAR");
+      json samplers = json::array(), channels = json::array();
+      for (std::size_t p = 0; p < ref_.size(); ++p) {
+        samplers.push_back({{"input", ta}, {"output", wa}, {"interpolation", "LINEAR"}});
+        channels.push_back({{"sampler", p}, {"target", {{"node", p}, {"path", "weights"}}}});
+      }
+      doc["animations"] = json::array({{{"name", "run"}, {"samplers", samplers}, {"channels", channels}}});
+    }
+    doc["meshes"] = meshes;
+    doc["nodes"] = nodes;
+    doc["scenes"] = json::array({{{"nodes", roots}}});
+    doc["bufferViews"] = buf.views;
+    doc["accessors"] = buf.accessors;
+    doc["buffers"] = json::array({{{"byteLength", buf.size}}});
+    return std::make_pair(std::move(doc), std::move(buf));
+  };
+
+  if (in_place) {
+    auto [doc, buf] = build(true);
+    std::string js = doc.dump();
+    if (js.size() <= json_reserved_) {
+      js.resize(json_reserved_, ' ');  // JSON allows trailing spaces; the chunk must be padded with them anyway
+      const std::uint64_t bin = (buf.size + 3) / 4 * 4;
+      const std::uint64_t total = frames_base_ + bin;
+      if (total > std::numeric_limits<std::uint32_t>::max())
+        throw OutputError("cannot write '" + path_.string() + "': the GLB would exceed 4 GiB; store fewer frames");
+      frames_.clear();
+      frames_.seekp(0);
+      auto u32 = [&](std::uint32_t v) { frames_.write(reinterpret_cast<const char*>(&v), 4); };
+      u32(0x46546C67);  // "glTF"
+      u32(2);
+      u32(static_cast<std::uint32_t>(total));
+      u32(static_cast<std::uint32_t>(js.size()));
+      u32(0x4E4F534A);  // "JSON"
+      frames_.write(js.data(), static_cast<std::streamsize>(js.size()));
+      u32(static_cast<std::uint32_t>(bin));
+      u32(0x004E4942);  // "BIN"
+      frames_.seekp(static_cast<std::streamoff>(frames_base_ + n * frame_bytes));
+      for (const Segment& sg : buf.segments)
+        frames_.write(static_cast<const char*>(sg.data), static_cast<std::streamsize>(sg.bytes));
+      for (std::uint64_t k = buf.size; k < bin; ++k) frames_.put('\0');
+      frames_.close();
+      if (frames_.fail()) throw OutputError("cannot write '" + tmp_.string() + "': write failed (disk full?)");
+      std::error_code ec;
+      std::filesystem::rename(tmp_, path_, ec);
+      if (ec) throw OutputError("cannot write '" + path_.string() + "': " + ec.message());
+      return;
+    }
   }
-  doc["meshes"] = meshes;
-  doc["nodes"] = nodes;
-  doc["scenes"] = json::array({{{"nodes", roots}}});
-  doc["bufferViews"] = buf.views;
-  doc["accessors"] = buf.accessors;
-  doc["buffers"] = json::array({{{"byteLength", buf.size}}});
+  auto [doc, buf] = build(false);
   frames_.seekg(0);
   write_glb(path_, doc, buf, &frames_);
 }

@@ -8,7 +8,11 @@
 // The animation uses morph targets: one node and mesh per part, the reference vertices as base positions,
 // one target per stored frame (its displacement from the reference) and a LINEAR weights animation that
 // is one-hot at each frame's time, so vertices move exactly through every frame's skinned positions.
-// Frames are appended to a temporary binary file as they arrive and copied into the GLB at finish().
+// Frames are appended as they arrive to a temporary file laid out as the GLB itself: header, a JSON chunk
+// reserved for up to `max_frames` frames, then the BIN chunk whose first bytes are the frames' morph
+// targets. finish() writes the JSON into the reserved space, appends the rest of the buffer and renames the
+// file into place, so the targets are written once. Only when more frames arrived than were reserved (or
+// the JSON outgrows its room) are the kept frames copied into a fresh GLB.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -36,9 +40,10 @@ void write_gltf_meshes(const std::filesystem::path& path, const std::vector<Gltf
 class GltfAnimationWriter {
  public:
   /// `reference` holds every part's reference vertices (the morph base), `F` its triangles.
+  /// `max_frames` (> 1) sizes the reserved JSON chunk; use the finish() value.
   GltfAnimationWriter(std::filesystem::path path, std::vector<std::string> names,
                       std::vector<const std::vector<std::array<std::uint32_t, 3>>*> F,
-                      std::vector<std::vector<Eigen::Vector3f>> reference);
+                      std::vector<std::vector<Eigen::Vector3f>> reference, int max_frames = 250);
   ~GltfAnimationWriter();  // removes the temporary frame file
   GltfAnimationWriter(const GltfAnimationWriter&) = delete;
   GltfAnimationWriter& operator=(const GltfAnimationWriter&) = delete;
@@ -59,6 +64,9 @@ class GltfAnimationWriter {
   std::vector<double> times_;
   std::vector<std::array<float, 6>> minmax_;  // (frames x parts) displacement bounds
   std::vector<float> scratch_;
+  int reserved_frames_ = 0;            // frames the JSON reservation is sized for
+  std::uint64_t json_reserved_ = 0;    // bytes reserved for the JSON chunk's content (multiple of 4)
+  std::uint64_t frames_base_ = 0;      // file offset of the first frame = start of the BIN chunk's data
 };
 
 }  // namespace rf::exporter

@@ -176,7 +176,8 @@ ResultWriter::ResultWriter(const solver::Model& model, const std::filesystem::pa
         for (std::size_t i = 0; i < r.size(); ++i) r[i] = part.X_ref[i].cast<float>();
         ref.push_back(std::move(r));
       }
-      x.animation = std::make_unique<GltfAnimationWriter>(out_ / "animation.glb", names, F, std::move(ref));
+      x.animation = std::make_unique<GltfAnimationWriter>(out_ / "animation.glb", names, F, std::move(ref),
+                                                          options_.animation_max_frames);
     }
   }
   if (options_.vtk && (!x.station_elem.empty() || x.skin)) ensure_directory(out_ / "vtk");
