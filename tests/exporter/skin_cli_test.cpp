@@ -269,4 +269,17 @@ TEST(SkinCli, TipLoadMovesTheEndFaceWithTheBeamTip) {
   // The end face is a polygon of radius 4 mm written in single precision; its centroid is on the axis to
   // rounding (1e-9 m), so 1e-7 m allows for float coordinates of 0.2 m (1.2e-8 m each) and nothing more.
   EXPECT_LT((centroid - tip_W).norm(), 1e-7) << centroid.transpose() << " vs " << tip_W.transpose();
+
+  // Re-export from the stored binding (geometry/skin.rfskin), without reading the part again: the last
+  // frame's PLY holds the same deformed vertices, in the input's order. The node poses come back from
+  // tables/nodes.csv (17 digits, quaternions renormalised), so a vertex may land on the neighbouring float:
+  // one ulp at 0.2 m is 1.5e-8 m.
+  const auto e = rodforge("export " + (d / "out").string() + " --format ply --frames last -o " + (d / "again").string());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  fs::path ply;
+  for (const auto& f : fs::directory_iterator(d / "again" / "meshes" / "ply")) ply = f.path();
+  const auto again = assimp_vertices(ply);
+  ASSERT_EQ(again.size(), P.size()) << ply;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_NEAR(static_cast<double>(again[i][k]), P[i][k], 1.5e-8) << "vertex " << i;
 }
