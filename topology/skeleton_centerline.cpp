@@ -185,23 +185,44 @@ class Extraction {
     return g;
   }
 
+  /// How far a ray from `p` (inside) along unit `t` runs through the part: to its first exit, or past gaps
+  /// outside no longer than `gap` to a later exit (the ray crosses a groove between ridges or chambers, as on
+  /// the PneuNet's top, and the part goes on); 0 when it exits farther than `reach` or not at all.
+  double run_inside(const Vec3& p, const Vec3& t, double gap, double reach, const Tree& tree,
+                    const CGAL::Side_of_triangle_mesh<Mesh, Kernel>& inside) {
+    using Hit = Tree::Intersection_and_primitive_id<Kernel::Ray_3>::Type;
+    std::vector<Hit> hits;
+    tree.all_intersections(Kernel::Ray_3(to_point(p), to_point(p + t)), std::back_inserter(hits));
+    std::vector<double> d;
+    for (const Hit& h : hits)
+      if (const Point* q = boost::get<Point>(&h.first)) d.push_back((to_vec(*q) - p).dot(t));
+    std::sort(d.begin(), d.end());
+    if (d.empty() || d[0] > reach) return 0.0;
+    double end = d[0];
+    for (size_t i = 0; i + 1 < d.size() && d[i + 1] <= reach; ++i) {
+      const double mid = 0.5 * (d[i] + d[i + 1]);
+      if (d[i + 1] - d[i] < 1e-12 * reach) continue;  // the same crossing through an edge of two triangles
+      if (inside(to_point(p + mid * t)) == CGAL::ON_BOUNDED_SIDE) end = d[i + 1];
+      else if (d[i + 1] - d[i] > gap) break;
+    }
+    return end;
+  }
+
   /// The polyline prolonged to the surface along direction `t` from its end, or (t zero) along its end
   /// tangent after cutting `trim` of arc length off, the tangent averaged over the `window` before the cut.
   /// Empty when the ray exits farther than `reach` (grazing a side wall) or not at all.
-  std::vector<Vec3> extended(const std::vector<Vec3>& pts, Vec3 t, double trim, double window, double reach,
-                             const Tree& tree, const CGAL::Side_of_triangle_mesh<Mesh, Kernel>& inside) {
+  std::vector<Vec3> extended(const std::vector<Vec3>& pts, Vec3 t, double trim, double window, double gap,
+                             double reach, const Tree& tree, const CGAL::Side_of_triangle_mesh<Mesh, Kernel>& inside) {
     std::vector<Vec3> kept = pts;
     const double length = polyline_length(pts);
     while (t.isZero() && kept.size() > 2 && length - polyline_length(kept) < trim &&
            polyline_length(kept) > trim + window)
       kept.pop_back();
     if (t.isZero()) t = end_tangent(kept, window);
-    const Point p = to_point(kept.back());
-    if (t.isZero() || inside(p) != CGAL::ON_BOUNDED_SIDE) return {};
-    const auto hit = tree.first_intersection(Kernel::Ray_3(p, to_point(kept.back() + t)));
-    const Point* q = hit ? boost::get<Point>(&hit->first) : nullptr;
-    if (!q || (to_vec(*q) - kept.back()).norm() > reach) return {};
-    kept.push_back(to_vec(*q));
+    if (t.isZero() || inside(to_point(kept.back())) != CGAL::ON_BOUNDED_SIDE) return {};
+    const double run = run_inside(kept.back(), t, gap, reach, tree, inside);
+    if (!(run > 0.0)) return {};
+    kept.push_back(kept.back() + run * t);
     return kept;
   }
 
@@ -216,10 +237,11 @@ class Extraction {
     const double reach = 6.0 * radius;
     const Vec3 axis = end_tangent(pts, 4.0 * radius), end = pts.back(), to_tip = tip_centroid - end;
     std::vector<std::vector<Vec3>> candidates;
-    candidates.push_back(extended(pts, Vec3::Zero(), 0.0, 2.0 * radius, reach, tree, inside));
-    candidates.push_back(extended(pts, Vec3::Zero(), radius, 2.0 * radius, reach, tree, inside));
+    const double gap = radius;
+    candidates.push_back(extended(pts, Vec3::Zero(), 0.0, 2.0 * radius, gap, reach, tree, inside));
+    candidates.push_back(extended(pts, Vec3::Zero(), radius, 2.0 * radius, gap, reach, tree, inside));
     if (to_tip.norm() > 0.1 * radius)
-      candidates.push_back(extended(pts, to_tip.normalized(), 0.0, 0.0, reach, tree, inside));
+      candidates.push_back(extended(pts, to_tip.normalized(), 0.0, 0.0, gap, reach, tree, inside));
     const std::vector<Vec3>* best = nullptr;
     double best_reach = 0.0;
     for (const auto& c : candidates) {
