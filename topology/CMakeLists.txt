@@ -26,6 +26,7 @@ add_library(rf_skeleton
   skeleton_graph.cpp
   centerline_polyline.cpp
   inside_surface.cpp
+  fill_holes.cpp
 )
 target_link_libraries(rf_skeleton PUBLIC rf_common PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 rodforge_warnings(rf_skeleton)

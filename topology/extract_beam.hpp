@@ -1,5 +1,6 @@
-// topology/extract_beam.hpp — a soft part to a beam: centerline (fast path or given), stations along it with
-// pose, section shape, section properties and stiffness, ready to be written as a beam of the model file.
+// topology/extract_beam.hpp — a soft part to beams: centerline (fast path, skeleton or given), stations along
+// each branch with pose, section shape, section properties and stiffness, and the junctions where branches
+// are welded, ready to be written as beams and fixed joints of the model file.
 #pragma once
 #include <optional>
 #include <string>
@@ -11,13 +12,26 @@
 #include "topology/fast_path_centerline.hpp"
 #include "topology/section_properties.hpp"
 #include "topology/section_stiffness.hpp"
+#include "topology/skeleton_centerline.hpp"
 
 namespace rf::topology {
 
+/// How the centerline is found. Auto: the fast path when it applies (slender, straight or gently curved,
+/// every cut closed); otherwise the skeleton, unless the part is compact: too stocky for the fast path while
+/// its centroid line bends no more than fast_path.max_bend (a block, a stocky finger; a curled or branched
+/// part's line turns sharply). A given centerline (BeamExtractionOptions::centerline) always wins.
+enum class CenterlineMethod { Auto, FastPath, Skeleton };
+
 struct BeamExtractionOptions {
-  int n_stations = 20;                      // >= 2, evenly spaced in arc length, the first and last at the ends
-  std::optional<Centerline> centerline;     // user-given (first branch used); fast path when empty
+  int n_stations = 20;                      // >= 2 per beam, evenly spaced in arc length, the first and last at the ends
+  std::optional<Centerline> centerline;     // user-given (first branch used); overrides `method`
+  CenterlineMethod method = CenterlineMethod::Auto;
   FastPathOptions fast_path;
+  SkeletonOptions skeleton;
+  /// Stations closer to a junction than junction_zone x the widest branch there (median section width) are
+  /// cut through the junction's blob of material: they take the section of the branch's nearest station
+  /// outside that zone.
+  double junction_zone = 1.0;
   TorsionOptions torsion;
   BeamMaterial material;
   double round_tolerance = 0.1;             // |I_1 - I_2| / I_max below which principal axes are too ill-defined
@@ -33,6 +47,8 @@ struct BeamExtractionOptions {
 /// offset of this section's centroid from it, e.g. at a notch; the stiffness accounts for it.
 struct BeamStation {
   double s = 0.0;                           // arc length from the start [m]
+  int section_from = -1;                    // -1: its own cut; else the station whose section it carries (near a
+                                            // junction, where a plane cut is ill-defined)
   SE3 X_WS;
   SectionShape shape;
   CrossSectionProperties properties;
@@ -41,7 +57,7 @@ struct BeamStation {
 
 struct ExtractedBeam {
   std::string part;
-  Centerline centerline;                    // as used (one branch)
+  Centerline centerline;                    // as used (this beam's branch only; method says how it was found)
   std::vector<BeamStation> stations;
   double length = 0.0;
   double slenderness = 0.0;
@@ -49,8 +65,37 @@ struct ExtractedBeam {
   double section_volume = 0.0;              // integral of the section areas along the stations (trapezoid rule)
 };
 
-/// Extracts a beam from a closed part. Problems go to `sink` naming the part and the station: an open mesh,
-/// a part too stocky for a beam (suggesting a rigid body), a cut that misses or does not close. Returns
+/// One end of a beam of an ExtractedPart.
+struct BeamEnd {
+  int beam = 0;                             // index in ExtractedPart::beams
+  bool at_start = true;                     // its first station (else its last)
+};
+
+/// Where branches meet: these beam ends all sit at `position` and are welded (fixed joints) together.
+struct BeamJunction {
+  Vec3 position = Vec3::Zero();
+  std::vector<BeamEnd> ends;
+};
+
+/// A part as beams: one for a simple part; one per branch for a branched one, the first starting at a free
+/// end of the part (its root, where a clamp goes) and each other starting at the junction it shares with
+/// the beams before it.
+struct ExtractedPart {
+  std::vector<ExtractedBeam> beams;
+  std::vector<BeamJunction> junctions;
+  std::string method;                       // "fast path", "skeleton" or "user"
+};
+
+/// Extracts a part's beams: the centerline by `options` (auto: fast path or skeleton), then stations along
+/// each branch. A skeleton's plane cuts keep only the region the centerline passes through (a plane normal
+/// to a curved or branched part cuts its other arms too). Problems go to `sink` naming the part and the
+/// station, as for extract_beam; a beam that fails fails the part (nullopt).
+std::optional<ExtractedPart> extract_part(const importer::Part& part, const BeamExtractionOptions& options,
+                                          DiagnosticSink& sink);
+
+/// One beam per part: the first beam of extract_part (a warning says so when the part has more branches).
+/// Problems go to `sink` naming the part and the station: an open mesh (unless the skeleton closes it), a
+/// part too stocky for a beam (suggesting a rigid body), a cut that misses or does not close. Returns
 /// nullopt when no beam came out; the caller goes on with other parts.
 std::optional<ExtractedBeam> extract_beam(const importer::Part& part, const BeamExtractionOptions& options,
                                           DiagnosticSink& sink);

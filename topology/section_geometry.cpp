@@ -58,4 +58,26 @@ SectionShape classify_loops(std::vector<Polygon2> loops) {
   return shape;
 }
 
+SectionShape region_at(const SectionShape& shape, const Vec2& q) {
+  SectionShape out;
+  if (shape.empty()) return out;
+  size_t best = 0;
+  double best_distance = 1e300;
+  for (size_t r = 0; r < shape.regions.size(); ++r) {
+    const Polygon2& p = shape.regions[r].outer;
+    if (contains(p, q)) {
+      best = r;
+      break;
+    }
+    for (size_t i = 0; i < p.size(); ++i) {
+      const Vec2 a = p[i], b = p[(i + 1) % p.size()], ab = b - a;
+      const double t = ab.squaredNorm() > 0.0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double d = (a + t * ab - q).norm();
+      if (d < best_distance) best_distance = d, best = r;
+    }
+  }
+  out.regions.push_back(shape.regions[best]);
+  return out;
+}
+
 }  // namespace rf::topology

@@ -32,4 +32,10 @@ bool contains(const Polygon2& p, const Vec2& q);
 /// zero area are dropped.
 SectionShape classify_loops(std::vector<Polygon2> loops);
 
+/// The one region a centerline passing through `q` belongs to: the region whose outer boundary contains
+/// q, or (q in no region, e.g. a skeleton cutting across a notch) the one whose outer boundary is nearest.
+/// A plane normal to a curved or branched part also cuts its other arms; those regions are not this
+/// beam's section. Empty for an empty shape.
+SectionShape region_at(const SectionShape& shape, const Vec2& q);
+
 }  // namespace rf::topology

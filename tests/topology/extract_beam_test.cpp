@@ -14,6 +14,7 @@
 #include "topology/extract_beam.hpp"
 #include "topology/section_shapes.hpp"
 #include "topology/swept_mesh.hpp"
+#include "tests/topology/implicit_mesh.hpp"
 
 namespace rf::topology {
 namespace {
@@ -109,6 +110,99 @@ TEST(ExtractBeam, TorusSegmentCenterlineIsTheArcAndCutsAreNormal) {
   EXPECT_LT((beam->stations.back().X_WS.p - Vec3(R * std::cos(angle), R * std::sin(angle), 0)).norm(), 0.01 * r);
   EXPECT_LT(rel(beam->length, R * angle), 2e-3);
   expect_continuous_frames(*beam, 0.2);
+  EXPECT_EQ(beam->centerline.method, "fast path");  // gently curved: curvature x radius 0.08
+}
+
+// A torus segment curled through 270 degrees is no gentle curve (and a plane normal to it cuts it twice): auto
+// sends it to the skeleton. Its stations sit on the arc and each cut keeps the one disc the centerline passes
+// through. The line is recentred on the cuts' centroids and extended to the flat end faces from the end cuts
+// (2.4 mm inside), leaving the arc by 2.4^2 / 2R = 0.06 mm there: within 0.1 r everywhere, ends included.
+TEST(ExtractBeam, CurledTorusSegmentGoesThroughTheSkeletonAndStaysOnTheArc) {
+  const double R = 0.05, r = 0.006, angle = 1.5 * M_PI;
+  const int n_around = 64;
+  auto mesh = make_swept_tube(arc_path(R, angle), [&](double) { return r; }, [](double) { return 0.0; }, n_around, 120);
+  DiagnosticSink sink;
+  const auto part = extract_part(make_part("curl", mesh), options(25), sink);
+  ASSERT_TRUE(part) << sink.format_all();
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  EXPECT_EQ(part->method, "skeleton");
+  ASSERT_EQ(part->beams.size(), 1u);
+  const ExtractedBeam& beam = part->beams[0];
+  for (const auto& st : beam.stations) {
+    const Vec3 p = st.X_WS.p;
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), R, 0.1 * r) << "s = " << st.s;
+    EXPECT_NEAR(p.z(), 0.0, 0.1 * r) << "s = " << st.s;
+    ASSERT_EQ(st.shape.regions.size(), 1u) << "s = " << st.s;
+    // A cut tilted by a from the normal plane is an ellipse of area A / cos(a): the skeleton's tangent is
+    // within a few degrees of the arc's (area within 1 %).
+    EXPECT_LT(rel(st.properties.area, ngon_area(r, n_around)), 0.01) << "s = " << st.s;
+  }
+  // The ends reach the end faces (at angles 0 and 270 degrees).
+  const Vec3 a0 = beam.stations.front().X_WS.p, a1 = beam.stations.back().X_WS.p;
+  const Vec3 e0(R, 0, 0), e1(R * std::cos(angle), R * std::sin(angle), 0);
+  EXPECT_LT(std::min((a0 - e0).norm(), (a1 - e0).norm()), 0.2 * r);
+  EXPECT_LT(std::min((a0 - e1).norm(), (a1 - e1).norm()), 0.2 * r);
+  EXPECT_LT(rel(beam.length, R * angle), 0.01);
+  expect_continuous_frames(beam, 0.3);
+  EXPECT_LT(rel(beam.section_volume, beam.mesh_volume), 0.01);
+}
+
+// A Y of three capsules (arms of length L, radius r, 120 degrees apart) becomes three beams welded at one
+// junction near the centre. Stations within one arm diameter of the junction borrow the section of the first
+// station outside; all others are discs of area pi r^2 (within 2 % at this mesh resolution), and every free end
+// reaches a capsule tip.
+TEST(ExtractBeam, YOfThreeCapsulesIsThreeBeamsWeldedAtTheJunction) {
+  const double L = 0.05, r = 0.006;
+  std::vector<Vec3> tips;
+  for (int k = 0; k < 3; ++k) tips.emplace_back(L * std::cos(2 * M_PI * k / 3), L * std::sin(2 * M_PI * k / 3), 0);
+  const auto mesh = test::mesh_implicit(test::unite({test::capsule(Vec3::Zero(), tips[0], r),
+                                                     test::capsule(Vec3::Zero(), tips[1], r),
+                                                     test::capsule(Vec3::Zero(), tips[2], r)}),
+                                        Vec3(-0.04, -0.06, -0.01), Vec3(0.06, 0.06, 0.01), 0.001);
+  DiagnosticSink sink;
+  const auto part = extract_part(make_part("y", mesh), options(12), sink);
+  ASSERT_TRUE(part) << sink.format_all();
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  EXPECT_THAT(sink.format_all(), ContainsRegex("part 'y', branch [123]: [0-9]+ station\\(s\\) .* of a junction"));
+  EXPECT_EQ(part->method, "skeleton");
+  ASSERT_EQ(part->beams.size(), 3u);
+  ASSERT_EQ(part->junctions.size(), 1u);
+  const BeamJunction& j = part->junctions[0];
+  EXPECT_LT(j.position.norm(), r);
+  ASSERT_EQ(j.ends.size(), 3u);
+  // The first beam starts at a free end (the part's root); every beam has one end at the junction.
+  EXPECT_EQ(part->beams[0].centerline.branches[0].start_junction, -1);
+  for (const BeamEnd& e : j.ends) {
+    const auto& st = part->beams[e.beam].stations;
+    EXPECT_LT(((e.at_start ? st.front() : st.back()).X_WS.p - j.position).norm(), 1e-12);
+    const Vec3 free_end = (e.at_start ? st.back() : st.front()).X_WS.p;
+    double to_tip = 1e9;
+    for (const Vec3& t : tips) to_tip = std::min(to_tip, (free_end - (t + r * t.normalized())).norm());
+    EXPECT_LT(to_tip, 0.3 * r);
+  }
+  const double disc = M_PI * r * r;
+  for (const auto& b : part->beams) {
+    int n_borrowed = 0;
+    const bool free_at_start = b.centerline.branches[0].start_junction < 0;
+    const Vec3 free_end = (free_at_start ? b.stations.front() : b.stations.back()).X_WS.p;
+    for (const auto& st : b.stations) {
+      const double from_junction = (st.X_WS.p - j.position).norm();
+      if (st.section_from >= 0) {
+        ++n_borrowed;
+        EXPECT_LT(from_junction, 2 * r + 1e-9) << b.part << " s = " << st.s;
+        EXPECT_EQ(b.stations[st.section_from].section_from, -1);
+      } else if ((st.X_WS.p - free_end).norm() > r) {  // not in the round tip
+        EXPECT_LT(rel(st.properties.area, disc), 0.02) << "s = " << st.s;
+      }
+      for (int k = 0; k < 6; ++k) EXPECT_GT(st.stiffness.C(k, k), 0.0);
+    }
+    EXPECT_GE(n_borrowed, 1);
+    EXPECT_NEAR(b.length, L + r, 0.05 * L);
+  }
+  // One beam per part for extract_beam callers, with a warning.
+  DiagnosticSink one;
+  EXPECT_TRUE(extract_beam(make_part("y", mesh), options(12), one));
+  EXPECT_THAT(one.format_all(), HasSubstr("part 'y' branches into 3 beams; only the first is used here"));
 }
 
 // Rectangular bar 4:1: y on the long side at every station, J from the series (Timoshenko & Goodier 1970,
@@ -128,6 +222,7 @@ TEST(ExtractBeam, RectangularBarFollowsItsPrincipalAxes) {
   expect_continuous_frames(*beam, 1e-6);
   EXPECT_NEAR(beam->stations.front().X_WS.p.z(), 0.0, 1e-9);
   EXPECT_NEAR(beam->stations.back().X_WS.p.z(), L, 1e-9);
+  EXPECT_EQ(beam->centerline.method, "fast path");  // straight: auto keeps the fast path
 }
 
 TEST(ExtractBeam, TubeSectionsHaveTheirHole) {
