@@ -68,16 +68,20 @@ int main(int argc, char** argv) {
   cmd_plot->add_option("--x-label", plot_opt.x_label, "abscissa label with unit");
   cmd_plot->add_option("--y-label", plot_opt.y_label, "ordinate label with unit");
   rf::cli::BuildOptions build;
-  auto* cmd_build = app.add_subcommand("build", "extract every soft part of a mesh file as a beam (fast path: principal "
-                                               "axis and sections); write a model file and per-part reports");
+  auto* cmd_build = app.add_subcommand("build", "extract every soft part of a mesh file as beams (fast path or skeleton "
+                                               "centerline, sections; a branched part as welded beams); write a model "
+                                               "file and per-beam reports");
   cmd_build->add_option("file", build.part_file, "mesh file (STL, OBJ, ...)")->required()->check(CLI::ExistingFile);
   cmd_build->add_option("-o,--out", build.out_dir, "output folder: model.yaml and parts/<beam>/")->required();
   cmd_build->add_option("--part", build.part, "only this part");
   cmd_build->add_option("--material", build.material, "E=Pa,nu=-,rho=kg/m^3 (or G=Pa for nu)")->capture_default_str();
   cmd_build->add_option("--unit", build.unit, "file unit: m, mm, cm, in, or metres per unit");
-  cmd_build->add_option("--centerline", build.centerline, "x,y,z;x,y,z;... [m]: this centerline instead of the fast path");
+  cmd_build->add_option("--centerline", build.centerline,
+                        "auto (fast path when it applies, else skeleton), fast, skeleton, or x,y,z;x,y,z;... [m]: "
+                        "this polyline");
   cmd_build->add_option("--stations", build.stations, "stations along each beam")->capture_default_str();
-  cmd_build->add_option("--clamp", build.clamp, "support written at each beam's start, end, or none")->capture_default_str();
+  cmd_build->add_option("--clamp", build.clamp, "support written at each part's start (a branched part's root), end "
+                                               "(its tips), or none")->capture_default_str();
   cmd_build->add_flag("-q,--quiet", build.quiet, "no summary on stderr");
 
   try {

@@ -1,5 +1,5 @@
-// cli/run_build.cpp — `rodforge build PART_FILE`: import, extract a beam from each part, write model.yaml (atomic)
-// and per-part reports (stations.csv, outline.svg).
+// cli/run_build.cpp — `rodforge build PART_FILE`: import, extract beams from each part (one per branch, welded by
+// fixed joints), write model.yaml (atomic) and per-beam reports (stations.csv, outline.svg).
 #include "cli/run_build.hpp"
 
 #include <cmath>
@@ -79,8 +79,37 @@ std::string item_name(const std::string& part, std::set<std::string>& used) {
   return name;
 }
 
+// Fixed joints welding a branched part's beams at its junctions, and the points to clamp: a beam's start or
+// end; for a branched part "start" is its root (the first beam's start, a free end) and "end" its tips.
+struct Connections {
+  std::vector<std::string> joints;  // flow maps of the model file's joints list
+  std::vector<std::string> clamps;  // point names
+};
+
+void connect_part(const topology::ExtractedPart& part, const std::vector<std::string>& names, const std::string& clamp,
+                  Connections& c) {
+  auto point = [&](const topology::BeamEnd& e) { return names[e.beam] + (e.at_start ? ".start" : ".end"); };
+  int n_welds = 0;
+  for (const auto& j : part.junctions)
+    for (size_t i = 1; i < j.ends.size(); ++i) {
+      const std::string name = names[0] + "_weld_" + std::to_string(++n_welds);  // the beam names are unique
+      c.joints.push_back("{name: " + name + ", type: fixed, a: " + point(j.ends[0]) + ", b: " + point(j.ends[i]) + "}");
+    }
+  if (clamp == "none") return;
+  if (part.beams.size() == 1 || clamp == "start") {
+    c.clamps.push_back(names[0] + "." + clamp);
+    return;
+  }
+  for (size_t b = 0; b < part.beams.size(); ++b)
+    for (bool at_start : {true, false}) {
+      const auto& br = part.beams[b].centerline.branches[0];
+      if ((at_start ? br.start_junction : br.end_junction) < 0 && !(b == 0 && at_start))
+        c.clamps.push_back(names[b] + (at_start ? ".start" : ".end"));
+    }
+}
+
 std::string model_yaml(const std::vector<std::pair<std::string, topology::ExtractedBeam>>& beams,
-                       const BuildOptions& o) {
+                       const Connections& connections, const BuildOptions& o) {
   std::ostringstream y;
   y << "# Written by `rodforge build " << fs::path(o.part_file).filename().string() << "`: each soft part as a beam\n"
     << "# given station by station (section stiffness about the centerline in the station frame, order\n"
@@ -104,9 +133,13 @@ std::string model_yaml(const std::vector<std::pair<std::string, topology::Extrac
         << "          rotary_inertia: " << vec(M.tail<3>()) << "\n";
     }
   }
-  if (o.clamp != "none") {
+  if (!connections.joints.empty()) {
+    y << "# Branches of one part, welded where they meet.\njoints:\n";
+    for (const auto& j : connections.joints) y << "  - " << j << "\n";
+  }
+  if (!connections.clamps.empty()) {
     y << "supports:\n";
-    for (const auto& [name, b] : beams) y << "  - {point: " << name << "." << o.clamp << ", type: clamp}\n";
+    for (const auto& p : connections.clamps) y << "  - {point: " << p << ", type: clamp}\n";
   }
   y << "analysis:\n  type: static\n";
   return y.str();
@@ -115,7 +148,8 @@ std::string model_yaml(const std::vector<std::pair<std::string, topology::Extrac
 std::string stations_csv(const topology::ExtractedBeam& b) {
   std::ostringstream c;
   c << "station,s[m],x[m],y[m],z[m],area[m^2],Iy[m^4],Iz[m^4],Iyz[m^4],J[m^4],centroid_y[m],centroid_z[m],"
-       "n_regions,n_holes,EA[N],GA2[N],GA3[N],GJ[N m^2],EI2[N m^2],EI3[N m^2],rhoA[kg/m]\n";
+       "n_regions,n_holes,EA[N],GA2[N],GA3[N],GJ[N m^2],EI2[N m^2],EI3[N m^2],rhoA[kg/m],"
+       "section_from\n";
   for (size_t i = 0; i < b.stations.size(); ++i) {
     const auto& st = b.stations[i];
     const auto& p = st.properties;
@@ -127,7 +161,7 @@ std::string stations_csv(const topology::ExtractedBeam& b) {
       << num(p.torsion_constant) << "," << num(p.centroid.x()) << "," << num(p.centroid.y()) << ","
       << st.shape.regions.size() << "," << holes;
     for (int k = 0; k < 6; ++k) c << "," << num(C(k, k));
-    c << "," << num(st.stiffness.M(0)) << "\n";
+    c << "," << num(st.stiffness.M(0)) << "," << (st.section_from < 0 ? "" : std::to_string(st.section_from)) << "\n";
   }
   return c.str();
 }
@@ -220,7 +254,11 @@ int run_build(const BuildOptions& o) {
     std::cerr << "rodforge build: --stations must be at least 2\n";
     return kInputError;
   }
-  if (!o.centerline.empty()) {
+  if (o.centerline == "auto" || o.centerline == "fast" || o.centerline == "skeleton") {
+    ex.method = o.centerline == "auto"   ? topology::CenterlineMethod::Auto
+                : o.centerline == "fast" ? topology::CenterlineMethod::FastPath
+                                         : topology::CenterlineMethod::Skeleton;
+  } else if (!o.centerline.empty()) {
     topology::Centerline c;
     c.method = "user";
     c.branches.emplace_back();
@@ -231,7 +269,7 @@ int run_build(const BuildOptions& o) {
       char comma1 = 0, comma2 = 0;
       std::istringstream ps(point);
       if (!(ps >> v.x() >> comma1 >> v.y() >> comma2 >> v.z()) || comma1 != ',' || comma2 != ',' || !v.allFinite()) {
-        std::cerr << "rodforge build: --centerline: '" << point << "' is not x,y,z\n";
+        std::cerr << "rodforge build: --centerline: '" << point << "' is not x,y,z (nor auto, fast or skeleton)\n";
         return kInputError;
       }
       c.branches[0].points.push_back(v);
@@ -269,19 +307,35 @@ int run_build(const BuildOptions& o) {
   }
   std::vector<std::pair<std::string, topology::ExtractedBeam>> beams;
   std::set<std::string> used;
+  Connections connections;
   int n_failed = 0;
   for (const importer::Part* p : parts) {
-    auto beam = topology::extract_beam(*p, ex, sink);
-    if (!beam) {
+    auto extracted = topology::extract_part(*p, ex, sink);
+    if (!extracted) {
       ++n_failed;
       continue;
     }
-    if (!o.quiet) {
-      std::fprintf(stderr, "part '%s': beam of %zu stations, length %.4g m, slenderness %.3g, sections hold %.1f %% of the volume\n",
-                   p->name.c_str(), beam->stations.size(), beam->length, beam->slenderness,
-                   100.0 * beam->section_volume / beam->mesh_volume);
+    // A branched part's beams are <part>_1, <part>_2, ... in the order of extract_part.
+    const size_t n_beams = extracted->beams.size();
+    std::vector<std::string> names;
+    for (size_t k = 0; k < n_beams; ++k)
+      names.push_back(item_name(n_beams == 1 ? p->name : p->name + "_" + std::to_string(k + 1), used));
+    if (!o.quiet && n_beams > 1)
+      std::fprintf(stderr, "part '%s' branches (%s centerline): %zu beams welded at %zu junction(s)\n", p->name.c_str(),
+                   extracted->method.c_str(), n_beams, extracted->junctions.size());
+    for (size_t k = 0; k < n_beams; ++k) {
+      const topology::ExtractedBeam& beam = extracted->beams[k];
+      if (!o.quiet) {
+        std::fprintf(stderr, "part '%s': beam of %zu stations, length %.4g m, slenderness %.3g (%s centerline)",
+                     n_beams == 1 ? p->name.c_str() : names[k].c_str(), beam.stations.size(), beam.length,
+                     beam.slenderness, extracted->method.c_str());
+        if (beam.mesh_volume > 0.0 && n_beams == 1)
+          std::fprintf(stderr, ", sections hold %.1f %% of the volume", 100.0 * beam.section_volume / beam.mesh_volume);
+        std::fprintf(stderr, "\n");
+      }
     }
-    beams.emplace_back(item_name(p->name, used), std::move(*beam));
+    connect_part(*extracted, names, o.clamp, connections);
+    for (size_t k = 0; k < n_beams; ++k) beams.emplace_back(names[k], std::move(extracted->beams[k]));
   }
   if (!sink.diagnostics().empty()) std::cerr << sink.format_all();
   if (beams.empty()) {
@@ -297,7 +351,7 @@ int run_build(const BuildOptions& o) {
       exporter::write_file_atomically(dir / "stations.csv", stations_csv(b));
       exporter::write_file_atomically(dir / "outline.svg", outline_svg(b));
     }
-    exporter::write_file_atomically(out / "model.yaml", model_yaml(beams, o));
+    exporter::write_file_atomically(out / "model.yaml", model_yaml(beams, connections, o));
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge build: " << e.what() << "\n";
     return kOutputError;

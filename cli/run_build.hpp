@@ -1,5 +1,6 @@
-// cli/run_build.hpp — the `build` subcommand: a mesh file's soft parts to beams (topology's fast path), written
-// as a model file that `rodforge solve` runs, with a report folder per part.
+// cli/run_build.hpp — the `build` subcommand: a mesh file's soft parts to beams (fast path or skeleton; a branched
+// part as one beam per branch, welded), written as a model file that `rodforge solve` runs, with a report folder
+// per beam.
 #pragma once
 #include <string>
 
@@ -12,8 +13,8 @@ struct BuildOptions {
   std::string material = "E=1e6,nu=0.45,rho=1100";  // E [Pa], nu or G [Pa], rho [kg/m^3]
   std::string unit;                  // file unit (m, mm, cm, in or metres per unit); "" = metres
   std::string clamp = "start";       // start | end | none: support written at that end of each beam
-  std::string centerline;            // "x,y,z;x,y,z;..." [m, world]: use this polyline instead of the fast path
-                                     // (needs --part when the file has several parts)
+  std::string centerline;            // auto | fast | skeleton ("" = auto), or "x,y,z;x,y,z;..." [m, world]: use this
+                                     // polyline (needs --part when the file has several parts)
   int stations = 20;
   bool quiet = false;
 };

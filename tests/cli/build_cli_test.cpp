@@ -11,6 +11,8 @@
 
 #include "importer/primitive_meshes.hpp"
 #include "tests/test_utils/process.hpp"
+#include "tests/topology/implicit_mesh.hpp"
+#include "topology/spec.hpp"
 #include "topology/section_shapes.hpp"
 #include "topology/swept_mesh.hpp"
 
@@ -101,6 +103,69 @@ TEST(BuildCli, GivenCenterlineIsUsed) {
   const std::string csv = rf::test::read_text(d / "out" / "parts" / "rod" / "stations.csv");
   EXPECT_THAT(csv, HasSubstr("\n0,0,0.02,0,0,"));
   EXPECT_THAT(csv, ContainsRegex("4,0\\.16[0-9]*,0\\.1[78][0-9]*,0,0,"));
+}
+
+// A Y of three capsules (the skeleton's: one junction) is written as three beams welded by two fixed joints,
+// clamped at the first beam's free end. Under a small force normal to the Y's plane at the second beam's tip
+// the solve converges, the weld holds, and the tip deflects as Castigliano's theorem says for the written
+// stations: w = (1/P) sum over elements of s^T C^-1 s l, with s = [F, (x_tip - x) x F] in the element's frame
+// (tangent, z_axis x tangent, z_axis) at its midpoint, C the mean of its two stations' stiffness, on the load
+// path (first and second beam; the third carries nothing). Elements take the mean of their stations, as here.
+TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
+  const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "y");
+  const double L = 0.05, r = 0.006;
+  std::vector<rf::Vec3> tips;
+  for (int k = 0; k < 3; ++k) tips.emplace_back(L * std::cos(2 * M_PI * k / 3), L * std::sin(2 * M_PI * k / 3), 0);
+  namespace t = rf::topology::test;
+  const auto y = t::mesh_implicit(t::unite({t::capsule(rf::Vec3::Zero(), tips[0], r), t::capsule(rf::Vec3::Zero(), tips[1], r),
+                                            t::capsule(rf::Vec3::Zero(), tips[2], r)}),
+                                  rf::Vec3(-0.04, -0.06, -0.01), rf::Vec3(0.06, 0.06, 0.01), 0.0015);
+  std::ofstream(d / "y.obj") << obj({{"y", y}});
+  const auto b = run("build " + (d / "y.obj").string() + " --stations 12 -o " + (d / "out").string());
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_THAT(b.output, HasSubstr("part 'y' branches (skeleton centerline): 3 beams welded at 1 junction(s)"));
+  const std::string model = rf::test::read_text(d / "out" / "model.yaml");
+  for (const char* name : {"- name: y_1\n", "- name: y_2\n", "- name: y_3\n"}) EXPECT_THAT(model, HasSubstr(name));
+  EXPECT_THAT(model, HasSubstr("{name: y_1_weld_1, type: fixed, a: y_1.end, b: y_2.start}"));
+  EXPECT_THAT(model, HasSubstr("{name: y_1_weld_2, type: fixed, a: y_1.end, b: y_3.start}"));
+  EXPECT_THAT(model, HasSubstr("{point: y_1.start, type: clamp}"));
+  for (const char* beam : {"y_1", "y_2", "y_3"}) EXPECT_TRUE(fs::exists(d / "out" / "parts" / beam / "stations.csv"));
+
+  const double P = 1e-5;
+  std::ofstream(d / "out" / "model.yaml", std::ios::app)
+      << "loads:\n  - {type: force, point: y_2.end, value: [0, 0, " << -P << "]}\n";
+  const auto s = run("solve " + (d / "out" / "model.yaml").string() + " -q -o " + (d / "res").string());
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const auto j = nlohmann::json::parse(rf::test::read_text(d / "res" / "summary.json"));
+  EXPECT_EQ(j["status"], "converged");
+  auto position = [&](const std::string& p) {
+    const auto& v = j["points"][p]["position"];
+    return rf::Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  };
+  EXPECT_LT((position("y_1.end") - position("y_2.start")).norm(), 1e-9);
+  EXPECT_LT((position("y_1.end") - position("y_3.start")).norm(), 1e-9);
+
+  rf::DiagnosticSink sink;
+  const rf::topology::Spec spec = rf::topology::load_spec((d / "out" / "model.yaml").string(), sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(spec.beams.size(), 3u);
+  const rf::Vec3 x_tip = spec.beams[1].stations.back().position, F(0, 0, -P);
+  double w = 0.0;
+  for (int k : {0, 1}) {
+    const auto& st = spec.beams[k].stations;
+    for (size_t i = 0; i + 1 < st.size(); ++i) {
+      const rf::Vec3 dx = st[i + 1].position - st[i].position, x = 0.5 * (st[i].position + st[i + 1].position);
+      const rf::Vec3 tx = dx.normalized();
+      rf::Vec3 z = (*st[i].z_axis + *st[i + 1].z_axis);
+      z = (z - z.dot(tx) * tx).normalized();
+      const rf::Vec3 ty = z.cross(tx), M = (x_tip - x).cross(F);
+      rf::Vec6 sigma;
+      sigma << F.dot(tx), F.dot(ty), F.dot(z), M.dot(tx), M.dot(ty), M.dot(z);
+      const rf::Mat6 C = 0.5 * (*st[i].section.stiffness + *st[i + 1].section.stiffness);
+      w += sigma.dot(C.ldlt().solve(sigma)) * dx.norm() / P;
+    }
+  }
+  EXPECT_NEAR(x_tip.z() - position("y_2.end").z(), w, 0.01 * w);
 }
 
 TEST(BuildCli, BadMaterialIsAnInputError) {
