@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "cli/run_build.hpp"
 #include "cli/run_solve.hpp"
+#include "cli/write_part_surface.hpp"
 #include "exporter/atomic_file.hpp"
 #include "tagging/resolve_project.hpp"
 #include "topology/compile_model.hpp"
@@ -93,6 +95,30 @@ int run_build_project(const ProjectOptions& o) {
       exporter::ensure_directory(dir);
       exporter::write_file_atomically(dir / "stations.csv", stations_csv(b));
       exporter::write_file_atomically(dir / "outline.svg", outline_svg(b));
+    }
+    // The CAD surfaces, in world metres at the reference state, and the `surfaces:` entries that bind them:
+    // a soft part's to its beam, a rigid part's to its body.
+    if (!project.surfaces.empty()) {
+      YAML::Node list(YAML::NodeType::Sequence);
+      std::set<std::string> used;
+      for (const auto& sf : project.surfaces) {
+        std::string file;
+        for (char c : sf.name) file += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+        std::string rel = (sf.on_beam ? "parts/" : "bodies/") + sf.item + "/" + file + ".ply";
+        for (int k = 2; used.count(rel); ++k) rel = (sf.on_beam ? "parts/" : "bodies/") + sf.item + "/" + file + "_" + std::to_string(k) + ".ply";
+        used.insert(rel);
+        exporter::ensure_directory((out / rel).parent_path());
+        importer::Part part;
+        part.name = sf.name;
+        part.mesh = sf.mesh_W;
+        write_part_surface(part, out / rel);
+        YAML::Node n;
+        n["name"] = sf.name;
+        n["mesh"] = rel;
+        n[sf.on_beam ? "beam" : "body"] = sf.item;
+        list.push_back(n);
+      }
+      project.model["surfaces"] = list;
     }
     std::ostringstream choices;
     for (const auto& c : project.choices) choices << c << "\n";

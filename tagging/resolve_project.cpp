@@ -356,8 +356,14 @@ class Resolver {
           return;
         }
         ex.centerline = user;
-      } else if (c.Scalar() != "fast" && c.Scalar() != "auto") {
-        error(c, ctx + ": centerline must be auto, fast or a list of points, not '" + c.Scalar() + "'");
+      } else if (c.Scalar() == "auto") {
+        ex.method = topology::CenterlineMethod::Auto;
+      } else if (c.Scalar() == "fast") {
+        ex.method = topology::CenterlineMethod::FastPath;
+      } else if (c.Scalar() == "skeleton") {
+        ex.method = topology::CenterlineMethod::Skeleton;
+      } else {
+        error(c, ctx + ": centerline must be auto, fast, skeleton or a list of points, not '" + c.Scalar() + "'");
         return;
       }
     }
@@ -367,27 +373,59 @@ class Resolver {
       if (!start_near) return;
     }
     for (const importer::Part* p : parts) {
-      auto beam = topology::extract_beam(*p, ex, sink_);
-      if (!beam) continue;  // extract_beam said why, naming the part and the station
-      if (start_near && (beam->stations.back().X_WS.p - *start_near).norm() <
-                            (beam->stations.front().X_WS.p - *start_near).norm())
-        reverse_beam(*beam);
-      Item it;
-      it.kind = Item::Kind::Beam;
-      // Named as the user says, else after its URDF link, else after the part.
-      it.name = !given_name.empty()      ? claim(given_name, sel["name"])
-                : !p->urdf_link.empty() ? item_name(p->urdf_link, used_)
-                                        : item_name(p->name, used_);
-      it.parts = {p};
-      it.beam = static_cast<int>(out_.beams.size());
-      it.selected_at = loc(sel);
-      out_.choices.push_back("part '" + p->name + "': soft, beam '" + it.name + "' of " +
-                             std::to_string(beam->stations.size()) + " stations (" + beam->centerline.method +
-                             "), length " + short_number(beam->length) + " m, sections hold " +
-                             short_number(100.0 * beam->section_volume / beam->mesh_volume) + " % of the volume");
-      out_.beams.emplace_back(it.name, std::move(*beam));
-      out_.surfaces.push_back({p->name, it.name, true, world_mesh(*p)});
-      register_item(std::move(it));
+      auto extracted = topology::extract_part(*p, ex, sink_);
+      if (!extracted) continue;  // extract_part said why, naming the part and the station
+      auto& beams = extracted->beams;
+      // The first beam starts at the part's root; start_near may turn a single beam around.
+      if (start_near && beams.size() == 1 &&
+          (beams[0].stations.back().X_WS.p - *start_near).norm() < (beams[0].stations.front().X_WS.p - *start_near).norm())
+        reverse_beam(beams[0]);
+      // Named as the user says, else after its URDF link, else after the part; branches get _1, _2, ...
+      const std::string base = !given_name.empty()      ? given_name
+                               : !p->urdf_link.empty() ? p->urdf_link
+                                                       : p->name;
+      std::vector<std::string> names;
+      for (size_t k = 0; k < beams.size(); ++k) {
+        const std::string n = beams.size() == 1 ? base : base + "_" + std::to_string(k + 1);
+        names.push_back(!given_name.empty() ? claim(n, sel["name"]) : item_name(n, used_));
+      }
+      for (size_t k = 0; k < beams.size(); ++k) {
+        auto& beam = beams[k];
+        Item it;
+        it.kind = Item::Kind::Beam;
+        it.name = names[k];
+        it.parts = {p};
+        it.beam = static_cast<int>(out_.beams.size());
+        it.selected_at = loc(sel);
+        out_.choices.push_back("part '" + p->name + "': soft, beam '" + it.name + "' of " +
+                               std::to_string(beam.stations.size()) + " stations (" + extracted->method +
+                               " centerline), length " + short_number(beam.length) + " m" +
+                               (beams.size() == 1 && beam.mesh_volume > 0
+                                    ? ", sections hold " + short_number(100.0 * beam.section_volume / beam.mesh_volume) +
+                                          " % of the volume"
+                                    : ""));
+        out_.beams.emplace_back(it.name, std::move(beam));
+        register_item(std::move(it));
+      }
+      // A surface follows one beam: a branched part's is not carried (yet), and the run says so.
+      if (beams.size() == 1)
+        out_.surfaces.push_back({p->name, names[0], true, world_mesh(*p)});
+      else
+        sink_.warning(loc(sel), ctx + ": part '" + p->name + "' branches into " + std::to_string(beams.size()) +
+                                    " beams welded at " + std::to_string(extracted->junctions.size()) +
+                                    " junction(s); its CAD surface is not deformed in the outputs");
+      // Branches are welded where they meet.
+      auto end_point = [&](const topology::BeamEnd& e) { return names[e.beam] + (e.at_start ? ".start" : ".end"); };
+      int n_welds = 0;
+      for (const auto& jn : extracted->junctions)
+        for (size_t i = 1; i < jn.ends.size(); ++i) {
+          YAML::Node w;
+          w["name"] = names[0] + "_weld_" + std::to_string(++n_welds);
+          w["type"] = "fixed";
+          w["a"] = end_point(jn.ends[0]);
+          w["b"] = end_point(jn.ends[i]);
+          welds_.push_back(w);
+        }
     }
   }
 
@@ -514,14 +552,15 @@ class Resolver {
     const int k = static_cast<int>(items_.size()) - 1;
     const Item& x = items_.back();
     if (x.kind != Item::Kind::Ground) alias_[x.name] = k;
-    for (const importer::Part* p : x.parts) {
-      alias_[p->name] = k;
-      if (!p->urdf_link.empty()) {
-        auto& items = link_items_[p->urdf_link];
+    // A part or URDF link that became several items (branches, a tube between housings) names the first;
+    // a joint naming it takes the one nearest its origin (find_item).
+    for (const importer::Part* p : x.parts)
+      for (const std::string& name : {p->name, p->urdf_link}) {
+        if (name.empty()) continue;
+        auto& items = link_items_[name];
         if (std::find(items.begin(), items.end(), k) == items.end()) items.push_back(k);
-        alias_[p->urdf_link] = k;
+        alias_.emplace(name, k);
       }
-    }
   }
 
   static importer::TriMesh world_mesh(const importer::Part& p) {
@@ -536,6 +575,11 @@ class Resolver {
       YAML::Node beams = root["beams"] ? root["beams"] : YAML::Node(YAML::NodeType::Sequence);
       for (const auto& [name, b] : out_.beams) beams.push_back(beam_node(name, b));
       root["beams"] = beams;
+    }
+    if (!welds_.empty()) {
+      YAML::Node joints = root["joints"] ? root["joints"] : YAML::Node(YAML::NodeType::Sequence);
+      for (const auto& w : welds_) joints.push_back(w);
+      root["joints"] = joints;
     }
     if (!bodies_.empty()) {
       YAML::Node bodies = root["rigid_bodies"] ? root["rigid_bodies"] : YAML::Node(YAML::NodeType::Sequence);
@@ -554,10 +598,18 @@ class Resolver {
       if (const auto l = link_items_.find(ref.Scalar()); l != link_items_.end() && l->second.size() > 1) {
         const Item* best = nullptr;
         double best_d = std::numeric_limits<double>::infinity();
-        for (int k : l->second)
-          for (const importer::Part* p : items_[k].parts)
-            for (const Vec3& v : world_vertices(*p))
-              if ((v - *near).norm() < best_d) best_d = (v - *near).norm(), best = &items_[k];
+        // Distance to a beam: to its stations (branches of one part share its surface); to a body: its surface.
+        for (int k : l->second) {
+          const Item& it = items_[k];
+          if (it.kind == Item::Kind::Beam) {
+            for (const auto& st : beam_of(it).stations)
+              if ((st.X_WS.p - *near).norm() < best_d) best_d = (st.X_WS.p - *near).norm(), best = &it;
+          } else {
+            for (const importer::Part* p : it.parts)
+              for (const Vec3& v : world_vertices(*p))
+                if ((v - *near).norm() < best_d) best_d = (v - *near).norm(), best = &it;
+          }
+        }
         return best;
       }
     const auto it = alias_.find(ref.Scalar());
@@ -984,10 +1036,11 @@ class Resolver {
   importer::Assembly assembly_;
   std::vector<Item> items_;
   std::map<std::string, int> alias_;
-  std::map<std::string, std::vector<int>> link_items_;  // URDF link -> the items its parts became
+  std::map<std::string, std::vector<int>> link_items_;  // part or URDF link -> the items it became
   std::set<std::string> used_;
   std::set<std::string> referenced_urdf_;
   std::vector<YAML::Node> bodies_;
+  std::vector<YAML::Node> welds_;  // fixed joints between the branches of branched soft parts
 };
 
 }  // namespace

@@ -93,6 +93,10 @@ TEST(ProjectSamples, SoftFingerTipTurnsAsTheActiveMomentSays) {
   const auto start = read_csv(out / "tables" / "points.csv").front();
   const auto tip = last_of(out / "tables" / "points.csv", "point", "finger.end");
   EXPECT_NEAR(relative_angle(start, tip), kappa * L, 2e-3 * kappa * L);
+  // The CAD surface is carried into the model and deformed in the outputs.
+  EXPECT_THAT(text.str(), HasSubstr("surfaces:"));
+  EXPECT_TRUE(fs::exists(out / "model" / "parts" / "finger" / "finger.ply"));
+  EXPECT_TRUE(fs::exists(out / "surfaces.pvd"));
   // It curls down (the chamber is above the mid-plane) and stays in the x-z plane.
   EXPECT_LT(num(tip, "uz"), -0.005);
   EXPECT_NEAR(num(tip, "y"), 0.0, 1e-9);
