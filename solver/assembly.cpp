@@ -186,6 +186,19 @@ void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool 
         }
     }
   }
+  // Power of the actuations into the system: with W = (L/2) (eps - lambda s)^T C (eps - lambda s) per element,
+  // dW/dlambda lambda_dot = -L sigma . s lambda_dot (dynamics only: statics has no rate).
+  ws.actuation_power = 0.0;
+  if (!std::isnan(when.time))
+    for (const BeamActuation& act : m.actuations) {
+      if (act.profile < 0) continue;
+      const double rate = when.load_factor * m.profiles[act.profile].evaluate(when.time).rate;
+      if (rate == 0.0) continue;
+      for (size_t k = 0; k < act.elements.size(); ++k) {
+        const int e = act.elements[k];
+        ws.actuation_power -= rate * m.elem_length[e] * ws.elem_stress[e].dot(act.rest_strain_shift[k]);
+      }
+    }
 }
 
 namespace {

@@ -44,6 +44,7 @@ struct Workspace {
   double joint_power_dissipated = 0.0; // D (q_dot - q_d_dot)^2 summed over the dampers [W]
   double drive_power_rows = 0.0;       // power of rigidly driven joints into the system [W]
   double drive_power_joints = 0.0;     // power of series elastic and force drives into the system [W]
+  double actuation_power = 0.0;        // power of the beam actuations (active stress) into the system [W]
 
   // ---- written by compute_external_forces
   Eigen::VectorXd f;                   // (n_dof) external forces at the given load factor, node body frames

@@ -156,7 +156,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   compute_constraints(m, X, lam, false, ws, {t});
   compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
   double dissipation_rate = ws.joint_power_dissipated;  // at the last accepted state
-  double drive_power = ws.drive_power_rows + ws.drive_power_joints;
+  double drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
   load_energies(m, X, v, t, V_g, power);
   auto emit = [&](int iterations) {
     if (!on_frame) return;
@@ -352,7 +352,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     load_energies(m, X, v, t, V_g, power);
     work += 0.5 * (p0 + power) * h_try;
     const double dp0 = drive_power;
-    drive_power = ws.drive_power_rows + ws.drive_power_joints;
+    drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
     drive_work += 0.5 * (dp0 + drive_power) * h_try;
     dissipation_rate = ws.joint_power_dissipated;
     dissipated += 0.5 * (d0 + dissipation_rate) * h_try;

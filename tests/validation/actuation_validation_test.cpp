@@ -123,6 +123,28 @@ TEST(ActiveStressValidation, ProfileDrivesTheActuationInTime) {
   EXPECT_NEAR(std::atan2(X_half.R(1, 0), X_half.R(0, 0)), 0.5 * theta, 0.05 * theta);
 }
 
+// Energy: the actuation's work (integral of -L sigma . s lambda_dot over the elements) is what the bar holds as
+// kinetic and elastic energy; with rho_inf = 1 the integrator dissipates nothing, so the balance closes to its
+// second-order error.
+TEST(ActiveStressValidation, ActuationWorkBalancesTheEnergy) {
+  const double M = 0.5 * kEI / kL;
+  DiagnosticSink sink;
+  const std::string yaml = bar_model(40.0, M, "", ", profile: {type: smooth, start: 0, end: 0.2}") +
+                           "analysis: {type: dynamic, duration: 0.4, step: 0.0005, rho_inf: 1.0}\n";
+  const rf::topology::Spec spec = rf::topology::load_spec_from_string(yaml, "actuation.yaml", sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  const rf::solver::Model m = rf::topology::compile_model(spec, sink);
+  double worst = 0.0, final_work = 0.0;
+  const rf::solver::DynamicResult r = rf::solver::solve_dynamic(
+      m, rf::topology::dynamic_options(spec.analysis.dynamics), [&](const rf::solver::DynamicFrame& f) {
+        worst = std::max(worst, std::abs(f.kinetic + f.elastic - f.drive_work));
+        final_work = f.drive_work;
+      });
+  ASSERT_TRUE(r.completed) << r.message;
+  ASSERT_GT(final_work, 0.0);
+  EXPECT_LT(worst, 1e-3 * final_work);
+}
+
 TEST(ActiveStressValidation, BadInputIsReportedAtItsPlace) {
   DiagnosticSink sink;
   rf::topology::load_spec_from_string(bar_model(1, 1, ", stations: [3, 3]"), "a.yaml", sink);
