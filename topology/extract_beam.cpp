@@ -83,7 +83,13 @@ std::vector<StationCut> cut_stations(const std::vector<Vec3>& P, const std::vect
     SectionCut cut;
     if (!slice_section(slicer, plane, where.str(), cut, sc.diagnostics) || cut.shape.empty()) continue;
     if (single_region) cut.shape = region_at(cut.shape, Vec2::Zero());
-    CrossSectionProperties a = compute_section_properties(cut.shape, opt.torsion);
+    CrossSectionProperties a;
+    try {
+      a = compute_section_properties(cut.shape, opt.torsion);
+    } catch (const std::exception& e) {  // a torsion mesh or solve that fails names its station, never escapes
+      sc.diagnostics.error({}, where.str() + ": " + e.what());
+      continue;
+    }
     // Frame: principal axes for non-round sections, the axis (or its perpendicular, either sign) closest to
     // the carried-over y so that frames never flip or swap; the carried-over frame for round ones.
     double angle = 0.0;

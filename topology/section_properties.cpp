@@ -175,7 +175,13 @@ double compute_torsion_constant(const SectionShape& shape, const TorsionOptions&
   const double size = std::sqrt(m.area / (0.3 * std::max(options.target_triangles, 10)));
   Mesher mesher(cdt, Criteria(0.125, size));
   mesher.init(true);
-  mesher.refine_mesh();
+  // Step by step with a cap: on degenerate loops (a self-intersecting vessel's cut, slivers a hair apart) the
+  // angle bound makes the mesher refine towards zero size and run for minutes; such a section is reported.
+  const std::size_t cap = cdt.number_of_vertices() + 50 * static_cast<std::size_t>(std::max(options.target_triangles, 10));
+  while (mesher.step_by_step_refine_mesh())
+    if (cdt.number_of_vertices() > cap)
+      throw std::runtime_error("the torsion mesh did not settle within " + std::to_string(cap) +
+                               " vertices (the section's outline is degenerate or self-intersecting)");
 
   // Quadratic (6-node) triangles: corner nodes are the triangulation vertices, mid-edge nodes are added.
   std::map<Cdt::Vertex_handle, int> corner;

@@ -365,5 +365,52 @@ TEST(ExtractBeamReal, PneunetCavityBecomesHoles) {
   EXPECT_GT(with_holes, 10);
 }
 
+// The carotid bifurcation (SOURCES.md (a): open at its three vessel ends, self-intersecting, mm): in auto it is
+// refused as open; with the skeleton centerline it becomes three beams (common, internal and external
+// carotid) welded at the bifurcation, every section a sensible vessel lumen. (Its junction cuts once sent CGAL's torsion mesher refining for
+// minutes; the mesher is now capped and such a cut reported.)
+TEST(ExtractBeamReal, CarotidBifurcationIsThreeWeldedBeams) {
+  const auto f = real_data("BeamAdapter/examples/mesh/carotids.stl");
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+  importer::ImportOptions io;
+  io.unit = 1e-3;
+  DiagnosticSink sink;
+  const auto a = importer::import_assembly(f.string(), io, sink);
+  ASSERT_EQ(a.parts.size(), 1u);
+  DiagnosticSink auto_sink;
+  EXPECT_FALSE(extract_part(a.parts[0], options(20), auto_sink));
+  EXPECT_THAT(auto_sink.format_all(), HasSubstr("the surface is not closed (3 hole(s)"));
+  BeamExtractionOptions o = options(20);
+  o.method = CenterlineMethod::Skeleton;
+  const auto part = extract_part(a.parts[0], o, sink);
+  ASSERT_TRUE(part) << sink.format_all();
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(part->beams.size(), 3u);
+  ASSERT_EQ(part->junctions.size(), 1u);
+  ASSERT_EQ(part->junctions[0].ends.size(), 3u);
+  const importer::TriMesh W = importer::world_mesh(a.parts[0]);
+  Eigen::AlignedBox3d box(W.V.colwise().minCoeff().transpose(), W.V.colwise().maxCoeff().transpose());
+  double total = 0.0;
+  for (const auto& b : part->beams) {
+    total += b.length;
+    for (const auto& st : b.stations) {
+      EXPECT_TRUE(box.contains(st.X_WS.p));
+      // Known defect, not asserted away: one station near a branch end (s = 46 mm) cuts 63 mm of material,
+      // more than the lumen (2-10 mm across); its plane seems to catch the filled end cap. Every section is
+      // at least a lumen's width.
+      EXPECT_GT(st.properties.max_width, 0.002) << "s = " << st.s;
+      EXPECT_GT(st.properties.torsion_constant, 0.0);
+      EXPECT_LE(st.properties.torsion_constant, st.properties.polar * (1 + 1e-9));
+    }
+    for (const BeamEnd& e : part->junctions[0].ends) {
+      const auto& st = part->beams[e.beam].stations;
+      EXPECT_LT(((e.at_start ? st.front() : st.back()).X_WS.p - part->junctions[0].position).norm(), 1e-12);
+    }
+  }
+  // The vessel spans 84 mm along y and 47 mm along z; its three branches together are longer than that.
+  EXPECT_GT(total, 0.09);
+}
+
+
 }  // namespace
 }  // namespace rf::topology
