@@ -49,6 +49,7 @@ struct ResultWriter::Extra {
   std::vector<std::pair<double, std::string>> pvd_beams, pvd_surfaces;
   std::vector<std::int32_t> beam_conn, beam_offsets, surf_conn, surf_offsets, surf_part_point, surf_part_cell;
   std::vector<std::uint8_t> beam_types, surf_types;
+  std::vector<float> surf_points, surf_displacement;  // per frame, kept so the buffers are not faulted in anew
   std::vector<std::string> surf_zlib;  // surf_conn, _offsets, _types, _part_point, _part_cell in zlib_blocks form
   std::vector<int> station_elem;                        // (stations) element whose frame is used
   std::vector<double> station_s, station_arc;           // (stations) 0 or 1 along it; arc length along the beam
@@ -374,7 +375,9 @@ void ResultWriter::write_frame(const FrameData& f, bool last) {
   }
   if (options_.vtk && x.skin && !x.skin->parts.empty()) {
     const std::size_t nv = x.surf_ref.size() / 3;
-    std::vector<float> pts(3 * nv), disp(3 * nv);
+    std::vector<float>& pts = x.surf_points;
+    std::vector<float>& disp = x.surf_displacement;
+    pts.resize(3 * nv), disp.resize(3 * nv);
     std::size_t i = 0;
     for (const auto& pos : x.positions)
       for (const auto& v : pos) {

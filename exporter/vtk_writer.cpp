@@ -4,6 +4,8 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cstring>
+#include <deque>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,46 +26,64 @@ std::size_t type_size(const std::string& t) {
 struct Block {
   const void* data;
   std::uint64_t bytes;
-  std::string zlib;  // zlib mode: the whole appended array (header and blocks), when not given pre-encoded
-  const std::string* encoded = nullptr;
+  const std::string* encoded = nullptr;  // zlib mode: the whole appended array (header and blocks)
 };
 
 constexpr std::uint64_t kZlibBlock = 1u << 20;
 
 }  // namespace
 
-std::string zlib_blocks(const void* data, std::uint64_t bytes, int level) {
+void append_zlib_blocks(std::string& out, const void* data, std::uint64_t bytes, int level) {
   const std::uint64_t n_blocks = (bytes + kZlibBlock - 1) / kZlibBlock;
+  // Header {blocks, block size, last block size, compressed sizes...}, patched in place once the sizes are known.
+  const std::size_t header_at = out.size();
   std::vector<std::uint64_t> header = {n_blocks, kZlibBlock, bytes % kZlibBlock};
-  std::string body;
-  body.reserve(level == 0 ? bytes + bytes / 1000 + 64 * (n_blocks + 1) : bytes / 4);
-  std::vector<Bytef> out(compressBound(static_cast<uLong>(kZlibBlock)));
+  header.resize(3 + n_blocks);
+  out.resize(header_at + header.size() * sizeof(std::uint64_t));
+  const uLong bound = compressBound(static_cast<uLong>(kZlibBlock));
   for (std::uint64_t b = 0; b < n_blocks; ++b) {
     const std::uint64_t len = std::min(kZlibBlock, bytes - b * kZlibBlock);
-    uLongf out_len = static_cast<uLongf>(out.size());
-    if (compress2(out.data(), &out_len, static_cast<const Bytef*>(data) + b * kZlibBlock, static_cast<uLong>(len),
-                  level) != Z_OK)
+    const std::size_t at = out.size();
+    out.resize(at + bound);  // compressed straight into the output: no block buffer, no second copy
+    uLongf out_len = bound;
+    if (compress2(reinterpret_cast<Bytef*>(&out[at]), &out_len, static_cast<const Bytef*>(data) + b * kZlibBlock,
+                  static_cast<uLong>(len), level) != Z_OK)
       throw std::runtime_error("zlib could not compress a VTK array");
-    header.push_back(out_len);
-    body.append(reinterpret_cast<const char*>(out.data()), out_len);
+    out.resize(at + out_len);
+    header[3 + b] = out_len;
   }
-  std::string all(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
-  return all + body;
+  std::memcpy(&out[header_at], header.data(), header.size() * sizeof(std::uint64_t));
+}
+
+std::string zlib_blocks(const void* data, std::uint64_t bytes, int level) {
+  std::string out;
+  append_zlib_blocks(out, data, bytes, level);
+  return out;
 }
 
 void write_vtu(const std::filesystem::path& path, const VtuPiece& pc) {
   std::vector<Block> blocks;
+  // zlib mode: the arrays encoded here go to buffers kept from call to call. A series writes the same sizes
+  // every frame, and fresh multi-megabyte buffers cost a page fault per 4 kB (a fifth of the export's time).
+  thread_local std::deque<std::string> encoded_here;  // a deque: growing it keeps the earlier strings in place
+  std::size_t n_encoded = 0;
   std::uint64_t offset = 0;
   std::ostringstream xml;
   auto array = [&](const VtuArray& a, const std::string& indent) {
     const std::uint64_t bytes = static_cast<std::uint64_t>(a.count) * a.components * type_size(a.type);
-    Block block{a.data, bytes, {}, nullptr};
+    Block block{a.data, bytes, nullptr};
     if (pc.zlib) {
-      if (a.zlib) block.encoded = a.zlib;
-      else block.zlib = zlib_blocks(a.data, bytes, 0);
+      if (a.zlib) {
+        block.encoded = a.zlib;
+      } else {
+        if (encoded_here.size() <= n_encoded) encoded_here.resize(n_encoded + 1);
+        std::string& buffer = encoded_here[n_encoded++];
+        buffer.clear();  // keeps its capacity
+        append_zlib_blocks(buffer, a.data, bytes, 0);
+        block.encoded = &buffer;
+      }
     }
-    const std::uint64_t stored = !pc.zlib ? sizeof(std::uint64_t) + bytes
-                                          : (block.encoded ? block.encoded->size() : block.zlib.size());
+    const std::uint64_t stored = !pc.zlib ? sizeof(std::uint64_t) + bytes : block.encoded->size();
     xml << indent << "<DataArray type=\"" << a.type << "\" Name=\"" << html_escape(a.name) << "\" NumberOfComponents=\""
         << a.components << "\"";
     for (std::size_t k = 0; k < a.component_names.size(); ++k)
@@ -104,8 +124,6 @@ void write_vtu(const std::filesystem::path& path, const VtuPiece& pc) {
   for (const Block& b : blocks) {
     if (b.encoded) {
       os.write(b.encoded->data(), static_cast<std::streamsize>(b.encoded->size()));
-    } else if (pc.zlib) {
-      os.write(b.zlib.data(), static_cast<std::streamsize>(b.zlib.size()));
     } else {
       os.write(reinterpret_cast<const char*>(&b.bytes), sizeof(b.bytes));  // x86-64 and aarch64: little-endian
       if (b.bytes) os.write(static_cast<const char*>(b.data), static_cast<std::streamsize>(b.bytes));

@@ -46,6 +46,8 @@ struct VtuPiece {
 /// `bytes` bytes at `data` as VTK's zlib-compressed appended array: UInt64 header (block count, block size,
 /// size of a partial last block, compressed size of each block) and the zlib streams; level 0..9.
 std::string zlib_blocks(const void* data, std::uint64_t bytes, int level);
+/// The same, appended to `out` (whose capacity a caller can keep from frame to frame).
+void append_zlib_blocks(std::string& out, const void* data, std::uint64_t bytes, int level);
 
 /// Writes a .vtu file atomically. Throws OutputError.
 void write_vtu(const std::filesystem::path& path, const VtuPiece& piece);
