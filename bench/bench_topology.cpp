@@ -49,6 +49,15 @@ void BM_TorsionSolveTubeSection(benchmark::State& state) {
 }
 BENCHMARK(BM_TorsionSolveTubeSection)->Unit(benchmark::kMillisecond);
 
+// Every property of that section: moments, the torsion solve and the four flexure solves for the shear
+// coefficients on the same factorisation (what extract_beam does at each station).
+void BM_SectionPropertiesTubeSection(benchmark::State& state) {
+  const topology::SectionShape s{{topology::SectionRegion{topology::circle_polygon(0.02, 500),
+                                                          {topology::circle_polygon(0.015, 500, true)}}}};
+  for (auto _ : state) benchmark::DoNotOptimize(topology::compute_section_properties(s));
+}
+BENCHMARK(BM_SectionPropertiesTubeSection)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <array>
 #include <cmath>
 #include <list>
 #include <map>
@@ -155,14 +156,54 @@ CrossSectionProperties compute_area_moments(const SectionShape& shape) {
   return p;
 }
 
-double compute_torsion_constant(const SectionShape& shape, const TorsionOptions& options, int* n_triangles) {
+namespace {
+
+struct WarpingSolution {
+  double torsion_constant = 0.0;
+  int n_triangles = 0;
+  bool has_shear = false;
+  double shear_energy_1[2] = {0, 0}, shear_energy_2[2] = {0, 0};
+  double I_1 = 0.0, I_2 = 0.0, area = 0.0;
+};
+
+// Degree-4 rule on the triangle (Dunavant 1985, 6 points): the flexure loads and energies hold y^2 and
+// products of gradients with it, beyond the 3-point rule's degree 2.
+constexpr double kDunavant4[6][4] = {
+    {0.108103018168070, 0.445948490915965, 0.445948490915965, 0.223381589678011},
+    {0.445948490915965, 0.108103018168070, 0.445948490915965, 0.223381589678011},
+    {0.445948490915965, 0.445948490915965, 0.108103018168070, 0.223381589678011},
+    {0.816847572980459, 0.091576213509771, 0.091576213509771, 0.109951743655322},
+    {0.091576213509771, 0.816847572980459, 0.091576213509771, 0.109951743655322},
+    {0.091576213509771, 0.091576213509771, 0.816847572980459, 0.109951743655322}};
+
+// Values and gradients of the 6-node triangle's shape functions at barycentric point L.
+void quadratic_shape(const double L[3], const Vec2 gL[3], double N[6], Vec2 g[6]) {
+  for (int i = 0; i < 3; ++i) {
+    N[i] = L[i] * (2.0 * L[i] - 1.0);
+    g[i] = (4.0 * L[i] - 1.0) * gL[i];
+  }
+  N[3] = 4.0 * L[0] * L[1];
+  N[4] = 4.0 * L[1] * L[2];
+  N[5] = 4.0 * L[2] * L[0];
+  g[3] = 4.0 * (L[1] * gL[0] + L[0] * gL[1]);
+  g[4] = 4.0 * (L[2] * gL[1] + L[1] * gL[2]);
+  g[5] = 4.0 * (L[0] * gL[2] + L[2] * gL[0]);
+}
+
+// One triangulation and factorisation for the torsion warping and, with `shear`, the four flexure solves.
+// The mesh is in principal axes through the centroid: x along axis 1, y along axis 2.
+WarpingSolution solve_warping(const SectionShape& shape, const TorsionOptions& options, bool shear) {
   const CrossSectionProperties m = compute_area_moments(shape);
   const Vec2 c = m.centroid;
+  const Eigen::Matrix2d R_T = Eigen::Rotation2Dd(-m.principal_angle).toRotationMatrix();
   Cdt cdt;
   const double tol = 2e-5 * std::max(m.max_width, std::sqrt(m.area));
   auto insert_loop = [&](const Polygon2& loop) {
     std::vector<K::Point_2> pts;
-    for (const Vec2& q : simplify_loop(loop, tol)) pts.emplace_back(q.x() - c.x(), q.y() - c.y());
+    for (const Vec2& q : simplify_loop(loop, tol)) {
+      const Vec2 x = R_T * (q - c);
+      pts.emplace_back(x.x(), x.y());
+    }
     cdt.insert_constraint(pts.begin(), pts.end(), true);
   };
   for (const auto& r : shape.regions) {
@@ -214,33 +255,39 @@ double compute_torsion_constant(const SectionShape& shape, const TorsionOptions&
     e.n[5] = mid_id(e.n[2], e.n[0]);
     elements.push_back(e);
   }
-  if (n_triangles) *n_triangles = static_cast<int>(elements.size());
+  WarpingSolution out;
+  out.n_triangles = static_cast<int>(elements.size());
 
-  // Assembly with the 3-point interior rule (degree 2), exact for both the stiffness (gradients are
-  // linear) and the load (coordinate times gradient).
+  // Gradients of the barycentric coordinates, per element (zero-area slivers add nothing).
+  std::vector<std::array<Vec2, 3>> grads(elements.size());
+  std::vector<double> areas(elements.size(), 0.0);
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    const Vec2 &a = elements[k].x[0], &b = elements[k].x[1], &d = elements[k].x[2];
+    const double twice_area = (b - a).x() * (d - a).y() - (d - a).x() * (b - a).y();
+    if (twice_area <= 0.0) continue;
+    areas[k] = twice_area / 2.0;
+    grads[k][0] = Vec2(b.y() - d.y(), d.x() - b.x()) / twice_area;
+    grads[k][1] = Vec2(d.y() - a.y(), a.x() - d.x()) / twice_area;
+    grads[k][2] = Vec2(a.y() - b.y(), b.x() - a.x()) / twice_area;
+  }
+
+  // Stiffness and torsion load with the 3-point interior rule (degree 2), exact for both (gradients are
+  // linear; the load is a coordinate times a gradient).
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(elements.size() * 36);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(n_nodes);
   const double qp[3][3] = {{2.0 / 3, 1.0 / 6, 1.0 / 6}, {1.0 / 6, 2.0 / 3, 1.0 / 6}, {1.0 / 6, 1.0 / 6, 2.0 / 3}};
-  for (const Element& e : elements) {
-    const Vec2 &a = e.x[0], &b = e.x[1], &d = e.x[2];
-    const double twice_area = (b - a).x() * (d - a).y() - (d - a).x() * (b - a).y();
-    if (twice_area <= 0.0) continue;  // a sliver of zero area adds nothing
-    // Gradients of the barycentric coordinates.
-    Vec2 gL[3];
-    gL[0] = Vec2(b.y() - d.y(), d.x() - b.x()) / twice_area;
-    gL[1] = Vec2(d.y() - a.y(), a.x() - d.x()) / twice_area;
-    gL[2] = Vec2(a.y() - b.y(), b.x() - a.x()) / twice_area;
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    if (areas[k] == 0.0) continue;
+    const Element& e = elements[k];
     Eigen::Matrix<double, 6, 6> Ke = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> fe = Eigen::Matrix<double, 6, 1>::Zero();
-    const double w = twice_area / 6.0;  // area / 3 per point
+    const double w = areas[k] / 3.0;
     for (const auto& L : qp) {
+      double N[6];
       Vec2 g[6];
-      for (int i = 0; i < 3; ++i) g[i] = (4.0 * L[i] - 1.0) * gL[i];
-      g[3] = 4.0 * (L[1] * gL[0] + L[0] * gL[1]);
-      g[4] = 4.0 * (L[2] * gL[1] + L[1] * gL[2]);
-      g[5] = 4.0 * (L[0] * gL[2] + L[2] * gL[0]);
-      const Vec2 x = L[0] * a + L[1] * b + L[2] * d;
+      quadratic_shape(L, grads[k].data(), N, g);
+      const Vec2 x = L[0] * e.x[0] + L[1] * e.x[1] + L[2] * e.x[2];
       for (int i = 0; i < 6; ++i) {
         fe(i) += w * (x.y() * g[i].x() - x.x() * g[i].y());
         for (int j = 0; j < 6; ++j) Ke(i, j) += w * g[i].dot(g[j]);
@@ -262,7 +309,9 @@ double compute_torsion_constant(const SectionShape& shape, const TorsionOptions&
   for (const Element& e : elements)
     for (int i = 1; i < 6; ++i) root[find(e.n[i])] = find(e.n[0]);
   std::vector<char> pinned(n_nodes, 0);
-  for (int i = 0; i < n_nodes; ++i) pinned[find(i)] = 1;
+  int n_pieces = 0;
+  for (int i = 0; i < n_nodes; ++i)
+    if (!pinned[find(i)]) pinned[find(i)] = 1, ++n_pieces;
   Eigen::SparseMatrix<double> Kmat(n_nodes, n_nodes);
   Kmat.setFromTriplets(trip.begin(), trip.end());
   Kmat.prune([&](int i, int j, double) { return !pinned[i] && !pinned[j]; });
@@ -274,12 +323,112 @@ double compute_torsion_constant(const SectionShape& shape, const TorsionOptions&
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Kmat);
   if (solver.info() != Eigen::Success) throw std::runtime_error("torsion solve: factorisation failed");
   const Eigen::VectorXd omega = solver.solve(f);
-  return m.polar - f.dot(omega);
+  out.torsion_constant = m.polar - f.dot(omega);
+  // Separate pieces do not share their shear flow: the flexure loads are not self-equilibrated piece by
+  // piece, so the solve below does not apply to them.
+  if (!shear || n_pieces != 1) return out;
+
+  // Flexure. Mesh moments first, so the loads balance exactly on this mesh (its loops are simplified).
+  double A = 0.0;
+  Vec2 first = Vec2::Zero(), second = Vec2::Zero();
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    if (areas[k] == 0.0) continue;
+    for (const auto& q : kDunavant4) {
+      const Vec2 x = q[0] * elements[k].x[0] + q[1] * elements[k].x[1] + q[2] * elements[k].x[2];
+      const double w = q[3] * areas[k];
+      A += w;
+      first += w * x;
+    }
+  }
+  const Vec2 c_mesh = first / A;
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    if (areas[k] == 0.0) continue;
+    for (const auto& q : kDunavant4) {
+      const Vec2 x = q[0] * elements[k].x[0] + q[1] * elements[k].x[1] + q[2] * elements[k].x[2] - c_mesh;
+      second += q[3] * areas[k] * x.cwiseProduct(x);
+    }
+  }
+  // Load columns: for V along axis a (a = 0: axis 1 = x, a = 1: axis 2 = y), psi_a from laplace psi = -x_a
+  // (weak form int grad psi . grad v = int x_a v) and psi_b from int grad psi . grad v = -int e . grad v, with
+  // e = (x_b^2 / 2) along axis a, b the other axis: tau = grad psi_a + c (grad psi_b + e) then has
+  // div = -x_a and, from Beltrami-Michell (laplace tau_a = -1 / (1 + nu)), curl d tau_b/dx_a - d tau_a/dx_b
+  // = c x_b for a = 0 (-c x_b for a = 1); on the circle it is Timoshenko & Goodier's (§122) field.
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n_nodes, 4);
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    if (areas[k] == 0.0) continue;
+    const Element& e = elements[k];
+    for (const auto& q : kDunavant4) {
+      double N[6];
+      Vec2 g[6];
+      quadratic_shape(q, grads[k].data(), N, g);
+      const Vec2 x = q[0] * e.x[0] + q[1] * e.x[1] + q[2] * e.x[2] - c_mesh;
+      const double w = q[3] * areas[k];
+      for (int i = 0; i < 6; ++i) {
+        F(e.n[i], 0) += w * x.x() * N[i];
+        F(e.n[i], 1) -= w * 0.5 * x.y() * x.y() * g[i].x();
+        F(e.n[i], 2) += w * x.y() * N[i];
+        F(e.n[i], 3) -= w * 0.5 * x.x() * x.x() * g[i].y();
+      }
+    }
+  }
+  for (int i = 0; i < n_nodes; ++i)
+    if (pinned[i]) F.row(i).setZero();
+  const Eigen::MatrixXd psi = solver.solve(F);
+  // Energies S0 = int |grad psi_a|^2 and S2 = int |grad psi_b + e|^2. The cross term
+  // int grad psi_a . (grad psi_b + e) is zero: it is psi_b's weak form tested with psi_a.
+  double S[2][2] = {{0, 0}, {0, 0}};
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    if (areas[k] == 0.0) continue;
+    const Element& e = elements[k];
+    for (const auto& q : kDunavant4) {
+      double N[6];
+      Vec2 g[6];
+      quadratic_shape(q, grads[k].data(), N, g);
+      const Vec2 x = q[0] * e.x[0] + q[1] * e.x[1] + q[2] * e.x[2] - c_mesh;
+      const double w = q[3] * areas[k];
+      for (int a = 0; a < 2; ++a) {
+        Vec2 ga = Vec2::Zero(), gb = Vec2::Zero();
+        for (int i = 0; i < 6; ++i) ga += psi(e.n[i], 2 * a) * g[i], gb += psi(e.n[i], 2 * a + 1) * g[i];
+        const double xb = a == 0 ? x.y() : x.x();
+        gb[a] += 0.5 * xb * xb;
+        S[a][0] += w * ga.squaredNorm();
+        S[a][1] += w * gb.squaredNorm();
+      }
+    }
+  }
+  out.has_shear = true;
+  for (int j = 0; j < 2; ++j) out.shear_energy_1[j] = S[0][j], out.shear_energy_2[j] = S[1][j];
+  out.area = A;
+  out.I_1 = second.y();  // int (distance from axis 1)^2: carries the bending of shear along axis 2
+  out.I_2 = second.x();
+  return out;
+}
+
+}  // namespace
+
+Vec2 CrossSectionProperties::shear_coefficients(double nu) const {
+  if (!has_shear) return Vec2::Zero();
+  const double c = nu / (1.0 + nu);
+  auto k = [&](const double s[2], double I) { return I * I / (shear_area * (s[0] + c * c * s[1])); };
+  return Vec2(k(shear_energy_1, shear_I_2), k(shear_energy_2, shear_I_1));
+}
+
+double compute_torsion_constant(const SectionShape& shape, const TorsionOptions& options, int* n_triangles) {
+  const WarpingSolution w = solve_warping(shape, options, false);
+  if (n_triangles) *n_triangles = w.n_triangles;
+  return w.torsion_constant;
 }
 
 CrossSectionProperties compute_section_properties(const SectionShape& shape, const TorsionOptions& options) {
   CrossSectionProperties p = compute_area_moments(shape);
-  p.torsion_constant = compute_torsion_constant(shape, options, &p.n_triangles);
+  const WarpingSolution w = solve_warping(shape, options, true);
+  p.torsion_constant = w.torsion_constant;
+  p.n_triangles = w.n_triangles;
+  p.has_shear = w.has_shear;
+  for (int j = 0; j < 2; ++j) p.shear_energy_1[j] = w.shear_energy_1[j], p.shear_energy_2[j] = w.shear_energy_2[j];
+  p.shear_I_1 = w.I_1;
+  p.shear_I_2 = w.I_2;
+  p.shear_area = w.area;
   return p;
 }
 

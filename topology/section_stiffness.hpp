@@ -17,7 +17,7 @@ struct BeamMaterial {
 struct SectionStiffness {
   Mat6 C = Mat6::Zero();  // in the station frame about its origin [N, N m, N m^2]
   Vec6 M = Vec6::Zero();  // [rho A, rho A, rho A, rho (I_y + I_z), rho I_y, rho I_z] [kg/m, kg m]
-  double shear_coefficient = 0.0;  // k
+  Vec2 shear_coefficients = Vec2::Zero();  // k_1, k_2 along the principal axes 1 and 2 (shear area k A)
 };
 
 /// @param p  properties in the station frame; the station origin (the centerline point) may be off the centroid
@@ -27,8 +27,10 @@ struct SectionStiffness {
 ///           shear centre). In principal axes through the centroid C is diagonal. The mass per length is
 ///           diagonal: rotary inertia about the origin by the parallel-axis rule, the first-moment coupling of
 ///           an offset is left out.
-/// Shear coefficient k (Cowper 1966): the thick-walled tube value for round sections with a hole, the circle's
-/// for round solid ones, the rectangle's otherwise (shear areas of the sliced shape itself are not computed).
+/// Shear: the section's energy-consistent coefficients k_1, k_2 (p.shear_coefficients(nu), from the flexure
+/// solve) along its principal axes, rotated into the station frame. Without them (p.has_shear false: a
+/// section of several pieces) Cowper's (1966) closed forms: the thick-walled tube for round sections with a
+/// hole, the circle for round solid ones, the rectangle otherwise. The shear centre is taken at the centroid.
 SectionStiffness compute_section_stiffness(const CrossSectionProperties& p, const BeamMaterial& material,
                                            double round_tolerance = 0.02);
 
