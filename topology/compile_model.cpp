@@ -469,16 +469,22 @@ struct Compiler {
 
   // Closed loops often constrain some directions twice (a planar four-bar of revolute joints fixes the
   // out-of-plane motion more than once). Rows whose gradients at the reference state depend on earlier
-  // ones (column-pivoted QR of B^T over the free dofs) are dropped, each reported with its joint and
+  // ones (Gram-Schmidt on B^T over the free dofs) are dropped, each reported with its joint and
   // direction, so the multipliers stay unique and the iteration matrix regular.
   void drop_redundant_constraints() {
     const int nc = static_cast<int>(m.constraints.size());
     if (nc == 0) return;
+    // Only the free dofs of the joints' nodes: every other row of B^T is zero and changes no rank, and the
+    // dense matrix stays the size of the joints, not of the model (beams of 10^4 elements had made it GBs).
     std::vector<int> free_index(6 * m.n_nodes, -1);
     int n_free = 0;
-    for (int n = 0; n < m.n_nodes; ++n)
-      for (int k = 0; k < 6; ++k)
-        if (!(m.node_fixed[n] & (1u << k))) free_index[6 * n + k] = n_free++;
+    for (int r = 0; r < nc; ++r) {
+      const solver::Joint& j = m.joints[m.constraints[r].joint];
+      for (int n : {j.node_a, j.node_b})
+        if (n >= 0)
+          for (int k = 0; k < 6; ++k)
+            if (!(m.node_fixed[n] & (1u << k)) && free_index[6 * n + k] < 0) free_index[6 * n + k] = n_free++;
+    }
     Eigen::MatrixXd Bt = Eigen::MatrixXd::Zero(n_free, nc);
     for (int r = 0; r < nc; ++r) {
       const solver::Joint& j = m.joints[m.constraints[r].joint];
