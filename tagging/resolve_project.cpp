@@ -342,11 +342,19 @@ class Resolver {
         topology::Centerline user;
         user.method = "user";
         user.branches.emplace_back();
-        for (size_t k = 0; k < c.size(); ++k)
-          if (const auto v = vec3(c[k], ctx + ": centerline[" + std::to_string(k) + "]"))
+        // Each point given, or a marker frame of the geometry (an empty node placed in the CAD tool).
+        for (size_t k = 0; k < c.size(); ++k) {
+          const std::string where = ctx + ": centerline[" + std::to_string(k) + "]";
+          if (c[k].IsScalar()) {
+            const importer::Frame* f = marker_frame(c[k], where);
+            if (!f) return;
+            user.branches[0].points.push_back(f->X_WF.p);
+          } else if (const auto v = vec3(c[k], where)) {
             user.branches[0].points.push_back(*v);
-          else
+          } else {
             return;
+          }
+        }
         if (user.branches[0].points.size() < 2) {
           error(c, ctx + ": centerline: needs at least two points");
           return;
@@ -363,7 +371,8 @@ class Resolver {
       } else if (c.Scalar() == "skeleton") {
         ex.method = topology::CenterlineMethod::Skeleton;
       } else {
-        error(c, ctx + ": centerline must be auto, fast, skeleton or a list of points, not '" + c.Scalar() + "'");
+        error(c, ctx + ": centerline must be auto, fast, skeleton or a list of points and marker names, not '" +
+                     c.Scalar() + "'");
         return;
       }
     }
@@ -592,6 +601,19 @@ class Resolver {
   // --- references to parts ------------------------------------------------------------------------------
   // The item a name stands for. A URDF link whose parts became several items (a soft tube and the rigid
   // housings at its ends) stands for the one nearest `near` (a joint's origin), when given.
+  // The geometry's marker frame named by `name`, or an error with the nearest name and the list.
+  const importer::Frame* marker_frame(const YAML::Node& name, const std::string& ctx) {
+    const importer::Frame* f = assembly_.find_frame(name.Scalar());
+    if (f) return f;
+    std::vector<std::string> names;
+    for (const auto& x : assembly_.frames) names.push_back(x.name);
+    const std::string guess = closest_match(name.Scalar(), names);
+    error(name, ctx + ": no marker frame '" + name.Scalar() + "' in the geometry" +
+                    (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                    (names.empty() ? "; the geometry has no marker frames (empty nodes)" : "; markers: " + join_names(names)));
+    return nullptr;
+  }
+
   const Item* find_item(const YAML::Node& ref, const std::optional<Vec3>& near = std::nullopt) const {
     if (!ref || !ref.IsScalar()) return nullptr;
     if (near)
@@ -685,16 +707,8 @@ class Resolver {
         frame_from = "URDF joint '" + uj->name + "'";
         j.remove("urdf");
       } else if (const YAML::Node m = j["marker"]) {
-        const importer::Frame* f = assembly_.find_frame(m.Scalar());
-        if (!f) {
-          std::vector<std::string> names;
-          for (const auto& x : assembly_.frames) names.push_back(x.name);
-          const std::string guess = closest_match(m.Scalar(), names);
-          error(m, ctx + ": no marker frame '" + m.Scalar() + "' in the geometry" +
-                       (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                       (names.empty() ? "; the geometry has no marker frames (empty nodes)" : "; markers: " + join_names(names)));
-          continue;
-        }
+        const importer::Frame* f = marker_frame(m, ctx);
+        if (!f) continue;
         position = f->X_WF.p;
         if (!axis) axis = f->X_WF.R.col(2);
         if (!j["x_axis"]) x_axis = f->X_WF.R.col(0);

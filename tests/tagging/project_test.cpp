@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -259,6 +260,87 @@ TEST(Project, MarkersAndUrdfJointsPlaceJoints) {
   // The rigid base takes the URDF inertial (no material given).
   EXPECT_DOUBLE_EQ(p.spec.bodies[0].mass, 2.0);
   EXPECT_THAT(p.choices, ::testing::Contains(HasSubstr("URDF inertial of link 'base'")));
+}
+
+// glTF 2.0 with one mesh node and empty marker nodes (what a CAD tool exports for named points); the
+// buffer in a side file.
+void write_gltf_with_markers(const fs::path& path, const std::string& mesh_name, const rf::importer::TriMesh& m,
+                             const std::vector<std::pair<std::string, Vec3>>& markers) {
+  const fs::path bin = fs::path(path).replace_extension(".bin");
+  std::ofstream b(bin, std::ios::binary);
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (int i = 0; i < m.n_vertices(); ++i) {
+    const float v[3] = {float(m.V(i, 0)), float(m.V(i, 1)), float(m.V(i, 2))};
+    b.write(reinterpret_cast<const char*>(v), sizeof v);
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], double(v[k])), hi[k] = std::max(hi[k], double(v[k]));
+  }
+  for (int f = 0; f < m.n_faces(); ++f) {
+    const std::uint32_t t[3] = {std::uint32_t(m.F(f, 0)), std::uint32_t(m.F(f, 1)), std::uint32_t(m.F(f, 2))};
+    b.write(reinterpret_cast<const char*>(t), sizeof t);
+  }
+  b.close();
+  const std::size_t pos_bytes = 12 * m.n_vertices(), idx_bytes = 12 * m.n_faces();
+  std::ostringstream j;
+  j.precision(17);
+  j << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0)";
+  for (std::size_t k = 0; k < markers.size(); ++k) j << ", " << k + 1;
+  j << R"(]}], "nodes": [{"name": ")" << mesh_name << R"(", "mesh": 0})";
+  for (const auto& [name, x] : markers)
+    j << R"(, {"name": ")" << name << R"(", "translation": [)" << x.x() << ", " << x.y() << ", " << x.z() << "]}";
+  j << R"(], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}], "accessors": [)"
+    << R"({"bufferView": 0, "componentType": 5126, "count": )" << m.n_vertices() << R"(, "type": "VEC3", "min": [)"
+    << lo.x() << ", " << lo.y() << ", " << lo.z() << "], \"max\": [" << hi.x() << ", " << hi.y() << ", " << hi.z()
+    << R"(]}, {"bufferView": 1, "componentType": 5125, "count": )" << 3 * m.n_faces() << R"(, "type": "SCALAR"}],)"
+    << R"( "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": )" << pos_bytes
+    << R"(}, {"buffer": 0, "byteOffset": )" << pos_bytes << R"(, "byteLength": )" << idx_bytes << "}],"
+    << R"( "buffers": [{"byteLength": )" << pos_bytes + idx_bytes << R"(, "uri": ")" << bin.filename().string()
+    << "\"}]}\n";
+  std::ofstream(path) << j.str();
+}
+
+// A centerline given by marker frames: a hose bent along a 90-degree arc of radius 0.1 m, with markers on its
+// axis every 22.5 degrees, from one end face to the other. The beam follows them; an unknown marker is named.
+TEST(Project, CenterlineThroughMarkerFrames) {
+  const fs::path dir = temp_dir("centerline_markers");
+  const double R = 0.1, r = 0.008;
+  const auto hose = rf::topology::make_swept_tube(rf::topology::arc_path(R, M_PI / 2), [&](double) { return r; },
+                                                  [](double) { return 0.0; }, 48, 60);
+  std::vector<std::pair<std::string, Vec3>> markers;
+  for (int k = 0; k <= 4; ++k) {
+    const double a = k * M_PI / 8;
+    markers.emplace_back("axis_" + std::to_string(k), Vec3(R * std::cos(a), R * std::sin(a), 0));
+  }
+  write_gltf_with_markers(dir / "hose.gltf", "hose", hose, markers);
+  const std::string head = std::string("geometry: [{file: hose.gltf}]\n") + kMaterials;
+  DiagnosticSink sink;
+  const auto p = resolve(dir,
+                         head + "parts:\n  - {select: hose, role: soft, material: rubber, stations: 9,\n"
+                                "     centerline: [axis_0, axis_1, axis_2, axis_3, axis_4]}\n"
+                                "supports:\n  - {part: hose, end: start, type: clamp}\n",
+                         sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(p.spec.beams.size(), 1u);
+  const auto& S = p.spec.beams[0].stations;
+  ASSERT_EQ(S.size(), 9u);
+  EXPECT_LT((S.front().position - markers.front().second).norm(), 1e-3);
+  EXPECT_LT((S.back().position - markers.back().second).norm(), 1e-3);
+  // On the polyline through the markers, as given (up to 1.9 mm inside the arc midway between two markers;
+  // the sections' centroid offsets carry that into the stiffness).
+  for (const auto& st : S) {
+    double d = 1e300;
+    for (std::size_t k = 0; k + 1 < markers.size(); ++k) {
+      const Vec3 a = markers[k].second, ab = markers[k + 1].second - a;
+      const double t = std::clamp((st.position - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (a + t * ab - st.position).norm());
+    }
+    EXPECT_LT(d, 1e-8);  // the markers pass through assimp's single-precision node transforms (6e-9 m at 0.1 m)
+    EXPECT_LT(std::abs(std::hypot(st.position.x(), st.position.y()) - R), 2e-3);
+  }
+  EXPECT_THAT(p.choices, ::testing::Contains(HasSubstr("user centerline")));
+
+  DiagnosticSink bad;
+  resolve(dir, head + "parts:\n  - {select: hose, role: soft, material: rubber, centerline: [axis_0, axis_9]}\n", bad);
+  EXPECT_THAT(bad.format_all(), HasSubstr("centerline[1]: no marker frame 'axis_9' in the geometry (did you mean"));
 }
 
 TEST(Project, BendingActuationTakesTheChamberFromTheCavity) {
