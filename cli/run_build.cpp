@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/item_names.hpp"
 #include "cli/parse_unit.hpp"
 #include "cli/run_solve.hpp"
 #include "cli/write_part_surface.hpp"
@@ -67,17 +68,6 @@ bool parse_material(const std::string& text, topology::BeamMaterial& mat, std::s
     return false;
   }
   return true;
-}
-
-// A part name as a model item name: letters, digits, '_' and '-', not starting with a digit, unique.
-std::string item_name(const std::string& part, std::set<std::string>& used) {
-  std::string s;
-  for (char c : part) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-') s = "part_" + s;
-  std::string name = s;
-  for (int k = 2; used.count(name); ++k) name = s + "_" + std::to_string(k);
-  used.insert(name);
-  return name;
 }
 
 // Fixed joints welding a branched part's beams at its junctions, and the points to clamp: a beam's start or
@@ -321,7 +311,7 @@ int run_build(const BuildOptions& o) {
     const size_t n_beams = extracted->beams.size();
     std::vector<std::string> names;
     for (size_t k = 0; k < n_beams; ++k)
-      names.push_back(item_name(n_beams == 1 ? p->name : p->name + "_" + std::to_string(k + 1), used));
+      names.push_back(unique_item_name(n_beams == 1 ? p->name : p->name + "_" + std::to_string(k + 1), used));
     if (!o.quiet && n_beams > 1)
       std::fprintf(stderr, "part '%s' branches (%s centerline): %zu beams welded at %zu junction(s)\n", p->name.c_str(),
                    extracted->method.c_str(), n_beams, extracted->junctions.size());

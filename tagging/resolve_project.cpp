@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/item_names.hpp"
 #include "importer/import_assembly.hpp"
 #include "tagging/beam_yaml.hpp"
 #include "tagging/bending_actuation.hpp"
@@ -30,17 +31,6 @@ using topology::Vec2;
 
 // ----------------------------------------------------------------------------------------------------------
 // Small YAML helpers. Generated nodes carry no mark; user nodes keep theirs.
-
-// A part name as a model item name: letters, digits, '_' and '-', not starting with a digit, unique.
-std::string item_name(const std::string& part, std::set<std::string>& used) {
-  std::string s;
-  for (char c : part) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-') s = "part_" + s;
-  std::string name = s;
-  for (int k = 2; used.count(name); ++k) name = s + "_" + std::to_string(k);
-  used.insert(name);
-  return name;
-}
 
 std::vector<Vec3> world_vertices(const importer::Part& p) {
   std::vector<Vec3> V(p.mesh.n_vertices());
@@ -396,7 +386,7 @@ class Resolver {
       std::vector<std::string> names;
       for (size_t k = 0; k < beams.size(); ++k) {
         const std::string n = beams.size() == 1 ? base : base + "_" + std::to_string(k + 1);
-        names.push_back(!given_name.empty() ? claim(n, sel["name"]) : item_name(n, used_));
+        names.push_back(!given_name.empty() ? claim(n, sel["name"]) : unique_item_name(n, used_));
       }
       for (size_t k = 0; k < beams.size(); ++k) {
         auto& beam = beams[k];
@@ -452,7 +442,7 @@ class Resolver {
     for (auto& [key, members] : groups) {
       Item it;
       it.kind = Item::Kind::Body;
-      it.name = !given_name.empty() ? claim(given_name, sel["name"]) : item_name(key, used_);
+      it.name = !given_name.empty() ? claim(given_name, sel["name"]) : unique_item_name(key, used_);
       it.parts = members;
       it.selected_at = loc(sel);
       // Mass: the URDF link's inertial when the selector gives no material, else the meshes with the material.
