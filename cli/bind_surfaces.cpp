@@ -81,7 +81,7 @@ std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, 
   if (spec.surfaces.empty()) return nullptr;
   const std::filesystem::path folder = std::filesystem::path(spec.file).parent_path();
   std::vector<int> beam_surface(model.beam_name.size(), -1);
-  std::vector<exporter::SkinPart> body_parts;
+  std::vector<exporter::SkinPart> body_parts, static_parts;
   std::vector<exporter::SkinPart> beam_parts(model.beam_name.size());
   for (std::size_t i = 0; i < spec.surfaces.size(); ++i) {
     const topology::SurfaceSpec& s = spec.surfaces[i];
@@ -90,6 +90,10 @@ std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, 
     if (file.is_relative()) file = folder / file;
     SurfaceMesh mesh;
     if (!read_surface_mesh(file.string(), s.mesh_src, label, mesh, sink)) continue;
+    if (s.on_ground()) {
+      static_parts.push_back(exporter::bind_static_part(s.name, std::move(mesh.V), std::move(mesh.F)));
+      continue;
+    }
     const std::vector<std::string>& names = s.beam.empty() ? model.body_name : model.beam_name;
     const std::string& target = s.beam.empty() ? s.body : s.beam;
     const auto it = std::find(names.begin(), names.end(), target);
@@ -118,6 +122,7 @@ std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, 
     }
   }
   for (auto& p : body_parts) skin->parts.push_back(std::move(p));
+  for (auto& p : static_parts) skin->parts.push_back(std::move(p));
   return skin;
 }
 

@@ -23,8 +23,8 @@ bool read_surface_mesh(const std::string& path, const SourceLoc& at, const std::
                        DiagnosticSink& sink);
 
 /// The skin of a model with `surfaces:`: each beam's soft part bound to it (instead of its generated surface),
-/// the generated surface (options' segments, rings, sections) for every other beam, and every rigid part bound
-/// to its body. Null when the spec has no surfaces (the writer then generates every beam's surface). A mesh
+/// the generated surface (options' segments, rings, sections) for every other beam, every rigid part bound
+/// to its body, then the ground's parts (static). Null when the spec has no surfaces (the writer then generates every beam's surface). A mesh
 /// that cannot be read is an error in `sink` naming the surface and file.
 std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, const solver::Model& model,
                                                     const exporter::WriterOptions& options, DiagnosticSink& sink);

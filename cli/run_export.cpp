@@ -187,11 +187,13 @@ int run_export(const ExportOptions& opt) {
       auto skin = std::make_shared<exporter::Skin>(exporter::load_skin(skin_file));
       for (const auto& p : skin->parts)
         for (int t : p.v_target)
-          if (t < 0 || t >= (p.kind == exporter::SkinPart::Kind::Rigid ? model.n_nodes : model.n_elements))
+          if (p.kind == exporter::SkinPart::Kind::Static
+                  ? t != -1
+                  : t < 0 || t >= (p.kind == exporter::SkinPart::Kind::Rigid ? model.n_nodes : model.n_elements))
             throw std::runtime_error("skin '" + skin_file.string() + "' does not match the model");
       for (const auto& p : skin->parts)
         for (int n : p.v_blend_node)
-          if (n < -1 || n >= model.n_nodes)
+          if (n < exporter::kBlendGround || n >= model.n_nodes)
             throw std::runtime_error("skin '" + skin_file.string() + "' does not match the model");
       w.skin = skin;
     }

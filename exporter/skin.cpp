@@ -32,6 +32,7 @@ struct Placer {
   SE3 H;
 
   Vec3 bound(std::size_t i) {
+    if (part.kind == SkinPart::Kind::Static) return part.v_local[i];
     if (part.kind == SkinPart::Kind::Rigid) return X_WN[part.v_target[i]].act(part.v_local[i]);
     const int e = part.v_target[i];
     const double s = part.v_s[i];
@@ -41,9 +42,10 @@ struct Placer {
       last_s = s;
     }
     const Vec3 x = H.act(part.v_local[i]);
-    if (part.v_blend_node.empty() || part.v_blend_node[i] < 0) return x;
+    if (part.v_blend_node.empty() || part.v_blend_node[i] == -1) return x;
     const double w = part.v_blend_w[i];
-    return (1.0 - w) * x + w * X_WN[part.v_blend_node[i]].act(part.v_blend_local[i]);
+    const int j = part.v_blend_node[i];
+    return (1.0 - w) * x + w * (j == kBlendGround ? part.v_blend_local[i] : X_WN[j].act(part.v_blend_local[i]));
   }
 };
 
@@ -184,6 +186,19 @@ SkinPart bind_rigid_part(const solver::Model& m, int body, std::string name, std
   p.v_local.resize(p.X_ref.size());
   for (std::size_t i = 0; i < p.X_ref.size(); ++i) p.v_local[i] = X_NW.act(p.X_ref[i]);
   finish_binding(m, p);
+  return p;
+}
+
+SkinPart bind_static_part(std::string name, std::vector<Vec3> X_ref, std::vector<std::array<std::uint32_t, 3>> F) {
+  SkinPart p;
+  p.name = std::move(name);
+  p.kind = SkinPart::Kind::Static;
+  p.X_ref = std::move(X_ref);
+  p.F = std::move(F);
+  p.v_target.assign(p.X_ref.size(), -1);
+  p.v_s.assign(p.X_ref.size(), 0.0);
+  p.v_local = p.X_ref;
+  p.v_bound_ref = p.X_ref;  // x_ref + (x_ref - x_ref) = x_ref exactly
   return p;
 }
 
@@ -457,8 +472,10 @@ void place_part(const SkinPart& part, const std::vector<SE3>& X_WN, const Elemen
 
 // ---- storage
 namespace {
-// Version 2 adds the junction blending arrays; version 1 files (without them) are still read.
-constexpr char kSkinMagic[8] = {'R', 'F', 'S', 'K', 'I', 'N', '2', '\n'};
+// Version 2 adds the junction blending arrays; version 3 static (ground) parts (kind 2) and blending with the
+// ground (blend node kBlendGround). Versions 1 and 2 are still read (their files hold neither).
+constexpr char kSkinMagic[8] = {'R', 'F', 'S', 'K', 'I', 'N', '3', '\n'};
+constexpr char kSkinMagicV2[8] = {'R', 'F', 'S', 'K', 'I', 'N', '2', '\n'};
 constexpr char kSkinMagicV1[8] = {'R', 'F', 'S', 'K', 'I', 'N', '1', '\n'};
 
 template <class T>
@@ -519,7 +536,8 @@ Skin load_skin(const std::filesystem::path& path) {
   char magic[8];
   is.read(magic, 8);
   const bool v1 = is && std::memcmp(magic, kSkinMagicV1, 8) == 0;
-  if (!is || (!v1 && std::memcmp(magic, kSkinMagic, 8) != 0))
+  const bool v2 = is && std::memcmp(magic, kSkinMagicV2, 8) == 0;
+  if (!is || (!v1 && !v2 && std::memcmp(magic, kSkinMagic, 8) != 0))
     throw fail("not a rodforge skin file (or a version newer than this program reads)");
   std::uint32_t n_parts = 0;
   get(is, n_parts);
@@ -538,7 +556,7 @@ Skin load_skin(const std::filesystem::path& path) {
     get(is, owner);
     get(is, nv);
     get(is, nf);
-    if (!is || kind > 1 || nv > (1ull << 32) || nf > (1ull << 33)) throw fail("corrupt header of part " + std::to_string(k));
+    if (!is || kind > ((v1 || v2) ? 1 : 2) || nv > (1ull << 32) || nf > (1ull << 33)) throw fail("corrupt header of part " + std::to_string(k));
     p.kind = static_cast<SkinPart::Kind>(kind);
     p.owner = owner;
     get_array(is, p.X_ref, nv);

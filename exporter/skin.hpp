@@ -19,6 +19,8 @@
 // the soft surface meets the rigid part it touches without a tear whatever the joint does. A clamp holds
 // the end section itself, so nothing is blended there.
 //
+// Ground parts (static): their vertices never move (x = x_ref at every frame).
+//
 // Beams without a CAD surface get one generated from their section (see beam_surface()).
 #pragma once
 #include <array>
@@ -57,22 +59,25 @@ BeamSection equivalent_section(const solver::Model& model, int beam);
 /// Area, second moments and extreme fibres of a section (Equivalent is resolved for `beam` first).
 SectionGeometry section_geometry(const solver::Model& model, int beam, const BeamSection& section);
 
+/// v_blend_node value of a vertex blended with the ground: v_blend_local then holds its world position.
+constexpr int kBlendGround = -2;
+
 /// One bound part.
 struct SkinPart {
-  enum class Kind : std::uint8_t { Rigid = 0, Beam = 1 };
+  enum class Kind : std::uint8_t { Rigid = 0, Beam = 1, Static = 2 };  // Static: part of the ground
   std::string name;
   Kind kind = Kind::Beam;
-  int owner = -1;                          // body index (Rigid) or beam index (Beam)
+  int owner = -1;                          // body index (Rigid), (first) beam index (Beam), -1 (Static)
   std::vector<Vec3> X_ref;                 // (#V) reference vertex positions in world [m]
   std::vector<std::array<std::uint32_t, 3>> F;  // (#F) triangles, counter-clockwise seen from outside
-  std::vector<int> v_target;               // (#V) node (Rigid) or element (Beam)
+  std::vector<int> v_target;               // (#V) node (Rigid), element (Beam), -1 (Static)
   std::vector<double> v_s;                 // (#V) station in [0, 1] along the element (Beam only)
   std::vector<Vec3> v_local;               // (#V) coordinates in the node frame (Rigid) or section frame at s
   std::vector<Vec3> v_bound_ref;           // (#V) the binding evaluated at the reference poses
   // Junction blending (Beam only; all empty when no vertex is blended):
-  std::vector<int> v_blend_node;           // (#V) node blended with, -1 none
+  std::vector<int> v_blend_node;           // (#V) node blended with, -1 none, kBlendGround the ground
   std::vector<double> v_blend_w;           // (#V) its weight w in [0, 1]
-  std::vector<Vec3> v_blend_local;         // (#V) coordinates in that node's frame
+  std::vector<Vec3> v_blend_local;         // (#V) coordinates in that node's frame (world for the ground)
 };
 
 /// Every part of a model, in output order.
@@ -85,6 +90,9 @@ struct Skin {
 /// Binds a mesh rigidly to body `body`. Throws std::invalid_argument on a bad index.
 SkinPart bind_rigid_part(const solver::Model& model, int body, std::string name, std::vector<Vec3> X_ref,
                          std::vector<std::array<std::uint32_t, 3>> F);
+
+/// Binds a mesh to the ground: a static part, placed at its reference vertices in every frame.
+SkinPart bind_static_part(std::string name, std::vector<Vec3> X_ref, std::vector<std::array<std::uint32_t, 3>> F);
 
 /// The nodes a beam's ends are joined to through joints (-1: none, or the ground): where a soft part
 /// blends (see the header comment).

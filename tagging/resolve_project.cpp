@@ -538,6 +538,8 @@ class Resolver {
     it.name = "ground";
     it.parts = parts;
     it.selected_at = loc(sel);
+    // The ground's parts stay in place in the outputs: the deformed assembly keeps its base.
+    for (const importer::Part* p : parts) out_.surfaces.push_back({p->name, "ground", false, world_mesh(*p)});
     register_item(std::move(it));
   }
 

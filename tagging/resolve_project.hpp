@@ -26,7 +26,7 @@ namespace rf::tagging {
 /// beam or body it moves with.
 struct ProjectSurface {
   std::string name;     // the part's name in the CAD file
-  std::string item;     // beam or body name
+  std::string item;     // beam or body name, or "ground" (a static part)
   bool on_beam = false;
   importer::TriMesh mesh_W;
 };

@@ -62,7 +62,7 @@ target_compile_definitions(skeleton_centerline_test PRIVATE RODFORGE_SOURCE_DIR=
 rodforge_test(actuation_validation_test validation/actuation_validation_test.cpp rf_topology rf_solver)
 rodforge_test(project_test tagging/project_test.cpp rf_tagging rf_topology rf_solver)
 target_compile_definitions(project_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-rodforge_test(project_samples_test cli/project_samples_test.cpp)
+rodforge_test(project_samples_test cli/project_samples_test.cpp assimp::assimp nlohmann_json::nlohmann_json)
 add_dependencies(project_samples_test rodforge)
 target_compile_definitions(project_samples_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rodforge_test(real_projects_test tagging/real_projects_test.cpp rf_tagging rf_topology rf_solver)

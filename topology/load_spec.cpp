@@ -964,7 +964,7 @@ SupportSpec read_support(Reader& r, const YAML::Node& n, const SourceLoc& at, co
   return sup;
 }
 
-// `surfaces:` item: {name, mesh, beam | body}. The mesh must exist (relative to the model file's folder);
+// `surfaces:` item: {name, mesh, beam | body} (body: ground for a static part). The mesh must exist (relative to the model file's folder);
 // the beam or body name is checked against this file's items in read_model, once they are all read.
 SurfaceSpec read_surface(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx) {
   SurfaceSpec sur;
@@ -990,11 +990,12 @@ SurfaceSpec read_surface(Reader& r, const YAML::Node& n, const SourceLoc& at, co
   if (m.has("beam") && m.has("body")) {
     m.not_allowed("body", "together with 'beam' (a surface is bound to one beam or one rigid body)");
   } else if (!m.has("beam") && !m.has("body")) {
-    m.missing("beam' or 'body", " (the beam a soft part is skinned onto, or the rigid body a rigid part moves with)");
+    m.missing("beam' or 'body", " (the beam a soft part is skinned onto, or the rigid body a rigid part moves with, "
+                                "or 'ground' for a part that stays in place)");
   } else if (m.has("beam")) {
     if (const auto b = m.ref("beam", "a beam name")) sur.beam = *b, sur.target_src = m.value_loc("beam");
   } else {
-    if (const auto b = m.ref("body", "a rigid body name")) sur.body = *b, sur.target_src = m.value_loc("body");
+    if (const auto b = m.ref("body", "a rigid body name or 'ground'")) sur.body = *b, sur.target_src = m.value_loc("body");
   }
   return sur;
 }
@@ -1369,7 +1370,7 @@ void for_each_item(Reader& r, MapReader& top, const std::string& key, F item) {
   }
 }
 
-// Every surface names a beam or rigid body of this file, and each beam carries at most one surface (its
+// Every surface names a beam or rigid body of this file (or the ground), and each beam carries at most one surface (its
 // soft part; rigid bodies may carry several).
 void check_surface_targets(Reader& r, const Spec& spec) {
   std::vector<std::string> beams, bodies;
@@ -1385,6 +1386,7 @@ void check_surface_targets(Reader& r, const Spec& spec) {
     const bool to_beam = !s.beam.empty();
     const std::string& target = to_beam ? s.beam : s.body;
     if (target.empty()) continue;  // already reported
+    if (s.on_ground()) continue;   // the ground, as in joints' 'a: ground'
     const auto& own = to_beam ? beams : bodies;
     const auto& other = to_beam ? bodies : beams;
     if (has(own, target)) {

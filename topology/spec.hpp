@@ -198,8 +198,9 @@ struct SurfaceSpec {
   std::string mesh;                  // mesh file, relative to the model file's folder
   SourceLoc mesh_src;
   std::string beam;                  // bound to this beam, or
-  std::string body;                  // to this rigid body (exactly one of the two)
+  std::string body;                  // to this rigid body, or "ground": a static part (exactly one of the two)
   SourceLoc target_src;
+  bool on_ground() const { return beam.empty() && body == "ground"; }
 };
 
 /// A whole model file.

@@ -3,11 +3,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/test_utils/process.hpp"
 
@@ -63,6 +70,56 @@ fs::path run_sample(const std::string& name) {
   EXPECT_TRUE(fs::exists(out / "summary.json"));
   EXPECT_TRUE(fs::exists(out / "report.html"));
   return out;
+}
+
+// The vertices of a mesh file as assimp reads them (all meshes in order).
+std::vector<std::array<float, 3>> assimp_vertices(const fs::path& file) {
+  Assimp::Importer imp;
+  const aiScene* s = imp.ReadFile(file.string(), 0);
+  std::vector<std::array<float, 3>> V;
+  if (!s) return V;
+  for (unsigned m = 0; m < s->mNumMeshes; ++m)
+    for (unsigned v = 0; v < s->mMeshes[m]->mNumVertices; ++v) {
+      const aiVector3D& p = s->mMeshes[m]->mVertices[v];
+      V.push_back({p.x, p.y, p.z});
+    }
+  return V;
+}
+
+// The last frame of OUT/surfaces.pvd through VTK's XML reader (tests/exporter/read_vtk.py, python3-vtk9):
+// per point its position and its `part` index. Empty when VTK is missing or reports an error.
+struct SurfacePoints {
+  std::vector<std::array<double, 3>> xyz;
+  std::vector<int> part;
+  std::string why;
+};
+SurfacePoints last_surfaces(const fs::path& out) {
+  SurfacePoints sp;
+  const std::string pvd = rf::test::read_text(out / "surfaces.pvd");
+  const auto at = pvd.rfind("file=\"");
+  if (at == std::string::npos) return sp.why = "no file in surfaces.pvd", sp;
+  const std::string file = pvd.substr(at + 6, pvd.find('"', at + 6) - at - 6);
+  const auto r = rf::test::run_command("/usr/bin/python3 " + std::string(RODFORGE_SOURCE_DIR) +
+                                           "/tests/exporter/read_vtk.py --values " + (out / file).string() + " 2>/dev/null",
+                                       false);
+  const auto j = nlohmann::json::parse(r.output, nullptr, false);
+  if (r.exit_code != 0 || j.is_discarded()) return sp.why = r.output.substr(0, 2000), sp;
+  for (const auto& p : j["files"][0]["xyz"]) sp.xyz.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
+  for (const auto& v : j["files"][0]["point_data"]["part"]["values"]) sp.part.push_back(static_cast<int>(v[0].get<double>()));
+  return sp;
+}
+
+// The node names of a GLB's JSON chunk (header 12 bytes, then chunk length, type "JSON", text).
+std::vector<std::string> glb_node_names(const fs::path& glb) {
+  const std::string bytes = rf::test::read_text(glb);
+  std::vector<std::string> names;
+  if (bytes.size() < 20) return names;
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  const auto j = nlohmann::json::parse(bytes.substr(20, length), nullptr, false);
+  if (j.is_discarded()) return names;
+  for (const auto& n : j.value("nodes", nlohmann::json::array())) names.push_back(n.value("name", std::string()));
+  return names;
 }
 
 // Rotation angle of a unit quaternion relative to another.
@@ -165,6 +222,25 @@ TEST(ProjectSamples, ParallelPlatformTiltsItsPayload) {
   const auto first = read_csv(out / "tables" / "points.csv").front();
   const auto payload = last_of(out / "tables" / "points.csv", "point", "payload");
   EXPECT_GT(relative_angle(first, payload), 0.05);
+  // The ground part (the base) is carried into the outputs, bound to the ground: in the last frame its
+  // vertices are the built surface's (single-precision PLY) bit for bit, and the animation names it.
+  const fs::path base = out / "model" / "bodies" / "ground" / "base.ply";
+  EXPECT_THAT(rf::test::read_text(out / "model" / "model.yaml"), HasSubstr("body: ground"));
+  const auto input = assimp_vertices(base);
+  ASSERT_FALSE(input.empty()) << base;
+  const SurfacePoints sp = last_surfaces(out);
+  if (sp.xyz.empty() && rf::test::run_command("/usr/bin/python3 -c 'import vtk' 2>/dev/null").exit_code != 0)
+    GTEST_SKIP() << "python3-vtk9 missing (scripts/setup.sh installs it)";
+  ASSERT_EQ(sp.xyz.size(), sp.part.size()) << sp.why;
+  const int ground_part = *std::max_element(sp.part.begin(), sp.part.end());  // the ground's parts come last
+  std::vector<std::array<double, 3>> ground;
+  for (std::size_t i = 0; i < sp.xyz.size(); ++i)
+    if (sp.part[i] == ground_part) ground.push_back(sp.xyz[i]);
+  ASSERT_EQ(ground.size(), input.size());
+  for (std::size_t i = 0; i < ground.size(); ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(ground[i][k], static_cast<double>(input[i][k])) << "base vertex " << i;
+  const auto names = glb_node_names(out / "animation.glb");
+  EXPECT_NE(std::find(names.begin(), names.end(), "base"), names.end());
 }
 
 TEST(ProjectSamples, BadProjectWritesNothing) {

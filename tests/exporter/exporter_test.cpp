@@ -23,6 +23,7 @@
 #include "exporter/skin.hpp"
 #include "exporter/vtk_writer.hpp"
 #include "solver/lie/se3.hpp"
+#include "tests/test_utils/process.hpp"
 #include "tests/test_utils/solve_sample.hpp"
 #include "topology/compile_model.hpp"
 
@@ -139,6 +140,12 @@ TEST(Skin, UnloadedRunReproducesTheInputMeshesExactly) {
   EXPECT_EQ(place(m, soft, m.node_X0), V);
   EXPECT_EQ(place(m, hand, m.node_X0), Vb);
   EXPECT_EQ(place(m, tube, m.node_X0), tube.X_ref);
+  // A ground part stays where it is, whatever the nodes do.
+  const SkinPart base = exporter::bind_static_part("base", Vb, Fb);
+  EXPECT_EQ(place(m, base, m.node_X0), Vb);
+  std::vector<SE3> moved = m.node_X0;
+  for (auto& X : moved) X = SE3{Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix(), Vec3(0.3, -1, 2)} * X;
+  EXPECT_EQ(place(m, base, moved), Vb);
   // Binding: every CAD vertex lies in the section plane of its station.
   for (std::size_t i = 0; i < V.size(); ++i) EXPECT_NEAR(soft.v_local[i].x(), 0.0, 1e-12) << i;
 }
@@ -225,8 +232,19 @@ TEST(Skin, RollUpMapsTheBarOntoTheAnalyticCircle) {
 
 TEST(Skin, SaveAndLoadRoundTrip) {
   const solver::Model m = compile(kBeamAndBody);
-  const exporter::Skin skin = exporter::default_skin(m);
+  exporter::Skin skin = exporter::default_skin(m);
   const fs::path d = temp_dir("skin");
+  // Version 2 (a file without ground parts is laid out as version 3 is) is still read.
+  exporter::save_skin(d / "skin.rfskin", skin);
+  std::string bytes = rf::test::read_text(d / "skin.rfskin");
+  ASSERT_EQ(bytes.substr(0, 8), std::string("RFSKIN3\n"));
+  bytes[6] = '2';
+  std::ofstream(d / "v2.rfskin", std::ios::binary) << bytes;
+  EXPECT_EQ(exporter::load_skin(d / "v2.rfskin").parts[0].X_ref, skin.parts[0].X_ref);
+  std::vector<Vec3> Vb;
+  std::vector<std::array<std::uint32_t, 3>> Fb;
+  box_mesh(-0.2, 0.0, 0.1, 0.1, 1, Vb, Fb);
+  skin.parts.push_back(exporter::bind_static_part("base", Vb, Fb));
   exporter::save_skin(d / "skin.rfskin", skin);
   const exporter::Skin back = exporter::load_skin(d / "skin.rfskin");
   ASSERT_EQ(back.parts.size(), skin.parts.size());
@@ -234,6 +252,14 @@ TEST(Skin, SaveAndLoadRoundTrip) {
   EXPECT_EQ(back.parts[0].X_ref, skin.parts[0].X_ref);
   EXPECT_EQ(back.parts[0].F, skin.parts[0].F);
   EXPECT_EQ(back.parts[0].v_s, skin.parts[0].v_s);
+  EXPECT_EQ(back.parts[1].kind, SkinPart::Kind::Static);
+  EXPECT_EQ(back.parts[1].name, "base");
+  EXPECT_EQ(place(m, back.parts[1], m.node_X0), Vb);
+  // A ground part in a version 2 file is corrupt (version 2 had none).
+  bytes = rf::test::read_text(d / "skin.rfskin");
+  bytes[6] = '2';
+  std::ofstream(d / "v2_static.rfskin", std::ios::binary) << bytes;
+  EXPECT_THROW(exporter::load_skin(d / "v2_static.rfskin"), std::runtime_error);
   std::ofstream(d / "bad.rfskin") << "not a skin";
   EXPECT_THROW(exporter::load_skin(d / "bad.rfskin"), std::runtime_error);
 }

@@ -1206,15 +1206,18 @@ Loaded load_in_dir(const std::string& yaml, std::string* path_out = nullptr) {
 TEST(LoadSpecSurfaces, ReadsBeamAndBodySurfaces) {
   const Loaded l = load_in_dir(std::string(kTwoItems) +
                                "  - {name: arm_skin, mesh: parts/arm.stl, beam: arm}\n"
-                               "  - {name: hub_shell, mesh: parts/arm.stl, body: hub}\n");
+                               "  - {name: hub_shell, mesh: parts/arm.stl, body: hub}\n"
+                               "  - {name: base, mesh: parts/arm.stl, body: ground}\n");
   ASSERT_FALSE(l.sink.has_errors()) << l.sink.format_all();
-  ASSERT_EQ(l.spec.surfaces.size(), 2u);
+  ASSERT_EQ(l.spec.surfaces.size(), 3u);
   EXPECT_EQ(l.spec.surfaces[0].name, "arm_skin");
   EXPECT_EQ(l.spec.surfaces[0].mesh, "parts/arm.stl");
   EXPECT_EQ(l.spec.surfaces[0].beam, "arm");
   EXPECT_EQ(l.spec.surfaces[0].body, "");
   EXPECT_EQ(l.spec.surfaces[1].body, "hub");
   EXPECT_EQ(l.spec.surfaces[1].mesh_src.line, 12);
+  EXPECT_FALSE(l.spec.surfaces[1].on_ground());
+  EXPECT_TRUE(l.spec.surfaces[2].on_ground());  // a static part, as in joints' 'a: ground'
 }
 
 TEST(LoadSpecSurfaces, ReportsEachProblemAtItsPlace) {
