@@ -83,6 +83,7 @@ std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, 
   std::vector<int> beam_surface(model.beam_name.size(), -1);
   std::vector<exporter::SkinPart> body_parts, static_parts;
   std::vector<exporter::SkinPart> beam_parts(model.beam_name.size());
+  std::vector<bool> beam_owner_slot(model.beam_name.size(), false);  // the first beam of its part
   for (std::size_t i = 0; i < spec.surfaces.size(); ++i) {
     const topology::SurfaceSpec& s = spec.surfaces[i];
     const std::string label = "surfaces[" + std::to_string(i) + "] '" + s.name + "'";
@@ -94,26 +95,39 @@ std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, 
       static_parts.push_back(exporter::bind_static_part(s.name, std::move(mesh.V), std::move(mesh.F)));
       continue;
     }
-    const std::vector<std::string>& names = s.beam.empty() ? model.body_name : model.beam_name;
-    const std::string& target = s.beam.empty() ? s.body : s.beam;
-    const auto it = std::find(names.begin(), names.end(), target);
-    if (it == names.end()) {  // load_spec checked the name; a compiled model without it is a bug upstream
-      sink.error(s.target_src, label + ": '" + target + "' is not in the compiled model");
+    // Targets: one body, or the beams (one, or the branches of a branched part).
+    const bool to_body = !s.body.empty();
+    const std::vector<std::string> targets = to_body ? std::vector<std::string>{s.body}
+                                               : !s.beams.empty() ? s.beams : std::vector<std::string>{s.beam};
+    const std::vector<std::string>& names = to_body ? model.body_name : model.beam_name;
+    std::vector<int> indices;
+    bool unknown = false;
+    for (const auto& target : targets) {
+      const auto it = std::find(names.begin(), names.end(), target);
+      if (it == names.end()) {  // load_spec checked the name; a compiled model without it is a bug upstream
+        sink.error(s.target_src, label + ": '" + target + "' is not in the compiled model");
+        unknown = true;
+        continue;
+      }
+      const int index = static_cast<int>(it - names.begin());
+      if (to_body || model.beam_elem_num[index] > 0) indices.push_back(index);
+    }
+    if (unknown || indices.empty()) continue;
+    if (to_body) {
+      body_parts.push_back(exporter::bind_rigid_part(model, indices[0], s.name, std::move(mesh.V), std::move(mesh.F)));
       continue;
     }
-    const int index = static_cast<int>(it - names.begin());
-    if (s.beam.empty()) {
-      body_parts.push_back(exporter::bind_rigid_part(model, index, s.name, std::move(mesh.V), std::move(mesh.F)));
-    } else if (model.beam_elem_num[index] > 0) {
-      beam_parts[index] = exporter::bind_beam_part(model, index, s.name, std::move(mesh.V), std::move(mesh.F));
-      beam_surface[index] = static_cast<int>(i);
-    }
+    // The part takes the place of its first beam's generated surface in the output order; its other beams
+    // have none.
+    beam_parts[indices[0]] = exporter::bind_beams_part(model, indices, s.name, std::move(mesh.V), std::move(mesh.F));
+    for (int b : indices) beam_surface[b] = static_cast<int>(i);
+    beam_owner_slot[indices[0]] = true;
   }
   auto skin = std::make_shared<exporter::Skin>();
   for (std::size_t b = 0; b < model.beam_name.size(); ++b) {
     if (model.beam_elem_num[b] <= 0) continue;
     if (beam_surface[b] >= 0) {
-      skin->parts.push_back(std::move(beam_parts[b]));
+      if (beam_owner_slot[b]) skin->parts.push_back(std::move(beam_parts[b]));
     } else {
       const exporter::BeamSection section =
           b < options.beam_sections.size() ? options.beam_sections[b] : exporter::BeamSection{};

@@ -22,7 +22,8 @@ struct SurfaceMesh {
 bool read_surface_mesh(const std::string& path, const SourceLoc& at, const std::string& label, SurfaceMesh& out,
                        DiagnosticSink& sink);
 
-/// The skin of a model with `surfaces:`: each beam's soft part bound to it (instead of its generated surface),
+/// The skin of a model with `surfaces:`: each beam's soft part bound to it (instead of its generated surface;
+/// a branched part to all its beams, in the place of the first),
 /// the generated surface (options' segments, rings, sections) for every other beam, every rigid part bound
 /// to its body, then the ground's parts (static). Null when the spec has no surfaces (the writer then generates every beam's surface). A mesh
 /// that cannot be read is an error in `sink` naming the surface and file.

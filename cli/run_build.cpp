@@ -307,7 +307,8 @@ int run_build(const BuildOptions& o) {
     return kInputError;
   }
   std::vector<std::pair<std::string, topology::ExtractedBeam>> beams;
-  std::vector<const importer::Part*> beam_part;  // (beams) the part each beam was extracted from
+  std::vector<const importer::Part*> beam_part;  // (beams) the part whose surface goes with the beam, or null
+  std::vector<std::vector<std::string>> beam_branches;  // (beams) all beams of that part when it branches
   std::set<std::string> used;
   Connections connections;
   int n_failed = 0;
@@ -339,12 +340,10 @@ int run_build(const BuildOptions& o) {
     connect_part(*extracted, names, o.clamp, connections);
     for (size_t k = 0; k < n_beams; ++k) {
       beams.emplace_back(names[k], std::move(extracted->beams[k]));
-      // The skin binds a surface to one beam: a branched part's surface is not carried (yet).
-      beam_part.push_back(n_beams == 1 ? p : nullptr);
+      // The surface goes with the first beam; a branched part's is bound to all its beams.
+      beam_part.push_back(k == 0 ? p : nullptr);
+      beam_branches.push_back(k == 0 && n_beams > 1 ? names : std::vector<std::string>{});
     }
-    if (n_beams > 1 && !o.quiet)
-      std::fprintf(stderr, "part '%s': its surface is not written (a surface follows one beam, this part has %zu)\n",
-                   p->name.c_str(), n_beams);
   }
   if (!sink.diagnostics().empty()) std::cerr << sink.format_all();
   if (beams.empty()) {
@@ -363,7 +362,7 @@ int run_build(const BuildOptions& o) {
       exporter::write_file_atomically(dir / "outline.svg", outline_svg(b));
       if (!beam_part[i]) continue;
       write_part_surface(*beam_part[i], dir / "surface.ply");
-      surfaces.push_back({beam_part[i]->name, "parts/" + name + "/surface.ply", name});
+      surfaces.push_back({beam_part[i]->name, "parts/" + name + "/surface.ply", name, beam_branches[i]});
     }
     exporter::write_file_atomically(out / "model.yaml", model_yaml(beams, connections, o) + surfaces_yaml(surfaces));
   } catch (const exporter::OutputError& e) {

@@ -97,7 +97,8 @@ int run_build_project(const ProjectOptions& o) {
       exporter::write_file_atomically(dir / "outline.svg", outline_svg(b));
     }
     // The CAD surfaces, in world metres at the reference state, and the `surfaces:` entries that bind them:
-    // a soft part's to its beam, a rigid part's to its body.
+    // a soft part's to its beam (a branched one's to all its beams), a rigid part's to its body, the ground's
+    // to the ground.
     if (!project.surfaces.empty()) {
       YAML::Node list(YAML::NodeType::Sequence);
       std::set<std::string> used;
@@ -115,7 +116,14 @@ int run_build_project(const ProjectOptions& o) {
         YAML::Node n;
         n["name"] = sf.name;
         n["mesh"] = rel;
-        n[sf.on_beam ? "beam" : "body"] = sf.item;
+        if (!sf.branches.empty()) {
+          YAML::Node beams(YAML::NodeType::Sequence);
+          for (const auto& b : sf.branches) beams.push_back(b);
+          beams.SetStyle(YAML::EmitterStyle::Flow);
+          n["beams"] = beams;
+        } else {
+          n[sf.on_beam ? "beam" : "body"] = sf.item;
+        }
         list.push_back(n);
       }
       project.model["surfaces"] = list;

@@ -43,8 +43,16 @@ std::string surfaces_yaml(const std::vector<BuiltSurface>& surfaces) {
   if (surfaces.empty()) return {};
   std::ostringstream y;
   y << "# The parts' surfaces, skinned onto their beams in the deformed outputs.\nsurfaces:\n";
-  for (const auto& s : surfaces)
-    y << "  - {name: " << quoted(s.name) << ", mesh: " << quoted(s.mesh) << ", beam: " << s.beam << "}\n";
+  for (const auto& s : surfaces) {
+    y << "  - {name: " << quoted(s.name) << ", mesh: " << quoted(s.mesh);
+    if (s.branches.empty()) {
+      y << ", beam: " << s.beam << "}\n";
+    } else {
+      y << ", beams: [";
+      for (std::size_t k = 0; k < s.branches.size(); ++k) y << (k ? ", " : "") << s.branches[k];
+      y << "]}\n";
+    }
+  }
   return y.str();
 }
 

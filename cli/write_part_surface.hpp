@@ -14,6 +14,7 @@ struct BuiltSurface {
   std::string name;   // the part's name (kept in the deformed meshes)
   std::string mesh;   // path relative to the model file
   std::string beam;   // the beam extracted from it
+  std::vector<std::string> branches;  // a branched part: all its beams (`beams:`), else empty
 };
 
 /// Writes `part`'s mesh in world coordinates (X_WP and scale applied) to `path` as binary little-endian PLY,

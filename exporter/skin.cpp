@@ -220,40 +220,37 @@ BeamJunctions beam_junctions(const solver::Model& m, int beam) {
   return j;
 }
 
-SkinPart bind_beam_part(const solver::Model& m, int beam, std::string name, std::vector<Vec3> X_ref,
-                        std::vector<std::array<std::uint32_t, 3>> F, const BeamBindOptions& options) {
-  check_beam(m, beam);
-  SkinPart p;
-  p.name = std::move(name);
-  p.kind = SkinPart::Kind::Beam;
-  p.owner = beam;
-  p.X_ref = std::move(X_ref);
-  p.F = std::move(F);
-  ElementFrames ef0;
-  compute_element_frames(m, m.node_X0, ef0);
-  const int adr = m.beam_elem_adr[beam], num = m.beam_elem_num[beam];
-  if (num <= 0) throw std::invalid_argument("beam '" + m.beam_name[beam] + "' has no elements to bind to");
-  // Stations k = 0..num: section origins at element starts, and the end of the last element; arc length
-  // at each element's start.
-  std::vector<Vec3> station(num + 1);
-  std::vector<double> arc(num + 1, 0.0);
-  for (int k = 0; k < num; ++k) {
-    station[k] = ef0.H_A[adr + k].p;
-    arc[k + 1] = arc[k] + m.elem_length[adr + k];
+namespace {
+
+// The stations of one beam (section origins at element starts, and the end of the last element) with their
+// arc lengths, in a uniform hash grid so that the nearest station costs O(1) on average.
+struct BeamStations {
+  int beam = -1, adr = 0, num = 0;
+  std::vector<Vec3> station;
+  std::vector<double> arc;
+  double length = 0.0, h = 1.0;
+  std::unordered_multimap<std::uint64_t, int> grid;
+
+  BeamStations(const solver::Model& m, const ElementFrames& ef0, int b) : beam(b) {
+    adr = m.beam_elem_adr[b];
+    num = m.beam_elem_num[b];
+    station.resize(num + 1);
+    arc.assign(num + 1, 0.0);
+    for (int k = 0; k < num; ++k) {
+      station[k] = ef0.H_A[adr + k].p;
+      arc[k + 1] = arc[k] + m.elem_length[adr + k];
+    }
+    station[num] = element_frame(ef0, adr + num - 1, 1.0).p;
+    length = arc[num];
+    h = std::max(length / num, 1e-12);
+    for (int k = 0; k <= num; ++k) grid.emplace(key(cell(station[k].x()), cell(station[k].y()), cell(station[k].z())), k);
   }
-  station[num] = element_frame(ef0, adr + num - 1, 1.0).p;
-  const double beam_length = arc[num];
-  const double h = std::max(beam_length / num, 1e-12);
-  // Uniform hash grid of the stations, so each lookup costs O(1) on average.
-  auto key = [](long ix, long iy, long iz) {
+  static std::uint64_t key(long ix, long iy, long iz) {
     return (static_cast<std::uint64_t>(ix) * 73856093u) ^ (static_cast<std::uint64_t>(iy) * 19349663u) ^
            (static_cast<std::uint64_t>(iz) * 83492791u);
-  };
-  auto cell = [h](double v) { return static_cast<long>(std::floor(v / h)); };
-  std::unordered_multimap<std::uint64_t, int> grid;
-  for (int k = 0; k <= num; ++k)
-    grid.emplace(key(cell(station[k].x()), cell(station[k].y()), cell(station[k].z())), k);
-  auto nearest = [&](const Vec3& x) {
+  }
+  long cell(double v) const { return static_cast<long>(std::floor(v / h)); }
+  int nearest(const Vec3& x) const {
     const long cx = cell(x.x()), cy = cell(x.y()), cz = cell(x.z());
     int best = -1;
     double best_d = 1e300;
@@ -276,7 +273,34 @@ SkinPart bind_beam_part(const solver::Model& m, int beam, std::string name, std:
       if (d < best_d) best_d = d, best = k;
     }
     return best;
-  };
+  }
+};
+
+}  // namespace
+
+SkinPart bind_beam_part(const solver::Model& m, int beam, std::string name, std::vector<Vec3> X_ref,
+                        std::vector<std::array<std::uint32_t, 3>> F, const BeamBindOptions& options) {
+  return bind_beams_part(m, {beam}, std::move(name), std::move(X_ref), std::move(F), options);
+}
+
+SkinPart bind_beams_part(const solver::Model& m, const std::vector<int>& beams, std::string name,
+                         std::vector<Vec3> X_ref, std::vector<std::array<std::uint32_t, 3>> F,
+                         const BeamBindOptions& options) {
+  if (beams.empty()) throw std::invalid_argument("part '" + name + "': no beam to bind to");
+  for (int b : beams) {
+    check_beam(m, b);
+    if (m.beam_elem_num[b] <= 0) throw std::invalid_argument("beam '" + m.beam_name[b] + "' has no elements to bind to");
+  }
+  SkinPart p;
+  p.name = std::move(name);
+  p.kind = SkinPart::Kind::Beam;
+  p.owner = beams[0];
+  p.X_ref = std::move(X_ref);
+  p.F = std::move(F);
+  ElementFrames ef0;
+  compute_element_frames(m, m.node_X0, ef0);
+  std::vector<BeamStations> branch;
+  for (int b : beams) branch.emplace_back(m, ef0, b);
   // The section plane of element e through x: l(s) = exp(-s d) H_A^-1 x has dl/ds = -(u + w x l), so Newton
   // on l.x(s) = 0 is s += l.x / (u.x + (w x l).x). Returns false when the root is not in [0, 1]; s and l are
   // then the nearest end's.
@@ -306,53 +330,72 @@ SkinPart bind_beam_part(const solver::Model& m, int beam, std::string name, std:
   p.v_target.resize(p.X_ref.size());
   p.v_s.resize(p.X_ref.size());
   p.v_local.resize(p.X_ref.size());
+  std::vector<int> v_branch(p.X_ref.size());  // index in `branch` of the vertex's beam
   std::vector<double> v_arc(p.X_ref.size());  // arc length of the vertex's section; -1 / L+1 on end caps
   for (std::size_t i = 0; i < p.X_ref.size(); ++i) {
     const Vec3& x = p.X_ref[i];
-    const int k = nearest(x);
-    int best_e = -1;
+    int best_e = -1, best_b = 0;
     bool best_inside = false;
     double best_s = 0.0, best_r = 1e300;
     Vec3 best_l = Vec3::Zero();
-    for (int e = adr + std::max(0, k - 2); e <= adr + std::min(num - 1, k + 1); ++e) {
-      double s;
-      Vec3 l;
-      const bool inside = solve_station(e, x, s, l);
-      // Prefer a section that contains x; among those (or among none), the one nearest the centreline.
-      const double r = inside ? l.tail<2>().norm() : l.norm();
-      if ((inside && !best_inside) || (inside == best_inside && r < best_r))
-        best_e = e, best_s = s, best_l = l, best_r = r, best_inside = inside;
+    // Candidates: the elements around the nearest station of every beam; the best over all of them.
+    for (std::size_t bi = 0; bi < branch.size(); ++bi) {
+      const BeamStations& B = branch[bi];
+      const int k = B.nearest(x);
+      for (int e = B.adr + std::max(0, k - 2); e <= B.adr + std::min(B.num - 1, k + 1); ++e) {
+        double s;
+        Vec3 l;
+        const bool inside = solve_station(e, x, s, l);
+        // Prefer a section that contains x; among those (or among none), the one nearest the centreline.
+        const double r = inside ? l.tail<2>().norm() : l.norm();
+        if ((inside && !best_inside) || (inside == best_inside && r < best_r))
+          best_e = e, best_b = static_cast<int>(bi), best_s = s, best_l = l, best_r = r, best_inside = inside;
+      }
     }
+    const BeamStations& B = branch[best_b];
     p.v_target[i] = best_e;
     p.v_s[i] = best_s;
     p.v_local[i] = best_l;
-    const double t = arc[best_e - adr] + best_s * m.elem_length[best_e];
-    v_arc[i] = best_inside ? t : (best_s <= 0.0 ? -1.0 : beam_length + 1.0);  // end caps: "beyond" the face
+    v_branch[i] = best_b;
+    const double t = B.arc[best_e - B.adr] + best_s * m.elem_length[best_e];
+    v_arc[i] = best_inside ? t : (best_s <= 0.0 ? -1.0 : B.length + 1.0);  // end caps: "beyond" the face
   }
-  // Blending near joined ends: w = smoothstep(1 - d / blend_length), d the distance from the end face.
-  const BeamJunctions junction = beam_junctions(m, beam);
-  if (options.blend && (junction.start_partner >= 0 || junction.end_partner >= 0)) {
-    double radius[2] = {0.0, 0.0};  // largest section radius of the part in the first / last element
+  // Blending near joined ends: w = smoothstep(1 - d / blend_length), d the distance from the end face. At a
+  // weld between branches the partner is the other branch's end node, which moves with this end: the
+  // vertices of every branch there go over to one rigid motion, so the surface does not tear where they meet.
+  const std::size_t nb = branch.size();
+  std::vector<std::array<int, 2>> partner(nb);
+  std::vector<std::array<double, 2>> length(nb), radius(nb, {0.0, 0.0});  // radius: largest of the part's
+  bool any = false;                                                       // sections in the end elements
+  for (std::size_t bi = 0; bi < nb; ++bi) {
+    const BeamJunctions j = beam_junctions(m, branch[bi].beam);
+    partner[bi] = {j.start_partner, j.end_partner};
+    any = any || j.start_partner != -1 || j.end_partner != -1;
+  }
+  if (options.blend && any) {
     for (std::size_t i = 0; i < p.X_ref.size(); ++i) {
+      const BeamStations& B = branch[v_branch[i]];
       const double r = p.v_local[i].tail<2>().norm();
-      if (p.v_target[i] == adr) radius[0] = std::max(radius[0], r);
-      if (p.v_target[i] == adr + num - 1) radius[1] = std::max(radius[1], r);
+      if (p.v_target[i] == B.adr) radius[v_branch[i]][0] = std::max(radius[v_branch[i]][0], r);
+      if (p.v_target[i] == B.adr + B.num - 1) radius[v_branch[i]][1] = std::max(radius[v_branch[i]][1], r);
     }
-    const int partner[2] = {junction.start_partner, junction.end_partner};
-    double length[2];
-    for (int end = 0; end < 2; ++end)
-      length[end] = options.blend_length > 0.0 ? options.blend_length : std::min(radius[end], 0.5 * beam_length);
+    for (std::size_t bi = 0; bi < nb; ++bi)
+      for (int end = 0; end < 2; ++end)
+        length[bi][end] = options.blend_length > 0.0 ? options.blend_length
+                                                     : std::min(radius[bi][end], 0.5 * branch[bi].length);
     p.v_blend_node.assign(p.X_ref.size(), -1);
     p.v_blend_w.assign(p.X_ref.size(), 0.0);
     p.v_blend_local.assign(p.X_ref.size(), Vec3::Zero());
     for (std::size_t i = 0; i < p.X_ref.size(); ++i) {
-      const double d[2] = {std::max(0.0, v_arc[i]), std::max(0.0, beam_length - v_arc[i])};
-      const int end = (partner[0] >= 0 && (partner[1] < 0 || d[0] <= d[1])) ? 0 : 1;
-      if (partner[end] < 0 || !(length[end] > 0.0) || d[end] >= length[end]) continue;
-      const double t = 1.0 - d[end] / length[end];
-      p.v_blend_node[i] = partner[end];
+      const int bi = v_branch[i];
+      const std::array<int, 2>& pa = partner[bi];
+      const double d[2] = {std::max(0.0, v_arc[i]), std::max(0.0, branch[bi].length - v_arc[i])};
+      const int end = (pa[0] != -1 && (pa[1] == -1 || d[0] <= d[1])) ? 0 : 1;
+      if (pa[end] == -1 || !(length[bi][end] > 0.0) || d[end] >= length[bi][end]) continue;
+      const double t = 1.0 - d[end] / length[bi][end];
+      p.v_blend_node[i] = pa[end];
       p.v_blend_w[i] = t * t * (3.0 - 2.0 * t);
-      p.v_blend_local[i] = m.node_X0[partner[end]].inverse().act(p.X_ref[i]);
+      p.v_blend_local[i] = pa[end] == kBlendGround ? p.X_ref[i] : m.node_X0[pa[end]].inverse().act(p.X_ref[i]);
     }
   }
   finish_binding(m, p);

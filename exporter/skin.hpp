@@ -116,6 +116,16 @@ struct BeamBindOptions {
 SkinPart bind_beam_part(const solver::Model& model, int beam, std::string name, std::vector<Vec3> X_ref,
                         std::vector<std::array<std::uint32_t, 3>> F, const BeamBindOptions& options = {});
 
+/// Binds one mesh around several beams: a branched soft part, whose branches are welded by fixed joints where
+/// they meet. Each vertex goes to the element and station of the beam whose section contains it best (the
+/// criterion of bind_beam_part, over the elements around the nearest station of every beam), and blends
+/// near joined ends as above: at a weld, into the other branch's end node, which moves with this end, so all
+/// branches' vertices there follow one rigid motion and the surface does not tear where they meet. Vertex
+/// order is kept. Throws std::invalid_argument on an empty list, a bad index or a beam without elements.
+SkinPart bind_beams_part(const solver::Model& model, const std::vector<int>& beams, std::string name,
+                         std::vector<Vec3> X_ref, std::vector<std::array<std::uint32_t, 3>> F,
+                         const BeamBindOptions& options = {});
+
 /// Generates and binds the surface of beam `beam` from its section: `segments` vertices around a round
 /// section (4 corners for a rectangle), `rings_per_element` + 1 rings per element (shared at element
 /// ends), closed by end caps. Vertex order: ring by ring from the beam's start.

@@ -407,13 +407,8 @@ class Resolver {
         out_.beams.emplace_back(it.name, std::move(beam));
         register_item(std::move(it));
       }
-      // A surface follows one beam: a branched part's is not carried (yet), and the run says so.
-      if (beams.size() == 1)
-        out_.surfaces.push_back({p->name, names[0], true, world_mesh(*p)});
-      else
-        sink_.warning(loc(sel), ctx + ": part '" + p->name + "' branches into " + std::to_string(beams.size()) +
-                                    " beams welded at " + std::to_string(extracted->junctions.size()) +
-                                    " junction(s); its CAD surface is not deformed in the outputs");
+      // The surface follows its beam, or all the branches of a branched part (bound across their welds).
+      out_.surfaces.push_back({p->name, names[0], true, world_mesh(*p), beams.size() > 1 ? names : std::vector<std::string>{}});
       // Branches are welded where they meet.
       auto end_point = [&](const topology::BeamEnd& e) { return names[e.beam] + (e.at_start ? ".start" : ".end"); };
       int n_welds = 0;

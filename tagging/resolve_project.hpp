@@ -29,6 +29,7 @@ struct ProjectSurface {
   std::string item;     // beam or body name, or "ground" (a static part)
   bool on_beam = false;
   importer::TriMesh mesh_W;
+  std::vector<std::string> branches;  // a branched soft part: all its beams (item is the first), else empty
 };
 
 struct ResolvedProject {

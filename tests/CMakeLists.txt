@@ -72,5 +72,6 @@ rodforge_test(skin_cli_test exporter/skin_cli_test.cpp rf_topology assimp::assim
 add_dependencies(skin_cli_test rodforge)
 target_compile_definitions(skin_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rodforge_test(skin_binding_test exporter/skin_binding_test.cpp rf_exporter rf_topology rf_solver)
+rodforge_test(branched_skin_test exporter/branched_skin_test.cpp rf_exporter rf_topology rf_solver)
 rodforge_test(gltf_writer_test exporter/gltf_writer_test.cpp rf_exporter nlohmann_json::nlohmann_json)
 target_compile_definitions(gltf_writer_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -964,12 +964,13 @@ SupportSpec read_support(Reader& r, const YAML::Node& n, const SourceLoc& at, co
   return sup;
 }
 
-// `surfaces:` item: {name, mesh, beam | body} (body: ground for a static part). The mesh must exist (relative to the model file's folder);
+// `surfaces:` item: {name, mesh, beam | beams | body} (beams: the branches of one soft part; body: ground for a
+// static part). The mesh must exist (relative to the model file's folder);
 // the beam or body name is checked against this file's items in read_model, once they are all read.
 SurfaceSpec read_surface(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx) {
   SurfaceSpec sur;
   sur.src = at;
-  MapReader m(r, n, at, ctx, std::vector<std::string>{"name", "mesh", "beam", "body"});
+  MapReader m(r, n, at, ctx, std::vector<std::string>{"name", "mesh", "beam", "beams", "body"});
   if (!m.valid()) return sur;
   if (const auto name = m.string("name", true)) {
     sur.name = *name;
@@ -987,11 +988,37 @@ SurfaceSpec read_surface(Reader& r, const YAML::Node& n, const SourceLoc& at, co
       r.error(sur.mesh_src, m.label("mesh") + ": no such file '" + file.string() + "' (relative paths are taken from "
                                 "the model file's folder)");
   }
-  if (m.has("beam") && m.has("body")) {
-    m.not_allowed("body", "together with 'beam' (a surface is bound to one beam or one rigid body)");
-  } else if (!m.has("beam") && !m.has("body")) {
-    m.missing("beam' or 'body", " (the beam a soft part is skinned onto, or the rigid body a rigid part moves with, "
-                                "or 'ground' for a part that stays in place)");
+  const int n_targets = m.has("beam") + m.has("beams") + m.has("body");
+  if (n_targets > 1) {
+    const char* second = m.has("beam") && m.has("beams") ? "beams" : "body";
+    m.not_allowed(second, std::string("together with '") + (m.has("beam") ? "beam" : "beams") +
+                              "' (a surface is bound to one beam, to the beams of one branched part, or to one "
+                              "rigid body)");
+  } else if (n_targets == 0) {
+    m.missing("beam', 'beams' or 'body", " (the beam a soft part is skinned onto, the beams a branched soft part "
+                                         "became, the rigid body a rigid part moves with, or 'ground' for a part "
+                                         "that stays in place)");
+  } else if (m.has("beams")) {
+    sur.target_src = m.value_loc("beams");
+    const YAML::Node list = m.value("beams");
+    if (!list.IsSequence() || list.size() == 0) {
+      r.error(sur.target_src, m.label("beams") + ": expected a non-empty list of beam names (the branches of one "
+                                                 "soft part), got " + (list.IsSequence() ? "an empty list" : describe(list)));
+    } else {
+      for (size_t i = 0; i < list.size(); ++i) {
+        const YAML::Node b = list[i];
+        const SourceLoc b_at = r.value_loc(b, sur.target_src);
+        const std::string label = m.label("beams") + "[" + std::to_string(i) + "]";
+        const auto name = read_ref(r, b, b_at, label, "a beam name");
+        if (!name) continue;
+        if (std::find(sur.beams.begin(), sur.beams.end(), *name) != sur.beams.end()) {
+          r.error(b_at, label + ": beam '" + *name + "' is listed twice");
+          continue;
+        }
+        sur.beams.push_back(*name);
+        sur.beams_src.push_back(b_at);
+      }
+    }
   } else if (m.has("beam")) {
     if (const auto b = m.ref("beam", "a beam name")) sur.beam = *b, sur.target_src = m.value_loc("beam");
   } else {
@@ -1383,31 +1410,37 @@ void check_surface_targets(Reader& r, const Spec& spec) {
   for (size_t i = 0; i < spec.surfaces.size(); ++i) {
     const SurfaceSpec& s = spec.surfaces[i];
     const std::string ctx = "surfaces[" + std::to_string(i) + "]" + (s.name.empty() ? "" : " '" + s.name + "'");
-    const bool to_beam = !s.beam.empty();
-    const std::string& target = to_beam ? s.beam : s.body;
-    if (target.empty()) continue;  // already reported
-    if (s.on_ground()) continue;   // the ground, as in joints' 'a: ground'
+    if (s.on_ground()) continue;  // the ground, as in joints' 'a: ground'
+    const bool to_beam = s.body.empty();
+    // Targets with their places: one beam, each of `beams`, or one body.
+    std::vector<std::pair<std::string, SourceLoc>> targets;
+    if (!s.beams.empty())
+      for (size_t k = 0; k < s.beams.size(); ++k) targets.emplace_back(s.beams[k], s.beams_src[k]);
+    else if (!(to_beam ? s.beam : s.body).empty())
+      targets.emplace_back(to_beam ? s.beam : s.body, s.target_src);
     const auto& own = to_beam ? beams : bodies;
     const auto& other = to_beam ? bodies : beams;
-    if (has(own, target)) {
-      if (to_beam) {
-        const auto [it, first] = beam_surface.emplace(target, i);
-        if (!first)
-          r.error(s.target_src, ctx + ": beam '" + target + "' already carries surfaces[" + std::to_string(it->second) +
-                                    "]; a beam is skinned with one soft part");
+    for (const auto& [target, at] : targets) {
+      if (has(own, target)) {
+        if (to_beam) {
+          const auto [it, first] = beam_surface.emplace(target, i);
+          if (!first)
+            r.error(at, ctx + ": beam '" + target + "' already carries surfaces[" + std::to_string(it->second) +
+                            "]; a beam is skinned with one soft part");
+        }
+        continue;
       }
-      continue;
+      if (has(other, target)) {
+        r.error(at, ctx + ": '" + target + "' is a " + (to_beam ? "rigid body" : "beam") + ", not a " +
+                        (to_beam ? "beam (write 'body: " : "rigid body (write 'beam: ") + target + "')");
+        continue;
+      }
+      const std::string guess = closest_match(target, own);
+      r.error(at, ctx + ": unknown " + (to_beam ? "beam" : "rigid body") + " '" + target + "'" +
+                      (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                      (own.empty() ? std::string("; the model has no ") + (to_beam ? "beams" : "rigid bodies")
+                                   : "; known: " + join(own)));
     }
-    if (has(other, target)) {
-      r.error(s.target_src, ctx + ": '" + target + "' is a " + (to_beam ? "rigid body" : "beam") + ", not a " +
-                                (to_beam ? "beam (write 'body: " : "rigid body (write 'beam: ") + target + "')");
-      continue;
-    }
-    const std::string guess = closest_match(target, own);
-    r.error(s.target_src, ctx + ": unknown " + (to_beam ? "beam" : "rigid body") + " '" + target + "'" +
-                              (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                              (own.empty() ? std::string("; the model has no ") + (to_beam ? "beams" : "rigid bodies")
-                                           : "; known: " + join(own)));
   }
 }
 

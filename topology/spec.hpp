@@ -191,16 +191,19 @@ struct OutputSpec {
 };
 
 /// A CAD surface carried by the model (`surfaces:`), to be deformed with it in the outputs: a triangle mesh
-/// in world coordinates at the reference state, bound to a beam (a soft part) or a rigid body.
+/// in world coordinates at the reference state, bound to a beam (a soft part), to the beams a branched soft
+/// part became, to a rigid body or to the ground.
 struct SurfaceSpec {
   SourceLoc src;
   std::string name;                  // the part's name, kept in the deformed meshes
   std::string mesh;                  // mesh file, relative to the model file's folder
   SourceLoc mesh_src;
   std::string beam;                  // bound to this beam, or
-  std::string body;                  // to this rigid body, or "ground": a static part (exactly one of the two)
+  std::vector<std::string> beams;    // to these beams (a branched soft part: its branches, welded), or
+  std::string body;                  // to this rigid body, or "ground": a static part (exactly one of the three)
   SourceLoc target_src;
-  bool on_ground() const { return beam.empty() && body == "ground"; }
+  std::vector<SourceLoc> beams_src;  // each name of `beams`
+  bool on_ground() const { return beam.empty() && beams.empty() && body == "ground"; }
 };
 
 /// A whole model file.

@@ -85,6 +85,50 @@ importer::TriMesh make_swept_tube(const SweepPath& path, const std::function<dou
   return b.mesh();
 }
 
+importer::TriMesh make_y_tube(double r, double L, int n_around, int n_along) {
+  if (n_around < 4 || n_around % 2 || n_along < 1) throw std::invalid_argument("make_y_tube: bad resolution");
+  constexpr double kPi = 3.14159265358979323846;
+  MeshBuilder b;
+  const int n = n_around;
+  // Section frame of branch k: axis d, u = z, w = d x u; phi counter-clockwise about d from u. The side
+  // sin(phi) > 0 (towards w) faces branch k - 1, the other branch k + 1; mirroring across their bisecting
+  // plane maps phi to -phi, so branch k's junction vertex j is branch k+1's n - j on the side they share.
+  Vec3 d[3], w[3];
+  for (int k = 0; k < 3; ++k) {
+    d[k] = Vec3(std::cos(2 * kPi * k / 3), std::sin(2 * kPi * k / 3), 0.0);
+    w[k] = d[k].cross(Vec3::UnitZ());
+  }
+  auto point = [&](int k, int j, double t) {
+    const double phi = 2 * kPi * j / n;
+    return Vec3(t * d[k] + r * (std::cos(phi) * Vec3::UnitZ() + std::sin(phi) * w[k]));
+  };
+  auto mitre = [&](int j) { return r * std::abs(std::sin(2 * kPi * j / n)) / std::sqrt(3.0); };
+  const int top = b.add(Vec3(0, 0, r)), bottom = b.add(Vec3(0, 0, -r));  // on all three mitres
+  std::vector<std::vector<int>> ring0(3, std::vector<int>(n, -1));
+  for (int k = 0; k < 3; ++k)
+    for (int j = 1; j < n / 2; ++j) ring0[k][j] = b.add(point(k, j, mitre(j)));  // the side towards k - 1
+  for (int k = 0; k < 3; ++k) {
+    ring0[k][0] = top;
+    ring0[k][n / 2] = bottom;
+    for (int j = n / 2 + 1; j < n; ++j) ring0[k][j] = ring0[(k + 1) % 3][n - j];
+  }
+  for (int k = 0; k < 3; ++k) {
+    std::vector<int> prev = ring0[k], ring(n);
+    for (int i = 1; i <= n_along; ++i) {
+      for (int j = 0; j < n; ++j) ring[j] = b.add(point(k, j, mitre(j) + (L - mitre(j)) * i / n_along));
+      for (int j = 0; j < n; ++j) {
+        const int j1 = (j + 1) % n;
+        b.tri(prev[j], prev[j1], ring[j1]);
+        b.tri(prev[j], ring[j1], ring[j]);
+      }
+      prev = ring;
+    }
+    const int c = b.add(L * d[k]);
+    for (int j = 0; j < n; ++j) b.tri(c, prev[(j + 1) % n], prev[j]);
+  }
+  return b.mesh();
+}
+
 namespace {
 // Ear clipping of a simple counter-clockwise polygon (a test-mesh helper: O(n^2) is fine for outlines of
 // a few dozen vertices, and it keeps CGAL out of the generators).

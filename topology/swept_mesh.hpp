@@ -22,6 +22,14 @@ SweepPath arc_path(double radius, double angle);
 importer::TriMesh make_swept_tube(const SweepPath& path, const std::function<double(double)>& r_outer,
                                   const std::function<double(double)>& r_inner, int n_around, int n_along);
 
+/// A Y of three round tubes (radius r, length L each) meeting at the origin in the x-y plane, branch k along
+/// angle 2 pi k / 3 from +x: each branch is mitred by the two planes bisecting it and its neighbours, where
+/// two equal cylinders meet exactly (on an ellipse), so the surface is one closed, outward, manifold mesh.
+/// `n_around` (even) vertices per ring, `n_along` + 1 rings per branch (ring 0 on the mitre, at axial
+/// distance r |sin phi| / sqrt(3)), flat end caps; every vertex lies at radius r in a plane normal to its
+/// branch's axis (end-cap centres on the axis).
+importer::TriMesh make_y_tube(double r, double L, int n_around, int n_along);
+
 /// A simple polygon (counter-clockwise, in the x-y plane) extruded along z from 0 to `length` in `n_along`
 /// layers; caps triangulated by ear clipping. Outward, closed, manifold.
 importer::TriMesh extrude_polygon(const Polygon2& outline, double length, int n_along);

@@ -130,6 +130,9 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
   EXPECT_THAT(model, HasSubstr("{name: y_1_weld_2, type: fixed, a: y_1.end, b: y_3.start}"));
   EXPECT_THAT(model, HasSubstr("{point: y_1.start, type: clamp}"));
   for (const char* beam : {"y_1", "y_2", "y_3"}) EXPECT_TRUE(fs::exists(d / "out" / "parts" / beam / "stations.csv"));
+  // Its one surface goes with the first beam and is bound to all three.
+  EXPECT_THAT(model, HasSubstr("{name: \"y\", mesh: \"parts/y_1/surface.ply\", beams: [y_1, y_2, y_3]}"));
+  EXPECT_TRUE(fs::exists(d / "out" / "parts" / "y_1" / "surface.ply"));
 
   const double P = 1e-5;
   std::ofstream(d / "out" / "model.yaml", std::ios::app)

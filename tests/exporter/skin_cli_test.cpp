@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <iostream>
 #include <regex>
 
 #include "tests/test_utils/process.hpp"
@@ -282,4 +283,57 @@ TEST(SkinCli, TipLoadMovesTheEndFaceWithTheBeamTip) {
   ASSERT_EQ(again.size(), P.size()) << ply;
   for (std::size_t i = 0; i < P.size(); ++i)
     for (int k = 0; k < 3; ++k) ASSERT_NEAR(static_cast<double>(again[i][k]), P[i][k], 1.5e-8) << "vertex " << i;
+}
+
+// The real carotid bifurcation (../shared/data/real, SOURCES.md (a): open at its three vessel ends, mm), run
+// from a project: its skeleton centerline gives three beams welded at the bifurcation, and its one CAD
+// surface, bound to all three (`beams:`), is in the outputs: every one of its vertices, in the built
+// surface's order, unchanged at the reference frame and moved by the load in the last one.
+TEST(SkinCli, CarotidBifurcationFromAProjectShowsItsCadSurface) {
+  const fs::path stl = fs::path(RODFORGE_SOURCE_DIR) / ".." / "shared" / "data" / "real" / "BeamAdapter" / "examples" /
+                       "mesh" / "carotids.stl";
+  if (!fs::exists(stl)) GTEST_SKIP() << "real data not present: " << stl;
+  REQUIRE_TOOL(have_vtk(), "python3-vtk9");
+  const fs::path d = rf::test::fresh_temp_dir("rodforge_skin_cli_test", "carotid");
+  std::ofstream(d / "project.yaml")
+      << "geometry: [{file: " << stl.string() << ", unit: mm}]\n"
+      << "materials:\n  vessel: {E: 1.0e6, nu: 0.45, density: 1060}\n"
+      << "parts:\n  - {select: '*', name: carotid, role: soft, material: vessel, stations: 20, centerline: skeleton}\n"
+      << "supports:\n  - {point: carotid_1.start, type: clamp}\n"
+      << "loads:\n  - {type: force, point: carotid_2.end, value: [0.01, 0, 0]}\n"
+      << "  - {type: force, point: carotid_3.end, value: [0.01, 0, 0]}\n";
+  const auto r = rodforge("run " + (d / "project.yaml").string() + " -q -o " + (d / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string model = rf::test::read_text(d / "out" / "model" / "model.yaml");
+  EXPECT_THAT(model, HasSubstr("beams: [carotid_1, carotid_2, carotid_3]"));
+  fs::path surface;
+  for (const auto& f : fs::directory_iterator(d / "out" / "model" / "parts" / "carotid_1"))
+    if (f.path().extension() == ".ply") surface = f.path();
+  const auto input = assimp_vertices(surface);
+  ASSERT_GT(input.size(), 1000u) << surface;
+  // The run's first and last surfaces files; the carotid is the only part (its beams have no other surface).
+  const std::string pvd = rf::test::read_text(d / "out" / "surfaces.pvd");
+  const std::regex file_re("file=\"([^\"]+)\"");
+  std::vector<std::string> files;
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), file_re); it != std::sregex_iterator(); ++it)
+    files.push_back((*it)[1]);
+  ASSERT_GE(files.size(), 2u);
+  std::string why;
+  const auto P0 = vtk_points(d / "out" / files.front(), why);
+  ASSERT_EQ(P0.size(), input.size()) << why;
+  for (std::size_t i = 0; i < P0.size(); ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(P0[i][k], static_cast<double>(input[i][k])) << "vertex " << i;
+  const auto P = vtk_points(d / "out" / files.back(), why);
+  ASSERT_EQ(P.size(), input.size()) << why;
+  double moved = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_TRUE(std::isfinite(P[i][k])) << "vertex " << i;
+      d2 += (P[i][k] - input[i][k]) * (P[i][k] - input[i][k]);
+    }
+    moved = std::max(moved, std::sqrt(d2));
+  }
+  EXPECT_GT(moved, 1e-4);  // the branches bent
+  std::cout << "carotid: " << input.size() << " vertices, largest displacement " << moved << " m\n";
 }

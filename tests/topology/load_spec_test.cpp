@@ -1235,7 +1235,7 @@ TEST(LoadSpecSurfaces, ReportsEachProblemAtItsPlace) {
   {
     const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/arm.stl}\n");
     ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
-    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":11:5: error: surfaces[0] 's': missing required key 'beam' or 'body'"));
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":11:5: error: surfaces[0] 's': missing required key 'beam', 'beams' or 'body'"));
   }
   {
     const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/nothere.stl, beam: arm}\n");
@@ -1263,6 +1263,58 @@ TEST(LoadSpecSurfaces, ReportsEachProblemAtItsPlace) {
     const Loaded l = load_in_dir(std::string(kTwoItems) + "  name: s\n");
     ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
     EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("surfaces: expected a list"));
+  }
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+// A branched soft part's surface on all its beams (`beams:`): each name checked at its own place.
+TEST(LoadSpecSurfaces, BranchedPartOnSeveralBeams) {
+  const std::string three = std::string(kTwoItems).substr(0, std::string(kTwoItems).find("rigid_bodies:")) +
+                            "  - {name: arm_2, start: [1, 0, 0], end: [2, 0, 0], elements: 2, section: {EA: 1, GA2: 1, "
+                            "GA3: 1, GJ: 1, EI2: 1, EI3: 1}}\n"
+                            "rigid_bodies:\n  - {name: hub, mass: 1, inertia: [1, 1, 1], position: [0, 0, 0]}\n"
+                            "surfaces:\n";
+  std::string path;
+  {
+    const Loaded l = load_in_dir(three + "  - {name: y, mesh: parts/arm.stl, beams: [arm, arm_2]}\n", &path);
+    ASSERT_FALSE(l.sink.has_errors()) << l.sink.format_all();
+    ASSERT_EQ(l.spec.surfaces.size(), 1u);
+    EXPECT_EQ(l.spec.surfaces[0].beams, (std::vector<std::string>{"arm", "arm_2"}));
+    EXPECT_TRUE(l.spec.surfaces[0].beam.empty());
+    EXPECT_FALSE(l.spec.surfaces[0].on_ground());
+  }
+  {
+    const Loaded l = load_in_dir(three + "  - {name: y, mesh: parts/arm.stl, beams: [arm, amr_2]}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(),
+                HasSubstr(":12:49: error: surfaces[0] 'y': unknown beam 'amr_2' (did you mean 'arm_2'?); known: arm, arm_2"));
+  }
+  {
+    const Loaded l = load_in_dir(three + "  - {name: y, mesh: parts/arm.stl, beams: []}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(),
+                HasSubstr(":12:43: error: surfaces[0] 'y': beams: expected a non-empty list of beam names"));
+  }
+  {
+    const Loaded l = load_in_dir(three + "  - {name: y, mesh: parts/arm.stl, beam: arm, beams: [arm_2]}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("surfaces[0] 'y': 'beams' is not allowed together with 'beam'"));
+  }
+  {
+    const Loaded l = load_in_dir(three + "  - {name: y, mesh: parts/arm.stl, beams: [arm, hub]}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("'hub' is a rigid body, not a beam (write 'body: hub')"));
+  }
+  {
+    const Loaded l = load_in_dir(three + "  - {name: y, mesh: parts/arm.stl, beams: [arm, arm]}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("beams[1]: beam 'arm' is listed twice"));
+  }
+  {
+    const Loaded l = load_in_dir(three + "  - {name: y, mesh: parts/arm.stl, beams: [arm, arm_2]}\n"
+                                         "  - {name: z, mesh: parts/arm.stl, beam: arm_2}\n");
+    ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("surfaces[1] 'z': beam 'arm_2' already carries surfaces[0]"));
   }
   std::filesystem::remove_all(std::filesystem::path(path).parent_path());
 }
