@@ -209,13 +209,21 @@ BeamJunctions beam_junctions(const solver::Model& m, int beam) {
   if (num <= 0) return j;
   j.start_node = m.elem_node_a[adr];
   j.end_node = m.elem_node_b[adr + num - 1];
+  const std::pair<int*, int*> ends[2] = {{&j.start_node, &j.start_partner}, {&j.end_node, &j.end_partner}};
   for (const auto& joint : m.joints) {
-    if (joint.node_a < 0 || joint.node_b < 0) continue;  // the ground: nothing moves there to blend with
-    for (auto [own, partner] : {std::pair{&j.start_node, &j.start_partner}, std::pair{&j.end_node, &j.end_partner}}) {
-      if (*partner >= 0) continue;
+    if (joint.node_a < 0 || joint.node_b < 0) continue;  // the ground: below, if no node is joined there
+    for (auto [own, partner] : ends) {
+      if (*partner != -1) continue;
       if (joint.node_a == *own && joint.node_b != *own) *partner = joint.node_b;
       else if (joint.node_b == *own && joint.node_a != *own) *partner = joint.node_a;
     }
+  }
+  // A joint to the ground (the ground is always 'a') holds the end against the static ground parts: blend
+  // into them, unless the joint prescribes a motion, which moves the end away from anything static there.
+  for (const auto& joint : m.joints) {
+    if (joint.node_a >= 0 || joint.node_b < 0 || joint.drive == solver::Joint::Drive::Motion) continue;
+    for (auto [own, partner] : ends)
+      if (*partner == -1 && joint.node_b == *own) *partner = kBlendGround;
   }
   return j;
 }

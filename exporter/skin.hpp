@@ -16,8 +16,9 @@
 // without a seam. Where a beam end is joined to another node (a rigid body or another beam, through a
 // joint), a soft part's vertices within a blend length of that end move with a blend of the section frame
 // and the other node: x = (1 - w) H(s) l + w X_WN[j] l_j, w = 1 at the end face falling smoothly to 0, so
-// the soft surface meets the rigid part it touches without a tear whatever the joint does. A clamp holds
-// the end section itself, so nothing is blended there.
+// the soft surface meets the rigid part it touches without a tear whatever the joint does. At a joint to the
+// ground the other side is static: x = (1 - w) H(s) l + w x_ref, so the end meets the ground's parts. A
+// clamp holds the end section itself, so nothing is blended there.
 //
 // Ground parts (static): their vertices never move (x = x_ref at every frame).
 //
@@ -94,8 +95,9 @@ SkinPart bind_rigid_part(const solver::Model& model, int body, std::string name,
 /// Binds a mesh to the ground: a static part, placed at its reference vertices in every frame.
 SkinPart bind_static_part(std::string name, std::vector<Vec3> X_ref, std::vector<std::array<std::uint32_t, 3>> F);
 
-/// The nodes a beam's ends are joined to through joints (-1: none, or the ground): where a soft part
-/// blends (see the header comment).
+/// The nodes a beam's ends are joined to through joints: where a soft part blends (see the header comment).
+/// -1: none; kBlendGround: a joint to the ground without a prescribed motion (the end blends into the static
+/// ground there); a joint to another node comes first.
 struct BeamJunctions {
   int start_node = -1, end_node = -1;  // the beam's own end nodes
   int start_partner = -1, end_partner = -1;

@@ -3,6 +3,7 @@
 // rigid body a joint connects at the beam's end, so that no tear opens at the joint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -213,4 +214,76 @@ TEST(SkinBinding, BlendingIsStoredWithTheSkin) {
   const std::vector<SE3> X = tip_turned(m, 0.4);
   EXPECT_EQ(place(m, back.parts[0], X), place(m, skin.parts[0], X));
   fs::remove_all(d);
+}
+
+// A beam end on a joint to the ground: a flexible revolute at the root of a straight tube (axis z through the
+// origin). Turning the whole beam by G about that axis, a vertex with blend weight w goes to
+//     x = (1 - w) G x_ref + w x_ref,   w = smoothstep(1 - d / r)   (d: distance from the root face, r: the
+// tube radius): the root face and cap stay on the static ground, vertices beyond d = r turn with the beam,
+// and the weight changes smoothly along every edge (no tear). A joint that prescribes a motion carries the
+// end away from the ground: no blending there.
+constexpr char kRootHinge[] = R"(beams:
+  - {name: arm, start: [0, 0, 0], end: [0.3, 0, 0], elements: 6, section: {EA: 1.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 1.0, EI2: 1.0, EI3: 1.0}}
+joints:
+  - {name: hinge, type: revolute, a: ground, b: arm.start, position: [0, 0, 0], axis: [0, 0, 1], stiffness: 2.0}
+)";
+
+TEST(SkinBinding, BlendsIntoTheGroundAtAJointToTheGround) {
+  const solver::Model m = compile(kRootHinge);
+  const exporter::BeamJunctions j = exporter::beam_junctions(m, 0);
+  EXPECT_EQ(j.start_partner, exporter::kBlendGround);
+  EXPECT_EQ(j.end_partner, -1);
+  constexpr int kRings = 60;  // ring spacing 0.3 / 60 = 5 mm, a quarter of the blend length
+  const importer::TriMesh t = topology::make_swept_tube(topology::straight_path(Vec3::Zero(), Vec3(0.3, 0, 0)),
+                                                        [](double) { return kTubeRadius; },
+                                                        [](double) { return 0.0; }, 24, kRings);
+  std::vector<Vec3> V(t.n_vertices());
+  for (int v = 0; v < t.n_vertices(); ++v) V[v] = t.V.row(v).transpose();
+  std::vector<std::array<std::uint32_t, 3>> F(t.n_faces());
+  for (int f = 0; f < t.n_faces(); ++f)
+    for (int k = 0; k < 3; ++k) F[f][k] = static_cast<std::uint32_t>(t.F(f, k));
+  const SkinPart p = exporter::bind_beam_part(m, 0, "arm", V, F);
+  ASSERT_FALSE(p.v_blend_node.empty());
+  EXPECT_EQ(place(m, p, m.node_X0), p.X_ref);  // bit for bit at rest
+  const SE3 G{Eigen::AngleAxisd(0.8, Vec3::UnitZ()).toRotationMatrix(), Vec3::Zero()};
+  std::vector<SE3> X = m.node_X0;
+  for (auto& x : X) x = G * x;
+  const std::vector<Vec3> x = place(m, p, X);
+  auto weight = [&](std::size_t v) { return p.v_blend_node[v] == exporter::kBlendGround ? p.v_blend_w[v] : 0.0; };
+  int n_root = 0, n_free = 0, n_between = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double d = p.X_ref[i].x();  // the root face is x = 0
+    const double s = std::clamp(1.0 - d / kTubeRadius, 0.0, 1.0), w = s * s * (3.0 - 2.0 * s);
+    EXPECT_NEAR(weight(i), w, 1e-12) << i;
+    EXPECT_LT((x[i] - ((1 - w) * G.act(p.X_ref[i]) + w * p.X_ref[i])).norm(), 1e-13) << i;
+    if (d == 0.0) {
+      EXPECT_EQ(x[i], p.X_ref[i]) << i;  // on the ground, exactly
+      ++n_root;
+    } else if (w == 0.0) {
+      ++n_free;
+    } else {
+      ++n_between;
+    }
+  }
+  EXPECT_GT(n_root, 24);     // the root ring and cap
+  EXPECT_GE(n_between, 3 * 24);  // three rings inside the blend length
+  EXPECT_GT(n_free, n_between);
+  // No tear: along every edge the weight changes by at most the ring spacing over the blend length times the
+  // smoothstep's largest slope 1.5.
+  const double max_jump = 1.5 * (0.3 / kRings) / kTubeRadius * (1 + 1e-9);
+  for (const auto& f : p.F)
+    for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(weight(f[k]) - weight(f[(k + 1) % 3])), max_jump);
+
+  // Stored with the skin (version 3) and placed the same after reading it back.
+  const fs::path dir = fs::temp_directory_path() / ("rodforge_skin_ground_blend_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  exporter::save_skin(dir / "skin.rfskin", exporter::Skin{{p}});
+  EXPECT_EQ(place(m, exporter::load_skin(dir / "skin.rfskin").parts.at(0), X), x);
+  fs::remove_all(dir);
+
+  // Prescribed motion on that joint: the end is carried away, nothing blends into the ground.
+  std::string driven = kRootHinge;
+  driven.replace(driven.find("stiffness: 2.0}"), 15, "motion: {type: smooth, start: 0, end: 1, to: 0.5}}");
+  const solver::Model md = compile(driven + "analysis: {type: dynamic, duration: 1, step: 0.01}\n");
+  EXPECT_EQ(exporter::beam_junctions(md, 0).start_partner, -1);
 }
