@@ -16,8 +16,11 @@
 // without a seam. Where a beam end is joined to another node (a rigid body or another beam, through a
 // joint), a soft part's vertices within a blend length of that end move with a blend of the section frame
 // and the other node: x = (1 - w) H(s) l + w X_WN[j] l_j, w = 1 at the end face falling smoothly to 0, so
-// the soft surface meets the rigid part it touches without a tear whatever the joint does. A clamp holds
-// the end section itself, so nothing is blended there.
+// the soft surface meets the rigid part it touches without a tear whatever the joint does. At a joint to the
+// ground the other side is static: x = (1 - w) H(s) l + w x_ref, so the end meets the ground's parts. A
+// clamp holds the end section itself, so nothing is blended there.
+//
+// Ground parts (static): their vertices never move (x = x_ref at every frame).
 //
 // Beams without a CAD surface get one generated from their section (see beam_surface()).
 #pragma once
@@ -57,22 +60,25 @@ BeamSection equivalent_section(const solver::Model& model, int beam);
 /// Area, second moments and extreme fibres of a section (Equivalent is resolved for `beam` first).
 SectionGeometry section_geometry(const solver::Model& model, int beam, const BeamSection& section);
 
+/// v_blend_node value of a vertex blended with the ground: v_blend_local then holds its world position.
+constexpr int kBlendGround = -2;
+
 /// One bound part.
 struct SkinPart {
-  enum class Kind : std::uint8_t { Rigid = 0, Beam = 1 };
+  enum class Kind : std::uint8_t { Rigid = 0, Beam = 1, Static = 2 };  // Static: part of the ground
   std::string name;
   Kind kind = Kind::Beam;
-  int owner = -1;                          // body index (Rigid) or beam index (Beam)
+  int owner = -1;                          // body index (Rigid), (first) beam index (Beam), -1 (Static)
   std::vector<Vec3> X_ref;                 // (#V) reference vertex positions in world [m]
   std::vector<std::array<std::uint32_t, 3>> F;  // (#F) triangles, counter-clockwise seen from outside
-  std::vector<int> v_target;               // (#V) node (Rigid) or element (Beam)
+  std::vector<int> v_target;               // (#V) node (Rigid), element (Beam), -1 (Static)
   std::vector<double> v_s;                 // (#V) station in [0, 1] along the element (Beam only)
   std::vector<Vec3> v_local;               // (#V) coordinates in the node frame (Rigid) or section frame at s
   std::vector<Vec3> v_bound_ref;           // (#V) the binding evaluated at the reference poses
   // Junction blending (Beam only; all empty when no vertex is blended):
-  std::vector<int> v_blend_node;           // (#V) node blended with, -1 none
+  std::vector<int> v_blend_node;           // (#V) node blended with, -1 none, kBlendGround the ground
   std::vector<double> v_blend_w;           // (#V) its weight w in [0, 1]
-  std::vector<Vec3> v_blend_local;         // (#V) coordinates in that node's frame
+  std::vector<Vec3> v_blend_local;         // (#V) coordinates in that node's frame (world for the ground)
 };
 
 /// Every part of a model, in output order.
@@ -86,8 +92,12 @@ struct Skin {
 SkinPart bind_rigid_part(const solver::Model& model, int body, std::string name, std::vector<Vec3> X_ref,
                          std::vector<std::array<std::uint32_t, 3>> F);
 
-/// The nodes a beam's ends are joined to through joints (-1: none, or the ground): where a soft part
-/// blends (see the header comment).
+/// Binds a mesh to the ground: a static part, placed at its reference vertices in every frame.
+SkinPart bind_static_part(std::string name, std::vector<Vec3> X_ref, std::vector<std::array<std::uint32_t, 3>> F);
+
+/// The nodes a beam's ends are joined to through joints: where a soft part blends (see the header comment).
+/// -1: none; kBlendGround: a joint to the ground without a prescribed motion (the end blends into the static
+/// ground there); a joint to another node comes first.
 struct BeamJunctions {
   int start_node = -1, end_node = -1;  // the beam's own end nodes
   int start_partner = -1, end_partner = -1;
@@ -107,6 +117,16 @@ struct BeamBindOptions {
 /// their end frame, so the binding is continuous across element ends. Blending near joined ends as above.
 SkinPart bind_beam_part(const solver::Model& model, int beam, std::string name, std::vector<Vec3> X_ref,
                         std::vector<std::array<std::uint32_t, 3>> F, const BeamBindOptions& options = {});
+
+/// Binds one mesh around several beams: a branched soft part, whose branches are welded by fixed joints where
+/// they meet. Each vertex goes to the element and station of the beam whose section contains it best (the
+/// criterion of bind_beam_part, over the elements around the nearest station of every beam), and blends
+/// near joined ends as above: at a weld, into the other branch's end node, which moves with this end, so all
+/// branches' vertices there follow one rigid motion and the surface does not tear where they meet. Vertex
+/// order is kept. Throws std::invalid_argument on an empty list, a bad index or a beam without elements.
+SkinPart bind_beams_part(const solver::Model& model, const std::vector<int>& beams, std::string name,
+                         std::vector<Vec3> X_ref, std::vector<std::array<std::uint32_t, 3>> F,
+                         const BeamBindOptions& options = {});
 
 /// Generates and binds the surface of beam `beam` from its section: `segments` vertices around a round
 /// section (4 corners for a rectangle), `rings_per_element` + 1 rings per element (shared at element

@@ -26,9 +26,10 @@ namespace rf::tagging {
 /// beam or body it moves with.
 struct ProjectSurface {
   std::string name;     // the part's name in the CAD file
-  std::string item;     // beam or body name
+  std::string item;     // beam or body name, or "ground" (a static part)
   bool on_beam = false;
   importer::TriMesh mesh_W;
+  std::vector<std::string> branches;  // a branched soft part: all its beams (item is the first), else empty
 };
 
 struct ResolvedProject {
