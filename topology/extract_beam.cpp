@@ -139,6 +139,25 @@ double median_width(const std::vector<StationCut>& cuts) {
   return w[w.size() / 2];
 }
 
+/// Whether a station lies nearer a free end of its branch than its own radius. A plane there that is tilted
+/// from the part's axis (up to 45 degrees: the skeleton's end curls) clips the end face, as a vessel's filled
+/// cap, and the clipped section's centroid lies off the axis; recentring on it bends the line towards the
+/// face's rim, the next cut tilts further, and the carotid's end station came to cut the vessel lengthwise.
+bool near_free_end(const CenterlineBranch& br, const StationCut& c, double length) {
+  const double r = c.station.properties.max_radius;
+  return (br.start_junction < 0 && c.station.s < r) || (br.end_junction < 0 && length - c.station.s < r);
+}
+
+/// Unit direction out of polyline Q at its start (`at_start`) or end: the chord over the last `window` of
+/// arc length, so that one centroid off the axis cannot turn it as it turns the last segment.
+Vec3 end_chord(const std::vector<Vec3>& Q, const std::vector<double>& cq, bool at_start, double window) {
+  const double s = at_start ? std::min(window, cq.back()) : std::max(cq.back() - window, 0.0);
+  Vec3 p, t;
+  sample_polyline(Q, cq, s, p, t);
+  const Vec3 chord = at_start ? Vec3(Q.front() - p) : Vec3(Q.back() - p);
+  return chord.norm() > 0.0 ? chord.normalized() : Vec3(at_start ? -t : t);
+}
+
 /// The part's centerline by the options' method, or nullopt with the reason in `sink`. `slenderness` is the
 /// fast path's when it was used (0 otherwise).
 std::optional<Centerline> find_centerline(const importer::Part& part, const importer::TriMesh& mesh,
@@ -255,8 +274,9 @@ std::optional<ExtractedPart> extract_part(const importer::Part& part, const Beam
   // towards the corners of a flat end face: recentre each branch on its cuts' centroids (junction ends kept
   // at the junction), extend free ends along the new end tangent to the farthest surface crossing (as the
   // fast path does), and cut again normal to that line.
-  // Two passes: the first's cuts are normal to the skeleton, and at a curled free end the end station's cut
-  // (next to the end face) catches the face, so it is left out of the first pass's line.
+  // Two passes: the first's cuts are normal to the skeleton, whose end curls, so stations nearer a free end
+  // than their own radius are left out of the first pass's line (see near_free_end); the second's cuts are
+  // normal to that line and all count.
   for (int pass = 0; pass < (cl.method == "skeleton" ? 2 : 0); ++pass) {
     for (size_t k = 0; k < cl.branches.size(); ++k) {
       CenterlineBranch& br = cl.branches[k];
@@ -265,9 +285,8 @@ std::optional<ExtractedPart> extract_part(const importer::Part& part, const Beam
       if (br.start_junction >= 0) Q.push_back(cl.junctions[br.start_junction]);
       for (size_t i = 0; i < cuts[k].size(); ++i) {
         const StationCut& c = cuts[k][i];
-        const bool free_end =
-            pass == 0 && ((i == 0 && br.start_junction < 0) || (i + 1 == cuts[k].size() && br.end_junction < 0));
-        if (!c.ok || free_end || zone_at(br, c.station.s, cums[k].back())) continue;
+        if (!c.ok || (pass == 0 && near_free_end(br, c, cums[k].back())) || zone_at(br, c.station.s, cums[k].back()))
+          continue;
         const Vec2& g = c.station.properties.centroid;
         Q.push_back(c.station.X_WS.p + g.x() * c.station.X_WS.R.col(1) + g.y() * c.station.X_WS.R.col(2));
         if (r_first == 0.0) r_first = c.station.properties.max_radius;
@@ -277,14 +296,14 @@ std::optional<ExtractedPart> extract_part(const importer::Part& part, const Beam
       if (Q.size() < 3) continue;  // too few clean cuts to do better than the skeleton
       const std::vector<double> cq = cumulative_length(Q);
       const double spacing = cq.back() / double(Q.size() - 1);
-      Vec3 p, t;
+      Vec3 t;
       if (br.start_junction < 0) {
-        sample_polyline(Q, cq, 0.0, p, t);
-        Q.front() = p - distance_to_end(mesh, p, -t, 1.5 * r_first, 2 * spacing + 3 * r_first) * t;
+        t = end_chord(Q, cq, true, 2 * r_first);
+        Q.front() += distance_to_end(mesh, Q.front(), t, 1.5 * r_first, 2 * spacing + 3 * r_first) * t;
       }
       if (br.end_junction < 0) {
-        sample_polyline(Q, cq, cq.back(), p, t);
-        Q.back() = p + distance_to_end(mesh, p, t, 1.5 * r_last, 2 * spacing + 3 * r_last) * t;
+        t = end_chord(Q, cq, false, 2 * r_last);
+        Q.back() += distance_to_end(mesh, Q.back(), t, 1.5 * r_last, 2 * spacing + 3 * r_last) * t;
       }
       br.points = std::move(Q);
       cums[k] = cumulative_length(br.points);

@@ -393,12 +393,20 @@ TEST(ExtractBeamReal, CarotidBifurcationIsThreeWeldedBeams) {
   double total = 0.0;
   for (const auto& b : part->beams) {
     total += b.length;
-    for (const auto& st : b.stations) {
+    for (size_t i = 0; i < b.stations.size(); ++i) {
+      const BeamStation& st = b.stations[i];
       EXPECT_TRUE(box.contains(st.X_WS.p));
-      // Known defect, not asserted away: one station near a branch end (s = 46 mm) cuts 63 mm of material,
-      // more than the lumen (2-10 mm across); its plane seems to catch the filled end cap. Every section is
-      // at least a lumen's width.
-      EXPECT_GT(st.properties.max_width, 0.002) << "s = " << st.s;
+      // Every section is a lumen, no more: the vessel's open ends (SOURCES.md: 3 holes) are 5.3-7.5, 5.3-9.0
+      // and 7.7-11.6 mm across (twice the least and largest distance of each boundary loop's vertices from
+      // its centre), and no cut may take more, as a plane clipping a filled end cap once did (61.6 mm).
+      EXPECT_GT(st.properties.max_width, 0.002) << "beam " << &b - &part->beams[0] << ", s = " << st.s;
+      EXPECT_LT(st.properties.max_width, 0.012) << "beam " << &b - &part->beams[0] << ", s = " << st.s;
+      // Nor does the lumen jump from station to station (the largest step measured is 1.15 x).
+      if (i > 0)
+        EXPECT_LT(std::max(st.properties.max_width, b.stations[i - 1].properties.max_width) /
+                      std::min(st.properties.max_width, b.stations[i - 1].properties.max_width),
+                  1.3)
+            << "beam " << &b - &part->beams[0] << ", s = " << st.s;
       EXPECT_GT(st.properties.torsion_constant, 0.0);
       EXPECT_LE(st.properties.torsion_constant, st.properties.polar * (1 + 1e-9));
     }
