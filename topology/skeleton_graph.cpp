@@ -93,8 +93,11 @@ class Reducer {
     }
   }
 
-  /// Keeps a maximum-length spanning tree of the branches (Kruskal) and drops the branches that close a
-  /// loop; a lone closed curve is cut open at its first vertex instead. Returns the number of loops broken.
+  /// Makes the graph a tree. The main path is kept whole: the shortest route through the graph between the
+  /// two free ends farthest apart (all nodes when fewer than two ends are free), so that around each hole it
+  /// takes the straighter side and never doubles back. The remaining branches are then added longest first
+  /// (Kruskal), those that would close a loop dropped; a lone closed curve is cut open at its first vertex.
+  /// Returns the number of loops broken.
   int break_loops() {
     std::vector<int> order;
     for (size_t i = 0; i < segs_.size(); ++i)
@@ -103,7 +106,6 @@ class Reducer {
       segs_[order[0]].vertices.pop_back();
       return 1;
     }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return length(segs_[a]) > length(segs_[b]); });
     std::map<int, int> parent;
     auto find = [&](int v) {
       if (!parent.count(v)) parent[v] = v;
@@ -111,7 +113,9 @@ class Reducer {
       return v;
     };
     int n = 0;
-    for (int i : order) {
+    std::set<int> taken;
+    auto add = [&](int i) {
+      if (!taken.insert(i).second) return;
       const int ra = find(segs_[i].front()), rb = find(segs_[i].back());
       if (ra == rb) {
         segs_[i].alive = false;
@@ -119,8 +123,58 @@ class Reducer {
       } else {
         parent[ra] = rb;
       }
-    }
+    };
+    for (int i : main_path(order)) add(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return length(segs_[a]) > length(segs_[b]); });
+    for (int i : order) add(i);
     return n;
+  }
+
+  /// The segments (of `alive`) on the shortest route between the two free ends farthest apart; empty when
+  /// the graph has no loop, so that a tree is left as it is.
+  std::vector<int> main_path(const std::vector<int>& alive) const {
+    const auto deg = degrees();
+    if (alive.size() + 1 <= deg.size()) return {};  // connected with edges = nodes - 1: a tree
+    std::vector<int> ends;
+    for (const auto& [node, d] : deg)
+      if (d == 1) ends.push_back(node);
+    if (ends.size() < 2) {
+      ends.clear();
+      for (const auto& nd : deg) ends.push_back(nd.first);
+    }
+    int a = ends[0], b = ends[0];
+    double farthest = -1.0;
+    for (size_t i = 0; i < ends.size(); ++i)
+      for (size_t j = i + 1; j < ends.size(); ++j) {
+        const double d = (g_.points[ends[i]] - g_.points[ends[j]]).norm();
+        if (d > farthest) farthest = d, a = ends[i], b = ends[j];
+      }
+    // Dijkstra from a over the segments, weighted by their length (a few dozen nodes: a plain scan).
+    std::map<int, double> dist;
+    std::map<int, int> via;  // node -> segment it was reached by
+    std::set<int> done;
+    dist[a] = 0.0;
+    for (;;) {
+      int u = -1;
+      for (const auto& [node, d] : dist)
+        if (!done.count(node) && (u < 0 || d < dist.at(u))) u = node;
+      if (u < 0 || u == b) break;
+      done.insert(u);
+      for (int i : alive) {
+        const Segment& s = segs_[i];
+        if (s.self_loop() || (s.front() != u && s.back() != u)) continue;
+        const int w = s.front() == u ? s.back() : s.front();
+        const double d = dist.at(u) + length(s);
+        if (!dist.count(w) || d < dist.at(w)) dist[w] = d, via[w] = i;
+      }
+    }
+    std::vector<int> path;
+    for (int v = b; v != a && via.count(v);) {
+      const Segment& s = segs_[via.at(v)];
+      path.push_back(via.at(v));
+      v = s.front() == v ? s.back() : s.front();
+    }
+    return path;
   }
 
   std::vector<Segment> alive() const {
@@ -226,8 +280,8 @@ SkeletonBranches skeleton_branches(const SkeletonGraph& graph, double prune_fact
   out.n_loops_broken = r.break_loops();
   if (out.n_loops_broken > 0) {
     sink.warning(SourceLoc{part_name}, "part '" + part_name + "': the skeleton has " + std::to_string(out.n_loops_broken) +
-                                  " loop(s) (through holes?); broken by dropping the shortest branch of each, so "
-                                  "the beam follows one side of each hole");
+                                  " loop(s) (through holes?); broken by keeping the shortest route between its two "
+                                  "farthest ends, so the beam follows the straighter side of each hole");
     out.n_pruned += r.prune(prune_factor);
     r.merge();
   }

@@ -41,8 +41,10 @@ struct SkeletonBranches {
 /// Splits `graph` into branches at vertices of degree != 2, prunes side branches (one end free, the other
 /// at a junction of degree >= 3) shorter than prune_factor x the section size at their junction, shortest
 /// first and never the last one at a junction, and merges branches that meet at a vertex left with degree 2.
-/// Loops (a part with through holes) are broken by keeping the longest branches as a spanning tree and
-/// dropping the others, with a warning naming `part_name`; a closed curve without junctions is cut open.
+/// Loops (a part with through holes) are broken, with a warning naming `part_name`: the shortest route between
+/// the two free ends farthest apart is kept whole (the straighter side of each hole, no doubling back), the
+/// other branches are added longest first as a spanning tree and those closing a loop dropped; a closed curve
+/// without junctions is cut open.
 /// Only the largest connected component is kept (a warning says so when there are others).
 /// Branches are ordered from the longest one, oriented from its thicker end, then breadth first, each
 /// starting at the junction it shares with the branches before it. No branch (no edge) gives an empty result.

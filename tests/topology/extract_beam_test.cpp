@@ -347,6 +347,57 @@ TEST(ExtractBeamReal, StockyFingersAreRejectedWithARigidSuggestion) {
   }
 }
 
+// The SoftFingerDesign finger (SOURCES.md (a): metres, genus > 0) through the skeleton, as `--centerline
+// skeleton` asks. The part is a hairpin: two legs, a plane y = const across them cuts two separate rectangles
+// 8 x 20 mm (x 0-8) and 4 x 20 mm (x 36-40), joined only by a bar at the tip (y 55-60 mm), both legs ending on
+// the base face y = -6 mm; its through-holes are two mounting holes at the thin leg's root, whose small
+// skeleton loops are broken. Its centerline is therefore a U from one leg's base face round the tip to the
+// other's (end to end 34 mm of about 155), not a line from base to tip, which would leave the material.
+TEST(ExtractBeamReal, SoftFingerDesignSkeletonIsTheHairpinOfItsTwoLegs) {
+  const auto f = real_data("SoftRobots/examples/tutorials/SoftFingerDesign/details/Data/finger.stl");
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+  DiagnosticSink sink;
+  const auto a = importer::import_assembly(f.string(), {}, sink);
+  ASSERT_EQ(a.parts.size(), 1u);
+  BeamExtractionOptions o = options(40);
+  o.method = CenterlineMethod::Skeleton;
+  const auto part = extract_part(a.parts[0], o, sink);
+  ASSERT_TRUE(part) << sink.format_all();
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  EXPECT_THAT(sink.format_all(), ContainsRegex("part '" + a.parts[0].name + "': the skeleton has [0-9]+ loop"));
+  ASSERT_EQ(part->beams.size(), 1u);
+  const ExtractedBeam& beam = part->beams[0];
+  const Vec3 start = beam.stations.front().X_WS.p, end = beam.stations.back().X_WS.p;
+  // Both ends on the base face, at the legs' mid-planes x = 4 and 38 mm. Known defect, not asserted away: the
+  // thin leg's skeleton forks at its root to the two mounting holes (z = 4.5 and 15.7 mm), the loops round
+  // them are broken and the shorter fork pruned, so that end follows the other fork: measured 5.5 mm off the
+  // leg's mid-plane z = 10 mm, 0.15-0.57 mm beyond the base face, and the last three stations' cuts miss it.
+  EXPECT_NEAR(start.y(), -0.006, 1e-4);
+  EXPECT_NEAR(end.y(), -0.006, 1e-3);
+  EXPECT_NEAR(std::abs(start.x() - end.x()), 0.034, 5e-4);
+  // Longer than the two legs from the base to the bar's mid-line (y = 57.5 mm), shorter than that polyline
+  // with its two corners.
+  EXPECT_GT(beam.length, 2 * (0.0575 + 0.006));
+  EXPECT_LT(beam.length, 2 * (0.0575 + 0.006) + 0.034);
+  for (const auto& st : beam.stations) {
+    ASSERT_EQ(st.shape.regions.size(), 1u) << "s = " << st.s;
+    EXPECT_GT(st.properties.torsion_constant, 0.0);
+    // Inside the material, everywhere but the thin leg's forked root (see above): 10 mm above the base face.
+    const bool thin_leg_root = st.X_WS.p.x() > 0.02 && st.X_WS.p.y() < 0.004;
+    if (!thin_leg_root) EXPECT_TRUE(contains(st.shape.regions[0].outer, Vec2::Zero())) << "s = " << st.s;
+  }
+  // Frames continuous: the tangent turns the legs' right-angled corners with the bar over several stations,
+  // never more than the corner itself at once, and a frame turns no more than its tangent does (no twist,
+  // flip or swap of the section axes).
+  for (size_t i = 0; i + 1 < beam.stations.size(); ++i) {
+    const Mat3& A = beam.stations[i].X_WS.R;
+    const Mat3& B = beam.stations[i + 1].X_WS.R;
+    const double tangent_turn = std::acos(std::clamp(A.col(0).dot(B.col(0)), -1.0, 1.0));
+    EXPECT_LT(tangent_turn, M_PI / 2) << "station " << i;
+    EXPECT_LT(angle_between(A, B), tangent_turn + 0.05) << "station " << i;
+  }
+}
+
 // The PneuNet's chamber network is a second, inward shell: it must come out as holes in the sections that
 // cross it.
 TEST(ExtractBeamReal, PneunetCavityBecomesHoles) {

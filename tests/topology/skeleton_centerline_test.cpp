@@ -130,10 +130,13 @@ TEST(SkeletonGraph, LoopAroundAHoleIsBrokenWithAWarning) {
   const auto b = skeleton_branches(g, 1.0, sink, "holed");
   EXPECT_EQ(b.n_loops_broken, 1);
   EXPECT_THAT(sink.format_all(), ContainsRegex("warning: part 'holed': the skeleton has 1 loop"));
-  ASSERT_EQ(b.branches.size(), 1u);  // tails and the kept (longer) rail merge into one branch
+  ASSERT_EQ(b.branches.size(), 1u);  // tails and the kept rail merge into one branch
   double min_y = 0.0;
   for (const Vec3& p : b.branches[0].points) min_y = std::min(min_y, p.y());
-  EXPECT_NEAR(min_y, -0.5, 1e-12);  // the longest spanning tree keeps the bent rail
+  // The shortest route between the free ends (-2, 0, 0) and (2, 0, 0) keeps the straight rail, not the
+  // longer bent one: the centerline runs straight from end to end.
+  EXPECT_EQ(min_y, 0.0);
+  EXPECT_NEAR(polyline_length(b.branches[0].points), 4.0, 1e-12);
 }
 
 TEST(SkeletonGraph, ClosedCurveIsCutOpen) {
