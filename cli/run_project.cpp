@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/item_names.hpp"
 #include "cli/run_build.hpp"
 #include "cli/run_solve.hpp"
 #include "cli/write_part_surface.hpp"
@@ -103,8 +104,7 @@ int run_build_project(const ProjectOptions& o) {
       YAML::Node list(YAML::NodeType::Sequence);
       std::set<std::string> used;
       for (const auto& sf : project.surfaces) {
-        std::string file;
-        for (char c : sf.name) file += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+        const std::string file = name_characters(sf.name);
         std::string rel = (sf.on_beam ? "parts/" : "bodies/") + sf.item + "/" + file + ".ply";
         for (int k = 2; used.count(rel); ++k) rel = (sf.on_beam ? "parts/" : "bodies/") + sf.item + "/" + file + "_" + std::to_string(k) + ".ply";
         used.insert(rel);
