@@ -2,6 +2,11 @@
 // translation unit that includes CGAL's skeletonization (about a minute and 1.4 GB to compile at -O2).
 #include "topology/skeleton_centerline.hpp"
 
+// Before any CGAL header: CGAL's node containers in this unit allocate from the address-ordered arena (see
+// there why), which makes the skeleton a function of the part alone.
+#include "topology/address_ordered_arena.hpp"
+#define CGAL_ALLOCATOR(T) rf::topology::AddressOrderedAllocator<T>
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -157,10 +162,13 @@ class Extraction {
   /// Skeleton graph with, per vertex, the local section size: twice the largest distance to the surface
   /// vertices that collapsed into it (or to the surface when none did).
   SkeletonGraph skeleton_graph(const Mesh& mesh, const Tree& tree) {
-    Skeletonization mcs(mesh);
-    Skeletonization::Skeleton skeleton;
-    mcs.contract_until_convergence();
-    mcs.convert_to_skeleton(skeleton);
+    Skeletonization::Skeleton skeleton;  // a boost graph on std::allocator: it outlives the arena's scope
+    {
+      const AddressOrderedArena::Scope ordered_addresses;
+      Skeletonization mcs(mesh);
+      mcs.contract_until_convergence();
+      mcs.convert_to_skeleton(skeleton);
+    }
     SkeletonGraph g;
     for (auto v : CGAL::make_range(boost::vertices(skeleton))) {
       const Point& p = skeleton[v].point;

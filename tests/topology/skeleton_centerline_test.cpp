@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include "importer/import_assembly.hpp"
 #include "importer/primitive_meshes.hpp"
@@ -233,6 +234,39 @@ TEST(SkeletonCenterline, TorusSegmentFollowsTheArc) {
   expect_inside(m, c, 1e-3 * r);
 }
 
+// The same part gives the same skeleton, bit for bit, whatever the process allocated before: CGAL's flow
+// orders its edge collapses by handle address, and its nodes now come from an address-ordered arena.
+// (Before, the carotid's branch lengths varied by 10 % with the length of the project's file path.)
+std::vector<Vec3> all_points(const Centerline& c) {
+  std::vector<Vec3> out;
+  for (const auto& b : c.branches) out.insert(out.end(), b.points.begin(), b.points.end());
+  return out;
+}
+
+TEST(SkeletonCenterline, SameSkeletonWhateverTheHeapHoldsBefore) {
+  const double L = 0.05, r = 0.006;
+  const TriMesh m = test::mesh_implicit(
+      test::unite({test::capsule(Vec3::Zero(), Vec3(L, 0, 0), r), test::capsule(Vec3::Zero(), Vec3(-0.5 * L, 0.8 * L, 0), r),
+                   test::capsule(Vec3::Zero(), Vec3(-0.5 * L, -0.8 * L, 0.1 * L), r)}),
+      Vec3(-0.04, -0.06, -0.015), Vec3(0.06, 0.06, 0.015), 0.0015);
+  std::vector<Vec3> first;
+  std::vector<std::unique_ptr<char[]>> clutter;
+  for (int run = 0; run < 4; ++run) {
+    // Scattered small blocks, some freed again, shift where the next allocations land.
+    for (int k = 0; k < 3000 * run + 11; ++k) clutter.emplace_back(new char[16 + 8 * (k % 37)]);
+    for (std::size_t k = 0; k < clutter.size(); k += 3) clutter[k].reset();
+    DiagnosticSink sink;
+    const std::vector<Vec3> p = all_points(skeleton_centerline(m, {}, sink, "y"));
+    ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+    if (run == 0) {
+      first = p;
+      continue;
+    }
+    ASSERT_EQ(p.size(), first.size()) << "run " << run;
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(p[i], first[i]) << "run " << run << ", point " << i;
+  }
+}
+
 TEST(SkeletonCenterline, YOfThreeCapsulesHasThreeBranchesAndOneJunction) {
   const double L = 0.05, r = 0.006;
   std::vector<Vec3> tips;
@@ -426,24 +460,19 @@ TEST(SkeletonRealParts, TigeWithSliverTrianglesIsOneStraightRod) {
 
 TEST(SkeletonRealParts, PneunetHasNoSpuriousSideBranches) {
   RF_REAL_PART(p, "SoftRobots/examples/tutorials/PneunetGripper/details/data/mesh/pneunetCut.stl", 1e-3);
-  // Raw and remeshed, the skeleton has 17 side branches (issue 5); pruned, one branch in most runs. CGAL's
-  // flow orders some of its work by object address, so the result varies slightly with the heap's state,
-  // and on this ridged part one chamber's branch (about one section long) sometimes survives pruning.
-  ASSERT_GE(p.centerline.branches.size(), 1u) << p.diagnostics;
-  EXPECT_LE(p.centerline.branches.size(), 3u) << p.diagnostics;
-  // x = -115 .. 0 mm (SOURCES.md). Known defect, not fixed: the ends do not reliably reach the end faces
-  // on this ridged part. In most heap states the base face (x = 0) is reached and the far end stops up to
-  // 15 mm early (the ray along the end tangent leaves through the end ramp); in others the flow yields one
-  // branch from -114 to -29 mm whose base-side extension stops at a chamber wall. What holds in every state
-  // seen is asserted: the centerline spans at least 70 % of the part and ends within 15 % of the far face.
+  // Raw and remeshed, the skeleton has 17 side branches (issue 5); pruned, one. (CGAL's flow orders its edge
+  // collapses by object address; before its nodes came from the address-ordered arena, a chamber's branch
+  // sometimes survived pruning and an end stopped at a chamber wall, depending on the heap's state.)
+  ASSERT_EQ(p.centerline.branches.size(), 1u) << p.diagnostics;
+  // x = -115 .. 0 mm (SOURCES.md): from the base face to within 3 mm of the far face (1.3 mm measured; the ray
+  // along the end tangent leaves through the far end's ramp).
   double x_min = 0.0, x_max = -1.0;
-  for (const auto& b : p.centerline.branches)
-    for (const Vec3& q : b.points) {
-      x_min = std::min(x_min, q.x());
-      x_max = std::max(x_max, q.x());
-    }
-  EXPECT_GT(x_max - x_min, 0.7 * 0.115);
-  EXPECT_NEAR(x_min, -0.115, 0.15 * 0.115);
+  for (const Vec3& q : p.centerline.branches[0].points) {
+    x_min = std::min(x_min, q.x());
+    x_max = std::max(x_max, q.x());
+  }
+  EXPECT_NEAR(x_max, 0.0, 1e-4);
+  EXPECT_NEAR(x_min, -0.115, 0.003);
   expect_inside(p.outer, p.centerline, 1e-6);
 }
 
