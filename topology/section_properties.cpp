@@ -328,74 +328,63 @@ WarpingSolution solve_warping(const SectionShape& shape, const TorsionOptions& o
   // piece, so the solve below does not apply to them.
   if (!shear || n_pieces != 1) return out;
 
-  // Flexure. Mesh moments first, so the loads balance exactly on this mesh (its loops are simplified).
+  // Flexure. Every integral below runs over the degree-4 points of the mesh: shape values and gradients,
+  // position, weight.
+  auto for_each_point = [&](auto&& visit) {
+    for (std::size_t k = 0; k < elements.size(); ++k) {
+      if (areas[k] == 0.0) continue;
+      const Element& e = elements[k];
+      for (const auto& q : kDunavant4) {
+        double N[6];
+        Vec2 g[6];
+        quadratic_shape(q, grads[k].data(), N, g);
+        visit(e, N, g, Vec2(q[0] * e.x[0] + q[1] * e.x[1] + q[2] * e.x[2]), q[3] * areas[k]);
+      }
+    }
+  };
+  // Mesh moments first, so the loads balance exactly on this mesh (its loops are simplified).
   double A = 0.0;
   Vec2 first = Vec2::Zero(), second = Vec2::Zero();
-  for (std::size_t k = 0; k < elements.size(); ++k) {
-    if (areas[k] == 0.0) continue;
-    for (const auto& q : kDunavant4) {
-      const Vec2 x = q[0] * elements[k].x[0] + q[1] * elements[k].x[1] + q[2] * elements[k].x[2];
-      const double w = q[3] * areas[k];
-      A += w;
-      first += w * x;
-    }
-  }
+  for_each_point([&](const Element&, const double*, const Vec2*, const Vec2& x, double w) {
+    A += w;
+    first += w * x;
+  });
   const Vec2 c_mesh = first / A;
-  for (std::size_t k = 0; k < elements.size(); ++k) {
-    if (areas[k] == 0.0) continue;
-    for (const auto& q : kDunavant4) {
-      const Vec2 x = q[0] * elements[k].x[0] + q[1] * elements[k].x[1] + q[2] * elements[k].x[2] - c_mesh;
-      second += q[3] * areas[k] * x.cwiseProduct(x);
-    }
-  }
+  for_each_point([&](const Element&, const double*, const Vec2*, const Vec2& x, double w) {
+    second += w * (x - c_mesh).cwiseProduct(x - c_mesh);
+  });
   // Load columns: for V along axis a (a = 0: axis 1 = x, a = 1: axis 2 = y), psi_a from laplace psi = -x_a
   // (weak form int grad psi . grad v = int x_a v) and psi_b from int grad psi . grad v = -int e . grad v, with
   // e = (x_b^2 / 2) along axis a, b the other axis: tau = grad psi_a + c (grad psi_b + e) then has
   // div = -x_a and, from Beltrami-Michell (laplace tau_a = -1 / (1 + nu)), curl d tau_b/dx_a - d tau_a/dx_b
   // = c x_b for a = 0 (-c x_b for a = 1); on the circle it is Timoshenko & Goodier's (§122) field.
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n_nodes, 4);
-  for (std::size_t k = 0; k < elements.size(); ++k) {
-    if (areas[k] == 0.0) continue;
-    const Element& e = elements[k];
-    for (const auto& q : kDunavant4) {
-      double N[6];
-      Vec2 g[6];
-      quadratic_shape(q, grads[k].data(), N, g);
-      const Vec2 x = q[0] * e.x[0] + q[1] * e.x[1] + q[2] * e.x[2] - c_mesh;
-      const double w = q[3] * areas[k];
-      for (int i = 0; i < 6; ++i) {
-        F(e.n[i], 0) += w * x.x() * N[i];
-        F(e.n[i], 1) -= w * 0.5 * x.y() * x.y() * g[i].x();
-        F(e.n[i], 2) += w * x.y() * N[i];
-        F(e.n[i], 3) -= w * 0.5 * x.x() * x.x() * g[i].y();
-      }
+  for_each_point([&](const Element& e, const double* N, const Vec2* g, const Vec2& x_mesh, double w) {
+    const Vec2 x = x_mesh - c_mesh;
+    for (int i = 0; i < 6; ++i) {
+      F(e.n[i], 0) += w * x.x() * N[i];
+      F(e.n[i], 1) -= w * 0.5 * x.y() * x.y() * g[i].x();
+      F(e.n[i], 2) += w * x.y() * N[i];
+      F(e.n[i], 3) -= w * 0.5 * x.x() * x.x() * g[i].y();
     }
-  }
+  });
   for (int i = 0; i < n_nodes; ++i)
     if (pinned[i]) F.row(i).setZero();
   const Eigen::MatrixXd psi = solver.solve(F);
   // Energies S0 = int |grad psi_a|^2 and S2 = int |grad psi_b + e|^2. The cross term
   // int grad psi_a . (grad psi_b + e) is zero: it is psi_b's weak form tested with psi_a.
   double S[2][2] = {{0, 0}, {0, 0}};
-  for (std::size_t k = 0; k < elements.size(); ++k) {
-    if (areas[k] == 0.0) continue;
-    const Element& e = elements[k];
-    for (const auto& q : kDunavant4) {
-      double N[6];
-      Vec2 g[6];
-      quadratic_shape(q, grads[k].data(), N, g);
-      const Vec2 x = q[0] * e.x[0] + q[1] * e.x[1] + q[2] * e.x[2] - c_mesh;
-      const double w = q[3] * areas[k];
-      for (int a = 0; a < 2; ++a) {
-        Vec2 ga = Vec2::Zero(), gb = Vec2::Zero();
-        for (int i = 0; i < 6; ++i) ga += psi(e.n[i], 2 * a) * g[i], gb += psi(e.n[i], 2 * a + 1) * g[i];
-        const double xb = a == 0 ? x.y() : x.x();
-        gb[a] += 0.5 * xb * xb;
-        S[a][0] += w * ga.squaredNorm();
-        S[a][1] += w * gb.squaredNorm();
-      }
+  for_each_point([&](const Element& e, const double*, const Vec2* g, const Vec2& x_mesh, double w) {
+    const Vec2 x = x_mesh - c_mesh;
+    for (int a = 0; a < 2; ++a) {
+      Vec2 ga = Vec2::Zero(), gb = Vec2::Zero();
+      for (int i = 0; i < 6; ++i) ga += psi(e.n[i], 2 * a) * g[i], gb += psi(e.n[i], 2 * a + 1) * g[i];
+      const double xb = a == 0 ? x.y() : x.x();
+      gb[a] += 0.5 * xb * xb;
+      S[a][0] += w * ga.squaredNorm();
+      S[a][1] += w * gb.squaredNorm();
     }
-  }
+  });
   out.has_shear = true;
   for (int j = 0; j < 2; ++j) out.shear_energy_1[j] = S[0][j], out.shear_energy_2[j] = S[1][j];
   out.area = A;

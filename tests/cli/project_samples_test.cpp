@@ -16,6 +16,7 @@
 #include <assimp/scene.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/test_utils/assimp_vertices.hpp"
 #include "tests/test_utils/process.hpp"
 
 namespace fs = std::filesystem;
@@ -70,20 +71,6 @@ fs::path run_sample(const std::string& name) {
   EXPECT_TRUE(fs::exists(out / "summary.json"));
   EXPECT_TRUE(fs::exists(out / "report.html"));
   return out;
-}
-
-// The vertices of a mesh file as assimp reads them (all meshes in order).
-std::vector<std::array<float, 3>> assimp_vertices(const fs::path& file) {
-  Assimp::Importer imp;
-  const aiScene* s = imp.ReadFile(file.string(), 0);
-  std::vector<std::array<float, 3>> V;
-  if (!s) return V;
-  for (unsigned m = 0; m < s->mNumMeshes; ++m)
-    for (unsigned v = 0; v < s->mMeshes[m]->mNumVertices; ++v) {
-      const aiVector3D& p = s->mMeshes[m]->mVertices[v];
-      V.push_back({p.x, p.y, p.z});
-    }
-  return V;
 }
 
 // The last frame of OUT/surfaces.pvd through VTK's XML reader (tests/exporter/read_vtk.py, python3-vtk9):
@@ -226,7 +213,7 @@ TEST(ProjectSamples, ParallelPlatformTiltsItsPayload) {
   // vertices are the built surface's (single-precision PLY) bit for bit, and the animation names it.
   const fs::path base = out / "model" / "bodies" / "ground" / "base.ply";
   EXPECT_THAT(rf::test::read_text(out / "model" / "model.yaml"), HasSubstr("body: ground"));
-  const auto input = assimp_vertices(base);
+  const auto input = rf::test::assimp_vertices(base);
   ASSERT_FALSE(input.empty()) << base;
   const SurfacePoints sp = last_surfaces(out);
   if (sp.xyz.empty() && rf::test::run_command("/usr/bin/python3 -c 'import vtk' 2>/dev/null").exit_code != 0)

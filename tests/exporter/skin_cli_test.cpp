@@ -16,6 +16,7 @@
 #include <iostream>
 #include <regex>
 
+#include "tests/test_utils/assimp_vertices.hpp"
 #include "tests/test_utils/process.hpp"
 #include "topology/swept_mesh.hpp"
 
@@ -64,20 +65,6 @@ void write_bar_stl(const fs::path& path, int around = 32, int along = 40) {
     const std::uint16_t attr = 0;
     out.write(reinterpret_cast<const char*>(&attr), 2);
   }
-}
-
-// The vertices of a mesh file as assimp reads them (all meshes in order).
-std::vector<std::array<float, 3>> assimp_vertices(const fs::path& file) {
-  Assimp::Importer imp;
-  const aiScene* s = imp.ReadFile(file.string(), 0);
-  std::vector<std::array<float, 3>> V;
-  if (!s) return V;
-  for (unsigned m = 0; m < s->mNumMeshes; ++m)
-    for (unsigned v = 0; v < s->mMeshes[m]->mNumVertices; ++v) {
-      const aiVector3D& p = s->mMeshes[m]->mVertices[v];
-      V.push_back({p.x, p.y, p.z});
-    }
-  return V;
 }
 
 // Points of one .vtu through VTK's reader (empty on a reader error, with the reason in `why`).
@@ -154,8 +141,8 @@ TEST(SkinCli, BuildWritesEachPartsSurfaceAndItsSurfacesEntry) {
   ASSERT_FALSE(beam.name.empty());
   EXPECT_THAT(rf::test::read_text(model),
               HasSubstr("surfaces:\n  - {name: \"" + beam.part + "\", mesh: \"parts/" + beam.name + "/surface.ply\", beam: " + beam.name + "}\n"));
-  const auto V = assimp_vertices(beam.surface);
-  const auto input = assimp_vertices(d / "bar.stl");
+  const auto V = rf::test::assimp_vertices(beam.surface);
+  const auto input = rf::test::assimp_vertices(d / "bar.stl");
   ASSERT_FALSE(V.empty());
   EXPECT_LT(V.size(), input.size() / 4);  // welded: the STL repeats each vertex in about six triangles
   const auto v = rodforge("validate " + model.string());
@@ -169,7 +156,7 @@ TEST(SkinCli, UnloadedRunReproducesTheBuiltSurfaceExactly) {
   const fs::path model = build_bar(d);
   const auto s = rodforge("solve " + model.string() + " -q -o " + (d / "out").string());
   ASSERT_EQ(s.exit_code, 0) << s.output;
-  const auto input = assimp_vertices(read_built(model).surface);
+  const auto input = rf::test::assimp_vertices(read_built(model).surface);
   std::string why;
   const auto P = vtk_points(last_surface_file(d / "out"), why);
   ASSERT_EQ(P.size(), input.size()) << why;
@@ -208,7 +195,7 @@ TEST(SkinCli, RollUpCantileverMapsTheBuiltBarOntoTheCircle) {
   std::ofstream(model) << text;
   const auto s = rodforge("solve " + model.string() + " -q -o " + (d / "out").string());
   ASSERT_EQ(s.exit_code, 0) << s.output;
-  const auto input = assimp_vertices(read_built(model).surface);
+  const auto input = rf::test::assimp_vertices(read_built(model).surface);
   std::string why;
   const auto P = vtk_points(last_surface_file(d / "out"), why);
   ASSERT_EQ(P.size(), input.size()) << why;
@@ -253,7 +240,7 @@ TEST(SkinCli, TipLoadMovesTheEndFaceWithTheBeamTip) {
   const auto summary = nlohmann::json::parse(rf::test::read_text(d / "out" / "summary.json"));
   const auto& tip = summary["points"][beam.name + ".end"]["position"];
   ASSERT_TRUE(tip.is_array()) << summary.dump(1).substr(0, 2000);
-  const auto input = assimp_vertices(read_built(model).surface);
+  const auto input = rf::test::assimp_vertices(read_built(model).surface);
   std::string why;
   const auto P = vtk_points(last_surface_file(d / "out"), why);
   ASSERT_EQ(P.size(), input.size()) << why;
@@ -279,7 +266,7 @@ TEST(SkinCli, TipLoadMovesTheEndFaceWithTheBeamTip) {
   ASSERT_EQ(e.exit_code, 0) << e.output;
   fs::path ply;
   for (const auto& f : fs::directory_iterator(d / "again" / "meshes" / "ply")) ply = f.path();
-  const auto again = assimp_vertices(ply);
+  const auto again = rf::test::assimp_vertices(ply);
   ASSERT_EQ(again.size(), P.size()) << ply;
   for (std::size_t i = 0; i < P.size(); ++i)
     for (int k = 0; k < 3; ++k) ASSERT_NEAR(static_cast<double>(again[i][k]), P[i][k], 1.5e-8) << "vertex " << i;
@@ -309,7 +296,7 @@ TEST(SkinCli, CarotidBifurcationFromAProjectShowsItsCadSurface) {
   fs::path surface;
   for (const auto& f : fs::directory_iterator(d / "out" / "model" / "parts" / "carotid_1"))
     if (f.path().extension() == ".ply") surface = f.path();
-  const auto input = assimp_vertices(surface);
+  const auto input = rf::test::assimp_vertices(surface);
   ASSERT_GT(input.size(), 1000u) << surface;
   // The run's first and last surfaces files; the carotid is the only part (its beams have no other surface).
   const std::string pvd = rf::test::read_text(d / "out" / "surfaces.pvd");
