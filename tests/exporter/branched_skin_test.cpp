@@ -15,6 +15,7 @@
 #include "topology/compile_model.hpp"
 #include "topology/spec.hpp"
 #include "topology/swept_mesh.hpp"
+#include "tests/test_utils/skin_checks.hpp"
 
 using namespace rf;
 using exporter::SkinPart;
@@ -72,13 +73,7 @@ SkinPart bind_y(const solver::Model& m) {
   return exporter::bind_beams_part(m, {0, 1, 2}, "y", V, F);
 }
 
-std::vector<Vec3> place(const solver::Model& m, const SkinPart& part, const std::vector<SE3>& X) {
-  exporter::ElementFrames ef;
-  exporter::compute_element_frames(m, X, ef);
-  std::vector<Vec3> out;
-  exporter::place_part(part, X, ef, out);
-  return out;
-}
+using test::place;
 
 // The branch a vertex of the Y-tube was generated on: the axis it is nearest to (the junction region is
 // ambiguous and left out: -1).
@@ -122,13 +117,7 @@ TEST(BranchedSkin, RigidMotionMovesEveryVertexByThatMotion) {
   const YModel y = compile(0.0);
   const solver::Model& m = y.model;
   const SkinPart p = bind_y(m);
-  Vec6 xi;
-  xi << 0.3, -1.2, 0.7, 0.9, -0.4, 2.1;  // a large rotation (2.35 rad) and translation
-  const SE3 G = lie::exp_se3(xi);
-  std::vector<SE3> X(m.node_X0.size());
-  for (std::size_t n = 0; n < X.size(); ++n) X[n] = G * m.node_X0[n];
-  const std::vector<Vec3> x = place(m, p, X);
-  for (std::size_t i = 0; i < x.size(); ++i) ASSERT_LT((x[i] - G.act(p.X_ref[i])).norm(), 1e-12) << i;
+  test::expect_rigid_motion_moves_every_vertex(m, p, 1e-12);
 }
 
 // Bent by tip forces normal to its plane, the Y's surface stretches as the beams say and nowhere more: a

@@ -26,6 +26,7 @@
 #include "tests/test_utils/process.hpp"
 #include "tests/test_utils/solve_sample.hpp"
 #include "topology/compile_model.hpp"
+#include "tests/test_utils/skin_checks.hpp"
 
 namespace fs = std::filesystem;
 using namespace rf;
@@ -116,13 +117,7 @@ void box_mesh(double x0, double x1, double w, double h, int nx, std::vector<Vec3
   F.push_back({n, n + 2, n + 3});
 }
 
-std::vector<Vec3> place(const solver::Model& m, const SkinPart& part, const std::vector<SE3>& X) {
-  exporter::ElementFrames ef;
-  exporter::compute_element_frames(m, X, ef);
-  std::vector<Vec3> out;
-  exporter::place_part(part, X, ef, out);
-  return out;
-}
+using test::place;
 
 }  // namespace
 

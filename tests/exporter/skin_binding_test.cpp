@@ -12,6 +12,7 @@
 #include "topology/compile_model.hpp"
 #include "topology/spec.hpp"
 #include "topology/swept_mesh.hpp"
+#include "tests/test_utils/skin_checks.hpp"
 
 namespace fs = std::filesystem;
 using namespace rf;
@@ -59,13 +60,7 @@ SkinPart bind_finger(const solver::Model& m, const exporter::BeamBindOptions& op
   return exporter::bind_beam_part(m, 0, "finger", V, F, options);
 }
 
-std::vector<Vec3> place(const solver::Model& m, const SkinPart& part, const std::vector<SE3>& X) {
-  exporter::ElementFrames ef;
-  exporter::compute_element_frames(m, X, ef);
-  std::vector<Vec3> out;
-  exporter::place_part(part, X, ef, out);
-  return out;
-}
+using test::place;
 
 // Node poses with the tip turned by `angle` about the joint axis, the finger untouched.
 std::vector<SE3> tip_turned(const solver::Model& m, double angle) {
@@ -139,13 +134,7 @@ TEST(SkinBinding, UnloadedAndRigidMotionsOfTheBlendedPart) {
   const SkinPart p = bind_finger(m);
   ASSERT_FALSE(p.v_blend_node.empty());
   EXPECT_EQ(place(m, p, m.node_X0), p.X_ref);  // bit for bit
-  Vec6 xi;
-  xi << 0.3, -1.2, 0.7, 0.9, -0.4, 2.1;  // a large rotation (2.35 rad) and translation
-  const SE3 G = lie::exp_se3(xi);
-  std::vector<SE3> X(m.node_X0.size());
-  for (std::size_t n = 0; n < X.size(); ++n) X[n] = G * m.node_X0[n];
-  const std::vector<Vec3> x = place(m, p, X);
-  for (std::size_t i = 0; i < x.size(); ++i) ASSERT_LT((x[i] - G.act(p.X_ref[i])).norm(), 1e-13) << i;
+  test::expect_rigid_motion_moves_every_vertex(m, p, 1e-13);
 }
 
 // Turning the tip about its joint: the soft part's end face (and end cap) moves with the tip, so it stays
