@@ -8,14 +8,14 @@
 #include <cmath>
 
 #include "solver/dynamic_solver.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 
 namespace {
 
 rf::solver::Model compile(const std::string& yaml) {
   rf::DiagnosticSink sink;
-  const auto spec = rf::topology::load_spec_from_string(yaml, "bench.yaml", sink);
-  auto m = rf::topology::compile_model(spec, sink);
+  const auto spec = rf::model::read_spec_from_string(yaml, "bench.yaml", sink);
+  auto m = rf::model::compile_model(spec, sink);
   if (sink.has_errors()) throw std::runtime_error(sink.format_all());
   return m;
 }
@@ -90,8 +90,8 @@ void BM_GrmOneSecond(benchmark::State& state) {
   static const char* kVariants[] = {"grm_rigid_joints", "grm_flexible_joints", "grm_flexible_damped_joints"};
   const std::string file = std::string(RODFORGE_SOURCE_DIR) + "/samples/grm/" + kVariants[state.range(0)] + ".yaml";
   rf::DiagnosticSink sink;
-  const auto spec = rf::topology::load_spec(file, sink);
-  const auto m = rf::topology::compile_model(spec, sink);
+  const auto spec = rf::model::read_spec(file, sink);
+  const auto m = rf::model::compile_model(spec, sink);
   if (sink.has_errors()) throw std::runtime_error(sink.format_all());
   rf::solver::DynamicOptions o;
   o.duration = 1.0;

@@ -12,7 +12,7 @@
 
 #include "exporter/result_writer.hpp"
 #include "solver/lie/se3.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 
 namespace {
 using namespace rf;
@@ -31,7 +31,7 @@ supports:
 const solver::Model& model() {
   static const solver::Model m = [] {
     DiagnosticSink sink;
-    return topology::compile_model(topology::load_spec_from_string(kBeam, "bench.yaml", sink), sink);
+    return model::compile_model(model::read_spec_from_string(kBeam, "bench.yaml", sink), sink);
   }();
   return m;
 }

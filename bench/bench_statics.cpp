@@ -11,8 +11,8 @@
 #include "solver/lie/se3.hpp"
 #include "solver/sparse_lu.hpp"
 #include "solver/static_solver.hpp"
-#include "topology/analysis_options.hpp"
-#include "topology/compile_model.hpp"
+#include "model/analysis_options.hpp"
+#include "model/compile_model.hpp"
 
 namespace {
 
@@ -28,13 +28,13 @@ struct Loaded {
 
 Loaded load(const std::filesystem::path& file, int elements_override = 0) {
   rf::DiagnosticSink sink;
-  rf::topology::Spec spec = rf::topology::load_spec(file.string(), sink);
+  rf::model::Spec spec = rf::model::read_spec(file.string(), sink);
   if (elements_override > 0)
     for (auto& b : spec.beams) b.elements = elements_override;
   Loaded l;
-  if (!sink.has_errors()) l.model = rf::topology::compile_model(spec, sink);
+  if (!sink.has_errors()) l.model = rf::model::compile_model(spec, sink);
   if (sink.has_errors()) throw std::runtime_error(sink.format_all());
-  l.options = rf::topology::static_options(spec.analysis.statics);
+  l.options = rf::model::static_options(spec.analysis.statics);
   return l;
 }
 

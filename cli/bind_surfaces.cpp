@@ -76,7 +76,7 @@ bool read_surface_mesh(const std::string& path, const SourceLoc& at, const std::
   return true;
 }
 
-std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, const solver::Model& model,
+std::shared_ptr<const exporter::Skin> bind_surfaces(const model::Spec& spec, const solver::Model& model,
                                                     const exporter::WriterOptions& options, DiagnosticSink& sink) {
   if (spec.surfaces.empty()) return nullptr;
   const std::filesystem::path folder = std::filesystem::path(spec.file).parent_path();
@@ -85,7 +85,7 @@ std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, 
   std::vector<exporter::SkinPart> beam_parts(model.beam_name.size());
   std::vector<bool> beam_owner_slot(model.beam_name.size(), false);  // the first beam of its part
   for (std::size_t i = 0; i < spec.surfaces.size(); ++i) {
-    const topology::SurfaceSpec& s = spec.surfaces[i];
+    const model::SurfaceSpec& s = spec.surfaces[i];
     const std::string label = "surfaces[" + std::to_string(i) + "] '" + s.name + "'";
     std::filesystem::path file(s.mesh);
     if (file.is_relative()) file = folder / file;
@@ -104,7 +104,7 @@ std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, 
     bool unknown = false;
     for (const auto& target : targets) {
       const auto it = std::find(names.begin(), names.end(), target);
-      if (it == names.end()) {  // load_spec checked the name; a compiled model without it is a bug upstream
+      if (it == names.end()) {  // read_spec checked the name; a compiled model without it is a bug upstream
         sink.error(s.target_src, label + ": '" + target + "' is not in the compiled model");
         unknown = true;
         continue;

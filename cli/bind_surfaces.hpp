@@ -6,7 +6,7 @@
 #include "common/diagnostics.hpp"
 #include "exporter/result_writer.hpp"
 #include "solver/model.hpp"
-#include "topology/spec.hpp"
+#include "model/spec.hpp"
 
 namespace rf::cli {
 
@@ -27,7 +27,7 @@ bool read_surface_mesh(const std::string& path, const SourceLoc& at, const std::
 /// the generated surface (options' segments, rings, sections) for every other beam, every rigid part bound
 /// to its body, then the ground's parts (static). Null when the spec has no surfaces (the writer then generates every beam's surface). A mesh
 /// that cannot be read is an error in `sink` naming the surface and file.
-std::shared_ptr<const exporter::Skin> bind_surfaces(const topology::Spec& spec, const solver::Model& model,
+std::shared_ptr<const exporter::Skin> bind_surfaces(const model::Spec& spec, const solver::Model& model,
                                                     const exporter::WriterOptions& options, DiagnosticSink& sink);
 
 }  // namespace rf::cli

@@ -10,8 +10,8 @@
 
 #include "cli/run_solve.hpp"
 #include "exporter/result_writer.hpp"
-#include "topology/compile_model.hpp"
-#include "topology/spec.hpp"
+#include "model/compile_model.hpp"
+#include "model/spec.hpp"
 
 namespace rf::cli {
 namespace fs = std::filesystem;
@@ -153,9 +153,9 @@ int run_export(const ExportOptions& opt) {
     return kInputError;
   }
   DiagnosticSink sink;
-  const topology::Spec spec = topology::load_spec(model_file, sink);
+  const model::Spec spec = model::read_spec(model_file, sink);
   solver::Model model;
-  if (!sink.has_errors()) model = topology::compile_model(spec, sink);
+  if (!sink.has_errors()) model = model::compile_model(spec, sink);
   if (sink.has_errors()) {
     std::cerr << sink.format_all() << "rodforge: the model '" << model_file << "' does not compile any more\n";
     return kInputError;

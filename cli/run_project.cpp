@@ -17,7 +17,7 @@
 #include "cli/write_part_surface.hpp"
 #include "exporter/atomic_file.hpp"
 #include "tagging/resolve_project.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 
 namespace rf::cli {
 namespace {
@@ -53,7 +53,7 @@ bool resolve(const ProjectOptions& o, tagging::ResolvedProject& project) {
   if (!parse_overrides(o.set, ro.parameter_overrides)) return false;
   DiagnosticSink sink;
   project = tagging::resolve_project(o.project_path, ro, sink);
-  if (!sink.has_errors()) topology::compile_model(project.spec, sink);
+  if (!sink.has_errors()) model::compile_model(project.spec, sink);
   for (const auto& d : sink.diagnostics()) std::cerr << d.format() << "\n";
   if (sink.has_errors()) {
     std::cerr << "rodforge: " << sink.error_count() << (sink.error_count() == 1 ? " error" : " errors") << " in '"

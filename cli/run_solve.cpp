@@ -14,9 +14,9 @@
 #include "solver/dynamic_solver.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/static_solver.hpp"
-#include "topology/analysis_options.hpp"
-#include "topology/compile_model.hpp"
-#include "topology/spec.hpp"
+#include "model/analysis_options.hpp"
+#include "model/compile_model.hpp"
+#include "model/spec.hpp"
 
 namespace rf::cli {
 namespace {
@@ -28,10 +28,10 @@ void print_diagnostics(const DiagnosticSink& sink) {
 }
 
 // Loads and compiles; prints diagnostics. Returns false when the model is unusable.
-bool load_model(const std::string& path, topology::Spec& spec, solver::Model& model) {
+bool load_model(const std::string& path, model::Spec& spec, solver::Model& model) {
   DiagnosticSink sink;
-  spec = topology::load_spec(path, sink);
-  if (!sink.has_errors()) model = topology::compile_model(spec, sink);
+  spec = model::read_spec(path, sink);
+  if (!sink.has_errors()) model = model::compile_model(spec, sink);
   print_diagnostics(sink);
   if (sink.has_errors()) {
     std::cerr << "rodforge: " << sink.error_count() << (sink.error_count() == 1 ? " error" : " errors") << " in '"
@@ -44,7 +44,7 @@ bool load_model(const std::string& path, topology::Spec& spec, solver::Model& mo
 
 
 // The dynamic branch of `solve`: frames and energies streamed as they are computed.
-int run_dynamic(const SolveOptions& opt, const topology::Spec& spec, const solver::Model& model,
+int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::Model& model,
                 exporter::ResultWriter& writer, Clock::time_point t0, bool progress) {
   const std::filesystem::path out(opt.out_dir);
   exporter::EnergyTableWriter energy(out / "tables" / "energy.csv");
@@ -83,7 +83,7 @@ int run_dynamic(const SolveOptions& opt, const topology::Spec& spec, const solve
   std::vector<SE3> start_pose;
   if (spec.analysis.dynamics.initial_state == "static") {
     const solver::StaticResult eq =
-        solver::solve_equilibrium_at(model, 0.0, topology::static_options(spec.analysis.statics));
+        solver::solve_equilibrium_at(model, 0.0, model::static_options(spec.analysis.statics));
     if (!eq.converged) {
       energy.close();
       if (joints) joints->close();
@@ -99,7 +99,7 @@ int run_dynamic(const SolveOptions& opt, const topology::Spec& spec, const solve
     }
     start_pose = eq.X_WN;
   }
-  const solver::DynamicResult r = solver::solve_dynamic(model, topology::dynamic_options(spec.analysis.dynamics), on_frame,
+  const solver::DynamicResult r = solver::solve_dynamic(model, model::dynamic_options(spec.analysis.dynamics), on_frame,
                                                         nullptr, start_pose.empty() ? nullptr : &start_pose);
   if (progress_shown) std::fprintf(stderr, "\n");
   energy.close();
@@ -131,7 +131,7 @@ int run_dynamic(const SolveOptions& opt, const topology::Spec& spec, const solve
 }  // namespace
 
 int run_validate(const std::string& path) {
-  topology::Spec spec;
+  model::Spec spec;
   solver::Model model;
   if (!load_model(path, spec, model)) return kInputError;
   std::cout << path << ": valid (" << model.beam_name.size() << " beams, " << model.n_elements << " elements, "
@@ -142,7 +142,7 @@ int run_validate(const std::string& path) {
 
 int run_solve(const SolveOptions& opt) {
   const auto t0 = Clock::now();
-  topology::Spec spec;
+  model::Spec spec;
   solver::Model model;
   if (!load_model(opt.model_path, spec, model)) return kInputError;
 
@@ -184,7 +184,7 @@ int run_solve(const SolveOptions& opt) {
         progress_shown = true;
       }
     };
-    const solver::StaticResult r = solver::solve_static(model, topology::static_options(spec.analysis.statics), on_step);
+    const solver::StaticResult r = solver::solve_static(model, model::static_options(spec.analysis.statics), on_step);
     if (progress_shown) std::fprintf(stderr, "\n");
     for (const auto& w : r.warnings) std::cerr << opt.model_path << ": warning: " << w << "\n";
 

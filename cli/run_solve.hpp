@@ -1,4 +1,4 @@
-// cli/run_solve.hpp — the `solve` and `validate` subcommands: chain load_spec -> compile_model ->
+// cli/run_solve.hpp — the `solve` and `validate` subcommands: chain read_spec -> compile_model ->
 // solve_static -> exporter, and map every failure to a message and an exit code.
 #pragma once
 #include <string>

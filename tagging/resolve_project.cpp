@@ -21,7 +21,7 @@
 #include "tagging/bending_actuation.hpp"
 #include "tagging/contact_frame.hpp"
 #include "tagging/parameters.hpp"
-#include "topology/load_spec_yaml.hpp"
+#include "model/read_spec_yaml.hpp"
 
 namespace rf::tagging {
 namespace {
@@ -1050,7 +1050,7 @@ ResolvedProject resolve_project_text(const std::string& yaml, const std::string&
                                      DiagnosticSink& sink) {
   ResolvedProject out;
   out.file = name;
-  std::optional<YAML::Node> root = topology::parse_yaml_document(yaml, name, sink, "project file");
+  std::optional<YAML::Node> root = model::parse_yaml_document(yaml, name, sink, "project file");
   if (!root) return out;
   const std::string dir = fs::path(name).parent_path().string();
   Resolver resolver(name, dir, sink, out);
@@ -1060,7 +1060,7 @@ ResolvedProject resolve_project_text(const std::string& yaml, const std::string&
     sink.error(SourceLoc{name}, std::string("internal error while resolving the project: ") + e.what());
   }
   out.model = *root;
-  if (!sink.has_errors()) out.spec = topology::load_spec_from_node(out.model, name, sink);
+  if (!sink.has_errors()) out.spec = model::read_spec_from_node(out.model, name, sink);
   return out;
 }
 

@@ -5,7 +5,7 @@
 // The work happens on the YAML tree: parameters are substituted, geometry imported, parts turned into beams
 // (topology::extract_beam) and rigid bodies (importer mass properties or URDF inertials), and every item that
 // names a part is rewritten into the model form (points, positions, axes). What the user wrote keeps its
-// YAML marks, so topology::load_spec_from_node then reports any remaining problem at the project file's line
+// YAML marks, so model::read_spec_from_node then reports any remaining problem at the project file's line
 // and column.
 #pragma once
 #include <yaml-cpp/yaml.h>
@@ -18,7 +18,7 @@
 #include "common/diagnostics.hpp"
 #include "importer/assembly.hpp"
 #include "topology/extract_beam.hpp"
-#include "topology/spec.hpp"
+#include "model/spec.hpp"
 
 namespace rf::tagging {
 
@@ -35,7 +35,7 @@ struct ProjectSurface {
 struct ResolvedProject {
   std::string file;                                        // the project file
   YAML::Node model;                                        // the explicit model tree
-  topology::Spec spec;                                     // the same, read (with the project's marks)
+  model::Spec spec;                                     // the same, read (with the project's marks)
   std::map<std::string, double> parameters;                // final values
   std::vector<std::pair<std::string, topology::ExtractedBeam>> beams;  // beam name, extraction (reports)
   std::vector<ProjectSurface> surfaces;

@@ -1,11 +1,6 @@
-# rf_topology: the model file (YAML) to Spec, and Spec to the solver's compiled Model.
+# rf_topology: extraction of a soft part's beam (centerlines, sections cut from the surface, section properties
+# and stiffness); CGAL stays in slice_section.cpp and section_properties.cpp here, and in rf_skeleton below.
 add_library(rf_topology
-  load_spec.cpp
-  compile_model.cpp
-  section_shapes.cpp
-)
-# Section extraction (issue 5): CGAL stays in slice_section.cpp and section_properties.cpp.
-target_sources(rf_topology PRIVATE
   section_geometry.cpp
   polyline.cpp
   slice_section.cpp
@@ -15,7 +10,7 @@ target_sources(rf_topology PRIVATE
   fast_path_centerline.cpp
   extract_beam.cpp
 )
-target_link_libraries(rf_topology PUBLIC rf_common rf_solver rf_importer PRIVATE yaml-cpp CGAL::CGAL)
+target_link_libraries(rf_topology PUBLIC rf_common rf_model rf_importer PRIVATE CGAL::CGAL)
 rodforge_warnings(rf_topology)
 
 # rf_skeleton: the CGAL part of the topology stage (skeleton centerlines, point-in-solid queries), its own

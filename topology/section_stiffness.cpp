@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "topology/section_shapes.hpp"
+#include "model/section_shapes.hpp"
 
 namespace rf::topology {
 
@@ -29,7 +29,7 @@ SectionStiffness compute_section_stiffness(const CrossSectionProperties& p, cons
     }
     k12 = Vec2(k, k);
   }
-  SectionProperties s;
+  model::SectionProperties s;
   s.area = p.area;
   s.I_y = p.I_y;
   s.I_z = p.I_z;
@@ -37,7 +37,7 @@ SectionStiffness compute_section_stiffness(const CrossSectionProperties& p, cons
   s.shear_y = s.shear_z = 1.0;  // the shear block is set below, in the principal axes
   SectionStiffness out;
   out.shear_coefficients = k12;
-  section_from_material(s, mat.E, mat.G(), mat.density, out.C, out.M);
+  model::section_from_material(s, mat.E, mat.G(), mat.density, out.C, out.M);
   // Shear stiffness G A (k_1 u1 u1^T + k_2 u2 u2^T), u1 and u2 the principal axes in the station frame.
   const Vec2 u1(std::cos(p.principal_angle), std::sin(p.principal_angle)), u2(-u1.y(), u1.x());
   out.C.block<2, 2>(1, 1) = mat.G() * p.area * (k12.x() * u1 * u1.transpose() + k12.y() * u2 * u2.transpose());

@@ -12,8 +12,8 @@
 #include "importer/primitive_meshes.hpp"
 #include "tests/test_utils/process.hpp"
 #include "tests/topology/implicit_mesh.hpp"
-#include "topology/spec.hpp"
-#include "topology/section_shapes.hpp"
+#include "model/spec.hpp"
+#include "model/section_shapes.hpp"
 #include "topology/swept_mesh.hpp"
 
 namespace fs = std::filesystem;
@@ -149,7 +149,7 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
   EXPECT_LT((position("y_1.end") - position("y_3.start")).norm(), 1e-9);
 
   rf::DiagnosticSink sink;
-  const rf::topology::Spec spec = rf::topology::load_spec((d / "out" / "model.yaml").string(), sink);
+  const rf::model::Spec spec = rf::model::read_spec((d / "out" / "model.yaml").string(), sink);
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
   ASSERT_EQ(spec.beams.size(), 3u);
   const rf::Vec3 x_tip = spec.beams[1].stations.back().position, F(0, 0, -P);

@@ -11,9 +11,9 @@
 #include "exporter/skin.hpp"
 #include "solver/lie/se3.hpp"
 #include "solver/static_solver.hpp"
-#include "topology/analysis_options.hpp"
-#include "topology/compile_model.hpp"
-#include "topology/spec.hpp"
+#include "model/analysis_options.hpp"
+#include "model/compile_model.hpp"
+#include "model/spec.hpp"
 #include "topology/swept_mesh.hpp"
 #include "tests/test_utils/skin_checks.hpp"
 
@@ -51,14 +51,14 @@ std::string y_model(double load) {
 }
 
 struct YModel {
-  topology::Spec spec;
+  model::Spec spec;
   solver::Model model;
 };
 YModel compile(double load) {
   YModel y;
   DiagnosticSink sink;
-  y.spec = topology::load_spec_from_string(y_model(load), "y.yaml", sink);
-  y.model = topology::compile_model(y.spec, sink);
+  y.spec = model::read_spec_from_string(y_model(load), "y.yaml", sink);
+  y.model = model::compile_model(y.spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   return y;
 }
@@ -129,7 +129,7 @@ TEST(BranchedSkin, RigidMotionMovesEveryVertexByThatMotion) {
 TEST(BranchedSkin, BentByALoadTheSurfaceDoesNotTearAtTheWeld) {
   const YModel y = compile(-4.0);
   const solver::Model& m = y.model;
-  const solver::StaticResult r = solver::solve_static(m, topology::static_options(y.spec.analysis.statics));
+  const solver::StaticResult r = solver::solve_static(m, model::static_options(y.spec.analysis.statics));
   ASSERT_TRUE(r.converged) << r.message;
   const SkinPart p = bind_y(m);
   exporter::ElementFrames ef;

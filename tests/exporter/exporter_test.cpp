@@ -25,7 +25,7 @@
 #include "solver/lie/se3.hpp"
 #include "tests/test_utils/process.hpp"
 #include "tests/test_utils/solve_sample.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 #include "tests/test_utils/skin_checks.hpp"
 
 namespace fs = std::filesystem;
@@ -48,8 +48,8 @@ supports:
 
 solver::Model compile(const std::string& yaml) {
   DiagnosticSink sink;
-  const topology::Spec spec = topology::load_spec_from_string(yaml, "test.yaml", sink);
-  solver::Model m = topology::compile_model(spec, sink);
+  const model::Spec spec = model::read_spec_from_string(yaml, "test.yaml", sink);
+  solver::Model m = model::compile_model(spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   return m;
 }

@@ -9,8 +9,8 @@
 
 #include "exporter/skin.hpp"
 #include "solver/lie/se3.hpp"
-#include "topology/compile_model.hpp"
-#include "topology/spec.hpp"
+#include "model/compile_model.hpp"
+#include "model/spec.hpp"
 #include "topology/swept_mesh.hpp"
 #include "tests/test_utils/skin_checks.hpp"
 
@@ -41,8 +41,8 @@ supports:
 
 solver::Model compile(const std::string& yaml) {
   DiagnosticSink sink;
-  const topology::Spec spec = topology::load_spec_from_string(yaml, "finger.yaml", sink);
-  solver::Model m = topology::compile_model(spec, sink);
+  const model::Spec spec = model::read_spec_from_string(yaml, "finger.yaml", sink);
+  solver::Model m = model::compile_model(spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   return m;
 }

@@ -13,12 +13,12 @@
 #include "importer/primitive_meshes.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
-#include "topology/analysis_options.hpp"
+#include "model/analysis_options.hpp"
 #include "tagging/beam_yaml.hpp"
 #include "tagging/contact_frame.hpp"
 #include "tagging/parameters.hpp"
 #include "tagging/resolve_project.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 #include "topology/swept_mesh.hpp"
 
 namespace {
@@ -162,14 +162,14 @@ TEST(Project, PartsBecomeBodiesAndBeamsJoinedWhereTheyTouch) {
   ASSERT_EQ(p.spec.loads.size(), 1u);
   EXPECT_EQ(p.spec.supports[0].point, "block");
   // The model compiles and solves: the rod bends as a cantilever from the block (no drift of the block).
-  rf::solver::Model m = rf::topology::compile_model(p.spec, sink);
+  rf::solver::Model m = rf::model::compile_model(p.spec, sink);
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
   const auto r = rf::solver::solve_static(m, {});
   ASSERT_TRUE(r.converged) << r.message;
   // The written model reads back into the same spec.
   const std::string text = rf::tagging::emit_model(p, (dir / "out").string());
   DiagnosticSink again;
-  const auto spec2 = rf::topology::load_spec_from_string(text, (dir / "out" / "model.yaml").string(), again);
+  const auto spec2 = rf::model::read_spec_from_string(text, (dir / "out" / "model.yaml").string(), again);
   ASSERT_FALSE(again.has_errors()) << again.format_all() << text;
   ASSERT_EQ(spec2.beams.size(), 1u);
   EXPECT_EQ(spec2.beams[0].stations.size(), 11u);
@@ -192,7 +192,7 @@ TEST(Project, SupportsInABoxOrNearAPlaneHoldTheStationsThere) {
   std::vector<std::string> points;
   for (const auto& s : p.spec.supports) points.push_back(s.point);
   EXPECT_THAT(points, ::testing::ElementsAre("rod.0", "rod.1", "rod.2", "rod.20"));
-  EXPECT_EQ(p.spec.supports.back().kind, rf::topology::SupportSpec::Kind::Pin);
+  EXPECT_EQ(p.spec.supports.back().kind, rf::model::SupportSpec::Kind::Pin);
 }
 
 // A prescribed motion of a part is a driven joint to the ground: the block rises by the profile, nothing else
@@ -217,9 +217,9 @@ TEST(Project, PrescribedMotionOfAPartFollowsItsProfile) {
   EXPECT_EQ(j.a, "ground");
   EXPECT_EQ(j.b, "block");
   ASSERT_TRUE(j.motion.has_value());
-  rf::solver::Model m = rf::topology::compile_model(p.spec, sink);
+  rf::solver::Model m = rf::model::compile_model(p.spec, sink);
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
-  const auto r = rf::solver::solve_dynamic(m, rf::topology::dynamic_options(p.spec.analysis.dynamics), nullptr);
+  const auto r = rf::solver::solve_dynamic(m, rf::model::dynamic_options(p.spec.analysis.dynamics), nullptr);
   ASSERT_TRUE(r.completed) << r.message;
   const int body_node = m.body_node[0];
   EXPECT_NEAR(r.X_WN[body_node].p.z() - m.node_X0[body_node].p.z(), 0.02, 1e-9);
@@ -356,7 +356,7 @@ TEST(Project, BendingActuationTakesTheChamberFromTheCavity) {
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
   ASSERT_EQ(p.spec.loads.size(), 1u);
   const auto& l = p.spec.loads[0];
-  EXPECT_EQ(l.kind, rf::topology::LoadSpec::Kind::ActiveStress);
+  EXPECT_EQ(l.kind, rf::model::LoadSpec::Kind::ActiveStress);
   // Chamber 8 x 4 mm, 3 mm from the centroid of the hollow 16 x 12 mm section (make_geometry.py): p A and
   // p A e, the moment about the section axis normal to the offset.
   const double A = 32e-6, e = 3e-3, pressure = 50e3;
@@ -377,7 +377,7 @@ TEST(Project, BadProjectsNameTheItemAndItsPlace) {
   auto errors = [&](const std::string& yaml) {
     DiagnosticSink sink;
     const auto p = resolve(dir, "geometry: arm.obj\n" + std::string(kMaterials) + yaml, sink);
-    if (!sink.has_errors()) rf::topology::compile_model(p.spec, sink);
+    if (!sink.has_errors()) rf::model::compile_model(p.spec, sink);
     EXPECT_TRUE(sink.has_errors()) << yaml;
     return sink.format_all();
   };

@@ -11,8 +11,8 @@
 #include "solver/static_solver.hpp"
 #include "tagging/resolve_project.hpp"
 #include "tests/test_utils/process.hpp"
-#include "topology/analysis_options.hpp"
-#include "topology/compile_model.hpp"
+#include "model/analysis_options.hpp"
+#include "model/compile_model.hpp"
 
 namespace {
 
@@ -41,10 +41,10 @@ Solved solve_project(const std::string& name, const std::string& yaml) {
   s.project = rf::tagging::resolve_project((dir / "project.yaml").string(), {}, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   if (sink.has_errors()) return s;
-  s.model = rf::topology::compile_model(s.project.spec, sink);
+  s.model = rf::model::compile_model(s.project.spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   if (sink.has_errors()) return s;
-  s.result = rf::solver::solve_static(s.model, rf::topology::static_options(s.project.spec.analysis.statics));
+  s.result = rf::solver::solve_static(s.model, rf::model::static_options(s.project.spec.analysis.statics));
   EXPECT_TRUE(s.result.converged) << s.result.message;
   return s;
 }
@@ -98,7 +98,7 @@ TEST(RealProjects, PneuNetCurlsUnderPressureWithTheChamberFromItsCavity) {
   ASSERT_TRUE(s.result.converged);
   ASSERT_EQ(s.project.spec.loads.size(), 1u);
   const auto& l = s.project.spec.loads[0];
-  EXPECT_EQ(l.kind, rf::topology::LoadSpec::Kind::ActiveStress);
+  EXPECT_EQ(l.kind, rf::model::LoadSpec::Kind::ActiveStress);
   EXPECT_GT(l.stress(0), 0.0);                          // p A > 0: a chamber was found
   EXPECT_GT(l.stress.tail<3>().norm(), 1e-4 * l.stress(0));  // and it is off the centerline
   // The cavity spans x = -99 .. -16 mm of the 115 mm part (SOURCES.md): the actuated stations lie inside it.

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "solver/static_solver.hpp"
-#include "topology/analysis_options.hpp"
-#include "topology/compile_model.hpp"
+#include "model/analysis_options.hpp"
+#include "model/compile_model.hpp"
 
 namespace rf::test {
 
@@ -18,7 +18,7 @@ inline std::filesystem::path source_path(const std::string& relative) {
 }
 
 struct Solved {
-  topology::Spec spec;
+  model::Spec spec;
   solver::Model model;
   solver::StaticResult result;
 
@@ -30,17 +30,17 @@ struct Solved {
   }
 };
 
-using topology::static_options;
+using model::static_options;
 
 
 /// Solves `file` after `edit` changed its Spec (e.g. the element count). Fails the test on bad input.
 inline Solved solve_file(const std::filesystem::path& file,
-                         const std::function<void(topology::Spec&)>& edit = {}) {
+                         const std::function<void(model::Spec&)>& edit = {}) {
   Solved s;
   DiagnosticSink sink;
-  s.spec = topology::load_spec(file.string(), sink);
+  s.spec = model::read_spec(file.string(), sink);
   if (edit) edit(s.spec);
-  if (!sink.has_errors()) s.model = topology::compile_model(s.spec, sink);
+  if (!sink.has_errors()) s.model = model::compile_model(s.spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   if (sink.has_errors()) return s;
   s.result = solver::solve_static(s.model, static_options(s.spec.analysis.statics));
@@ -48,8 +48,8 @@ inline Solved solve_file(const std::filesystem::path& file,
   return s;
 }
 
-inline std::function<void(topology::Spec&)> with_elements(int n) {
-  return [n](topology::Spec& spec) {
+inline std::function<void(model::Spec&)> with_elements(int n) {
+  return [n](model::Spec& spec) {
     for (auto& b : spec.beams) b.elements = n;
   };
 }

@@ -12,7 +12,7 @@
 #include "importer/primitive_meshes.hpp"
 #include "importer/repair_mesh.hpp"
 #include "topology/extract_beam.hpp"
-#include "topology/section_shapes.hpp"
+#include "model/section_shapes.hpp"
 #include "topology/swept_mesh.hpp"
 #include "tests/topology/implicit_mesh.hpp"
 
@@ -217,7 +217,7 @@ TEST(ExtractBeam, RectangularBarFollowsItsPrincipalAxes) {
     EXPECT_GT(std::abs(st.X_WS.R.col(1).x()), 1 - 1e-9);  // y along the 20 mm side (world x)
     EXPECT_LT(rel(st.properties.I_z, h * w * w * w / 12), 1e-9);
     EXPECT_LT(rel(st.properties.I_y, w * h * h * h / 12), 1e-9);
-    EXPECT_LT(rel(st.properties.torsion_constant, rectangle_torsion_constant(w, h)), 0.01);
+    EXPECT_LT(rel(st.properties.torsion_constant, model::rectangle_torsion_constant(w, h)), 0.01);
   }
   expect_continuous_frames(*beam, 1e-6);
   EXPECT_NEAR(beam->stations.front().X_WS.p.z(), 0.0, 1e-9);

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "topology/section_properties.hpp"
-#include "topology/section_shapes.hpp"
+#include "model/section_shapes.hpp"
 #include "topology/swept_mesh.hpp"
 
 namespace rf::topology {
@@ -68,7 +68,7 @@ TEST(SectionProperties, TubesMatchTheClosedForm) {
 TEST(SectionProperties, RectanglesMatchTheSeriesAndConverge) {
   for (double aspect : {1.0, 2.0, 4.0, 10.0}) {
     const double b = 0.01, a = aspect * b;
-    const double J = rectangle_torsion_constant(a, b);
+    const double J = model::rectangle_torsion_constant(a, b);
     const auto p = compute_section_properties(solid(rectangle_polygon(a, b)));
     EXPECT_LT(rel(p.torsion_constant, J), 0.01) << "aspect " << aspect;
     double previous = 1.0;

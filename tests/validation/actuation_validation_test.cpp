@@ -11,9 +11,9 @@
 
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
-#include "topology/analysis_options.hpp"
-#include "topology/compile_model.hpp"
-#include "topology/spec.hpp"
+#include "model/analysis_options.hpp"
+#include "model/compile_model.hpp"
+#include "model/spec.hpp"
 
 namespace {
 
@@ -39,9 +39,9 @@ std::string bar_model(double N, double M, const std::string& stations, const std
 }
 
 rf::solver::Model compile(const std::string& yaml, DiagnosticSink& sink) {
-  const rf::topology::Spec spec = rf::topology::load_spec_from_string(yaml, "actuation.yaml", sink);
+  const rf::model::Spec spec = rf::model::read_spec_from_string(yaml, "actuation.yaml", sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  return rf::topology::compile_model(spec, sink);
+  return rf::model::compile_model(spec, sink);
 }
 
 rf::SE3 tip(const rf::solver::Model& m, const std::vector<rf::SE3>& X) {
@@ -101,13 +101,13 @@ TEST(ActiveStressValidation, ProfileDrivesTheActuationInTime) {
   const std::string yaml =
       bar_model(0.0, M, "", ", profile: {type: smooth, start: 0, end: 0.5}") +
       "analysis: {type: dynamic, duration: 0.5, step: 0.005, rho_inf: 0.5}\n";
-  const rf::topology::Spec spec = rf::topology::load_spec_from_string(yaml, "actuation.yaml", sink);
+  const rf::model::Spec spec = rf::model::read_spec_from_string(yaml, "actuation.yaml", sink);
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
-  const rf::solver::Model m = rf::topology::compile_model(spec, sink);
+  const rf::solver::Model m = rf::model::compile_model(spec, sink);
   bool seen_half = false;
   rf::SE3 X_half;
   const rf::solver::DynamicResult r = rf::solver::solve_dynamic(
-      m, rf::topology::dynamic_options(spec.analysis.dynamics), [&](const rf::solver::DynamicFrame& f) {
+      m, rf::model::dynamic_options(spec.analysis.dynamics), [&](const rf::solver::DynamicFrame& f) {
         if (std::abs(f.time - 0.25) < 1e-9) {
           seen_half = true;
           X_half = tip(m, *f.X_WN);
@@ -131,12 +131,12 @@ TEST(ActiveStressValidation, ActuationWorkBalancesTheEnergy) {
   DiagnosticSink sink;
   const std::string yaml = bar_model(40.0, M, "", ", profile: {type: smooth, start: 0, end: 0.2}") +
                            "analysis: {type: dynamic, duration: 0.4, step: 0.0005, rho_inf: 1.0}\n";
-  const rf::topology::Spec spec = rf::topology::load_spec_from_string(yaml, "actuation.yaml", sink);
+  const rf::model::Spec spec = rf::model::read_spec_from_string(yaml, "actuation.yaml", sink);
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
-  const rf::solver::Model m = rf::topology::compile_model(spec, sink);
+  const rf::solver::Model m = rf::model::compile_model(spec, sink);
   double worst = 0.0, final_work = 0.0;
   const rf::solver::DynamicResult r = rf::solver::solve_dynamic(
-      m, rf::topology::dynamic_options(spec.analysis.dynamics), [&](const rf::solver::DynamicFrame& f) {
+      m, rf::model::dynamic_options(spec.analysis.dynamics), [&](const rf::solver::DynamicFrame& f) {
         worst = std::max(worst, std::abs(f.kinetic + f.elastic - f.drive_work));
         final_work = f.drive_work;
       });
@@ -147,16 +147,16 @@ TEST(ActiveStressValidation, ActuationWorkBalancesTheEnergy) {
 
 TEST(ActiveStressValidation, BadInputIsReportedAtItsPlace) {
   DiagnosticSink sink;
-  rf::topology::load_spec_from_string(bar_model(1, 1, ", stations: [3, 3]"), "a.yaml", sink);
+  rf::model::read_spec_from_string(bar_model(1, 1, ", stations: [3, 3]"), "a.yaml", sink);
   EXPECT_THAT(sink.format_all(), HasSubstr("a.yaml:10:"));
   EXPECT_THAT(sink.format_all(), HasSubstr("first < last"));
   DiagnosticSink sink2;
-  const auto spec = rf::topology::load_spec_from_string(bar_model(1, 1, ", stations: [2, 9]"), "b.yaml", sink2);
+  const auto spec = rf::model::read_spec_from_string(bar_model(1, 1, ", stations: [2, 9]"), "b.yaml", sink2);
   ASSERT_FALSE(sink2.has_errors()) << sink2.format_all();
-  rf::topology::compile_model(spec, sink2);
+  rf::model::compile_model(spec, sink2);
   EXPECT_THAT(sink2.format_all(), HasSubstr("beam 'bar' has stations 0 to 8"));
   DiagnosticSink sink3;
-  rf::topology::load_spec_from_string(
+  rf::model::read_spec_from_string(
       "beams: [{name: b, start: [0,0,0], end: [1,0,0], elements: 1, section: {EA: 1, GA2: 1, GA3: 1, GJ: 1, EI2: 1, "
       "EI3: 1}}]\nloads: [{type: active_stress, beam: b, value: [1, 0, 0]}]\n",
       "c.yaml", sink3);

@@ -12,7 +12,7 @@
 
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 
 using namespace rf;
 using ::testing::HasSubstr;
@@ -28,8 +28,8 @@ struct Compiled {
 Compiled compile(const std::string& yaml, bool expect_ok = true, const std::string& name = "inline.yaml") {
   Compiled c;
   DiagnosticSink sink;
-  const topology::Spec spec = topology::load_spec_from_string(yaml, name, sink);
-  if (!sink.has_errors()) c.model = topology::compile_model(spec, sink);
+  const model::Spec spec = model::read_spec_from_string(yaml, name, sink);
+  if (!sink.has_errors()) c.model = model::compile_model(spec, sink);
   c.ok = !sink.has_errors();
   if (expect_ok) EXPECT_TRUE(c.ok) << sink.format_all();
   c.diagnostics = sink.format_all();

@@ -10,7 +10,7 @@
 #include "solver/initial_state.hpp"
 #include "solver/inertia.hpp"
 #include "solver/lie/se3.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 
 using namespace rf;
 
@@ -18,9 +18,9 @@ namespace {
 
 solver::Model compile(const std::string& yaml) {
   DiagnosticSink sink;
-  const topology::Spec spec = topology::load_spec_from_string(yaml, "inline.yaml", sink);
+  const model::Spec spec = model::read_spec_from_string(yaml, "inline.yaml", sink);
   solver::Model m;
-  if (!sink.has_errors()) m = topology::compile_model(spec, sink);
+  if (!sink.has_errors()) m = model::compile_model(spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   return m;
 }

@@ -8,23 +8,23 @@
 #include <cmath>
 
 #include "solver/dynamic_solver.hpp"
-#include "topology/analysis_options.hpp"
-#include "topology/compile_model.hpp"
+#include "model/analysis_options.hpp"
+#include "model/compile_model.hpp"
 
 using namespace rf;
 
 namespace {
 
 struct Grm {
-  topology::Spec spec;
+  model::Spec spec;
   solver::Model model;
 };
 
 Grm load(const std::string& variant) {
   Grm g;
   DiagnosticSink sink;
-  g.spec = topology::load_spec(std::string(RODFORGE_SOURCE_DIR) + "/samples/grm/grm_" + variant + ".yaml", sink);
-  if (!sink.has_errors()) g.model = topology::compile_model(g.spec, sink);
+  g.spec = model::read_spec(std::string(RODFORGE_SOURCE_DIR) + "/samples/grm/grm_" + variant + ".yaml", sink);
+  if (!sink.has_errors()) g.model = model::compile_model(g.spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   return g;
 }
@@ -56,7 +56,7 @@ struct GrmRun {
 
 GrmRun run(const Grm& g, double step) {
   GrmRun out;
-  auto o = topology::dynamic_options(g.spec.analysis.dynamics);
+  auto o = model::dynamic_options(g.spec.analysis.dynamics);
   o.step = step;
   const int j0 = joint(g.model, "j0"), j2 = joint(g.model, "j2"), j3 = joint(g.model, "j3"), j5 = joint(g.model, "j5");
   const std::pair<int, double> drives[] = {{j0, M_PI / 6}, {j2, M_PI / 6}, {j3, 0.75}, {j5, M_PI / 3}};

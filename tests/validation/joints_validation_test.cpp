@@ -8,7 +8,7 @@
 
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 
 using namespace rf;
 using ::testing::HasSubstr;
@@ -16,7 +16,7 @@ using ::testing::HasSubstr;
 namespace {
 
 struct Compiled {
-  topology::Spec spec;
+  model::Spec spec;
   solver::Model model;
   std::string diagnostics;
 };
@@ -24,8 +24,8 @@ struct Compiled {
 Compiled compile(const std::string& yaml) {
   Compiled c;
   DiagnosticSink sink;
-  c.spec = topology::load_spec_from_string(yaml, "inline.yaml", sink);
-  if (!sink.has_errors()) c.model = topology::compile_model(c.spec, sink);
+  c.spec = model::read_spec_from_string(yaml, "inline.yaml", sink);
+  if (!sink.has_errors()) c.model = model::compile_model(c.spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   c.diagnostics = sink.format_all();
   return c;

@@ -1,5 +1,5 @@
-// topology/spec.hpp — the model file as parsed (stage 3 input): human names, optional fields and the
-// YAML location of every element, before anything is resolved or indexed. Produced by load_spec(),
+// model/spec.hpp — the model file as plain structs: human names, optional fields and the
+// YAML location of every element, before anything is resolved or indexed. Produced by read_spec(),
 // consumed by compile_model(). Units are SI throughout (m, kg, s, N, rad).
 #pragma once
 #include <array>
@@ -12,7 +12,7 @@
 #include "common/types.hpp"
 #include "solver/time_profile.hpp"
 
-namespace rf::topology {
+namespace rf::model {
 
 /// Isotropic linear-elastic material.
 struct MaterialSpec {
@@ -224,8 +224,8 @@ struct Spec {
 /// Reads a model file strictly: unknown keys, wrong types, missing required fields and non-physical
 /// values (zero or negative stiffness, mass, length) are reported to `sink` with file:line:col and,
 /// for a misspelt key, the closest valid one. Returns what could be read (complete only if no errors).
-Spec load_spec(const std::string& path, DiagnosticSink& sink);
+Spec read_spec(const std::string& path, DiagnosticSink& sink);
 /// Same, from text (tests); `name` is used as the file name in messages.
-Spec load_spec_from_string(const std::string& yaml, const std::string& name, DiagnosticSink& sink);
+Spec read_spec_from_string(const std::string& yaml, const std::string& name, DiagnosticSink& sink);
 
-}  // namespace rf::topology
+}  // namespace rf::model

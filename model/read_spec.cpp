@@ -1,10 +1,10 @@
-// topology/load_spec.cpp — stage 3 input: reads the model YAML file strictly into a Spec.
+// model/read_spec.cpp — the model file (YAML) read strictly into a Spec.
 // Every key is checked against the format (schemas/model.schema.json describes the same format; keep the
 // two in step), every value against its type and physical range, and every problem goes to the
 // DiagnosticSink with file:line:col, the item's path and name, and a suggestion for a misspelt key.
 // Nothing is resolved here: cross-references between items are compile_model's job.
-#include "topology/spec.hpp"
-#include "topology/load_spec_yaml.hpp"
+#include "model/spec.hpp"
+#include "model/read_spec_yaml.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -22,7 +22,7 @@
 #include <sstream>
 #include <string_view>
 
-namespace rf::topology {
+namespace rf::model {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -1559,7 +1559,7 @@ std::optional<YAML::Node> parse_yaml_document(const std::string& yaml, const std
   return root;
 }
 
-Spec load_spec_from_node(const YAML::Node& root, const std::string& name, DiagnosticSink& sink) {
+Spec read_spec_from_node(const YAML::Node& root, const std::string& name, DiagnosticSink& sink) {
   Spec spec;
   spec.file = name;
   Reader r{name, sink};
@@ -1571,17 +1571,17 @@ Spec load_spec_from_node(const YAML::Node& root, const std::string& name, Diagno
   return spec;
 }
 
-Spec load_spec_from_string(const std::string& yaml, const std::string& name, DiagnosticSink& sink) {
+Spec read_spec_from_string(const std::string& yaml, const std::string& name, DiagnosticSink& sink) {
   const std::optional<YAML::Node> root = parse_yaml_document(yaml, name, sink, "model file");
   if (!root) {
     Spec spec;
     spec.file = name;
     return spec;
   }
-  return load_spec_from_node(*root, name, sink);
+  return read_spec_from_node(*root, name, sink);
 }
 
-Spec load_spec(const std::string& path, DiagnosticSink& sink) {
+Spec read_spec(const std::string& path, DiagnosticSink& sink) {
   std::error_code ec;
   const bool regular = std::filesystem::is_regular_file(path, ec);
   std::ifstream in;
@@ -1603,7 +1603,7 @@ Spec load_spec(const std::string& path, DiagnosticSink& sink) {
     sink.error(SourceLoc{path}, "cannot read model file '" + path + "'");
     return spec;
   }
-  return load_spec_from_string(text.str(), path, sink);
+  return read_spec_from_string(text.str(), path, sink);
 }
 
-}  // namespace rf::topology
+}  // namespace rf::model

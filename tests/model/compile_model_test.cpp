@@ -1,4 +1,4 @@
-// tests/topology/compile_model_test.cpp — model files compiled and solved: the geometry forms, shared
+// tests/model/compile_model_test.cpp — model files compiled and solved: the geometry forms, shared
 // nodes, rigid bodies, load kinds and full section matrices give the results they must; and every
 // cross-reference error points at the YAML.
 #include <gmock/gmock.h>
@@ -9,7 +9,7 @@
 #include "solver/lie/se3.hpp"
 #include "solver/static_solver.hpp"
 #include "tests/test_utils/solve_sample.hpp"
-#include "topology/compile_model.hpp"
+#include "model/compile_model.hpp"
 
 using namespace rf;
 using ::testing::HasSubstr;
@@ -29,9 +29,9 @@ struct Result {
 
 Result solve_yaml(const std::string& yaml) {
   DiagnosticSink sink;
-  topology::Spec spec = topology::load_spec_from_string(yaml, "inline.yaml", sink);
+  model::Spec spec = model::read_spec_from_string(yaml, "inline.yaml", sink);
   Result res;
-  if (!sink.has_errors()) res.model = topology::compile_model(spec, sink);
+  if (!sink.has_errors()) res.model = model::compile_model(spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   if (sink.has_errors()) return res;
   res.r = solver::solve_static(res.model, rf::test::static_options(spec.analysis.statics));
@@ -41,9 +41,9 @@ Result solve_yaml(const std::string& yaml) {
 
 std::string compile_errors(const std::string& yaml) {
   DiagnosticSink sink;
-  topology::Spec spec = topology::load_spec_from_string(yaml, "inline.yaml", sink);
+  model::Spec spec = model::read_spec_from_string(yaml, "inline.yaml", sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  topology::compile_model(spec, sink);
+  model::compile_model(spec, sink);
   EXPECT_TRUE(sink.has_errors());
   return sink.format_all();
 }
@@ -243,7 +243,7 @@ TEST(CompileModel, ReferenceErrorsPointAtTheYaml) {
               HasSubstr("turns by more than 2.5 rad; use more elements"));
 }
 
-namespace rf::topology {
+namespace rf::model {
 namespace {
 
 // A beam given station by station (as `rodforge build` writes it): one element per pair of stations, each
@@ -260,7 +260,7 @@ supports:
   - {point: taper.start, type: clamp}
 )";
   DiagnosticSink sink;
-  const Spec spec = load_spec_from_string(kYaml, "inline.yaml", sink);
+  const Spec spec = read_spec_from_string(kYaml, "inline.yaml", sink);
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
   const solver::Model m = compile_model(spec, sink);
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
@@ -285,11 +285,11 @@ beams:
       - {position: [0, 0, 0], section: {EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 1.0, EI3: 1.0}}
 )";
   DiagnosticSink sink;
-  load_spec_from_string(kYaml, "inline.yaml", sink);
+  read_spec_from_string(kYaml, "inline.yaml", sink);
   const std::string all = sink.format_all();
   EXPECT_THAT(all, ::testing::HasSubstr("'elements' is not allowed together with 'stations'"));
   EXPECT_THAT(all, ::testing::HasSubstr("stations[1]: same position as the previous station"));
 }
 
 }  // namespace
-}  // namespace rf::topology
+}  // namespace rf::model

@@ -1,11 +1,11 @@
-// topology/analysis_options.hpp — the analysis section of a Spec as the solvers' option structs (one
+// model/analysis_options.hpp — the analysis section of a Spec as the solvers' option structs (one
 // place for the CLI, tests and benchmarks).
 #pragma once
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
-#include "topology/spec.hpp"
+#include "model/spec.hpp"
 
-namespace rf::topology {
+namespace rf::model {
 
 inline solver::StaticOptions static_options(const StaticAnalysisSpec& s) {
   solver::StaticOptions o;
@@ -32,4 +32,4 @@ inline solver::DynamicOptions dynamic_options(const DynamicAnalysisSpec& d) {
   return o;
 }
 
-}  // namespace rf::topology
+}  // namespace rf::model

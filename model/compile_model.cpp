@@ -1,5 +1,5 @@
-// topology/compile_model.cpp — Spec to solver::Model: geometry, frames, elements, bodies, supports, loads.
-#include "topology/compile_model.hpp"
+// model/compile_model.cpp — Spec to solver::Model: geometry, frames, elements, bodies, supports, loads.
+#include "model/compile_model.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -9,9 +9,9 @@
 
 #include "solver/inertia.hpp"
 #include "solver/lie/se3.hpp"
-#include "topology/section_shapes.hpp"
+#include "model/section_shapes.hpp"
 
-namespace rf::topology {
+namespace rf::model {
 namespace {
 
 using solver::Model;
@@ -696,4 +696,4 @@ solver::Model compile_model(const Spec& spec, DiagnosticSink& sink) {
   return std::move(c.m);
 }
 
-}  // namespace rf::topology
+}  // namespace rf::model

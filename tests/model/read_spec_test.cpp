@@ -1,4 +1,4 @@
-// tests/topology/load_spec_test.cpp — the strict model-file reader (stage 3 input): every field of a valid
+// tests/model/read_spec_test.cpp — the strict model-file reader (stage 3 input): every field of a valid
 // model, and the message and file:line:col of each kind of bad input.
 // The YAML texts start with a newline, so their first line is line 2.
 #include <gmock/gmock.h>
@@ -13,9 +13,9 @@
 
 #include <unistd.h>
 
-#include "topology/spec.hpp"
+#include "model/spec.hpp"
 
-namespace rf::topology {
+namespace rf::model {
 namespace {
 
 using ::testing::ElementsAre;
@@ -31,7 +31,7 @@ struct Loaded {
 
 Loaded load(const std::string& yaml) {
   Loaded l;
-  l.spec = load_spec_from_string(yaml, "inline.yaml", l.sink);
+  l.spec = read_spec_from_string(yaml, "inline.yaml", l.sink);
   return l;
 }
 
@@ -356,13 +356,13 @@ beams:
 }
 
 TEST(LoadSpec, ReadsFromFile) {
-  const auto path = std::filesystem::temp_directory_path() / "rodforge_load_spec_test.yaml";
+  const auto path = std::filesystem::temp_directory_path() / "rodforge_read_spec_test.yaml";
   {
     std::ofstream out(path);
     out << kMinimal;
   }
   DiagnosticSink sink;
-  const Spec s = load_spec(path.string(), sink);
+  const Spec s = read_spec(path.string(), sink);
   std::filesystem::remove(path);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   EXPECT_EQ(s.file, path.string());
@@ -1065,7 +1065,7 @@ TEST(LoadSpec, ReportsStrayCommaWithoutHanging) {
 
 TEST(LoadSpec, ReportsMissingFile) {
   DiagnosticSink sink;
-  load_spec("/nonexistent/dir/model.yaml", sink);
+  read_spec("/nonexistent/dir/model.yaml", sink);
   ASSERT_EQ(sink.error_count(), 1);
   EXPECT_EQ(sink.errors()[0].format(),
             "/nonexistent/dir/model.yaml: error: cannot open model file '/nonexistent/dir/model.yaml': no such file");
@@ -1074,7 +1074,7 @@ TEST(LoadSpec, ReportsMissingFile) {
 TEST(LoadSpec, ReportsDirectoryAsUnreadable) {
   DiagnosticSink sink;
   const std::string dir = std::filesystem::temp_directory_path().string();
-  load_spec(dir, sink);
+  read_spec(dir, sink);
   ASSERT_EQ(sink.error_count(), 1);
   EXPECT_THAT(sink.errors()[0].format(), HasSubstr("not a regular file"));
 }
@@ -1145,7 +1145,7 @@ analysis:
                                        "mean 'steel'?)")));
 }
 
-// Whatever the input, load_spec reports and returns; it never throws or crashes. Every prefix of a valid
+// Whatever the input, read_spec reports and returns; it never throws or crashes. Every prefix of a valid
 // model, and the model with each character replaced by a YAML-significant one, must be handled.
 TEST(LoadSpec, NeverThrowsOnMangledInput) {
   const std::string base = std::string(kMinimal) + R"(rigid_bodies:
@@ -1158,24 +1158,24 @@ outputs: {points: [arm.end], all_steps: true}
   const char kNoise[] = {'[', ']', '{', '}', ':', '-', ',', '&', '*', '!', '"', '\'', '\t', '\n', '#', '|', '%'};
   for (size_t i = 0; i <= base.size(); ++i) {
     DiagnosticSink sink;
-    EXPECT_NO_THROW(load_spec_from_string(base.substr(0, i), "inline.yaml", sink));
+    EXPECT_NO_THROW(read_spec_from_string(base.substr(0, i), "inline.yaml", sink));
     for (char c : kNoise) {
       if (i == base.size()) break;
       std::string mangled = base;
       mangled[i] = c;
       DiagnosticSink sink2;
-      EXPECT_NO_THROW(load_spec_from_string(mangled, "inline.yaml", sink2));
+      EXPECT_NO_THROW(read_spec_from_string(mangled, "inline.yaml", sink2));
     }
   }
 }
 
 }  // namespace
-}  // namespace rf::topology
+}  // namespace rf::model
 
 // ---------------------------------------------------------------------------------------------
 // surfaces: CAD meshes bound to a beam or a rigid body; mesh paths are relative to the model file.
 
-namespace rf::topology {
+namespace rf::model {
 namespace {
 
 constexpr char kTwoItems[] = R"(
@@ -1199,7 +1199,7 @@ Loaded load_in_dir(const std::string& yaml, std::string* path_out = nullptr) {
   std::ofstream(path) << yaml;
   if (path_out) *path_out = path;
   Loaded l;
-  l.spec = load_spec(path, l.sink);
+  l.spec = read_spec(path, l.sink);
   return l;
 }
 
@@ -1320,4 +1320,4 @@ TEST(LoadSpecSurfaces, BranchedPartOnSeveralBeams) {
 }
 
 }  // namespace
-}  // namespace rf::topology
+}  // namespace rf::model

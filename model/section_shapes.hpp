@@ -1,10 +1,10 @@
-// topology/section_shapes.hpp — closed-form properties of standard cross-sections (circle, tube, rectangle),
+// model/section_shapes.hpp — closed-form properties of standard cross-sections (circle, tube, rectangle),
 // for beams given by material + shape. Sections sliced from CAD surfaces come from the topology stage proper.
 #pragma once
 #include "common/types.hpp"
-#include "topology/spec.hpp"
+#include "model/spec.hpp"
 
-namespace rf::topology {
+namespace rf::model {
 
 struct SectionProperties {
   double area = 0.0;             // A [m^2]
@@ -25,4 +25,4 @@ double rectangle_torsion_constant(double width, double height);
 /// [rho A, rho A, rho A, rho (I_y + I_z), rho I_y, rho I_z].
 void section_from_material(const SectionProperties& p, double E, double G, double density, Mat6& C, Vec6& M);
 
-}  // namespace rf::topology
+}  // namespace rf::model

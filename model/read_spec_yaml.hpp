@@ -1,4 +1,4 @@
-// topology/load_spec_yaml.hpp — the model reader's YAML entry points, for stages that prepare a model as a
+// model/read_spec_yaml.hpp — the model reader's YAML entry points, for stages that prepare a model as a
 // YAML tree before reading it (the tagging stage resolves a project file into one). Nodes keep the marks
 // of the file they came from, so messages about them still name that file's lines and columns.
 #pragma once
@@ -8,9 +8,9 @@
 #include <string>
 
 #include "common/diagnostics.hpp"
-#include "topology/spec.hpp"
+#include "model/spec.hpp"
 
-namespace rf::topology {
+namespace rf::model {
 
 /// Parses the first YAML document of `yaml` (guarded against yaml-cpp's endless loop on stray tokens); a
 /// syntax error, an empty file or several documents are reported with `name` and the place. `what` names
@@ -18,8 +18,8 @@ namespace rf::topology {
 std::optional<YAML::Node> parse_yaml_document(const std::string& yaml, const std::string& name, DiagnosticSink& sink,
                                               const std::string& what);
 
-/// Reads a model from a parsed tree, exactly as load_spec does from a file called `name` (relative paths in
+/// Reads a model from a parsed tree, exactly as read_spec does from a file called `name` (relative paths in
 /// it, such as profile tables, are taken relative to that file's folder).
-Spec load_spec_from_node(const YAML::Node& root, const std::string& name, DiagnosticSink& sink);
+Spec read_spec_from_node(const YAML::Node& root, const std::string& name, DiagnosticSink& sink);
 
-}  // namespace rf::topology
+}  // namespace rf::model

@@ -1,10 +1,10 @@
-// topology/section_shapes.cpp — closed-form section properties.
-#include "topology/section_shapes.hpp"
+// model/section_shapes.cpp — closed-form section properties.
+#include "model/section_shapes.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace rf::topology {
+namespace rf::model {
 
 double rectangle_torsion_constant(double width, double height) {
   const double a = std::max(width, height), b = std::min(width, height);
@@ -57,4 +57,4 @@ void section_from_material(const SectionProperties& p, double E, double G, doubl
       density * p.I_z;
 }
 
-}  // namespace rf::topology
+}  // namespace rf::model

@@ -1,0 +1,10 @@
+# rf_model: the model file's own library: the Spec (model/spec.hpp), its reader and compiler to the solver's
+# Model, the closed-form section shapes and the analysis options. No CGAL or OpenCASCADE here: a program that
+# only reads and solves model files links this and rf_solver.
+add_library(rf_model
+  read_spec.cpp
+  compile_model.cpp
+  section_shapes.cpp
+)
+target_link_libraries(rf_model PUBLIC rf_common rf_solver PRIVATE yaml-cpp)
+rodforge_warnings(rf_model)
