@@ -25,8 +25,4 @@ struct BuildOptions {
 /// others are still written) or nothing could be; 3 when outputs cannot be written.
 int run_build(const BuildOptions& options);
 
-/// Per-part reports of an extracted beam: the station table (CSV) and a side view with sections (SVG).
-std::string stations_csv(const topology::ExtractedBeam& beam);
-std::string outline_svg(const topology::ExtractedBeam& beam);
-
 }  // namespace rf::cli

@@ -16,6 +16,7 @@
 #include "cli/run_solve.hpp"
 #include "cli/write_part_surface.hpp"
 #include "exporter/atomic_file.hpp"
+#include "exporter/part_reports.hpp"
 #include "tagging/resolve_project.hpp"
 #include "model/compile_model.hpp"
 
@@ -94,8 +95,8 @@ int run_build_project(const ProjectOptions& o) {
     for (const auto& [name, b] : project.beams) {
       const fs::path dir = out / "parts" / name;
       exporter::ensure_directory(dir);
-      exporter::write_file_atomically(dir / "stations.csv", stations_csv(b));
-      exporter::write_file_atomically(dir / "outline.svg", outline_svg(b));
+      exporter::write_file_atomically(dir / "stations.csv", exporter::stations_csv(b));
+      exporter::write_file_atomically(dir / "outline.svg", exporter::outline_svg(b));
     }
     // The CAD surfaces, in world metres at the reference state, and the `surfaces:` entries that bind them:
     // a soft part's to its beam (a branched one's to all its beams), a rigid part's to its body, the ground's

@@ -12,8 +12,11 @@ add_library(rf_exporter
   mesh_writer.cpp
   report.cpp
   svg_to_png.cpp
+  part_reports.cpp
 )
 target_link_libraries(rf_exporter PUBLIC rf_solver PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
+# part_reports.cpp: the report files of `rodforge build`, from topology's extracted beams
+target_link_libraries(rf_exporter PRIVATE rf_topology)
 # PNG copies of the plots: librsvg renders the SVG we write (only exporter/svg_to_png.cpp includes it).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
