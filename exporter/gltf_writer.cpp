@@ -145,6 +145,54 @@ void write_glb(const std::filesystem::path& path, const json& doc, const BufferB
   f.commit();
 }
 
+// Frames to keep of n: all, or max_frames (> 1) evenly spaced with the first and the last.
+std::vector<std::size_t> frames_to_keep(std::size_t n, int max_frames) {
+  std::vector<std::size_t> keep;
+  const std::size_t m = max_frames > 1 ? static_cast<std::size_t>(max_frames) : n;
+  if (n <= m) {
+    for (std::size_t k = 0; k < n; ++k) keep.push_back(k);
+  } else {
+    for (std::size_t j = 0; j < m; ++j) keep.push_back(j * (n - 1) / (m - 1));
+  }
+  return keep;
+}
+
+// Completes the frame file `file` (at `tmp`) as the GLB: header and JSON into the `json_reserved` bytes
+// reserved for it, the rest of the buffer after the frames (which end at `frames_end`), then renames it to
+// `path`. False, with nothing written, when the JSON does not fit its reservation.
+bool finish_in_place(std::fstream& file, const std::filesystem::path& tmp, const std::filesystem::path& path,
+                     const json& doc, const BufferBuilder& buf, std::uint64_t json_reserved,
+                     std::uint64_t frames_base, std::uint64_t frames_end) {
+  std::string js = doc.dump();
+  if (js.size() > json_reserved) return false;
+  js.resize(json_reserved, ' ');  // JSON allows trailing spaces; the chunk must be padded with them anyway
+  const std::uint64_t bin = (buf.size + 3) / 4 * 4;
+  const std::uint64_t total = frames_base + bin;
+  if (total > std::numeric_limits<std::uint32_t>::max())
+    throw OutputError("cannot write '" + path.string() + "': the GLB would exceed 4 GiB; store fewer frames");
+  file.clear();
+  file.seekp(0);
+  auto u32 = [&](std::uint32_t v) { file.write(reinterpret_cast<const char*>(&v), 4); };
+  u32(0x46546C67);  // "glTF"
+  u32(2);
+  u32(static_cast<std::uint32_t>(total));
+  u32(static_cast<std::uint32_t>(js.size()));
+  u32(0x4E4F534A);  // "JSON"
+  file.write(js.data(), static_cast<std::streamsize>(js.size()));
+  u32(static_cast<std::uint32_t>(bin));
+  u32(0x004E4942);  // "BIN"
+  file.seekp(static_cast<std::streamoff>(frames_end));
+  for (const Segment& sg : buf.segments)
+    file.write(static_cast<const char*>(sg.data), static_cast<std::streamsize>(sg.bytes));
+  for (std::uint64_t k = buf.size; k < bin; ++k) file.put('\0');
+  file.close();
+  if (file.fail()) throw OutputError("cannot write '" + tmp.string() + "': write failed (disk full?)");
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw OutputError("cannot write '" + path.string() + "': " + ec.message());
+  return true;
+}
+
 }  // namespace
 
 void write_gltf_meshes(const std::filesystem::path& path, const std::vector<GltfMesh>& meshes, bool binary) {
@@ -228,14 +276,8 @@ void GltfAnimationWriter::add_frame(double time, const std::vector<std::vector<E
 void GltfAnimationWriter::finish(int max_frames, double time_scale) {
   frames_.flush();
   if (!frames_) throw OutputError("cannot write '" + tmp_.string() + "': write failed (disk full?)");
-  // Frames to keep: all, or evenly spaced with the first and the last.
-  std::vector<std::size_t> keep;
-  const std::size_t n = times_.size(), m = max_frames > 1 ? static_cast<std::size_t>(max_frames) : n;
-  if (n <= m) {
-    for (std::size_t k = 0; k < n; ++k) keep.push_back(k);
-  } else {
-    for (std::size_t j = 0; j < m; ++j) keep.push_back(j * (n - 1) / (m - 1));
-  }
+  const std::size_t n = times_.size();
+  const std::vector<std::size_t> keep = frames_to_keep(n, max_frames);
   // Animation times must increase strictly.
   std::vector<float> t;
   std::vector<std::size_t> kept;
@@ -315,35 +357,8 @@ void GltfAnimationWriter::finish(int max_frames, double time_scale) {
 
   if (in_place) {
     auto [doc, buf] = build(true);
-    std::string js = doc.dump();
-    if (js.size() <= json_reserved_) {
-      js.resize(json_reserved_, ' ');  // JSON allows trailing spaces; the chunk must be padded with them anyway
-      const std::uint64_t bin = (buf.size + 3) / 4 * 4;
-      const std::uint64_t total = frames_base_ + bin;
-      if (total > std::numeric_limits<std::uint32_t>::max())
-        throw OutputError("cannot write '" + path_.string() + "': the GLB would exceed 4 GiB; store fewer frames");
-      frames_.clear();
-      frames_.seekp(0);
-      auto u32 = [&](std::uint32_t v) { frames_.write(reinterpret_cast<const char*>(&v), 4); };
-      u32(0x46546C67);  // "glTF"
-      u32(2);
-      u32(static_cast<std::uint32_t>(total));
-      u32(static_cast<std::uint32_t>(js.size()));
-      u32(0x4E4F534A);  // "JSON"
-      frames_.write(js.data(), static_cast<std::streamsize>(js.size()));
-      u32(static_cast<std::uint32_t>(bin));
-      u32(0x004E4942);  // "BIN"
-      frames_.seekp(static_cast<std::streamoff>(frames_base_ + n * frame_bytes));
-      for (const Segment& sg : buf.segments)
-        frames_.write(static_cast<const char*>(sg.data), static_cast<std::streamsize>(sg.bytes));
-      for (std::uint64_t k = buf.size; k < bin; ++k) frames_.put('\0');
-      frames_.close();
-      if (frames_.fail()) throw OutputError("cannot write '" + tmp_.string() + "': write failed (disk full?)");
-      std::error_code ec;
-      std::filesystem::rename(tmp_, path_, ec);
-      if (ec) throw OutputError("cannot write '" + path_.string() + "': " + ec.message());
+    if (finish_in_place(frames_, tmp_, path_, doc, buf, json_reserved_, frames_base_, frames_base_ + n * frame_bytes))
       return;
-    }
   }
   auto [doc, buf] = build(false);
   frames_.seekg(0);
