@@ -163,7 +163,8 @@ int run_solve(const SolveOptions& opt) {
         return kInputError;
       }
     }
-    exporter::ResultWriter writer(model, opt.out_dir, wopt);
+    // Every output family the options switch on (the run's choice of outputs plugs in here).
+    exporter::ResultWriter writer(model, opt.out_dir, wopt, exporter::output_families(wopt));
     if (spec.analysis.type == "dynamic") return run_dynamic(opt, spec, model, writer, t0, progress);
     std::unique_ptr<exporter::JointTableWriter> joints;
     if (!model.joints.empty())

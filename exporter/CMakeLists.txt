@@ -5,14 +5,21 @@ add_library(rf_exporter
   write_energy.cpp
   write_joints.cpp
   write_results.cpp
+  sink.cpp
   result_writer.cpp
+  tables_sink.cpp
+  vtk_sink.cpp
+  animation_sink.cpp
+  meshes_sink.cpp
+  plots_sink.cpp
+  report_sink.cpp
+  part_reports.cpp
   skin.cpp
   vtk_writer.cpp
   gltf_writer.cpp
   mesh_writer.cpp
   report.cpp
   svg_to_png.cpp
-  part_reports.cpp
 )
 target_link_libraries(rf_exporter PUBLIC rf_solver PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
 # part_reports.cpp: the report files of `rodforge build`, from topology's extracted beams

@@ -72,4 +72,6 @@ target_compile_definitions(skin_cli_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rod
 rodforge_test(skin_binding_test exporter/skin_binding_test.cpp rf_exporter rf_topology rf_solver)
 rodforge_test(branched_skin_test exporter/branched_skin_test.cpp rf_exporter rf_topology rf_solver)
 rodforge_test(gltf_writer_test exporter/gltf_writer_test.cpp rf_exporter nlohmann_json::nlohmann_json)
+# the dispatcher of a run's sinks (exporter/result_writer.hpp)
+rodforge_test(result_writer_test exporter/result_writer_test.cpp rf_exporter rf_model rf_solver)
 target_compile_definitions(gltf_writer_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
