@@ -100,72 +100,94 @@ const std::vector<std::string>& export_formats() {
   return f;
 }
 
-int run_export(const ExportOptions& opt) {
-  // ---- formats
+namespace {
+
+// The --format and --frames values; prints the error and returns false when one is unknown.
+bool check_options(const ExportOptions& opt) {
   for (const auto& f : opt.formats) {
     bool ok = false;
     for (const auto& k : export_formats()) ok |= (k == f);
     if (!ok) {
       std::cerr << "rodforge: unknown format '" << f << "' (formats: " << join(export_formats()) << ")\n";
-      return kInputError;
+      return false;
     }
   }
   if (opt.formats.empty()) {
     std::cerr << "rodforge: no --format given (formats: " << join(export_formats()) << ")\n";
-    return kInputError;
+    return false;
   }
   if (opt.frames != "all" && opt.frames != "last") {
     std::cerr << "rodforge: --frames must be 'all' or 'last', not '" << opt.frames << "'\n";
-    return kInputError;
+    return false;
   }
-  // ---- the run and its model
-  const fs::path in = opt.results_dir;
-  const fs::path summary_path = in / "summary.json";
+  return true;
+}
+
+// A results folder's summary.json and the model it was solved from, recompiled.
+struct StoredRun {
   nlohmann::json summary;
-  {
-    std::ifstream s(summary_path);
-    if (!s) {
-      std::cerr << "rodforge: no results in '" << in.string() << "': " << summary_path.string()
-                << " not found (run `rodforge solve MODEL -o " << in.string() << "` first)\n";
-      return kInputError;
-    }
-    try {
-      s >> summary;
-    } catch (const std::exception& e) {
-      std::cerr << "rodforge: '" << summary_path.string() << "' is not valid JSON: " << e.what() << "\n";
-      return kInputError;
-    }
+  std::string model_file;     // as found now (absolute when it still exists there)
+  std::string recorded_hash;  // the model's content hash at solve time
+  model::Spec spec;
+  solver::Model model;
+};
+
+// Reads summary.json; prints the error and returns false when it is missing or not JSON.
+bool read_summary(const fs::path& in, nlohmann::json& summary) {
+  const fs::path summary_path = in / "summary.json";
+  std::ifstream s(summary_path);
+  if (!s) {
+    std::cerr << "rodforge: no results in '" << in.string() << "': " << summary_path.string()
+              << " not found (run `rodforge solve MODEL -o " << in.string() << "` first)\n";
+    return false;
   }
-  const auto& jm = summary.value("model", nlohmann::json::object());
-  std::string model_file = jm.value("absolute_file", jm.value("file", std::string()));
-  if (!fs::exists(model_file)) model_file = jm.value("file", std::string());
-  const std::string recorded = jm.value("hash", std::string());
-  if (model_file.empty() || !fs::exists(model_file)) {
+  try {
+    s >> summary;
+  } catch (const std::exception& e) {
+    std::cerr << "rodforge: '" << summary_path.string() << "' is not valid JSON: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+// Loads the run in `in` and recompiles its model, refusing a model that changed since the solve; prints
+// the error and returns false.
+bool load_stored_run(const fs::path& in, StoredRun& r) {
+  if (!read_summary(in, r.summary)) return false;
+  const auto& jm = r.summary.value("model", nlohmann::json::object());
+  r.model_file = jm.value("absolute_file", jm.value("file", std::string()));
+  if (!fs::exists(r.model_file)) r.model_file = jm.value("file", std::string());
+  r.recorded_hash = jm.value("hash", std::string());
+  if (r.model_file.empty() || !fs::exists(r.model_file)) {
     std::cerr << "rodforge: the model file of these results, '" << jm.value("file", std::string())
               << "', no longer exists; solve again\n";
-    return kInputError;
+    return false;
   }
-  const std::string now = exporter::file_content_hash(model_file);
-  if (recorded.empty() || recorded != now) {
-    std::cerr << "rodforge: the results in '" << in.string() << "' are from an older or changed model: '" << model_file
-              << "' has changed since it was solved (hash " << (recorded.empty() ? "not recorded" : recorded)
-              << ", now " << now << "); solve it again\n";
-    return kInputError;
+  const std::string now = exporter::file_content_hash(r.model_file);
+  if (r.recorded_hash.empty() || r.recorded_hash != now) {
+    std::cerr << "rodforge: the results in '" << in.string() << "' are from an older or changed model: '"
+              << r.model_file << "' has changed since it was solved (hash "
+              << (r.recorded_hash.empty() ? "not recorded" : r.recorded_hash) << ", now " << now
+              << "); solve it again\n";
+    return false;
   }
   DiagnosticSink sink;
-  const model::Spec spec = model::read_spec(model_file, sink);
-  solver::Model model;
-  if (!sink.has_errors()) model = model::compile_model(spec, sink);
+  r.spec = model::read_spec(r.model_file, sink);
+  if (!sink.has_errors()) r.model = model::compile_model(r.spec, sink);
   if (sink.has_errors()) {
-    std::cerr << sink.format_all() << "rodforge: the model '" << model_file << "' does not compile any more\n";
-    return kInputError;
+    std::cerr << sink.format_all() << "rodforge: the model '" << r.model_file << "' does not compile any more\n";
+    return false;
   }
-  if (jm.value("nodes", -1) != model.n_nodes || jm.value("elements", -1) != model.n_elements) {
-    std::cerr << "rodforge: the results in '" << in.string() << "' do not match the model '" << model_file
+  if (jm.value("nodes", -1) != r.model.n_nodes || jm.value("elements", -1) != r.model.n_elements) {
+    std::cerr << "rodforge: the results in '" << in.string() << "' do not match the model '" << r.model_file
               << "' (node or element counts differ); solve it again\n";
-    return kInputError;
+    return false;
   }
-  // ---- what to write
+  return true;
+}
+
+// The outputs the formats ask for; the stored skin comes later.
+exporter::WriterOptions writer_options(const ExportOptions& opt, const model::Spec& spec) {
   exporter::WriterOptions w;
   auto has = [&](const char* f) {
     for (const auto& x : opt.formats)
@@ -181,22 +203,94 @@ int run_export(const ExportOptions& opt) {
     if (has(f)) w.mesh_formats.push_back(f);
   w.meshes_last_frame_only = opt.frames == "last";
   w.points = spec.outputs.points;
-  const fs::path skin_file = in / "geometry" / "skin.rfskin";
+  return w;
+}
+
+// geometry/skin.rfskin of the run, checked against the model; null when there is none. Throws
+// std::runtime_error when it is unreadable or does not match.
+std::shared_ptr<const exporter::Skin> load_stored_skin(const fs::path& skin_file, const solver::Model& model) {
+  if (!fs::exists(skin_file)) return nullptr;
+  auto skin = std::make_shared<exporter::Skin>(exporter::load_skin(skin_file));
+  for (const auto& p : skin->parts)
+    for (int t : p.v_target)
+      if (p.kind == exporter::SkinPart::Kind::Static
+              ? t != -1
+              : t < 0 || t >= (p.kind == exporter::SkinPart::Kind::Rigid ? model.n_nodes : model.n_elements))
+        throw std::runtime_error("skin '" + skin_file.string() + "' does not match the model");
+  for (const auto& p : skin->parts)
+    for (int n : p.v_blend_node)
+      if (n < exporter::kBlendGround || n >= model.n_nodes)
+        throw std::runtime_error("skin '" + skin_file.string() + "' does not match the model");
+  return skin;
+}
+
+// The run summary as summary.json recorded it (final poses and reactions come with the frames).
+exporter::RunSummary stored_summary(const StoredRun& r) {
+  const nlohmann::json& summary = r.summary;
+  const auto& jm = summary.value("model", nlohmann::json::object());
+  exporter::RunSummary run;
+  run.status = summary.value("status", std::string("converged"));
+  run.analysis = summary.value("analysis", std::string("static"));
+  run.message = summary.value("message", std::string());
+  run.model_file = jm.value("file", r.model_file);
+  run.model_hash = r.recorded_hash;
+  run.steps = summary.value("steps", 0);
+  run.rejected_steps = summary.value("rejected_steps", 0);
+  run.newton_iterations = summary.value("newton_iterations", 0);
+  run.load_factor = summary.value("load_factor", 0.0);
+  run.wall_seconds = summary.value("wall_seconds", 0.0);
+  run.output_points = r.spec.outputs.points;
+  for (const auto& s : r.spec.supports) run.support_points.push_back(s.point);
+  if (summary.contains("warnings"))
+    for (const auto& x : summary["warnings"]) run.warnings.push_back(x.get<std::string>());
+  return run;
+}
+
+// summary.json's reactions (world axes) back to node body frames at the final poses, as the solver reports them.
+void stored_reactions(const nlohmann::json& summary, const solver::Model& model, exporter::RunSummary& run) {
+  if (!summary.contains("reactions")) return;
+  run.reactions = Eigen::VectorXd::Zero(6 * model.n_nodes);
+  for (const auto& p : model.points) {
+    if (!summary["reactions"].contains(p.name)) continue;
+    const auto& r = summary["reactions"][p.name];
+    const Vec3 fo(r["force"][0].get<double>(), r["force"][1].get<double>(), r["force"][2].get<double>());
+    const Vec3 mo(r["moment"][0].get<double>(), r["moment"][1].get<double>(), r["moment"][2].get<double>());
+    const Mat3& R = run.X_WN[p.node].R;
+    run.reactions.segment<3>(6 * p.node) = R.transpose() * fo;
+    run.reactions.segment<3>(6 * p.node + 3) = R.transpose() * mo;
+  }
+}
+
+// Feeds every stored step of the tables to the writer; returns the number of frames, run.X_WN gets the last.
+int feed_frames(TableReader& tables, exporter::ResultWriter& writer, exporter::RunSummary& run) {
+  int step = 0, frames = 0;
+  double time = 0.0;
+  bool have_elem = false;
+  while (tables.next(step, time, have_elem)) {
+    exporter::FrameData f;
+    f.step = step;
+    f.time = time;
+    f.X_WN = &tables.X_;
+    if (have_elem) f.elem_strain = &tables.strain_, f.elem_stress = &tables.stress_;
+    writer.write_frame(f);
+    ++frames;
+    run.X_WN = tables.X_;
+  }
+  if (frames == 0) throw std::runtime_error("tables/nodes.csv holds no step");
+  return frames;
+}
+
+}  // namespace
+
+int run_export(const ExportOptions& opt) {
+  if (!check_options(opt)) return kInputError;
+  const fs::path in = opt.results_dir;
+  StoredRun stored;
+  if (!load_stored_run(in, stored)) return kInputError;
+  const solver::Model& model = stored.model;
+  exporter::WriterOptions w = writer_options(opt, stored.spec);
   try {
-    if (fs::exists(skin_file)) {
-      auto skin = std::make_shared<exporter::Skin>(exporter::load_skin(skin_file));
-      for (const auto& p : skin->parts)
-        for (int t : p.v_target)
-          if (p.kind == exporter::SkinPart::Kind::Static
-                  ? t != -1
-                  : t < 0 || t >= (p.kind == exporter::SkinPart::Kind::Rigid ? model.n_nodes : model.n_elements))
-            throw std::runtime_error("skin '" + skin_file.string() + "' does not match the model");
-      for (const auto& p : skin->parts)
-        for (int n : p.v_blend_node)
-          if (n < exporter::kBlendGround || n >= model.n_nodes)
-            throw std::runtime_error("skin '" + skin_file.string() + "' does not match the model");
-      w.skin = skin;
-    }
+    w.skin = load_stored_skin(in / "geometry" / "skin.rfskin", model);
   } catch (const std::exception& e) {
     std::cerr << "rodforge: " << e.what() << "\n";
     return kInputError;
@@ -206,54 +300,12 @@ int run_export(const ExportOptions& opt) {
   const bool same = fs::exists(out) && fs::equivalent(out, in, ec);
   w.save_skin = !same;
   w.contract_tables = !same;  // never rewrite the stored results being read
-
-  exporter::RunSummary run;
-  run.status = summary.value("status", std::string("converged"));
-  run.analysis = summary.value("analysis", std::string("static"));
-  run.message = summary.value("message", std::string());
-  run.model_file = jm.value("file", model_file);
-  run.model_hash = recorded;
-  run.steps = summary.value("steps", 0);
-  run.rejected_steps = summary.value("rejected_steps", 0);
-  run.newton_iterations = summary.value("newton_iterations", 0);
-  run.load_factor = summary.value("load_factor", 0.0);
-  run.wall_seconds = summary.value("wall_seconds", 0.0);
-  run.output_points = spec.outputs.points;
-  for (const auto& s : spec.supports) run.support_points.push_back(s.point);
-  if (summary.contains("warnings"))
-    for (const auto& x : summary["warnings"]) run.warnings.push_back(x.get<std::string>());
+  exporter::RunSummary run = stored_summary(stored);
   try {
     TableReader tables(in / "tables" / "nodes.csv", in / "tables" / "elements.csv", model);
-    exporter::ResultWriter writer(model, out, w);
-    int step = 0, frames = 0;
-    double time = 0.0;
-    bool have_elem = false;
-    std::vector<SE3> last_X;
-    while (tables.next(step, time, have_elem)) {
-      exporter::FrameData f;
-      f.step = step;
-      f.time = time;
-      f.X_WN = &tables.X_;
-      if (have_elem) f.elem_strain = &tables.strain_, f.elem_stress = &tables.stress_;
-      writer.write_frame(f);
-      ++frames;
-      last_X = tables.X_;
-    }
-    if (frames == 0) throw std::runtime_error("tables/nodes.csv holds no step");
-    run.X_WN = last_X;
-    // Reactions back to node body frames, as the solver reports them.
-    if (summary.contains("reactions")) {
-      run.reactions = Eigen::VectorXd::Zero(6 * model.n_nodes);
-      for (const auto& p : model.points) {
-        if (!summary["reactions"].contains(p.name)) continue;
-        const auto& r = summary["reactions"][p.name];
-        const Vec3 fo(r["force"][0].get<double>(), r["force"][1].get<double>(), r["force"][2].get<double>());
-        const Vec3 mo(r["moment"][0].get<double>(), r["moment"][1].get<double>(), r["moment"][2].get<double>());
-        const Mat3& R = last_X[p.node].R;
-        run.reactions.segment<3>(6 * p.node) = R.transpose() * fo;
-        run.reactions.segment<3>(6 * p.node + 3) = R.transpose() * mo;
-      }
-    }
+    exporter::ResultWriter writer(model, out, w, exporter::output_families(w));
+    const int frames = feed_frames(tables, writer, run);
+    stored_reactions(stored.summary, model, run);
     writer.finish(run);
     if (!opt.quiet)
       std::cerr << "rodforge: exported " << frames << " frame" << (frames == 1 ? "" : "s") << " as "
