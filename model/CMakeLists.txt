@@ -5,6 +5,8 @@ add_library(rf_model
   read_spec.cpp
   compile_model.cpp
   section_shapes.cpp
+  write_spec.cpp
+  compare_spec.cpp
 )
 target_link_libraries(rf_model PUBLIC rf_common rf_solver PRIVATE yaml-cpp)
 rodforge_warnings(rf_model)

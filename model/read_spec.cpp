@@ -890,7 +890,7 @@ RigidBodySpec read_body(Reader& r, const YAML::Node& n, const SourceLoc& at, con
 }
 
 std::optional<solver::TimeProfile> read_time_profile(Reader& r, const YAML::Node& n, const SourceLoc& at,
-                                                     const std::string& ctx);
+                                                     const std::string& ctx, std::string& table_file);
 
 JointSpec read_joint(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx,
                      std::vector<std::string>& names) {
@@ -933,8 +933,9 @@ JointSpec read_joint(Reader& r, const YAML::Node& n, const SourceLoc& at, const 
                                   "joints have, not " + j.type);
       continue;
     }
-    auto p = read_time_profile(r, m.value(key), loc, m.label(key));
-    if (std::string(key) == "motion") j.motion = p, j.motion_src = loc;
+    const bool motion = std::string(key) == "motion";
+    auto p = read_time_profile(r, m.value(key), loc, m.label(key), motion ? j.motion_file : j.force_file);
+    if (motion) j.motion = p, j.motion_src = loc;
     else j.force = p, j.force_src = loc;
   }
   if (m.has("motion") && m.has("force"))
@@ -1092,8 +1093,9 @@ bool read_profile_csv(Reader& r, const std::string& path, const SourceLoc& at, c
 //   {type: sine, frequency, phase, amplitude, offset}
 //   {type: spline | table, points: [[t, value], ...] or file: CSV, ends: rest | natural (spline),
 //    interpolation: linear | cubic (table)}
+// `table_file` receives the `file:` of a table or spline profile as written (relative to the model file).
 std::optional<solver::TimeProfile> read_time_profile(Reader& r, const YAML::Node& n, const SourceLoc& at,
-                                                     const std::string& ctx) {
+                                                     const std::string& ctx, std::string& table_file) {
   MapReader m(r, n, at, ctx, std::vector<std::string>{"type", "value", "start", "end", "from", "to", "frequency",
                                                        "phase", "amplitude", "offset", "accel_fraction", "order",
                                                        "points", "file", "ends", "interpolation"});
@@ -1166,7 +1168,10 @@ std::optional<solver::TimeProfile> read_time_profile(Reader& r, const YAML::Node
       return std::nullopt;
     }
     if (m.has("file")) {
-      if (const auto path = m.string("file", true)) ok = read_profile_csv(r, *path, m.value_loc("file"), m.label("file"), p) && ok;
+      if (const auto path = m.string("file", true)) {
+        table_file = *path;
+        ok = read_profile_csv(r, *path, m.value_loc("file"), m.label("file"), p) && ok;
+      }
     } else {
       const YAML::Node pts = m.value("points");
       if (!pts.IsSequence() || pts.size() < 2) {
@@ -1214,7 +1219,8 @@ LoadSpec read_load(Reader& r, const YAML::Node& n, const SourceLoc& at, const st
   if (!m.valid()) return load;
   if (m.has("profile")) {
     load.profile_src = m.value_loc("profile");
-    if (auto p = read_time_profile(r, m.value("profile"), m.value_loc("profile"), m.label("profile"))) load.profile = *p;
+    if (auto p = read_time_profile(r, m.value("profile"), m.value_loc("profile"), m.label("profile"), load.profile_file))
+      load.profile = *p;
   }
   static const std::vector<std::pair<std::string, LoadSpec::Kind>> kKinds = {
       {"force", LoadSpec::Kind::PointForce},
