@@ -6,6 +6,8 @@
 #include "model/spec.hpp"
 #include "model/read_spec_yaml.hpp"
 
+#include "common/format_number.hpp"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -31,11 +33,7 @@ constexpr double kSymmetryTol = 1e-9;  // relative, for stiffness and inertia ma
 constexpr double kTriangleTol = 1e-12; // relative slack of the inertia triangle inequality
 
 // Shortest text that reads back as the same double (for messages).
-std::string fmt(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string fmt(double v) { return format_number(v); }
 
 std::string join(const std::vector<std::string>& words, const std::string& sep = ", ") {
   std::string s;

@@ -23,10 +23,15 @@ struct WriteSpecOptions {
 };
 
 /// The model file's text for `spec`: read_spec_from_string(write_spec(s), ...) == s, field for field
-/// (SourceLocs and Spec::file aside; see first_difference in model/compare_spec.hpp). Profile knots read
-/// from a CSV file (JointSpec::motion_file / force_file, LoadSpec::profile_file) are written as that file
-/// reference, any other knots inline. Non-finite numbers are written as .inf / .nan, which read_spec
-/// rejects at their place. The spec is written as it is, not checked: write what read_spec accepts.
+/// (SourceLocs and Spec::file aside; see first_difference in model/compare_spec.hpp), and writing that
+/// again gives the same text. Layout: the top-level sections in the reader's order, beams as blocks, every
+/// other item as one flow map per line, vectors as [x, y, z]; a value equal to the reader's default is left
+/// out, except where it tells the reader something (positions, support types, analysis type, density).
+/// Only the settings of the analysis' own type are written (the reader rejects the other type's).
+/// Profile knots read from a CSV file (JointSpec::motion_file / force_file, LoadSpec::profile_file) are
+/// written as that file reference, any other knots inline. Numbers use format_number (common/), so they
+/// read back exactly; non-finite ones come out as .inf / .nan, which read_spec rejects at their place.
+/// The spec is written as it is, not checked: write what read_spec accepts.
 std::string write_spec(const Spec& spec, const WriteSpecOptions& options = {});
 
 }  // namespace rf::model

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <unistd.h>
 
 #include "common/format_number.hpp"
 #include "model/compare_spec.hpp"
@@ -183,6 +184,360 @@ TEST(WriteSpec, WrittenSampleSolvesBitForBit) {
   ASSERT_TRUE(ra.converged) << ra.message;
   ASSERT_EQ(ra.X_WN.size(), rb.X_WN.size());
   for (size_t i = 0; i < ra.X_WN.size(); ++i) EXPECT_TRUE(same(ra.X_WN[i], rb.X_WN[i])) << "node " << i;
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// A hand-built Spec with every field and form the samples do not use
+
+using K = solver::TimeProfile::Kind;
+
+// A unit vector as the reader leaves one it normalised: normalized() no longer changes it.
+Vec3 unit(Vec3 v) {
+  for (int i = 0; i < 8 && v.normalized() != v; ++i) v = v.normalized();
+  return v;
+}
+Quat unit(Quat q) {
+  for (int i = 0; i < 8 && !(q.normalized().coeffs() == q.coeffs()); ++i) q = q.normalized();
+  return q;
+}
+
+solver::TimeProfile profile(K kind) {
+  solver::TimeProfile p;
+  p.kind = kind;
+  return p;
+}
+solver::TimeProfile window(K kind, double start, double end, double from, double to) {
+  solver::TimeProfile p = profile(kind);
+  p.start = start, p.end = end, p.from = from, p.to = to;
+  return p;
+}
+solver::TimeProfile knots(K kind, std::vector<double> t, std::vector<double> v, bool rest_ends = false) {
+  solver::TimeProfile p = profile(kind);
+  p.knot_t = std::move(t), p.knot_value = std::move(v);
+  if (kind == K::Spline) solver::make_spline(p, rest_ends);
+  return p;
+}
+
+model::SectionSpec diagonal_section(double ea, double ei) {
+  model::SectionSpec s;
+  Vec6 d;
+  d << ea, ea, ea, ei, ei, ei;
+  s.stiffness = Mat6(d.asDiagonal());
+  s.mass_per_length = 0.5;
+  s.rotary_inertia = Vec3(1e-3, 5e-4, 5e-4);
+  return s;
+}
+model::SectionSpec full_section() {
+  model::SectionSpec s = diagonal_section(1e4, 1.0);
+  (*s.stiffness)(4, 4) = 2.0, (*s.stiffness)(5, 5) = 3.0;
+  (*s.stiffness)(0, 4) = (*s.stiffness)(4, 0) = 10.0;
+  (*s.stiffness)(1, 5) = (*s.stiffness)(5, 1) = -5.0;
+  return s;
+}
+model::SectionSpec material_section(const std::string& material, model::ShapeSpec::Kind kind) {
+  model::SectionSpec s;
+  s.material = material;
+  s.shape.kind = kind;
+  s.shape.radius = kind == model::ShapeSpec::Kind::Circle ? 0.01 : 0.0;
+  if (kind == model::ShapeSpec::Kind::Tube) s.shape.outer_radius = 0.02, s.shape.inner_radius = 0.015;
+  if (kind == model::ShapeSpec::Kind::Rectangle) s.shape.width = 0.03, s.shape.height = 0.01;
+  return s;
+}
+
+model::BeamSpec straight(const std::string& name, model::PointOrRef start, model::PointOrRef end, int elements,
+                         model::SectionSpec section) {
+  model::BeamSpec b;
+  b.name = name;
+  b.start = std::move(start);
+  b.end = std::move(end);
+  b.elements = elements;
+  b.section = std::move(section);
+  return b;
+}
+model::PointOrRef at(const Vec3& p) {
+  model::PointOrRef r;
+  r.coords = p;
+  return r;
+}
+model::PointOrRef ref(const std::string& name) {
+  model::PointOrRef r;
+  r.ref = name;
+  return r;
+}
+
+std::vector<model::BeamSpec> every_beam_form() {
+  std::vector<model::BeamSpec> beams;
+  beams.push_back(straight("arm", at({0, 0, 0}), at({1, 0, 0}), 4, diagonal_section(1e5, 2.0)));
+  beams.back().z_axis = Vec3(0, 1, 1);  // a hint, not normalised
+  model::BeamSpec poly;
+  poly.name = "poly";
+  poly.points = {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}};
+  poly.elements = 6;
+  poly.section = material_section("alu", model::ShapeSpec::Kind::Tube);
+  beams.push_back(poly);
+  model::BeamSpec arc;
+  arc.name = "arc";
+  arc.start = at({2, 0, 0});
+  arc.arc = model::ArcSpec{};
+  arc.arc->center = Vec3(2, 1, 0);
+  arc.arc->axis = Vec3(0, 0, 1);
+  arc.arc->angle = -1.2;
+  arc.elements = 5;
+  arc.section = full_section();
+  beams.push_back(arc);
+  beams.push_back(straight("rect", at({3, 0, 0}), at({4, 0, 0.5}), 3, material_section("Al-6061:T6", model::ShapeSpec::Kind::Rectangle)));
+  beams.push_back(straight("link", ref("arm.end"), ref("rect.start"), 2, material_section("steel", model::ShapeSpec::Kind::Circle)));
+  model::BeamSpec st;
+  st.name = "st";
+  for (int i = 0; i < 4; ++i) {
+    model::BeamStationSpec s;
+    s.position = Vec3(0.25 * i, -1.0, 0.01 * i * i);
+    if (i % 2 == 0) s.z_axis = Vec3(0, 0.1 * i, 1);
+    s.section = i == 2 ? full_section() : diagonal_section(1e4 * (1 + i), 1.0 + i / 3.0);
+    st.stations.push_back(s);
+  }
+  st.elements = 3;
+  beams.push_back(st);
+  return beams;
+}
+
+std::vector<model::RigidBodySpec> every_body_form() {
+  std::vector<model::RigidBodySpec> bodies;
+  model::RigidBodySpec hub;
+  hub.name = "hub";
+  hub.mass = 2.0;
+  hub.inertia = Vec3(0.1, 0.2, 0.25).asDiagonal();
+  hub.position = Vec3(0, 0, 1);
+  hub.orientation = unit(Quat(Eigen::AngleAxisd(0.4, unit(Vec3(1, 1, 0)))));
+  hub.reference_point = Vec3(0, 0, 1.1);
+  hub.velocity = Vec3(0.1, 0, 0);
+  hub.angular_velocity = Vec3(0, 0, 1);
+  bodies.push_back(hub);
+  model::RigidBodySpec plate;
+  plate.name = "plate";
+  plate.mass = 1.0;
+  plate.inertia << 0.1, 0.01, 0, 0.01, 0.2, 0, 0, 0, 0.25;
+  plate.position = Vec3(1, 0, 0.1);
+  plate.attached_to = "arm.end";
+  bodies.push_back(plate);
+  for (const char* n : {"l_fixed", "l_rev", "l_drive", "l_pri", "l_cyl", "l_sph", "l_uni", "l_pla"}) {
+    model::RigidBodySpec b;
+    b.name = n;
+    b.mass = 1.0;
+    b.inertia = Vec3(0.01, 0.01, 0.01).asDiagonal();
+    b.position = Vec3(5.0 + static_cast<double>(bodies.size()), 0, 0);
+    bodies.push_back(b);
+  }
+  return bodies;
+}
+
+model::JointSpec joint(const std::string& type, const std::string& body, double x) {
+  model::JointSpec j;
+  j.name = "j_" + type;
+  j.type = type;
+  j.a = "ground";
+  j.b = body;
+  j.position = Vec3(x, 0, 0);
+  return j;
+}
+
+std::vector<model::JointSpec> every_joint_form() {
+  std::vector<model::JointSpec> joints;
+  joints.push_back(joint("fixed", "l_fixed", 7));
+  model::JointSpec rev = joint("revolute", "l_rev", 8);
+  rev.axis = Vec3(1, 0, 0), rev.x_axis = Vec3(0, 1, 0);
+  rev.stiffness = 5.0, rev.damping = 0.5, rev.rest = 0.1;
+  joints.push_back(rev);
+  model::JointSpec drive = joint("revolute", "l_drive", 9);
+  drive.name = "j_drive";
+  drive.stiffness = 10.0, drive.damping = 0.2;
+  drive.motion = knots(K::Spline, {0, 0.5, 1}, {0, 1, 0.25}, true);
+  joints.push_back(drive);
+  model::JointSpec pri = joint("prismatic", "l_pri", 10);
+  pri.axis = Vec3(0, 1, 0), pri.stiffness = 3.0;
+  pri.force = profile(K::Sine);
+  pri.force->frequency = 2.0, pri.force->phase = 0.5, pri.force->amplitude = 0.3, pri.force->offset = 0.1;
+  joints.push_back(pri);
+  joints.push_back(joint("cylindrical", "l_cyl", 11));
+  joints.back().axis = unit(Vec3(0, 1, 1));
+  joints.push_back(joint("spherical", "l_sph", 12));
+  joints.back().position.reset();
+  joints.push_back(joint("universal", "l_uni", 13));
+  joints.back().x_axis = Vec3(1, 0, 0);
+  joints.push_back(joint("planar", "l_pla", 14));
+  return joints;
+}
+
+model::LoadSpec load(model::LoadSpec::Kind kind, const std::string& target, const Vec3& value,
+                     const solver::TimeProfile& p = {}) {
+  model::LoadSpec l;
+  l.kind = kind;
+  const bool point = kind == model::LoadSpec::Kind::PointForce || kind == model::LoadSpec::Kind::PointMoment;
+  (point ? l.point : l.beam) = target;
+  l.value = value;
+  l.profile = p;
+  return l;
+}
+
+std::vector<model::LoadSpec> every_load_form() {
+  using L = model::LoadSpec::Kind;
+  std::vector<model::LoadSpec> loads;
+  loads.push_back(load(L::PointForce, "arm.end", {0, 0, -1}, window(K::Ramp, 0.1, 0.9, -1, 3)));
+  loads.back().follower = true;
+  solver::TimeProfile constant = profile(K::Constant);
+  constant.to = 2.5;
+  loads.push_back(load(L::PointMoment, "hub", {0, 0.5, 0}, constant));
+  loads.push_back(load(L::Gravity, "", {0, 0, -9.81}, window(K::Smooth, 0, 1, 0, 1)));
+  solver::TimeProfile trapezoid = window(K::Trapezoid, 0, 2, 0.1, 0.5);
+  trapezoid.accel_fraction = 0.25;
+  loads.push_back(load(L::DistributedForce, "poly", {1, 0, 0}, trapezoid));
+  loads.back().follower = true;
+  loads.push_back(load(L::DistributedMoment, "arc", {0, 0, 0.1}, window(K::BangBang, 0.2, 1.2, 0, 0.7)));
+  solver::TimeProfile polynomial = window(K::Polynomial, 0, 1, 0, 1);
+  polynomial.order = 7;
+  loads.push_back(load(L::ActiveStress, "st", Vec3::Zero(), polynomial));
+  loads.back().stress << 1, 0, 0, 0.1, 0.2, -0.3;
+  loads.back().first_station = 1, loads.back().last_station = 3;
+  loads.push_back(load(L::ActiveStress, "arm", Vec3::Zero()));
+  loads.back().stress << 0, 0, 0, 0, 0.5, 0;
+  loads.push_back(load(L::PointForce, "l_pri", {0, 1, 0}, knots(K::Table, {0, 0.3, 1}, {0, 1, -1})));
+  // Knots from CSV files (written next to the model file by every_field_spec).
+  loads.push_back(load(L::PointMoment, "l_cyl", {0, 0, 1}, knots(K::Table, {0, 0.5, 1}, {0, 2, 1})));
+  loads.back().profile_file = "table.csv";
+  loads.push_back(load(L::PointForce, "l_sph", {1, 0, 0}, knots(K::Spline, {0, 0.5, 1}, {0, 2, 1}, false)));
+  loads.back().profile_file = "table.csv";
+  return loads;
+}
+
+model::SurfaceSpec surface(const std::string& name, const std::string& beam, std::vector<std::string> beams,
+                           const std::string& body) {
+  model::SurfaceSpec s;
+  s.name = name, s.mesh = "mesh.ply", s.beam = beam, s.beams = std::move(beams), s.body = body;
+  return s;
+}
+
+/// Every field and form, in `dir` (which receives the mesh and the profile table it refers to).
+model::Spec every_field_spec(const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "mesh.ply") << "ply\n";  // the reader only checks that the file exists
+  std::ofstream(dir / "table.csv") << "t, value\n0, 0\n0.5, 2\n1, 1\n";
+  model::Spec s;
+  s.file = (dir / "model.yaml").string();
+  s.title = "Every field: \"quoted\", back\\slash # not a comment";
+  auto material = [&](const std::string& name, double E, std::optional<double> nu, std::optional<double> G) {
+    model::MaterialSpec m;
+    m.name = name, m.E = E, m.nu = nu, m.G = G, m.density = 2700;
+    s.materials[name] = m;
+  };
+  material("steel", 2.1e11, 0.3, std::nullopt);
+  material("alu", 7e10, std::nullopt, 2.6e10);
+  material("Al-6061:T6", 6.9e10, 0.33, 2.6e10);
+  s.beams = every_beam_form();
+  s.bodies = every_body_form();
+  s.joints = every_joint_form();
+  model::SupportSpec clamp, pin;
+  clamp.point = "arm.start";
+  pin.point = "rect.end", pin.kind = model::SupportSpec::Kind::Pin;
+  s.supports = {clamp, pin};
+  s.loads = every_load_form();
+  s.analysis.type = "dynamic";
+  model::DynamicAnalysisSpec& d = s.analysis.dynamics;
+  d.duration = 2, d.step = 0.01, d.output_interval = 0.1, d.rho_inf = 0.5, d.max_iterations = 30;
+  d.tolerance = 1e-9, d.adaptive = true, d.min_step = 1e-8, d.error_tolerance = 1e-4, d.initial_state = "static";
+  s.outputs.points = {"arm.end", "hub"};
+  s.outputs.all_steps = false, s.outputs.png_plots = true;
+  s.surfaces = {surface("arm skin", "arm", {}, ""), surface("branched \"part\"", "", {"poly", "arc"}, ""),
+                surface("hub shell", "", {}, "hub"), surface("base", "", {}, "ground")};
+  return s;
+}
+
+// Folders for the hand-built models' files, removed when the tests end.
+fs::path test_root() { return fs::temp_directory_path() / ("rodforge_write_spec_test_" + std::to_string(::getpid())); }
+fs::path test_dir(const std::string& name) { return test_root() / name; }
+struct RemoveTestRoot : ::testing::Environment {
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(test_root(), ec);
+  }
+};
+const auto* const kRemoveTestRoot = ::testing::AddGlobalTestEnvironment(new RemoveTestRoot);
+
+TEST(WriteSpec, EveryFieldAndFormRoundTrips) {
+  const model::Spec spec = every_field_spec(test_dir("every_field"));
+  expect_round_trip(spec, spec.file);
+}
+
+TEST(WriteSpec, StaticOptionsAndUndrivenDynamicsRoundTrip) {
+  model::Spec spec = every_field_spec(test_dir("static"));
+  spec.analysis.type = "static";
+  spec.analysis.dynamics = {};
+  model::StaticAnalysisSpec& st = spec.analysis.statics;
+  st.load_steps = 4, st.max_load_steps = 50, st.min_step = 1e-3, st.max_iterations = 12;
+  st.residual_tolerance = 1e-9, st.increment_tolerance = 1e-11;
+  expect_round_trip(spec, spec.file);
+  spec.analysis = {};
+  spec.analysis.type = "dynamic";
+  spec.analysis.dynamics.duration = 1, spec.analysis.dynamics.step = 0.1, spec.analysis.dynamics.adaptive = false;
+  expect_round_trip(spec, spec.file);
+}
+
+TEST(WriteSpec, BaseDirRebasesFileReferences) {
+  const model::Spec spec = every_field_spec(test_dir("rebase/from"));
+  const fs::path to = test_dir("rebase/to");
+  fs::create_directories(to);
+  model::WriteSpecOptions options;
+  options.base_dir = to.string();
+  std::ofstream((to / "model.yaml").string()) << model::write_spec(spec, options);
+  DiagnosticSink sink;
+  model::Spec back = model::read_spec((to / "model.yaml").string(), sink);  // finds the mesh and the table
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  EXPECT_EQ(back.surfaces[0].mesh, "../from/mesh.ply");
+  EXPECT_EQ(back.loads[8].profile_file, "../from/table.csv");
+  for (auto& s : back.surfaces) s.mesh = "mesh.ply";
+  for (auto& l : back.loads)
+    if (!l.profile_file.empty()) l.profile_file = "table.csv";
+  EXPECT_EQ(model::first_difference(spec, back), "");
+}
+
+TEST(WriteSpec, HeaderAndSectionCommentsAreWritten) {
+  model::Spec spec = every_field_spec(test_dir("comments"));
+  model::WriteSpecOptions options;
+  options.header = {"Written by a test", "from nowhere"};
+  options.section_comments["joints"] = "One joint of each type,\neach to its own link.";
+  const std::string text = model::write_spec(spec, options);
+  EXPECT_EQ(text.rfind("# Written by a test\n# from nowhere\ntitle: ", 0), 0u) << text;
+  EXPECT_NE(text.find("\n# One joint of each type,\n# each to its own link.\njoints:\n"), std::string::npos) << text;
+  EXPECT_EQ(model::first_difference(spec, read_text(text, spec.file)), "");
+}
+
+TEST(WriteSpec, NonFiniteNumberIsReportedByTheReader) {
+  model::Spec spec = every_field_spec(test_dir("non_finite"));
+  spec.loads[0].value.y() = std::numeric_limits<double>::quiet_NaN();
+  const std::string text = model::write_spec(spec);
+  EXPECT_NE(text.find("value: [0, .nan, -1]"), std::string::npos) << text;
+  DiagnosticSink sink;
+  model::read_spec_from_string(text, spec.file, sink);
+  EXPECT_NE(sink.format_all().find("loads[0]: value[1] must be a finite number, got .nan"), std::string::npos)
+      << sink.format_all();
+}
+
+TEST(FirstDifference, NamesThePathAndBothValues) {
+  const model::Spec a = every_field_spec(test_dir("difference"));
+  model::Spec b = a;
+  EXPECT_EQ(model::first_difference(a, b), "");
+  (*b.beams[5].stations[2].section.stiffness)(3, 3) = 1.50000001;
+  EXPECT_EQ(model::first_difference(a, b), "beams[5].stations[2].section.stiffness(3,3): 1 vs 1.50000001");
+  b = a;
+  b.joints[2].motion.reset();
+  EXPECT_EQ(model::first_difference(a, b), "joints[2].motion: given vs absent");
+  b = a;
+  b.surfaces.pop_back();
+  EXPECT_EQ(model::first_difference(a, b), "surfaces: 4 items vs 3");
+  b = a;
+  b.file = "elsewhere.yaml";
+  b.beams[0].src = SourceLoc{"elsewhere.yaml", 3, 4};
+  EXPECT_EQ(model::first_difference(a, b), "");
 }
 
 }  // namespace
