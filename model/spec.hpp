@@ -125,7 +125,7 @@ struct JointSpec {
   // Drives (revolute and prismatic): a prescribed coordinate history (rigid joint: imposed exactly;
   // flexible joint: a series elastic actuator) or a prescribed generalized force [N m | N].
   std::optional<solver::TimeProfile> motion, force;
-  std::string motion_file, force_file;  // the CSV table (`file:`) the knots were read from, or "" (inline)
+  std::string motion_file, force_file;  // CSV table (`file:`, relative to the model file) of the knots, or ""
   SourceLoc motion_src, force_src;
 };
 
@@ -145,7 +145,7 @@ struct LoadSpec {
   Vec3 value = Vec3::Zero();         // force [N], moment [N m], gravity acceleration [m/s^2], or per length
   bool follower = false;             // true: components in the point's (section's) frame, turning with it
   solver::TimeProfile profile;       // time history in dynamics (`profile:`); constant by default
-  std::string profile_file;          // the CSV table (`file:`) its knots were read from, or "" (inline)
+  std::string profile_file;          // CSV table (`file:`, relative to the model file) of its knots, or ""
   SourceLoc profile_src;
   // ActiveStress: `stress:` [N, V2, V3, T, M2, M3] in the section frame, carried by the elements between
   // `stations: [first, last]` of `beam` (default the whole beam).
