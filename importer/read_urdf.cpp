@@ -4,6 +4,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -49,6 +50,22 @@ std::string joint_type(int t) {
 
 }  // namespace
 
+// The line and column of `<joint ... name="NAME"` in the URDF text, for messages: urdfdom keeps no places. 0:0 when
+// the element cannot be found (the message then names the file and the joint only).
+static SourceLoc joint_location(const std::string& path, const std::string& text, const std::string& name) {
+  for (size_t at = text.find("<joint"); at != std::string::npos; at = text.find("<joint", at + 1)) {
+    const size_t end = text.find('>', at);
+    const std::string tag = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    if (tag.find("name=\"" + name + "\"") == std::string::npos && tag.find("name='" + name + "'") == std::string::npos)
+      continue;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    const size_t line_start = text.rfind('\n', at);
+    const int column = static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+    return {path, line, column};
+  }
+  return {path};
+}
+
 std::string resolve_urdf_uri(const std::string& uri, const std::string& urdf_path, const ImportOptions& options) {
   std::error_code ec;
   const fs::path urdf_dir = fs::absolute(fs::path(urdf_path), ec).parent_path();
@@ -75,7 +92,7 @@ std::string resolve_urdf_uri(const std::string& uri, const std::string& urdf_pat
 Assembly read_urdf(const std::string& path, const ImportOptions& options, DiagnosticSink& sink) {
   Assembly out;
   urdf::ModelInterfaceSharedPtr model;
-  std::string parser_text;
+  std::string parser_text, urdf_text;
   {
     static std::mutex mutex;  // console_bridge's handler is global
     std::lock_guard<std::mutex> lock(mutex);
@@ -84,7 +101,8 @@ Assembly read_urdf(const std::string& path, const ImportOptions& options, Diagno
     std::ifstream in(path, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
-    if (in) model = urdf::parseURDF(ss.str());
+    urdf_text = ss.str();
+    if (in) model = urdf::parseURDF(urdf_text);
     console_bridge::restorePreviousOutputHandler();
     parser_text = capture.text_;
   }
@@ -205,7 +223,15 @@ Assembly read_urdf(const std::string& path, const ImportOptions& options, Diagno
           j.X_PJ = to_se3(joint->parent_to_joint_origin_transform);
           j.X_WJ = X_WL * j.X_PJ;
           j.axis_J = Vec3(joint->axis.x, joint->axis.y, joint->axis.z);
-          if (j.axis_J.norm() > 0) j.axis_J.normalize();
+          // urdfdom takes `<axis xyz="0 0 0"/>` as given; a moving joint without a direction would silently
+          // become another joint downstream, so it is refused here.
+          const bool moving = j.type == "revolute" || j.type == "continuous" || j.type == "prismatic" || j.type == "planar";
+          if (moving && !(j.axis_J.norm() > 0 && j.axis_J.allFinite())) {
+            sink.error(joint_location(path, urdf_text, j.name),
+                       "joint '" + j.name + "' (" + j.type + "): its axis is zero; give a direction, e.g. <axis xyz=\"0 0 1\"/>");
+          } else if (j.axis_J.norm() > 0) {
+            j.axis_J.normalize();
+          }
           if (joint->limits) {
             if (j.type == "revolute" || j.type == "prismatic") {
               j.lower = joint->limits->lower;

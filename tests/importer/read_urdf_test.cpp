@@ -91,5 +91,40 @@ TEST(ReadUrdf, CollisionOnly) {
   for (const auto& p : a.parts) EXPECT_EQ(p.role, "collision");
 }
 
+// A moving joint with `<axis xyz="0 0 0"/>` has no direction: refused with the file, the joint's line and its name
+// (urdfdom would keep the zero axis, and the joint would become something else downstream).
+TEST(ReadUrdf, ZeroJointAxisIsRefusedAtItsLine) {
+  const auto dir = temp_dir("urdf_zero_axis");
+  const auto f = write_file(dir, "arm.urdf", R"(<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
+  <link name="forearm"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
+  <joint name="elbow" type="revolute">
+    <parent link="base"/><child link="forearm"/><axis xyz="0 0 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>)");
+  DiagnosticSink sink;
+  import_assembly(f.string(), {}, sink);
+  ASSERT_TRUE(sink.has_errors());
+  const std::string all = sink.format_all();
+  EXPECT_NE(all.find(f.string() + ":5:3: error: joint 'elbow' (revolute): its axis is zero"), std::string::npos) << all;
+}
+
+// A fixed joint's axis means nothing, so a zero one there is accepted.
+TEST(ReadUrdf, ZeroAxisOfAFixedJointIsAccepted) {
+  const auto dir = temp_dir("urdf_zero_axis_fixed");
+  const auto f = write_file(dir, "arm.urdf", R"(<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
+  <link name="tool"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
+  <joint name="mount" type="fixed"><parent link="base"/><child link="tool"/><axis xyz="0 0 0"/></joint>
+</robot>)");
+  DiagnosticSink sink;
+  const Assembly a = import_assembly(f.string(), {}, sink);
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  EXPECT_EQ(a.joints.size(), 1u);
+}
+
 }  // namespace
 }  // namespace rf::importer
