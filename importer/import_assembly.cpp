@@ -106,6 +106,12 @@ Assembly read_geometry_file(const std::string& path, const ImportOptions& option
     if (e != "stl") sink.warning({path}, "the content is stl, not '." + e + "'; reading it as stl");
     return read_binary_stl_file(path, sink);
   }
+  if (e == "stl" && sniffed.empty()) {
+    if (const std::string why = truncated_binary_stl(head, size); !why.empty()) {
+      sink.error({path}, why);
+      return {};
+    }
+  }
   if (!sniffed.empty() && !same && size < (1ull << 31)) {
     sink.warning({path}, "the content is " + sniffed + ", not '." + e + "'; reading it as " + sniffed);
     std::ifstream in(path, std::ios::binary);

@@ -6,6 +6,7 @@
 // the 3 s budget (docs/benchmarks.md). Every other format, ASCII STL included, still goes through assimp.
 #include "importer/read_binary_stl.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -35,6 +36,29 @@ bool is_exact_binary_stl(const char* head, size_t head_size, uintmax_t size) {
   if (head_size < 84 || size < 84) return false;
   const uint64_t n = u32_le(reinterpret_cast<const unsigned char*>(head) + 80);
   return 84 + 50 * n == size;
+}
+
+std::string truncated_binary_stl(const std::string& head, uintmax_t size) {
+  // ASCII STL starts with "solid" and is text; some binary headers also start with "solid", so a head whose first
+  // 84 bytes are printable text is left to assimp.
+  const size_t n_head = std::min<size_t>(head.size(), 84);
+  const bool text = std::all_of(head.begin(), head.begin() + static_cast<std::ptrdiff_t>(n_head), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u == '\n' || u == '\r' || u == '\t' || (u >= 32 && u < 127);
+  });
+  if (text && head.rfind("solid", 0) == 0) return "";
+  if (size < 84)
+    return "truncated binary STL: " + std::to_string(size) + " bytes, shorter than the 84-byte header";
+  const uint32_t n = u32_le(reinterpret_cast<const unsigned char*>(head.data()) + 80);
+  const uintmax_t expected = 84 + 50 * static_cast<uintmax_t>(n);
+  if (size < expected)
+    return "truncated binary STL: the header counts " + std::to_string(n) + " triangles (" + std::to_string(expected) +
+           " bytes) but the file has " + std::to_string(size) + " bytes (" + std::to_string((size - 84) / 50) +
+           " whole triangles)";
+  if (size > expected)
+    return "binary STL with " + std::to_string(size - expected) + " bytes past its last triangle: the header counts " +
+           std::to_string(n) + " triangles (" + std::to_string(expected) + " bytes)";
+  return "";
 }
 
 Assembly read_binary_stl(const char* data, size_t size, const std::string& file, DiagnosticSink& sink) {

@@ -14,6 +14,11 @@ namespace rf::importer {
 /// to choose its binary STL reader, so such files read the same here as there.
 bool is_exact_binary_stl(const char* head, size_t head_size, uintmax_t size);
 
+/// For a file that is binary (not ASCII "solid ...") but not exactly 84 + 50 n bytes: a message saying that it is
+/// truncated (shorter than its header or its triangle count says) or has bytes past its last triangle; "" for a
+/// file that does not look like a binary STL (e.g. ASCII), which assimp then reads. `head` is the file's start.
+std::string truncated_binary_stl(const std::string& head, uintmax_t size);
+
 /// Reads a binary STL (is_exact_binary_stl must hold) into one Part named after the file's stem, each
 /// triangle with its own three corners as the file stores them (repair_mesh welds them), in file units.
 /// Normals and attribute bytes are ignored, as assimp ignores them. A file with no triangle is an error.

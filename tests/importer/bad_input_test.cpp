@@ -46,6 +46,22 @@ TEST(BadInput, TruncatedAndCorruptedMeshes) {
   EXPECT_THAT(import_errors(badglb.string()), ContainsRegex("bad.glb: error: "));
 }
 
+// A binary STL cut short (a copy interrupted, a download stopped) says so, with what the header promised and what
+// is there; so do one shorter than its header and one with bytes past its last triangle.
+TEST(BadInput, TruncatedBinaryStlSaysTruncated) {
+  const auto dir = temp_dir("truncated_stl");
+  const std::string stl = test::binary_stl(make_box(Vec3::Ones()));  // 12 triangles
+  const auto cut = write_file(dir, "cut.stl", stl.substr(0, 84 + 50 * 5 + 17));
+  EXPECT_THAT(import_errors(cut.string()),
+              ContainsRegex("cut.stl: error: truncated binary STL: the header counts 12 triangles \\(684 bytes\\) but "
+                            "the file has 351 bytes \\(5 whole triangles\\)"));
+  const auto header = write_file(dir, "header.stl", stl.substr(0, 60));
+  EXPECT_THAT(import_errors(header.string()),
+              ContainsRegex("header.stl: error: truncated binary STL: 60 bytes, shorter than the 84-byte header"));
+  const auto longer = write_file(dir, "longer.stl", stl + std::string(7, '\0'));
+  EXPECT_THAT(import_errors(longer.string()), ContainsRegex("longer.stl: error: binary STL with 7 bytes past its last triangle"));
+}
+
 TEST(BadInput, WrongExtensionIsDetectedFromTheContent) {
   const auto dir = temp_dir("ext");
   const auto f = write_file(dir, "really_an_stl.obj", test::binary_stl(make_box(Vec3::Ones())));
