@@ -2,6 +2,7 @@
 // diagnostics on stderr.
 #include "cli/run_inspect.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -137,6 +138,18 @@ int run_inspect(const InspectOptions& o) {
       return kInputError;
     }
     io.unit = u;
+  }
+  // Mass properties scale with these: a non-positive or non-finite value would print a meaningless mass.
+  for (const auto& [flag, value] : {std::pair<const char*, double>{"--density", o.density},
+                                    {"--thickness", o.thickness}, {"--deflection", o.deflection}}) {
+    if (!(value > 0) || !std::isfinite(value)) {
+      std::cerr << "rodforge: error: " << flag << " " << value << ": must be a positive number\n";
+      return kInputError;
+    }
+  }
+  if (o.open_part == "given" && (!(o.mass > 0) || !std::isfinite(o.mass))) {
+    std::cerr << "rodforge: error: --open-part given needs --mass, a positive number [kg] (got " << o.mass << ")\n";
+    return kInputError;
   }
   io.density = o.density;
   if (o.open_part == "none") io.open_part = importer::OpenPartFallback::None;

@@ -11,6 +11,7 @@ namespace {
 
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 struct Result {
   int exit_code = -1;
@@ -44,6 +45,21 @@ TEST(InspectCli, JsonIsMachineReadable) {
     EXPECT_EQ(p["mass_properties"]["I_com_W"].size(), 3u);
   }
   EXPECT_EQ(j["errors"].get<int>(), 0);
+}
+
+// A density, shell thickness or deflection that is not a positive number would print a meaningless mass: refused
+// with the flag named and exit 2, before anything is read.
+TEST(InspectCli, NonPositiveDensityThicknessOrDeflectionIsRefused) {
+  for (const std::string flag : {"--density -5", "--density 0", "--density nan", "--thickness -1e-3", "--deflection 0"}) {
+    const Result r = run("inspect " + flag + " " + kSamples + "gripper.glb");
+    EXPECT_EQ(r.exit_code, 2) << flag << ": " << r.out;
+    EXPECT_THAT(r.out, HasSubstr("error: " + flag.substr(0, flag.find(' ')))) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("must be a positive number")) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("mass "))) << r.out;
+  }
+  const Result given = run("inspect --open-part given " + kSamples + "gripper.glb");
+  EXPECT_EQ(given.exit_code, 2) << given.out;
+  EXPECT_THAT(given.out, HasSubstr("--open-part given needs --mass"));
 }
 
 TEST(InspectCli, BadInputExitsWithTwoAndNamesTheFile) {
