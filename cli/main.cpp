@@ -1,8 +1,13 @@
 // cli/main.cpp — the rodforge command line (CLI11); wiring only.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.hpp"
 
 #include "cli/run_build.hpp"
 #include "cli/run_inspect.hpp"
@@ -98,13 +103,33 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--set", project.set, "NAME=VALUE overrides a parameter of the project (repeatable)");
   cmd_run->add_flag("-q,--quiet", project.quiet, "no progress or summary on stderr");
 
+  // A mistyped command is named, with the nearest one (CLI11 alone reports only that arguments were unexpected).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> commands;
+    for (const auto* sub : app.get_subcommands([](CLI::App*) { return true; })) commands.push_back(sub->get_name());
+    if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+      const std::string guess = rf::closest_match(argv[1], commands);
+      std::cerr << "rodforge: unknown command '" << argv[1] << "'"
+                << (guess.empty() ? "" : " (did you mean '" + guess + "'?)") << "; commands: ";
+      for (size_t i = 0; i < commands.size(); ++i) std::cerr << (i ? ", " : "") << commands[i];
+      std::cerr << "\n";
+      return rf::cli::kInputError;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : rf::cli::kInputError;
   }
   try {
-    if (*cmd_solve) return rf::cli::run_solve(solve);
+    if (*cmd_solve) {
+      if (rf::cli::is_project_file(solve.model_path)) {
+        std::cerr << "rodforge solve: '" << solve.model_path << "' is a project file (it has parameters, geometry or "
+                  << "parts): use `rodforge run " << solve.model_path << " -o " << solve.out_dir << "`\n";
+        return rf::cli::kInputError;
+      }
+      return rf::cli::run_solve(solve);
+    }
     if (*cmd_validate)
       return rf::cli::is_project_file(validate_path) ? rf::cli::run_validate_project(validate_path)
                                                      : rf::cli::run_validate(validate_path);

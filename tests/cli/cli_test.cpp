@@ -12,6 +12,7 @@
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -55,6 +56,22 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_THAT(h.output, HasSubstr("validate"));
   EXPECT_NE(run("").exit_code, 0);                  // a subcommand is required
   EXPECT_NE(run("frobnicate").exit_code, 0);
+}
+
+// A mistyped command is named with the nearest one and exit 2; a project file given to `solve` points to `run`.
+TEST(Cli, MistypedCommandAndProjectFileToSolveAreNamed) {
+  const ProcessResult typo = run("solv x.yaml -o out");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_THAT(typo.output, HasSubstr("unknown command 'solv' (did you mean 'solve'?)"));
+  EXPECT_THAT(typo.output, HasSubstr("commands: solve, validate"));
+  const ProcessResult far = run("frobnicate");
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_THAT(far.output, HasSubstr("unknown command 'frobnicate'; commands:"));
+  const std::string project = std::string(RODFORGE_SOURCE_DIR) + "/samples/soft_finger/project.yaml";
+  const ProcessResult solve = run("solve " + project + " -o " + (temp_dir("solve_project") / "out").string());
+  EXPECT_EQ(solve.exit_code, 2) << solve.output;
+  EXPECT_THAT(solve.output, HasSubstr("is a project file (it has parameters, geometry or parts): use `rodforge run "));
+  EXPECT_THAT(solve.output, Not(HasSubstr("unknown key")));
 }
 
 TEST(Cli, SolveWritesTheOutputContract) {
