@@ -1,5 +1,5 @@
 // bench/bench_export.cpp — exporting 100 frames of a 200k-vertex skinned part to the ParaView series (.vtu)
-// and the animated GLB (issue 6 target: under 5 s in Release). Two skins of ~200k vertices around one
+// and the animated GLB (target: under 5 s in Release). Two skins of ~200k vertices around one
 // 100-element beam: the generated tube (rings share their station, one exp per ring) and a "CAD" mesh
 // bound by projection (every vertex its own station, one exp per vertex). Frames bend the beam into
 // arcs of growing curvature (exact helicoidal poses).
@@ -49,7 +49,7 @@ std::vector<SE3> frame_poses(const solver::Model& m, int k, int n_frames) {
 }
 
 // Bytes this process has passed to write() so far (/proc/self/io "wchar"): with the final files' size
-// it shows whether anything was written twice (the GLB's morph targets used to be, via a temporary file).
+// it shows whether anything was written twice (the GLB's morph targets, for one, are written once).
 double bytes_written_so_far() {
   std::ifstream io("/proc/self/io");
   std::string key;

@@ -1,4 +1,4 @@
-// bench/bench_import.cpp — issue 4's speed target: a 1-million-triangle binary STL loads, repairs and gets
+// bench/bench_import.cpp — import speed: a 1-million-triangle binary STL loads, repairs and gets
 // its mass properties in under 3 s (Release). The mesh (a UV sphere, 998 000 triangles, unwelded as STL
 // stores it) is generated here, written once to the temp folder, and read through import_assembly.
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// bench/bench_skeleton.cpp — skeleton centerline speed (issue 5): a generated slender part of about 40k
+// bench/bench_skeleton.cpp — skeleton centerline speed: a generated slender part of about 40k
 // triangles (a half torus, tube radius 1/10 of the arc radius) at the default remeshing (1 % of the
 // bounding-box diagonal) and at a remeshing fine enough that the flow itself runs on about 40k faces, and
 // the real soft parts of ../shared/data/real (skipped when absent). Peak memory: run one benchmark per

@@ -1,4 +1,4 @@
-// bench/bench_topology.cpp — issue 5's speed target: a 200k-triangle slender part through the fast path,
+// bench/bench_topology.cpp — speed of section extraction: a 200k-triangle slender part through the fast path,
 // 50 sections and 50 torsion solves in under 2 s (Release). The part is a finely tessellated tapered tube
 // (500 segments around, 100 along: 202 000 triangles), generated and repaired once outside the timing.
 #include <benchmark/benchmark.h>

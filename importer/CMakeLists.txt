@@ -1,4 +1,4 @@
-# rf_importer: CAD and mesh files in, parts with mass properties out (issue 4). Depends on rf_common only;
+# rf_importer: CAD and mesh files in, parts with mass properties out. Depends on rf_common only;
 # assimp, OpenCASCADE and urdfdom stay private, each confined to one translation unit (read_*.cpp).
 add_library(rf_importer
   import_assembly.cpp

@@ -436,7 +436,7 @@ RealPart run_real(const std::filesystem::path& file, double unit) {
 TEST(SkeletonRealParts, CableGripperFingerReachesItsFullLength) {
   RF_REAL_PART(p, "SoftRobots/examples/tutorials/CableGripper/details/data/mesh/finger.stl", 1e-3);
   ASSERT_EQ(p.centerline.branches.size(), 1u) << p.diagnostics;
-  // SOURCES.md: the finger spans x = -103.4 .. 0 mm; the raw skeleton stops at 80-90 mm (issue 5). Its
+  // SOURCES.md: the finger spans x = -103.4 .. 0 mm; the raw skeleton stops at 80-90 mm. Its
   // base is a 5 mm tab offset from the 15 mm body, so the centerline jogs a little on the way there.
   const auto& q = p.centerline.branches[0].points;
   EXPECT_NEAR(std::max(q.front().x(), q.back().x()), 0.0, 0.02 * 0.1034);
@@ -460,7 +460,7 @@ TEST(SkeletonRealParts, TigeWithSliverTrianglesIsOneStraightRod) {
 
 TEST(SkeletonRealParts, PneunetHasNoSpuriousSideBranches) {
   RF_REAL_PART(p, "SoftRobots/examples/tutorials/PneunetGripper/details/data/mesh/pneunetCut.stl", 1e-3);
-  // Raw and remeshed, the skeleton has 17 side branches (issue 5); pruned, one. (CGAL's flow orders its edge
+  // Raw and remeshed, the skeleton has 17 side branches; pruned, one. (CGAL's flow orders its edge
   // collapses by object address; before its nodes came from the address-ordered arena, a chamber's branch
   // sometimes survived pruning and an end stopped at a chamber wall, depending on the heap's state.)
   ASSERT_EQ(p.centerline.branches.size(), 1u) << p.diagnostics;
