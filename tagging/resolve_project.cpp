@@ -64,6 +64,7 @@ class Resolver {
       return;
     }
     check_top_level_keys(root);
+    leave_out_failed_ = options.leave_out_failed_parts;
     out_.parameters = substitute_parameters(root, file_, options.parameter_overrides, sink_);
     if (sink_.has_errors()) return;
     if (const YAML::Node g = root["geometry"]) read_geometry(g);
@@ -372,7 +373,7 @@ class Resolver {
       if (!start_near) return;
     }
     for (const importer::Part* p : parts) {
-      auto extracted = topology::extract_part(*p, ex, sink_);
+      auto extracted = extract_soft(*p, ex, given_name);
       if (!extracted) continue;  // extract_part said why, naming the part and the station
       auto& beams = extracted->beams;
       // The first beam starts at the part's root; start_near may turn a single beam around.
@@ -423,6 +424,24 @@ class Resolver {
     }
   }
 
+
+  // topology::extract_part; with leave_out_failed_parts, a part that becomes no beam is left out (under every
+  // name that refers to it) with its problems, instead of failing the project.
+  std::optional<topology::ExtractedPart> extract_soft(const importer::Part& p, const topology::BeamExtractionOptions& ex,
+                                                      const std::string& given_name) {
+    if (!leave_out_failed_) return topology::extract_part(p, ex, sink_);
+    DiagnosticSink part_sink;
+    auto extracted = topology::extract_part(p, ex, part_sink);
+    if (extracted && !part_sink.has_errors()) {
+      for (const Diagnostic& d : part_sink.diagnostics()) sink_.warning(d.loc, d.message);  // warnings only
+      return extracted;
+    }
+    out_.left_out_parts.push_back(p.name);
+    for (const Diagnostic& d : part_sink.diagnostics()) out_.left_out_problems.push_back(d);
+    for (const std::string& name : {p.name, p.urdf_link, given_name})
+      if (!name.empty()) left_out_names_.insert(name);
+    return std::nullopt;
+  }
 
   void add_rigid(const YAML::Node& sel, const std::string& ctx, const std::vector<const importer::Part*>& parts,
                  const std::optional<Material>& mat, const std::string& given_name) {
@@ -814,6 +833,25 @@ class Resolver {
     return false;
   }
 
+  // The free ends of a soft part's beams but the first one's start (the root): an unbranched part's end, a
+  // branched one's tips, in the order of its beams.
+  std::vector<std::string> tips_of(const Item& it) const {
+    std::vector<std::string> points;
+    const importer::Part* part = it.parts[0];
+    bool root = true;
+    for (int k : link_items_.at(part->name)) {
+      const Item& beam = items_[k];
+      if (beam.kind != Item::Kind::Beam || beam.parts[0] != part) continue;
+      const auto& branches = beam_of(beam).centerline.branches;
+      const bool start_free = branches.empty() || branches[0].start_junction < 0;
+      const bool end_free = branches.empty() || branches[0].end_junction < 0;
+      if (start_free && !root) points.push_back(beam.name + ".start");
+      if (end_free) points.push_back(beam.name + ".end");
+      root = false;
+    }
+    return points;
+  }
+
   // A copy of a map without some keys (children shared, so their marks stay).
   static YAML::Node without(const YAML::Node& n, const std::vector<std::string>& drop) {
     YAML::Node out(YAML::NodeType::Map);
@@ -888,11 +926,11 @@ class Resolver {
         }
         points.push_back(it->name);
       } else if (const YAML::Node e = s["end"]) {
-        if (e.Scalar() != "start" && e.Scalar() != "end") {
-          error(e, ctx + ": end must be start or end, not '" + e.Scalar() + "'");
+        if (e.Scalar() != "start" && e.Scalar() != "end" && e.Scalar() != "tips") {
+          error(e, ctx + ": end must be start, end or tips, not '" + e.Scalar() + "'");
           continue;
         }
-        points.push_back(it->name + "." + e.Scalar());
+        points = e.Scalar() == "tips" ? tips_of(*it) : std::vector<std::string>{it->name + "." + e.Scalar()};
       } else if (inside) {
         for (int k : stations_where(*it, inside)) points.push_back(it->name + "." + std::to_string(k));
         if (points.empty()) {
@@ -951,6 +989,10 @@ class Resolver {
   }
 
   void unknown_part(const YAML::Node& ref, const std::string& ctx) {
+    if (left_out_names_.count(ref.Scalar())) {
+      out_.choices.push_back(ctx + ": left out with part '" + ref.Scalar() + "', which became no beam");
+      return;
+    }
     std::vector<std::string> names;
     for (const auto& [k, v] : alias_) names.push_back(k);
     const std::string guess = closest_match(ref.Scalar(), names);
@@ -1039,6 +1081,8 @@ class Resolver {
   std::map<std::string, int> alias_;
   std::map<std::string, std::vector<int>> link_items_;  // part or URDF link -> the items it became
   std::set<std::string> used_;
+  bool leave_out_failed_ = false;
+  std::set<std::string> left_out_names_;  // names of the soft parts left out (leave_out_failed_parts)
   std::set<std::string> referenced_urdf_;
   std::vector<YAML::Node> bodies_;
   std::vector<YAML::Node> welds_;  // fixed joints between the branches of branched soft parts

@@ -41,10 +41,15 @@ struct ResolvedProject {
   std::vector<ProjectSurface> surfaces;
   std::vector<std::string> choices;                        // what was decided, one line each (joint frames,
                                                            // mass sources, supports found in regions)
+  std::vector<std::string> left_out_parts;                 // ResolveOptions::leave_out_failed_parts: soft parts
+  std::vector<Diagnostic> left_out_problems;               // that became no beam, and their errors
 };
 
 struct ResolveOptions {
   std::map<std::string, double> parameter_overrides;       // name -> value (`--set`)
+  /// A soft part that cannot become a beam is left out (its errors go to ResolvedProject::left_out_problems,
+  /// not the sink), and so are the supports and loads that name it; the other parts still make the model.
+  bool leave_out_failed_parts = false;
 };
 
 /// Resolves a project file. Problems go to `sink` with the project file's line and column (or the part's name);

@@ -65,6 +65,7 @@ add_dependencies(project_samples_test rodforge)
 target_compile_definitions(project_samples_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rodforge_test(real_projects_test tagging/real_projects_test.cpp rf_tagging rf_topology rf_solver)
 target_compile_definitions(real_projects_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rodforge_test(mesh_build_forms_test tagging/mesh_build_forms_test.cpp rf_tagging rf_topology)
 # exporter (issue 6): CAD soft parts through build and solve, and the binding's junction blending
 rodforge_test(skin_cli_test exporter/skin_cli_test.cpp rf_topology assimp::assimp nlohmann_json::nlohmann_json)
 add_dependencies(skin_cli_test rodforge)
