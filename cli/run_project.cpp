@@ -88,8 +88,12 @@ int run_validate_project(const std::string& path) {
 int run_build_project(const ProjectOptions& o) {
   tagging::ResolvedProject project;
   if (!resolve(o, project)) return kInputError;
+  return write_built_project(project, o.out_dir, o.quiet);
+}
+
+int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet) {
   try {
-    const fs::path out(o.out_dir);
+    const fs::path out(out_dir);
     exporter::ensure_directory(out);
     for (const auto& [name, b] : project.beams) {
       const fs::path dir = out / "parts" / name;
@@ -136,9 +140,9 @@ int run_build_project(const ProjectOptions& o) {
     std::cerr << "rodforge build: " << e.what() << "\n";
     return kOutputError;
   }
-  if (!o.quiet) {
+  if (!quiet) {
     for (const auto& c : project.choices) std::cerr << "  " << c << "\n";
-    std::cerr << "wrote " << (fs::path(o.out_dir) / "model.yaml").string() << "\n";
+    std::cerr << "wrote " << (fs::path(out_dir) / "model.yaml").string() << "\n";
   }
   return kOk;
 }

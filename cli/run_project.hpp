@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+namespace rf::tagging {
+struct ResolvedProject;
+}
+
 namespace rf::cli {
 
 struct ProjectOptions {
@@ -17,6 +21,10 @@ struct ProjectOptions {
 /// Writes OUT/model.yaml, OUT/choices.txt (what was decided) and OUT/parts/<beam>/{stations.csv,outline.svg}.
 /// Nothing is written when the project has errors. Exit codes as for solve.
 int run_build_project(const ProjectOptions& options);
+
+/// The files of `build` for a resolved project without errors (model.yaml, choices.txt, parts/, bodies/), as
+/// run_build_project writes them; the choices go to stderr unless `quiet`. kOk, or kOutputError.
+int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet);
 
 /// Builds into OUT/model/, then solves OUT/model/model.yaml into OUT (tables, VTK, GLB, plots, report).
 int run_project(const ProjectOptions& options);
