@@ -1,7 +1,6 @@
 // cli/main.cpp — the rodforge command line (CLI11); wiring only.
 #include <CLI/CLI.hpp>
 #include <exception>
-#include <filesystem>
 #include <iostream>
 
 #include "cli/run_build.hpp"
@@ -72,23 +71,22 @@ int main(int argc, char** argv) {
   cmd_plot->add_option("--x-label", plot_opt.x_label, "abscissa label with unit");
   cmd_plot->add_option("--y-label", plot_opt.y_label, "ordinate label with unit");
   rf::cli::BuildOptions build;
-  auto* cmd_build = app.add_subcommand("build", "extract every soft part of a mesh file as beams (fast path or skeleton "
-                                               "centerline, sections; a branched part as welded beams); write a model "
-                                               "file and per-beam reports");
-  cmd_build->add_option("file", build.part_file, "project file (.yaml) or mesh file (STL, OBJ, ...)")->required()->check(CLI::ExistingFile);
+  auto* cmd_build = app.add_subcommand("build", "resolve a project file, or a mesh file as a project whose parts are "
+                                               "all soft, into a model file and per-beam reports (fast path or "
+                                               "skeleton centerline, sections; a branched part as welded beams)");
+  cmd_build->add_option("file", build.file, "project file (.yaml) or mesh file (STL, OBJ, ...)")->required()->check(CLI::ExistingFile);
   cmd_build->add_option("-o,--out", build.out_dir, "output folder: model.yaml and parts/<beam>/")->required();
-  cmd_build->add_option("--part", build.part, "only this part");
-  cmd_build->add_option("--material", build.material, "E=Pa,nu=-,rho=kg/m^3 (or G=Pa for nu)")->capture_default_str();
-  cmd_build->add_option("--unit", build.unit, "file unit: m, mm, cm, in, or metres per unit");
+  cmd_build->add_option("--part", build.part, "mesh file: only this part");
+  cmd_build->add_option("--material", build.material, "mesh file: E=Pa,nu=-,rho=kg/m^3 (or G=Pa for nu)")->capture_default_str();
+  cmd_build->add_option("--unit", build.unit, "mesh file: file unit: m, mm, cm, in, or metres per unit");
   cmd_build->add_option("--centerline", build.centerline,
-                        "auto (fast path when it applies, else skeleton), fast, skeleton, or x,y,z;x,y,z;... [m]: "
-                        "this polyline");
-  cmd_build->add_option("--stations", build.stations, "stations along each beam")->capture_default_str();
-  cmd_build->add_option("--clamp", build.clamp, "support written at each part's start (a branched part's root), end "
-                                               "(its tips), or none")->capture_default_str();
+                        "mesh file: auto (fast path when it applies, else skeleton), fast, skeleton, or "
+                        "x,y,z;x,y,z;... [m]: this polyline");
+  cmd_build->add_option("--stations", build.stations, "mesh file: stations along each beam")->capture_default_str();
+  cmd_build->add_option("--clamp", build.clamp, "mesh file: support at each part's start (a branched part's root), "
+                                               "end (its tips), or none")->capture_default_str();
   cmd_build->add_flag("-q,--quiet", build.quiet, "no summary on stderr");
-  std::vector<std::string> build_set;
-  cmd_build->add_option("--set", build_set, "project file: NAME=VALUE overrides a parameter (repeatable)");
+  cmd_build->add_option("--set", build.set, "project file: NAME=VALUE overrides a parameter (repeatable)");
 
   rf::cli::ProjectOptions project;
   auto* cmd_run = app.add_subcommand("run", "a project file from CAD to results in one go: import, extract beams and "
@@ -112,18 +110,7 @@ int main(int argc, char** argv) {
     if (*cmd_plot) return rf::cli::run_plot(plot_opt);
     if (*cmd_inspect) return rf::cli::run_inspect(inspect);
     if (*cmd_run) return rf::cli::run_project(project);
-    if (*cmd_build) {
-      const std::string ext = std::filesystem::path(build.part_file).extension().string();
-      if (ext == ".yaml" || ext == ".yml") {
-        rf::cli::ProjectOptions p;
-        p.project_path = build.part_file;
-        p.out_dir = build.out_dir;
-        p.set = build_set;
-        p.quiet = build.quiet;
-        return rf::cli::run_build_project(p);
-      }
-      return rf::cli::run_build(build);
-    }
+    if (*cmd_build) return rf::cli::run_build(build);
   } catch (const std::exception& e) {
     std::cerr << "rodforge: internal error: " << e.what() << "\n";
     return rf::cli::kInternalError;

@@ -1,6 +1,7 @@
-// tests/cli/build_cli_test.cpp — `rodforge build` end to end: a generated rod becomes a beam whose written model
-// `rodforge solve` runs and bends as beam theory says; a stocky part in the same file is refused by name
-// while the slender one is still written; bad options are input errors.
+// tests/cli/build_cli_test.cpp — `rodforge build` of a mesh file end to end: a generated rod becomes a beam whose
+// written model `rodforge solve` runs and bends as beam theory says; a stocky part in the same file is refused
+// by name while the slender one is still written; --clamp places the supports; bad options are input errors
+// that name the option.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -58,7 +59,7 @@ TEST(BuildCli, RodBecomesACantileverThatBendsAsBeamTheorySays) {
   const auto b = run("build " + (d / "rod.obj").string() + " --material E=1e6,nu=0.45,rho=1100 --stations 21 -o " +
                      (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  EXPECT_THAT(b.output, ContainsRegex("part 'rod': beam of 21 stations, length 0.2 m"));
+  EXPECT_THAT(b.output, ContainsRegex("part 'rod': soft, beam 'rod' of 21 stations \\(fast path centerline\\), length 0.2 m"));
   const std::string csv = rf::test::read_text(d / "out" / "parts" / "rod" / "stations.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 22);
   EXPECT_THAT(rf::test::read_text(d / "out" / "parts" / "rod" / "outline.svg"), HasSubstr("<svg"));
@@ -99,7 +100,7 @@ TEST(BuildCli, GivenCenterlineIsUsed) {
   const auto b = run("build " + (d / "rod.obj").string() + " --stations 5 --centerline '0.02,0,0;0.18,0,0' -o " +
                      (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  EXPECT_THAT(b.output, ContainsRegex("part 'rod': beam of 5 stations, length 0.16 m"));
+  EXPECT_THAT(b.output, HasSubstr("part 'rod': soft, beam 'rod' of 5 stations (user centerline), length 0.16 m"));
   const std::string csv = rf::test::read_text(d / "out" / "parts" / "rod" / "stations.csv");
   EXPECT_THAT(csv, HasSubstr("\n0,0,0.02,0,0,"));
   EXPECT_THAT(csv, ContainsRegex("4,0\\.16[0-9]*,0\\.1[78][0-9]*,0,0,"));
@@ -123,16 +124,31 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
   std::ofstream(d / "y.obj") << obj({{"y", y}});
   const auto b = run("build " + (d / "y.obj").string() + " --stations 12 -o " + (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  EXPECT_THAT(b.output, HasSubstr("part 'y' branches (skeleton centerline): 3 beams welded at 1 junction(s)"));
-  const std::string model = rf::test::read_text(d / "out" / "model.yaml");
-  for (const char* name : {"- name: y_1\n", "- name: y_2\n", "- name: y_3\n"}) EXPECT_THAT(model, HasSubstr(name));
-  EXPECT_THAT(model, HasSubstr("{name: y_1_weld_1, type: fixed, a: y_1.end, b: y_2.start}"));
-  EXPECT_THAT(model, HasSubstr("{name: y_1_weld_2, type: fixed, a: y_1.end, b: y_3.start}"));
-  EXPECT_THAT(model, HasSubstr("{point: y_1.start, type: clamp}"));
-  for (const char* beam : {"y_1", "y_2", "y_3"}) EXPECT_TRUE(fs::exists(d / "out" / "parts" / beam / "stations.csv"));
+  for (const std::string beam : {"y_1", "y_2", "y_3"}) {
+    EXPECT_THAT(b.output, HasSubstr("part 'y': soft, beam '" + beam + "' of 12 stations (skeleton centerline)"));
+    EXPECT_TRUE(fs::exists(d / "out" / "parts" / beam / "stations.csv"));
+  }
+  rf::DiagnosticSink sink;
+  const rf::model::Spec spec = rf::model::read_spec((d / "out" / "model.yaml").string(), sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  ASSERT_EQ(spec.beams.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(spec.beams[k].name, "y_" + std::to_string(k + 1));
+  ASSERT_EQ(spec.joints.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(spec.joints[k].name, "y_1_weld_" + std::to_string(k + 1));
+    EXPECT_EQ(spec.joints[k].type, "fixed");
+    EXPECT_EQ(spec.joints[k].a, "y_1.end");
+    EXPECT_EQ(spec.joints[k].b, "y_" + std::to_string(k + 2) + ".start");
+  }
+  ASSERT_EQ(spec.supports.size(), 1u);
+  EXPECT_EQ(spec.supports[0].point, "y_1.start");
+  EXPECT_EQ(spec.supports[0].kind, rf::model::SupportSpec::Kind::Clamp);
   // Its one surface goes with the first beam and is bound to all three.
-  EXPECT_THAT(model, HasSubstr("{name: \"y\", mesh: \"parts/y_1/surface.ply\", beams: [y_1, y_2, y_3]}"));
-  EXPECT_TRUE(fs::exists(d / "out" / "parts" / "y_1" / "surface.ply"));
+  ASSERT_EQ(spec.surfaces.size(), 1u);
+  EXPECT_EQ(spec.surfaces[0].name, "y");
+  EXPECT_THAT(spec.surfaces[0].beams, ::testing::ElementsAre("y_1", "y_2", "y_3"));
+  EXPECT_TRUE(fs::exists(d / "out" / spec.surfaces[0].mesh));
+  EXPECT_EQ(fs::path(spec.surfaces[0].mesh).parent_path(), fs::path("parts/y_1"));
 
   const double P = 1e-5;
   std::ofstream(d / "out" / "model.yaml", std::ios::app)
@@ -148,10 +164,6 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
   EXPECT_LT((position("y_1.end") - position("y_2.start")).norm(), 1e-9);
   EXPECT_LT((position("y_1.end") - position("y_3.start")).norm(), 1e-9);
 
-  rf::DiagnosticSink sink;
-  const rf::model::Spec spec = rf::model::read_spec((d / "out" / "model.yaml").string(), sink);
-  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
-  ASSERT_EQ(spec.beams.size(), 3u);
   const rf::Vec3 x_tip = spec.beams[1].stations.back().position, F(0, 0, -P);
   double w = 0.0;
   for (int k : {0, 1}) {
@@ -169,6 +181,51 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
     }
   }
   EXPECT_NEAR(x_tip.z() - position("y_2.end").z(), w, 0.01 * w);
+}
+
+// The mesh build's project clamps each part's start by default, its end with --clamp end, nothing with none.
+TEST(BuildCli, ClampOptionPlacesTheSupport) {
+  const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "clamp");
+  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  for (const std::string clamp : {"start", "end", "none"}) {
+    const fs::path out = d / clamp;
+    const auto b = run("build " + (d / "rod.obj").string() + " --stations 5 --clamp " + clamp + " -q -o " + out.string());
+    ASSERT_EQ(b.exit_code, 0) << b.output;
+    rf::DiagnosticSink sink;
+    const rf::model::Spec spec = rf::model::read_spec((out / "model.yaml").string(), sink);
+    ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+    if (clamp == "none") {
+      EXPECT_TRUE(spec.supports.empty());
+      continue;
+    }
+    ASSERT_EQ(spec.supports.size(), 1u) << clamp;
+    EXPECT_EQ(spec.supports[0].point, "rod." + clamp);
+    EXPECT_EQ(spec.supports[0].kind, rf::model::SupportSpec::Kind::Clamp);
+  }
+}
+
+// Bad option values are named with their option, and nothing is written.
+TEST(BuildCli, BadOptionsAreNamed) {
+  const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "options");
+  rf::importer::TriMesh rod2 = rod();
+  rod2.V.col(1).array() += 0.1;
+  std::ofstream(d / "two.obj") << obj({{"rod", rod()}, {"other_rod", rod2}});
+  const std::string file = (d / "two.obj").string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--part rood", "--part: no part named 'rood' in " + file + " (did you mean 'rod'?)"},
+      {"--clamp middle", "--clamp must be start, end or none, not 'middle'"},
+      {"--stations 1", "--stations must be at least 2"},
+      {"--unit furlong", "--unit 'furlong': expected m, mm, cm, in or metres per unit"},
+      {"--centerline '0,0,0;1,0'", "--centerline: '1,0' is not x,y,z (nor auto, fast or skeleton)"},
+      {"--centerline '0,0,0'", "--centerline needs at least two points"},
+      {"--centerline '0,0,0;0.1,0,0'", "--centerline is for one part; " + file + " has 2 (choose one with --part)"},
+  };
+  for (const auto& [option, message] : cases) {
+    const auto b = run("build " + file + " " + option + " -o " + (d / "out").string());
+    EXPECT_EQ(b.exit_code, 2) << option;
+    EXPECT_THAT(b.output, HasSubstr("rodforge build: " + message)) << option;
+    EXPECT_FALSE(fs::exists(d / "out")) << option;
+  }
 }
 
 TEST(BuildCli, BadMaterialIsAnInputError) {

@@ -16,6 +16,7 @@
 #include <iostream>
 #include <regex>
 
+#include "model/spec.hpp"
 #include "tests/test_utils/assimp_vertices.hpp"
 #include "tests/test_utils/process.hpp"
 #include "topology/swept_mesh.hpp"
@@ -100,32 +101,29 @@ fs::path build_bar(const fs::path& dir, int stations = 21) {
   return dir / "built" / "model.yaml";
 }
 
-// The built model's beam name, station positions and the bending stiffness EI3 (C[5][5]) of its first station.
+// The built model's beam name, station positions and the bending stiffness EI3 (C[5][5]) of its first station, and
+// its surface, as the model reader reads them.
 struct BuiltBeam {
   std::string name;
   std::vector<rf::Vec3> stations;
   double EI3 = 0.0;
   std::string part;  // the part's name (its surface's name)
   fs::path surface;  // its surface mesh
+  std::string surface_beam;  // the beam its surface is bound to
 };
 BuiltBeam read_built(const fs::path& model) {
   BuiltBeam b;
-  const std::string y = rf::test::read_text(model);
-  std::smatch name;
-  if (std::regex_search(y, name, std::regex("beams:\n  - name: (\\S+)\n"))) b.name = name[1];
-  b.surface = model.parent_path() / "parts" / b.name / "surface.ply";
-  std::smatch part;
-  if (std::regex_search(y, part, std::regex("surfaces:\n  - \\{name: \"([^\"]*)\""))) b.part = part[1];
-  const std::regex pos_re("position: \\[([^,]+), ([^,]+), ([^\\]]+)\\]");
-  for (auto it = std::sregex_iterator(y.begin(), y.end(), pos_re); it != std::sregex_iterator(); ++it)
-    b.stations.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]));
-  const std::regex stiff_re("stiffness: \\[(\\[[^\\]]*\\], ){5}\\[([^\\]]*)\\]\\]");
-  std::smatch m;
-  if (std::regex_search(y, m, stiff_re)) {
-    std::stringstream row(m[2].str());
-    std::string item;
-    for (int k = 0; k < 6 && std::getline(row, item, ','); ++k) b.EI3 = std::stod(item);
-  }
+  rf::DiagnosticSink sink;
+  const rf::model::Spec spec = rf::model::read_spec(model.string(), sink);
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  if (spec.beams.empty() || spec.surfaces.empty()) return b;
+  b.name = spec.beams[0].name;
+  for (const auto& st : spec.beams[0].stations) b.stations.push_back(st.position);
+  if (!spec.beams[0].stations.empty() && spec.beams[0].stations[0].section.stiffness)
+    b.EI3 = (*spec.beams[0].stations[0].section.stiffness)(5, 5);
+  b.part = spec.surfaces[0].name;
+  b.surface = model.parent_path() / spec.surfaces[0].mesh;
+  b.surface_beam = spec.surfaces[0].beam;
   return b;
 }
 
@@ -139,8 +137,10 @@ TEST(SkinCli, BuildWritesEachPartsSurfaceAndItsSurfacesEntry) {
   const fs::path model = build_bar(d);
   const BuiltBeam beam = read_built(model);
   ASSERT_FALSE(beam.name.empty());
-  EXPECT_THAT(rf::test::read_text(model),
-              HasSubstr("surfaces:\n  - {name: \"" + beam.part + "\", mesh: \"parts/" + beam.name + "/surface.ply\", beam: " + beam.name + "}\n"));
+  EXPECT_FALSE(beam.part.empty());
+  EXPECT_EQ(beam.surface_beam, beam.name);
+  EXPECT_EQ(beam.surface.parent_path(), model.parent_path() / "parts" / beam.name);
+  EXPECT_TRUE(fs::exists(beam.surface));
   const auto V = rf::test::assimp_vertices(beam.surface);
   const auto input = rf::test::assimp_vertices(d / "bar.stl");
   ASSERT_FALSE(V.empty());
