@@ -32,6 +32,8 @@ struct SparseLU::Impl {
 
 SparseLU::SparseLU() : impl_(std::make_unique<Impl>()) { klu_defaults(&impl_->common); }
 SparseLU::~SparseLU() = default;
+SparseLU::SparseLU(SparseLU&&) noexcept = default;
+SparseLU& SparseLU::operator=(SparseLU&&) noexcept = default;
 
 bool SparseLU::analyze(const Eigen::SparseMatrix<double>& K) {
   impl_->release();

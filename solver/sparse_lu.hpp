@@ -13,6 +13,8 @@ class SparseLU {
   ~SparseLU();
   SparseLU(const SparseLU&) = delete;
   SparseLU& operator=(const SparseLU&) = delete;
+  SparseLU(SparseLU&&) noexcept;
+  SparseLU& operator=(SparseLU&&) noexcept;
 
   /// Symbolic analysis (ordering) of K's pattern; call again only when the pattern changes.
   bool analyze(const Eigen::SparseMatrix<double>& K);
