@@ -72,7 +72,7 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     e.dissipated = f.dissipated;
     e.actuation_work = f.drive_work;
     energy.write(e);
-    if (joints) joints->write(f.step, f.time, model, solver::compute_joint_states(model, *f.X_WN, *f.constraint_forces, f.v, f.vdot, {f.time}, &f.ws->joint_q));
+    if (joints) joints->write(f.step, f.time, model, solver::compute_joint_states(model, *f.X_WN, *f.constraint_forces, f.v, f.vdot, {f.time}, f.joint_q));
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (progress && elapsed > 1.0) {
       std::fprintf(stderr, "\rrodforge: dynamic, t = %.4g of %.4g s, %.1f s   ", f.time, duration, elapsed);
@@ -169,7 +169,7 @@ int run_solve(const SolveOptions& opt) {
     if (!model.joints.empty())
       joints = std::make_unique<exporter::JointTableWriter>(std::filesystem::path(opt.out_dir) / "tables" / "joints.csv");
     auto on_step = [&](const solver::StaticStep& s) {
-      if (joints) joints->write(s.step, s.load_factor, model, solver::compute_joint_states(model, *s.X_WN, *s.constraint_forces, nullptr, nullptr, {NAN, s.load_factor}, &s.ws->joint_q));
+      if (joints) joints->write(s.step, s.load_factor, model, solver::compute_joint_states(model, *s.X_WN, *s.constraint_forces, nullptr, nullptr, {NAN, s.load_factor}, s.joint_q));
       exporter::FrameData f;
       f.step = s.step;
       f.time = s.load_factor;

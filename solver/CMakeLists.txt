@@ -10,6 +10,7 @@ add_library(rf_solver
   joints.cpp
   time_profile.cpp
   initial_state.cpp
+  state.cpp
   sparse_lu.cpp
 )
 target_link_libraries(rf_solver PUBLIC rf_common PRIVATE SuiteSparse::KLU)

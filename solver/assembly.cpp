@@ -114,14 +114,18 @@ Workspace make_workspace(const Model& m) {
         }
     }
   }
-  ws.joint_q.assign(m.joints.size(), NAN);
-  for (size_t j = 0; j < m.joints.size(); ++j)
-    if (has_coordinate(m.joints[j].type)) ws.joint_q[j] = 0.0;
   ws.phi = Eigen::VectorXd::Zero(ws.n_constraints);
   ws.g = Eigen::VectorXd::Zero(ws.n_dof);
   ws.f = Eigen::VectorXd::Zero(ws.n_dof);
   ws.elem_strain.assign(m.n_elements, Vec6::Zero());
   ws.elem_stress.assign(m.n_elements, Vec6::Zero());
+  ws.lu.analyze(ws.K);  // the pattern never changes: symbolic analysis once
+  ws.T.assign(m.n_nodes, Mat6::Identity());
+  for (auto* x : {&ws.dq, &ws.v1, &ws.vdot1, &ws.a1}) x->assign(m.n_nodes, Vec6::Zero());
+  ws.X_trial = m.node_X0;
+  ws.lambda_trial = Eigen::VectorXd::Zero(ws.n_constraints);
+  ws.rhs = Eigen::VectorXd::Zero(ws.n_free + ws.n_constraints);
+  ws.dx = ws.rhs;
   return ws;
 }
 
@@ -281,8 +285,9 @@ void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eig
   }
 }
 
-void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const std::vector<Vec6>* v, bool tangent,
-                           double damping_factor, Workspace& ws, const DriveTime& when) {
+void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const std::vector<double>& joint_q,
+                           const std::vector<Vec6>* v, bool tangent, double damping_factor, Workspace& ws,
+                           const DriveTime& when) {
   ws.joint_energy = 0.0;
   ws.joint_power_dissipated = 0.0;
   ws.drive_power_joints = 0.0;
@@ -294,7 +299,7 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
     double q;
     Vec6 ga, gb;
     joint_coordinate(j, X_A, X_WN[j.node_b], q, ga, gb);
-    if (j.type == JointType::Revolute) q = continuous_angle(q, ws.joint_q[jj]);
+    if (j.type == JointType::Revolute) q = continuous_angle(q, joint_q[jj]);
     Vec12 grad;
     grad << ga, gb;
     double q_dot = 0.0;
@@ -332,14 +337,14 @@ double continuous_angle(double q, double near) {
   return q + 2.0 * M_PI * std::round((near - q) / (2.0 * M_PI));
 }
 
-void update_joint_coordinates(const Model& m, const std::vector<SE3>& X_WN, Workspace& ws) {
+void update_joint_coordinates(const Model& m, const std::vector<SE3>& X_WN, std::vector<double>& joint_q) {
   for (size_t jj = 0; jj < m.joints.size(); ++jj) {
     const Joint& j = m.joints[jj];
     if (!has_coordinate(j.type)) continue;
     double q;
     Vec6 ga, gb;
     joint_coordinate(j, j.node_a >= 0 ? &X_WN[j.node_a] : nullptr, X_WN[j.node_b], q, ga, gb);
-    ws.joint_q[jj] = j.type == JointType::Revolute ? continuous_angle(q, ws.joint_q[jj]) : q;
+    joint_q[jj] = j.type == JointType::Revolute ? continuous_angle(q, joint_q[jj]) : q;
   }
 }
 

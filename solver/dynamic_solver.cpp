@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/check_argument.hpp"
 #include "solver/inertia.hpp"
 #include "solver/lie/se3.hpp"
 #include "solver/sparse_lu.hpp"
@@ -52,10 +53,8 @@ void scale_node_block(Workspace& ws, double s) {
       if (inner[p] < ws.n_free) val[p] *= s;
 }
 
-}  // namespace
-
 // Names the element that turned most within itself (the helicoidal interpolation is valid below pi).
-static std::string worst_element_message(const Model& m, const Workspace& ws) {
+std::string worst_element_message(const Model& m, const Workspace& ws) {
   int worst = 0;
   double angle = 0.0;
   for (int e = 0; e < m.n_elements; ++e) {
@@ -67,80 +66,73 @@ static std::string worst_element_message(const Model& m, const Workspace& ws) {
          fmt_number(angle) + " rad within itself: use more elements";
 }
 
-double elastic_energy(const Model& m, const Workspace& ws) {
-  double W = 0.0;
-  for (int e = 0; e < m.n_elements; ++e) W += 0.5 * m.elem_length[e] * ws.elem_strain[e].dot(ws.elem_stress[e]);
-  return W;
+// Generalized-alpha parameters (Chung & Hulbert 1993, as used by Arnold & Bruls 2007).
+struct GeneralizedAlpha {
+  double am, af, gamma, beta;
+};
+
+GeneralizedAlpha generalized_alpha(double rho_inf) {
+  const double rho = std::clamp(rho_inf, 0.0, 1.0);
+  GeneralizedAlpha p;
+  p.am = (2.0 * rho - 1.0) / (rho + 1.0);
+  p.af = rho / (rho + 1.0);
+  p.gamma = 0.5 + p.af - p.am;
+  p.beta = 0.25 * (p.gamma + 0.5) * (p.gamma + 0.5);
+  return p;
 }
 
-DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
-                            const std::function<void(const DynamicFrame&)>& on_frame,
-                            const std::vector<Vec6>* initial_velocity, const std::vector<SE3>* initial_pose) {
-  DynamicResult res;
-  Workspace ws = make_workspace(m);
+// Sizes in model units: sqrt(|translation|^2 / Lc^2 + |rotation|^2).
+double scaled_norm(const Vec6& d, double inv_l) {
+  return std::sqrt(d.head<3>().squaredNorm() * inv_l * inv_l + d.tail<3>().squaredNorm());
+}
+
+// Consistent initial accelerations and multipliers with joints: [[M, B^T], [B, 0]] (from rest: B v_dot = 0).
+// ws.g and ws.f hold the internal and external forces at the state; false when the system is singular.
+bool constrained_initial_accelerations(const Model& m, State& s, Workspace& ws) {
   const std::vector<Mat6>& M = m.node_mass;
-  const double inv_l = 1.0 / m.characteristic_length;
-
-  // Generalized-alpha parameters (Chung & Hulbert 1993, as used by Arnold & Bruls 2007).
-  const double rho = std::clamp(opt.rho_inf, 0.0, 1.0);
-  const double am = (2.0 * rho - 1.0) / (rho + 1.0), af = rho / (rho + 1.0);
-  const double gamma = 0.5 + af - am, beta = 0.25 * (gamma + 0.5) * (gamma + 0.5);
-
-  std::vector<SE3> X = initial_pose ? *initial_pose : m.node_X0, Xn;
-  update_joint_coordinates(m, X, ws);
-  Eigen::VectorXd lam = Eigen::VectorXd::Zero(ws.n_constraints);  // joint multipliers
-  std::vector<Vec6> v(m.n_nodes, Vec6::Zero()), vd(m.n_nodes, Vec6::Zero()), a(m.n_nodes, Vec6::Zero());
-  if (initial_velocity) v = *initial_velocity;
-  else if (!m.node_v0.empty()) v = m.node_v0;
-  // Held dofs do not move.
-  for (int n = 0; n < m.n_nodes; ++n)
+  const double t = s.time;
+  const Eigen::VectorXd g0 = ws.g, f0 = ws.f;
+  const Eigen::VectorXd lam0 = Eigen::VectorXd::Zero(ws.n_constraints);
+  bool done = false;
+  std::fill(ws.K.valuePtr(), ws.K.valuePtr() + ws.K.nonZeros(), 0.0);
+  compute_constraints(m, s.X_WN, lam0, true, ws, {t});  // B and B^T (no stiffness at lambda = 0)
+  Eigen::VectorXd b0 = Eigen::VectorXd::Zero(ws.n_free + ws.n_constraints);
+  for (int n = 0; n < m.n_nodes; ++n) {
+    const int* sc = &ws.node_scatter[36 * n];
+    for (int i = 0; i < 36; ++i)
+      if (sc[i] >= 0) ws.K.valuePtr()[sc[i]] += M[n](i / 6, i % 6);
+    const Vec6 rhs_n = f0.segment<6>(6 * n) - g0.segment<6>(6 * n) + lie::ad(s.v[n]).transpose() * (M[n] * s.v[n]);
     for (int k = 0; k < 6; ++k)
-      if (m.node_fixed[n] & (1u << k)) v[n][k] = 0.0;
-
-  // Consistent initial accelerations: M v_dot = f - g + ad(v)^T M v on the free dofs of each node
-  // (a pseudo-inverse where a node has no inertia in some direction: those accelerations start at 0);
-  // with joints, the accelerations and multipliers of [[M, B^T], [B, 0]] (from rest: B v_dot = 0).
-  double t = 0.0;
-  compute_internal_forces(m, X, false, ws, {t});
-  compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
-  compute_external_forces(m, X, 1.0, false, ws, t);
-  bool initial_done = false;
-  Eigen::VectorXd lam0 = Eigen::VectorXd::Zero(ws.n_constraints);
-  if (ws.n_constraints > 0) {
-    const Eigen::VectorXd g0 = ws.g, f0 = ws.f;
-    std::fill(ws.K.valuePtr(), ws.K.valuePtr() + ws.K.nonZeros(), 0.0);
-    compute_constraints(m, X, lam0, true, ws, {t});  // B and B^T (no stiffness at lambda = 0)
-    Eigen::VectorXd b0 = Eigen::VectorXd::Zero(ws.n_free + ws.n_constraints);
-    for (int n = 0; n < m.n_nodes; ++n) {
-      const int* s = &ws.node_scatter[36 * n];
-      for (int i = 0; i < 36; ++i)
-        if (s[i] >= 0) ws.K.valuePtr()[s[i]] += M[n](i / 6, i % 6);
-      const Vec6 rhs_n = f0.segment<6>(6 * n) - g0.segment<6>(6 * n) + lie::ad(v[n]).transpose() * (M[n] * v[n]);
-      for (int k = 0; k < 6; ++k)
-        if (const int fi = ws.free_index[6 * n + k]; fi >= 0) b0[fi] = rhs_n[k];
-    }
-    // Driven rows q - q_d(t): B v_dot = q_d'' (the velocity terms vanish from rest).
-    for (int r = 0; r < ws.n_constraints; ++r)
-      if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate)
-        b0[ws.n_free + r] = drive_value(m, m.joints[m.constraints[r].joint], {t}).accel;
-    SparseLU lu0;
-    if (lu0.analyze(ws.K) && lu0.factorize(ws.K)) {
-      lu0.solve_in_place(b0);
-      for (int n = 0; n < m.n_nodes; ++n)
-        for (int k = 0; k < 6; ++k)
-          if (const int fi = ws.free_index[6 * n + k]; fi >= 0) vd[n][k] = b0[fi];
-      initial_done = std::isfinite(b0.sum());
-      if (initial_done) lam = b0.tail(ws.n_constraints);
-    }
-    ws.g = g0;
-    ws.f = f0;
+      if (const int fi = ws.free_index[6 * n + k]; fi >= 0) b0[fi] = rhs_n[k];
   }
-  for (int n = 0; n < m.n_nodes && !initial_done; ++n) {
+  // Driven rows q - q_d(t): B v_dot = q_d'' (the velocity terms vanish from rest).
+  for (int r = 0; r < ws.n_constraints; ++r)
+    if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate)
+      b0[ws.n_free + r] = drive_value(m, m.joints[m.constraints[r].joint], {t}).accel;
+  SparseLU lu0;
+  if (lu0.analyze(ws.K) && lu0.factorize(ws.K)) {
+    lu0.solve_in_place(b0);
+    for (int n = 0; n < m.n_nodes; ++n)
+      for (int k = 0; k < 6; ++k)
+        if (const int fi = ws.free_index[6 * n + k]; fi >= 0) s.vdot[n][k] = b0[fi];
+    done = std::isfinite(b0.sum());
+    if (done) s.lambda = b0.tail(ws.n_constraints);
+  }
+  ws.g = g0;
+  ws.f = f0;
+  return done;
+}
+
+// Initial accelerations node by node: M v_dot = f - g + ad(v)^T M v on the free dofs of each node (a
+// pseudo-inverse where a node has no inertia in some direction: those accelerations start at 0).
+void nodal_initial_accelerations(const Model& m, State& s, const Workspace& ws) {
+  const std::vector<Mat6>& M = m.node_mass;
+  for (int n = 0; n < m.n_nodes; ++n) {
     std::vector<int> free;
     for (int k = 0; k < 6; ++k)
       if (!(m.node_fixed[n] & (1u << k))) free.push_back(k);
     if (free.empty()) continue;
-    const Vec6 rhs = ws.f.segment<6>(6 * n) - ws.g.segment<6>(6 * n) + lie::ad(v[n]).transpose() * (M[n] * v[n]);
+    const Vec6 rhs = ws.f.segment<6>(6 * n) - ws.g.segment<6>(6 * n) + lie::ad(s.v[n]).transpose() * (M[n] * s.v[n]);
     Eigen::MatrixXd Mf(free.size(), free.size());
     Eigen::VectorXd bf(free.size());
     for (size_t i = 0; i < free.size(); ++i) {
@@ -148,238 +140,378 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       for (size_t j = 0; j < free.size(); ++j) Mf(i, j) = M[n](free[i], free[j]);
     }
     const Eigen::VectorXd x = Mf.completeOrthogonalDecomposition().solve(bf);
-    for (size_t i = 0; i < free.size(); ++i) vd[n][free[i]] = x[i];
+    for (size_t i = 0; i < free.size(); ++i) s.vdot[n][free[i]] = x[i];
   }
-  a = vd;
+}
 
-  double work = 0.0, V_g = 0.0, power = 0.0, dissipated = 0.0, drive_work = 0.0;
-  compute_constraints(m, X, lam, false, ws, {t});
-  compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
-  double dissipation_rate = ws.joint_power_dissipated;  // at the last accepted state
-  double drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
-  load_energies(m, X, v, t, V_g, power);
+// Predictor of a step h: constant acceleration (v_dot_{n+1} = v_dot_n), then a, v and dq from the
+// generalized-alpha relations, all linear in v_dot_{n+1}.
+void predict_step(const Model& m, const State& s, Workspace& ws, const GeneralizedAlpha& ga, double h) {
+  for (int n = 0; n < m.n_nodes; ++n) {
+    ws.vdot1[n] = s.vdot[n];
+    ws.a1[n] = ((1.0 - ga.af) * ws.vdot1[n] + ga.af * s.vdot[n] - ga.am * s.a[n]) / (1.0 - ga.am);
+    ws.v1[n] = s.v[n] + h * (1.0 - ga.gamma) * s.a[n] + h * ga.gamma * ws.a1[n];
+    ws.dq[n] = s.v[n] + (0.5 - ga.beta) * h * s.a[n] + ga.beta * h * ws.a1[n];
+    for (int k = 0; k < 6; ++k)
+      if (m.node_fixed[n] & (1u << k)) ws.v1[n][k] = 0.0, ws.dq[n][k] = 0.0, ws.vdot1[n][k] = 0.0;
+  }
+  ws.lambda_trial = s.lambda;
+}
+
+struct NewtonOutcome {
+  bool converged = false;
+  int iterations = 0;
+  int factorizations = 0;
+  std::string where;    // what failed, for the message
+  int worst_node = -1;  // node of the largest correction of the last iteration
+};
+
+// Residual ws.rhs and, when refreshed, the iteration matrix in ws.K, both divided by beta': the stiffness part
+// of the node block is scaled, then M + (gamma'/beta') C_t added; B T and B^T stay as they are.
+void assemble_iteration(const Model& m, Workspace& ws, bool refresh, double bp, double gp) {
+  const std::vector<Mat6>& M = m.node_mass;
+  double* Kv = ws.K.valuePtr();
+  if (refresh) scale_node_block(ws, 1.0 / bp);
+  for (int n = 0; n < m.n_nodes; ++n) {
+    Vec6 fin;
+    Mat6 Ct;
+    nodal_inertia_force(M[n], ws.v1[n], ws.vdot1[n], fin, refresh ? &Ct : nullptr);
+    for (int i = 0; i < 6; ++i)
+      if (const int fi = ws.free_index[6 * n + i]; fi >= 0)
+        ws.rhs[fi] = (ws.f[6 * n + i] - ws.g[6 * n + i] - fin[i]) / bp;
+    if (!refresh) continue;
+    const Mat6 S = M[n] + (gp / bp) * Ct;
+    const int* sc = &ws.node_scatter[36 * n];
+    for (int i = 0; i < 36; ++i)
+      if (sc[i] >= 0) Kv[sc[i]] += S(i / 6, i % 6);
+  }
+  for (int r = 0; r < ws.n_constraints; ++r) ws.rhs[ws.n_free + r] = -ws.phi[r];
+}
+
+// Applies the correction ws.dx: dq += dx / h, v += gamma' dx, v_dot += beta' dx, mu += beta' dx. Returns its
+// scaled size and the node where it is largest.
+double apply_correction(const Model& m, Workspace& ws, double h, double bp, double gp, int& worst_node) {
+  const double inv_l = 1.0 / m.characteristic_length;
+  double corr = 0.0;
+  for (int n = 0; n < m.n_nodes; ++n) {
+    Vec6 d = Vec6::Zero();
+    for (int k = 0; k < 6; ++k)
+      if (const int fi = ws.free_index[6 * n + k]; fi >= 0) d[k] = ws.dx[fi];
+    ws.dq[n] += d / h;
+    ws.v1[n] += gp * d;
+    ws.vdot1[n] += bp * d;
+    const double cn = scaled_norm(d, inv_l);
+    if (cn > corr) corr = cn, worst_node = n;
+  }
+  for (int r = 0; r < ws.n_constraints; ++r) ws.lambda_trial[r] += bp * ws.dx[ws.n_free + r];
+  return corr;
+}
+
+// Newton iterations of a step h ending at t1, from the predictor in ws. Joint multipliers are iterated as
+// mu = lambda / beta' so that the matrix [[S / beta', B^T], [B T, 0]] keeps its conditioning as the step
+// shrinks (Bottasso, Dopico & Trainelli 2008).
+// Modified Newton: the iteration matrix is reused while the corrections contract fast (by 4 at least),
+// across steps too when the step size is unchanged and the last step converged in a few iterations;
+// otherwise it is rebuilt. Reused iterations need forces only.
+NewtonOutcome iterate_step(const Model& m, const State& s, Workspace& ws, const DynamicOptions& opt,
+                           const GeneralizedAlpha& ga, double h, double t1) {
+  NewtonOutcome out;
+  const double inv_l = 1.0 / m.characteristic_length;
+  const double bp = (1.0 - ga.am) / (h * h * ga.beta * (1.0 - ga.af)), gp = ga.gamma / (h * ga.beta);
+  bool refresh = !(ws.lu_step == h && ws.lu_step_iterations <= 3);
+  const bool reused_at_start = !refresh;
+  double corr_prev = INFINITY;
+  int& it = out.iterations;
+  for (; it <= opt.max_iterations; ++it) {
+    double motion = 0.0;
+    for (int n = 0; n < m.n_nodes; ++n) {
+      const Vec6 hdq = h * ws.dq[n];
+      ws.X_trial[n] = s.X_WN[n] * lie::exp_se3(hdq);
+      if (refresh) ws.T[n] = lie::Jr_se3(hdq);
+      motion = std::max(motion, scaled_norm(hdq, inv_l));
+    }
+    ws.tangent_right = &ws.T;
+    compute_internal_forces(m, ws.X_trial, refresh, ws, {t1});
+    compute_constraints(m, ws.X_trial, ws.lambda_trial, refresh, ws, {t1});
+    compute_joint_springs(m, ws.X_trial, s.joint_q, &ws.v1, refresh, gp, ws, {t1});
+    compute_external_forces(m, ws.X_trial, 1.0, refresh, ws, t1);
+    ws.tangent_right = nullptr;
+    if (!std::isfinite(ws.g.sum()) || ws.max_relative_angle > 3.0) {
+      out.where = ws.max_relative_angle > 3.0 ? worst_element_message(m, ws) : "non-finite forces";
+      break;
+    }
+    assemble_iteration(m, ws, refresh, bp, gp);
+    if (refresh) {
+      ws.lu_step = -1.0;
+      ++out.factorizations;
+      if (!ws.lu.factorize(ws.K)) {
+        out.where = "singular iteration matrix (a mechanism without inertia, or a locked drive)";
+        break;
+      }
+      ws.lu_step = h;
+    }
+    ws.dx = ws.rhs;
+    ws.lu.solve_in_place(ws.dx);
+    const double corr = apply_correction(m, ws, h, bp, gp, out.worst_node);
+    if (!std::isfinite(corr)) break;
+    // The remaining error after a correction is of the order of the next correction: at most a
+    // quarter of this one while the iteration contracts as required below.
+    // A matrix from an earlier step has not shown its contraction yet: one more iteration.
+    if (corr <= opt.tolerance * std::max(motion, 1e-3 * h) + 1e-15 && !(reused_at_start && it == 0)) {
+      out.converged = true;
+      ++it;
+      break;
+    }
+    refresh = !(corr < 0.25 * corr_prev) && it > 0;
+    // After a first correction larger than a tenth of the step's motion the predictor was poor, and so
+    // is the matrix built at it: rebuild it once at the corrected state.
+    if (it == 0) refresh = corr > 0.1 * std::max(motion, 1e-3 * h);
+    corr_prev = corr;
+  }
+  ws.lu_step_iterations = it;
+  return out;
+}
+
+// Local error estimate of a converged step h relative to options.error_tolerance (Zienkiewicz & Xie 1991):
+// h^2 |beta - 1/6| |a_{n+1} - a_n|; 0 without error control.
+double local_error_ratio(const Model& m, const State& s, const Workspace& ws, const DynamicOptions& opt,
+                         const GeneralizedAlpha& ga, double h) {
+  if (!(opt.adaptive && opt.error_tolerance > 0.0)) return 0.0;
+  const double inv_l = 1.0 / m.characteristic_length;
+  double da = 0.0;
+  for (int n = 0; n < m.n_nodes; ++n) da = std::max(da, scaled_norm(ws.a1[n] - s.a[n], inv_l));
+  return h * h * std::abs(ga.beta - 1.0 / 6.0) * da / opt.error_tolerance;
+}
+
+// Makes the converged step h the state: final configuration, pseudo-accelerations, joint coordinates, the
+// forces at the new state in ws, and the energy balance (trapezoidal rule on the powers).
+void accept_step(const Model& m, State& s, Workspace& ws, double h) {
+  for (int n = 0; n < m.n_nodes; ++n) s.X_WN[n] = s.X_WN[n] * lie::exp_se3(h * ws.dq[n]);
+  EnergyBalance& e = s.energy;
+  const double p0 = e.load_power;
+  s.lambda = ws.lambda_trial;
+  s.v = ws.v1;
+  s.vdot = ws.vdot1;
+  s.a = ws.a1;
+  s.time = s.time + h;
+  const double t = s.time;
+  const double d0 = e.dissipation_rate;
+  update_joint_coordinates(m, s.X_WN, s.joint_q);
+  compute_internal_forces(m, s.X_WN, false, ws, {t});
+  compute_constraints(m, s.X_WN, s.lambda, false, ws, {t});
+  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, {t});
+  compute_external_forces(m, s.X_WN, 1.0, false, ws, t);
+  load_energies(m, s.X_WN, s.v, t, e.gravitational, e.load_power);
+  e.external_work += 0.5 * (p0 + e.load_power) * h;
+  const double dp0 = e.drive_power;
+  e.drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
+  e.drive_work += 0.5 * (dp0 + e.drive_power) * h;
+  e.dissipation_rate = ws.joint_power_dissipated;
+  e.dissipated += 0.5 * (d0 + e.dissipation_rate) * h;
+}
+
+// The step to try after an accepted step h_try (which ended on an output time when on_output).
+void size_next_step(StepControl& c, const DynamicOptions& opt, double h_try, bool on_output, int iterations,
+                    double error_ratio) {
+  const double h_max = opt.step;
+  double& h = c.h;
+  if (opt.adaptive && opt.error_tolerance > 0.0) {
+    // Grow (or keep) the step from the error estimate: error ~ h^3.
+    if (!on_output || h_try >= h)
+      h = std::min(h_max, h_try * std::clamp(0.9 * std::cbrt(1.0 / std::max(error_ratio, 1e-12)), 0.5, 2.0));
+    if (iterations > 6) h = std::min(h, h_try);  // Newton is struggling: do not grow
+  } else if (opt.adaptive && h < h_max && iterations <= 4 && ++c.easy_steps >= 4) {
+    h = std::min(h_max, 2.0 * h);
+    c.easy_steps = 0;
+  }
+}
+
+}  // namespace
+
+double elastic_energy(const Model& m, const Workspace& ws) {
+  double W = 0.0;
+  for (int e = 0; e < m.n_elements; ++e) W += 0.5 * m.elem_length[e] * ws.elem_strain[e].dot(ws.elem_stress[e]);
+  return W;
+}
+
+
+void check_dynamic_options(const DynamicOptions& o) {
+  const auto finite = [](double x) { return std::isfinite(x); };
+  check_argument(finite(o.duration) && o.duration >= 0.0, "DynamicOptions::duration", "finite and >= 0", o.duration);
+  check_argument(finite(o.step) && o.step > 0.0, "DynamicOptions::step", "finite and > 0", o.step);
+  check_argument(finite(o.output_interval) && o.output_interval >= 0.0, "DynamicOptions::output_interval",
+                 "finite and >= 0", o.output_interval);
+  check_argument(o.rho_inf >= 0.0 && o.rho_inf <= 1.0, "DynamicOptions::rho_inf", "in [0, 1]", o.rho_inf);
+  check_argument(o.max_iterations >= 1, "DynamicOptions::max_iterations", "at least 1", o.max_iterations);
+  check_argument(finite(o.tolerance) && o.tolerance > 0.0, "DynamicOptions::tolerance", "finite and > 0",
+                 o.tolerance);
+  check_argument(finite(o.min_step) && o.min_step > 0.0, "DynamicOptions::min_step", "finite and > 0", o.min_step);
+  check_argument(finite(o.error_tolerance) && o.error_tolerance >= 0.0, "DynamicOptions::error_tolerance",
+                 "finite and >= 0", o.error_tolerance);
+}
+
+State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec6>* initial_velocity,
+                            const std::vector<SE3>* initial_pose) {
+  if (initial_pose) {
+    check_argument_size(static_cast<long long>(initial_pose->size()), m.n_nodes, "initial_pose (node poses, n_nodes)");
+    check_finite(*initial_pose, "initial_pose");
+  }
+  if (initial_velocity) {
+    check_argument_size(static_cast<long long>(initial_velocity->size()), m.n_nodes,
+                        "initial_velocity (node body twists, n_nodes)");
+    check_finite(*initial_velocity, "initial_velocity");
+  }
+  check_argument_size(ws.n_dof, 6LL * m.n_nodes, "ws.n_dof (a workspace from make_workspace(model))");
+  State s = make_state(m);
+  s.load_factor = 1.0;
+  if (initial_pose) s.X_WN = *initial_pose;
+  update_joint_coordinates(m, s.X_WN, s.joint_q);
+  if (initial_velocity) s.v = *initial_velocity;
+  else if (!m.node_v0.empty()) s.v = m.node_v0;
+  // Held dofs do not move.
+  for (int n = 0; n < m.n_nodes; ++n)
+    for (int k = 0; k < 6; ++k)
+      if (m.node_fixed[n] & (1u << k)) s.v[n][k] = 0.0;
+
+  // Consistent initial accelerations (and multipliers, with joints).
+  const double t = s.time;
+  compute_internal_forces(m, s.X_WN, false, ws, {t});
+  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, {t});
+  compute_external_forces(m, s.X_WN, 1.0, false, ws, t);
+  const bool constrained_done = ws.n_constraints > 0 && constrained_initial_accelerations(m, s, ws);
+  if (!constrained_done) nodal_initial_accelerations(m, s, ws);
+  s.a = s.vdot;
+
+  compute_constraints(m, s.X_WN, s.lambda, false, ws, {t});
+  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, {t});
+  s.energy.dissipation_rate = ws.joint_power_dissipated;
+  s.energy.drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
+  load_energies(m, s.X_WN, s.v, t, s.energy.gravitational, s.energy.load_power);
+  return s;
+}
+
+StepReport step_dynamic(const Model& m, State& s, Workspace& ws, const DynamicOptions& opt, double t_output) {
+  check_dynamic_options(opt);
+  check_state(m, s);
+  check_argument_size(ws.n_dof, 6LL * m.n_nodes, "ws.n_dof (a workspace from make_workspace(model))");
+  check_argument_size(ws.n_constraints, static_cast<long long>(m.constraints.size()),
+                      "ws.n_constraints (a workspace from make_workspace(model))");
+  const double t_end = opt.duration;
+  if (!(s.time < t_end - 1e-12 * t_end))
+    throw std::invalid_argument("state.time = " + fmt_number(s.time) + " s has reached DynamicOptions::duration = " +
+                                fmt_number(t_end) + " s: nothing left to integrate");
+  if (t_output <= s.time || std::isnan(t_output))
+    throw std::invalid_argument("t_output = " + fmt_number(t_output) + " s must be after state.time = " +
+                                fmt_number(s.time) + " s");
+  const GeneralizedAlpha ga = generalized_alpha(opt.rho_inf);
+  const double out_dt = opt.output_interval > 0.0 ? opt.output_interval : 0.0;
+  StepControl& c = s.control;
+  if (c.h <= 0.0) c.h = opt.step;
+  StepReport report;
+  for (;;) {
+    double h_try = std::min(c.h, t_end - s.time);
+    bool on_output = false;
+    if (std::isfinite(t_output) && s.time + h_try >= t_output - 1e-12 * (out_dt > 0.0 ? out_dt : opt.step)) {
+      h_try = t_output - s.time;
+      on_output = true;
+    }
+    if (s.time + h_try >= t_end - 1e-12 * t_end) on_output = true;
+    const double t1 = s.time + h_try;
+    predict_step(m, s, ws, ga, h_try);
+    const NewtonOutcome n = iterate_step(m, s, ws, opt, ga, h_try, t1);
+    report.newton_iterations += n.iterations;
+    report.factorizations += n.factorizations;
+    if (!n.converged) {
+      ++report.rejected;
+      std::string where = n.where;
+      if (where.empty() && n.worst_node >= 0) where = "largest correction at node '" + m.node_name[n.worst_node] + "'";
+      report.failure = "Newton did not converge at t = " + fmt_number(t1) + " s with step " + fmt_number(h_try) +
+                       " s" + (where.empty() ? "" : " (" + where + ")");
+      if (!opt.adaptive || h_try * 0.5 < opt.min_step) return report;
+      c.h = 0.5 * h_try;
+      c.easy_steps = 0;
+      continue;
+    }
+    for (int k = 0; k < m.n_nodes; ++k)
+      ws.a1[k] = ((1.0 - ga.af) * ws.vdot1[k] + ga.af * s.vdot[k] - ga.am * s.a[k]) / (1.0 - ga.am);
+    const double error_ratio = local_error_ratio(m, s, ws, opt, ga, h_try);
+    if (error_ratio > 1.0 && h_try > opt.min_step) {
+      ++report.rejected;
+      c.h = std::max(opt.min_step, h_try * std::clamp(0.9 * std::cbrt(1.0 / error_ratio), 0.2, 0.9));
+      c.easy_steps = 0;
+      continue;
+    }
+    accept_step(m, s, ws, h_try);
+    size_next_step(c, opt, h_try, on_output, n.iterations, error_ratio);
+    report.accepted = true;
+    report.h = h_try;
+    report.iterations = n.iterations;
+    report.on_output = on_output;
+    report.failure.clear();
+    return report;
+  }
+}
+
+DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
+                            const std::function<void(const DynamicFrame&)>& on_frame,
+                            const std::vector<Vec6>* initial_velocity, const std::vector<SE3>* initial_pose) {
+  check_dynamic_options(opt);
+  DynamicResult res;
+  Workspace ws = make_workspace(m);
+  State s = initial_dynamic_state(m, ws, initial_velocity, initial_pose);
   auto emit = [&](int iterations) {
-    if (!on_frame) return;
-    DynamicFrame f;
-    f.step = res.frames;
-    f.time = t;
-    f.X_WN = &X;
-    f.v = &v;
-    f.vdot = &vd;
-    f.ws = &ws;
-    f.kinetic = kinetic_energy(M, v);
-    f.elastic = elastic_energy(m, ws) + ws.joint_energy;
-    f.dissipated = dissipated;
-    f.constraint_forces = &lam;
-    f.gravitational = V_g;
-    f.external_work = work;
-    f.drive_work = drive_work;
-    f.iterations = iterations;
-    on_frame(f);
+    if (on_frame) {
+      DynamicFrame f;
+      f.step = res.frames;
+      f.time = s.time;
+      f.X_WN = &s.X_WN;
+      f.v = &s.v;
+      f.vdot = &s.vdot;
+      f.ws = &ws;
+      f.kinetic = kinetic_energy(m.node_mass, s.v);
+      f.elastic = elastic_energy(m, ws) + ws.joint_energy;
+      f.dissipated = s.energy.dissipated;
+      f.constraint_forces = &s.lambda;
+      f.gravitational = s.energy.gravitational;
+      f.external_work = s.energy.external_work;
+      f.drive_work = s.energy.drive_work;
+      f.iterations = iterations;
+      f.joint_q = &s.joint_q;
+      f.state = &s;
+      on_frame(f);
+    }
+    ++res.frames;
   };
   emit(0);
-  ++res.frames;
-
-  SparseLU lu;
-  lu.analyze(ws.K);
-  std::vector<Mat6> T(m.n_nodes, Mat6::Identity());
-  std::vector<Vec6> dq(m.n_nodes), v1(m.n_nodes), vd1(m.n_nodes), a1(m.n_nodes);
-  const int n_all = ws.n_free + ws.n_constraints;
-  Eigen::VectorXd rhs(n_all), dx(n_all);
-  // Joint multipliers; the iteration solves for mu = lambda / beta' so that the matrix
-  // [[S / beta', B^T], [B T, 0]] keeps its conditioning as the step shrinks (Bottasso, Dopico &
-  // Trainelli 2008).
-  Eigen::VectorXd lam1 = lam;
 
   const double out_dt = opt.output_interval > 0.0 ? opt.output_interval : 0.0;
   double next_output = out_dt > 0.0 ? out_dt : INFINITY;
-  double h_max = opt.step, h = opt.step;
-  int easy_steps = 0;
-  double h_factored = -1.0;  // step size of the factorization held by lu, -1 when none
-  int last_iterations = 99;  // Newton iterations of the last step
-  std::string failure;
   const double t_end = opt.duration;
-  while (t < t_end - 1e-12 * t_end) {
-    double h_try = std::min(h, t_end - t);
-    bool lands_on_output = false;
-    if (out_dt > 0.0 && t + h_try >= next_output - 1e-12 * out_dt) {
-      h_try = next_output - t;
-      lands_on_output = true;
+  std::string failure;
+  while (s.time < t_end - 1e-12 * t_end) {
+    const StepReport step = step_dynamic(m, s, ws, opt, next_output);
+    res.newton_iterations += step.newton_iterations;
+    res.rejected_steps += step.rejected;
+    res.factorizations += step.factorizations;
+    if (!step.accepted) {
+      failure = step.failure;
+      break;
     }
-    if (t + h_try >= t_end - 1e-12 * t_end) lands_on_output = true;
-    const double t1 = t + h_try;
-    const double bp = (1.0 - am) / (h_try * h_try * beta * (1.0 - af)), gp = gamma / (h_try * beta);
-    // Predictor: constant acceleration (v_dot_{n+1} = v_dot_n), then a, v and dq from the
-    // generalized-alpha relations, all linear in v_dot_{n+1}.
-    for (int n = 0; n < m.n_nodes; ++n) {
-      vd1[n] = vd[n];
-      a1[n] = ((1.0 - af) * vd1[n] + af * vd[n] - am * a[n]) / (1.0 - am);
-      v1[n] = v[n] + h_try * (1.0 - gamma) * a[n] + h_try * gamma * a1[n];
-      dq[n] = v[n] + (0.5 - beta) * h_try * a[n] + beta * h_try * a1[n];
-      for (int k = 0; k < 6; ++k)
-        if (m.node_fixed[n] & (1u << k)) v1[n][k] = 0.0, dq[n][k] = 0.0, vd1[n][k] = 0.0;
-    }
-    lam1 = lam;
-    bool converged = false;
-    int it = 0;
-    std::string where;    // what failed, for the message
-    int worst_node = -1;  // node of the largest correction of the last iteration
-    // Modified Newton: the iteration matrix is reused while the corrections contract fast (by 4 at
-    // least), across steps too when the step size is unchanged and the last step converged in a few
-    // iterations; otherwise it is rebuilt. Reused iterations need forces only.
-    bool refresh = !(h_factored == h_try && last_iterations <= 3);
-    const bool reused_at_start = !refresh;
-    double corr_prev = INFINITY;
-    for (; it <= opt.max_iterations; ++it) {
-      Xn = X;
-      double motion = 0.0;
-      for (int n = 0; n < m.n_nodes; ++n) {
-        const Vec6 hdq = h_try * dq[n];
-        Xn[n] = X[n] * lie::exp_se3(hdq);
-        if (refresh) T[n] = lie::Jr_se3(hdq);
-        motion = std::max(motion, std::sqrt(hdq.head<3>().squaredNorm() * inv_l * inv_l + hdq.tail<3>().squaredNorm()));
-      }
-      ws.tangent_right = &T;
-      compute_internal_forces(m, Xn, refresh, ws, {t1});
-      compute_constraints(m, Xn, lam1, refresh, ws, {t1});
-      compute_joint_springs(m, Xn, &v1, refresh, gp, ws, {t1});
-      compute_external_forces(m, Xn, 1.0, refresh, ws, t1);
-      ws.tangent_right = nullptr;
-      if (!std::isfinite(ws.g.sum()) || ws.max_relative_angle > 3.0) {
-        where = ws.max_relative_angle > 3.0 ? worst_element_message(m, ws) : "non-finite forces";
-        break;
-      }
-      // Residual and (when refreshed) iteration matrix, both divided by beta': the stiffness part of
-      // the node block is scaled, then M + (gamma'/beta') C_t added; B T and B^T stay as they are.
-      double* Kv = ws.K.valuePtr();
-      if (refresh) scale_node_block(ws, 1.0 / bp);
-      for (int n = 0; n < m.n_nodes; ++n) {
-        Vec6 fin;
-        Mat6 Ct;
-        nodal_inertia_force(M[n], v1[n], vd1[n], fin, refresh ? &Ct : nullptr);
-        for (int i = 0; i < 6; ++i)
-          if (const int fi = ws.free_index[6 * n + i]; fi >= 0)
-            rhs[fi] = (ws.f[6 * n + i] - ws.g[6 * n + i] - fin[i]) / bp;
-        if (!refresh) continue;
-        const Mat6 S = M[n] + (gp / bp) * Ct;
-        const int* s = &ws.node_scatter[36 * n];
-        for (int i = 0; i < 36; ++i)
-          if (s[i] >= 0) Kv[s[i]] += S(i / 6, i % 6);
-      }
-      for (int r = 0; r < ws.n_constraints; ++r) rhs[ws.n_free + r] = -ws.phi[r];
-      if (refresh) {
-        h_factored = -1.0;
-        ++res.factorizations;
-        if (!lu.factorize(ws.K)) {
-          where = "singular iteration matrix (a mechanism without inertia, or a locked drive)";
-          break;
-        }
-        h_factored = h_try;
-      }
-      dx = rhs;
-      lu.solve_in_place(dx);
-      double corr = 0.0;
-      for (int n = 0; n < m.n_nodes; ++n) {
-        Vec6 d = Vec6::Zero();
-        for (int k = 0; k < 6; ++k)
-          if (const int fi = ws.free_index[6 * n + k]; fi >= 0) d[k] = dx[fi];
-        dq[n] += d / h_try;
-        v1[n] += gp * d;
-        vd1[n] += bp * d;
-        const double cn = std::sqrt(d.head<3>().squaredNorm() * inv_l * inv_l + d.tail<3>().squaredNorm());
-        if (cn > corr) corr = cn, worst_node = n;
-      }
-      for (int r = 0; r < ws.n_constraints; ++r) lam1[r] += bp * dx[ws.n_free + r];
-      if (!std::isfinite(corr)) break;
-      // The remaining error after a correction is of the order of the next correction: at most a
-      // quarter of this one while the iteration contracts as required below.
-      // A matrix from an earlier step has not shown its contraction yet: one more iteration.
-      if (corr <= opt.tolerance * std::max(motion, 1e-3 * h_try) + 1e-15 && !(reused_at_start && it == 0)) {
-        converged = true;
-        ++it;
-        break;
-      }
-      refresh = !(corr < 0.25 * corr_prev) && it > 0;
-      // After a first correction larger than a tenth of the step's motion the predictor was poor, and so
-      // is the matrix built at it: rebuild it once at the corrected state.
-      if (it == 0) refresh = corr > 0.1 * std::max(motion, 1e-3 * h_try);
-      corr_prev = corr;
-    }
-    res.newton_iterations += it;
-    last_iterations = it;
-    if (!converged) {
-      ++res.rejected_steps;
-      if (where.empty() && worst_node >= 0) where = "largest correction at node '" + m.node_name[worst_node] + "'";
-      failure = "Newton did not converge at t = " + fmt_number(t1) + " s with step " + fmt_number(h_try) + " s" +
-                (where.empty() ? "" : " (" + where + ")");
-      if (!opt.adaptive || h_try * 0.5 < opt.min_step) break;
-      h = 0.5 * h_try;
-      easy_steps = 0;
-      continue;
-    }
-    for (int n = 0; n < m.n_nodes; ++n) a1[n] = ((1.0 - af) * vd1[n] + af * vd[n] - am * a[n]) / (1.0 - am);
-    // Local error estimate of the step (Zienkiewicz & Xie 1991): h^2 |beta - 1/6| |a_{n+1} - a_n|.
-    double error_ratio = 0.0;
-    if (opt.adaptive && opt.error_tolerance > 0.0) {
-      double da = 0.0;
-      for (int n = 0; n < m.n_nodes; ++n) {
-        const Vec6 d = a1[n] - a[n];
-        da = std::max(da, std::sqrt(d.head<3>().squaredNorm() * inv_l * inv_l + d.tail<3>().squaredNorm()));
-      }
-      error_ratio = h_try * h_try * std::abs(beta - 1.0 / 6.0) * da / opt.error_tolerance;
-      if (error_ratio > 1.0 && h_try > opt.min_step) {
-        ++res.rejected_steps;
-        h = std::max(opt.min_step, h_try * std::clamp(0.9 * std::cbrt(1.0 / error_ratio), 0.2, 0.9));
-        easy_steps = 0;
-        continue;
-      }
-    }
-    // Accept: final configuration, pseudo-accelerations, energies.
-    for (int n = 0; n < m.n_nodes; ++n) X[n] = X[n] * lie::exp_se3(h_try * dq[n]);
-    const double p0 = power;
-    lam = lam1;
-    v = v1;
-    vd = vd1;
-    a = a1;
-    t = t1;
     ++res.steps;
-    const double d0 = dissipation_rate;
-    update_joint_coordinates(m, X, ws);
-    compute_internal_forces(m, X, false, ws, {t});
-    compute_constraints(m, X, lam, false, ws, {t});
-    compute_joint_springs(m, X, &v, false, 0.0, ws, {t});
-    compute_external_forces(m, X, 1.0, false, ws, t);
-    load_energies(m, X, v, t, V_g, power);
-    work += 0.5 * (p0 + power) * h_try;
-    const double dp0 = drive_power;
-    drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
-    drive_work += 0.5 * (dp0 + drive_power) * h_try;
-    dissipation_rate = ws.joint_power_dissipated;
-    dissipated += 0.5 * (d0 + dissipation_rate) * h_try;
-    if (lands_on_output || out_dt == 0.0) {
-      emit(it);
-      ++res.frames;
-      if (out_dt > 0.0) next_output = std::min(t_end, (std::floor(t / out_dt + 0.5) + 1.0) * out_dt);
-    }
-    if (opt.adaptive && opt.error_tolerance > 0.0) {
-      // Grow (or keep) the step from the error estimate: error ~ h^3.
-      if (!lands_on_output || h_try >= h)
-        h = std::min(h_max, h_try * std::clamp(0.9 * std::cbrt(1.0 / std::max(error_ratio, 1e-12)), 0.5, 2.0));
-      if (it > 6) h = std::min(h, h_try);  // Newton is struggling: do not grow
-    } else if (opt.adaptive && h < h_max && it <= 4 && ++easy_steps >= 4) {
-      h = std::min(h_max, 2.0 * h);
-      easy_steps = 0;
+    if (step.on_output || out_dt == 0.0) {
+      emit(step.iterations);
+      if (out_dt > 0.0) next_output = std::min(t_end, (std::floor(s.time / out_dt + 0.5) + 1.0) * out_dt);
     }
   }
-  res.time = t;
-  res.X_WN = X;
-  res.v = v;
-  res.completed = t >= t_end - 1e-12 * t_end;
+  res.time = s.time;
+  res.X_WN = s.X_WN;
+  res.v = s.v;
+  res.completed = s.time >= t_end - 1e-12 * t_end;
   if (res.completed)
-    res.message = "integrated to t = " + fmt_number(t) + " s in " + std::to_string(res.steps) + " steps, " +
+    res.message = "integrated to t = " + fmt_number(s.time) + " s in " + std::to_string(res.steps) + " steps, " +
                   std::to_string(res.newton_iterations) + " Newton iterations";
   else
-    res.message = "dynamic solve stopped at t = " + fmt_number(t) + " s: " + failure +
+    res.message = "dynamic solve stopped at t = " + fmt_number(s.time) + " s: " + failure +
                   (opt.adaptive ? " (even at the minimum step)" : "");
   return res;
 }

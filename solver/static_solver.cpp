@@ -12,8 +12,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/check_argument.hpp"
 #include "solver/lie/se3.hpp"
-#include "solver/sparse_lu.hpp"
 
 namespace rf::solver {
 namespace {
@@ -128,273 +128,333 @@ void predict(const PredictorTree& t, const std::vector<SE3>& X_prev, const std::
   }
 }
 
+// Forces (and, when tangent, the tangent into ws.K) at poses X, multipliers lam and load factor lambda.
+void evaluate(const Model& m, const std::vector<SE3>& X, const Eigen::VectorXd& lam, const std::vector<double>& joint_q,
+              double lambda, bool tangent, Workspace& ws) {
+  compute_internal_forces(m, X, tangent, ws, {NAN, lambda});
+  compute_constraints(m, X, lam, tangent, ws, {NAN, lambda});
+  compute_joint_springs(m, X, joint_q, nullptr, tangent, 0.0, ws, {NAN, lambda});
+  compute_external_forces(m, X, lambda, tangent, ws);
+}
+
+// Largest constraint violation, lengths scaled by the model size.
+double violation(const Model& m, const Workspace& ws) {
+  double v = 0.0;
+  for (int r = 0; r < ws.n_constraints; ++r)
+    v = std::max(v, std::abs(ws.phi[r]) * (row_is_angular(m.joints[m.constraints[r].joint], m.constraints[r])
+                                               ? 1.0 : 1.0 / m.characteristic_length));
+  return v;
+}
+
+// Largest nodal rotation of the correction ws.dx [rad].
+double largest_rotation(const Model& m, const Workspace& ws) {
+  double max_rot = 0.0;
+  for (int k = 0; k < m.n_nodes; ++k) {
+    double w2 = 0.0;
+    for (int j = 3; j < 6; ++j)
+      if (const int fi = ws.free_index[6 * k + j]; fi >= 0) w2 += ws.dx[fi] * ws.dx[fi];
+    max_rot = std::max(max_rot, w2);
+  }
+  return std::sqrt(max_rot);
+}
+
+struct Newton {
+  bool converged = false;
+  int iterations = 0;
+  double first_correction = 0.0;
+  double cut = 0.5;  // factor applied to dlambda when the increment fails
+  std::string failure;
+};
+
+// Newton at load factor `target` from Xs (updated in place), iterating the multipliers ws.lambda_trial.
+Newton newton(const Model& m, const State& s, Workspace& ws, const StaticOptions& opt, std::vector<SE3>& Xs,
+              double target, bool predicted) {
+  Newton n;
+  double dx_norm = INFINITY, dx_prev = INFINITY;
+  int& it = n.iterations;
+  for (;; ++it) {
+    // After a correction below the tolerance the next check is expected to pass: forces only.
+    const bool tangent = !(it > 0 && dx_norm <= opt.increment_tolerance);
+    evaluate(m, Xs, ws.lambda_trial, s.joint_q, target, tangent, ws);
+    const Norms nr = residual_norms(m, ws);
+    if (!std::isfinite(nr.residual)) { n.failure = "the residual is not finite"; break; }
+    if (ws.max_relative_angle > kMaxElementAngle) {
+      n.failure = "an element turned by more than 3 rad across its length (use more elements)";
+      break;
+    }
+    // Rounding in stiff terms sets a floor under the residual (ws.force_roundoff).
+    const double r_tol = std::max(opt.residual_tolerance * nr.reference, ws.force_roundoff);
+    // Converged: residual and correction below their tolerances; or the correction has reached the
+    // working precision (1e-2 of its tolerance) with the residual at its rounding floor, which on
+    // long stiff chains (thousands of elements, EA/EI = 1e6) sits somewhat above the estimate.
+    const bool assembled = violation(m, ws) <= opt.increment_tolerance;
+    const bool at_precision = it > 0 && dx_norm <= 1e-2 * opt.increment_tolerance && nr.residual <= 1e2 * r_tol;
+    if (assembled && (nr.reference == 0.0 || at_precision ||
+                      (nr.residual <= r_tol && it > 0 && dx_norm <= opt.increment_tolerance))) {
+      n.converged = true;
+      break;
+    }
+    if (!tangent) evaluate(m, Xs, ws.lambda_trial, s.joint_q, target, true, ws);  // the tangent is needed after all
+    if (it >= opt.max_iterations) {
+      n.failure = "Newton did not converge in " + std::to_string(it) + " iterations";
+      break;
+    }
+    // Stiff beams give non-monotone but convergent sequences: only a clear blow-up counts as divergence.
+    if (it >= 3 && dx_norm > 4.0 * dx_prev && dx_norm > 1.0) { n.failure = "Newton diverged"; break; }
+    for (int i = 0; i < ws.n_dof; ++i)
+      if (ws.free_index[i] >= 0) ws.rhs[ws.free_index[i]] = ws.f[i] - ws.g[i];
+    for (int r = 0; r < ws.n_constraints; ++r) ws.rhs[ws.n_free + r] = -ws.phi[r];
+    if (!ws.lu.factorize(ws.K)) {
+      n.failure = "the tangent stiffness is singular";
+      break;
+    }
+    ws.dx = ws.rhs;
+    ws.lu.solve_in_place(ws.dx);
+    if (it == 0) {
+      // A first correction that turns a node by more than the limit is outside Newton's
+      // convergence radius: shrink the increment right away in proportion.
+      const double max_rot = largest_rotation(m, ws);
+      if (!std::isfinite(max_rot)) { n.failure = "the Newton correction is not finite"; break; }
+      const double limit = predicted ? kMaxFirstRotation : kMaxFirstRotationUnpredicted;
+      if (max_rot > limit) {
+        const double ratio = limit / max_rot;
+        n.cut = std::clamp(0.9 * (predicted ? std::sqrt(ratio) : ratio), 0.01, 0.5);
+        n.failure = "the first Newton correction turned a node by " + fmt_number(max_rot) + " rad";
+        it = 1;
+        break;
+      }
+    }
+    dx_prev = dx_norm;
+    dx_norm = apply_correction(m, ws, ws.dx, Xs).scaled_norm;
+    for (int r = 0; r < ws.n_constraints; ++r) ws.lambda_trial[r] += ws.dx[ws.n_free + r];
+    if (it == 0) n.first_correction = dx_norm;
+    if (!std::isfinite(dx_norm)) { n.failure = "the Newton correction is not finite"; break; }
+  }
+  return n;
+}
+
+// After a converged increment, det K of the (nearly) converged state is known from the last
+// factorisation. A sign different from the reference one means an odd number of eigenvalues crossed
+// zero: the equilibrium found is unstable (a bifurcation or limit point was passed). The critical load
+// is then bracketed by bisection along the followed path, and Newton restarts just past it from the
+// state displaced along the critical mode (inverse iteration with the last factorisation), both ways,
+// with growing amplitudes; a stable equilibrium there continues the solution.
+bool try_mode_perturbations(const Model& m, const State& s, Workspace& ws, const StaticOptions& opt,
+                            std::vector<SE3>& Xs, double target, IncrementReport& report) {
+  Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(ws.n_free + ws.n_constraints, 1.0, 2.0);
+  for (int k = 0; k < 12; ++k) {
+    ws.lu.solve_in_place(v);
+    v /= v.cwiseAbs().maxCoeff();
+  }
+  double peak = 0.0;  // largest nodal component, lengths scaled by the model size
+  for (int k = 0; k < m.n_nodes; ++k)
+    for (int j = 0; j < 6; ++j)
+      if (const int fi = ws.free_index[6 * k + j]; fi >= 0)
+        peak = std::max(peak, std::abs(v[fi]) * (j < 3 ? 1.0 / m.characteristic_length : 1.0));
+  for (double amplitude : {0.02, 0.05, 0.1, 0.3}) {
+    for (double sign : {1.0, -1.0}) {
+      std::vector<SE3> Xp = Xs;
+      const Eigen::VectorXd d = (sign * amplitude / peak) * v;
+      apply_correction(m, ws, d, Xp);
+      const Newton n = newton(m, s, ws, opt, Xp, target, false);
+      report.newton_iterations += n.iterations;
+      if (n.converged && ws.lu.determinant_sign() == s.control.reference_sign) {
+        Xs = Xp;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Stable state X_lo at lo (the state's), unstable X_hi at hi. On success X_hi is a stable state at hi (just
+// past the critical load), with hi updated.
+bool switch_branch(const Model& m, const State& s, Workspace& ws, const StaticOptions& opt, std::vector<SE3>& X_hi,
+                   double& hi, IncrementReport& report) {
+  std::vector<SE3> X_lo = s.X_WN;
+  double lo = s.load_factor;
+  for (int k = 0; k < 10 && hi - lo > 1e-4 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    std::vector<SE3> Xm = X_lo;
+    const Newton n = newton(m, s, ws, opt, Xm, mid, false);
+    report.newton_iterations += n.iterations;
+    if (!n.converged) break;
+    if (ws.lu.determinant_sign() == s.control.reference_sign) lo = mid, X_lo = Xm;
+    else hi = mid, X_hi = Xm;
+  }
+  // Refactorise at the unstable state so that the inverse iteration finds its critical mode.
+  evaluate(m, X_hi, s.lambda, s.joint_q, hi, true, ws);
+  if (!ws.lu.factorize(ws.K)) return false;
+  return try_mode_perturbations(m, s, ws, opt, X_hi, hi, report);
+}
+
+// The sign of det K at the state, which a stable load path keeps; false when K is singular there.
+bool factorize_reference(const Model& m, State& s, Workspace& ws) {
+  evaluate(m, s.X_WN, s.lambda, s.joint_q, s.load_factor, true, ws);
+  if (!ws.lu.factorize(ws.K)) return false;
+  s.control.reference_sign = ws.lu.determinant_sign();
+  return true;
+}
+
+// Makes the converged trial state (ws.X_trial, ws.lambda_trial at `target`) the state, switching to a stable
+// branch first when it is unstable, and sizes the next increment.
+void accept_increment(const Model& m, State& s, Workspace& ws, const StaticOptions& opt, const Newton& n,
+                      double target, bool predicted, IncrementReport& report) {
+  StepControl& c = s.control;
+  const double lambda = s.load_factor;
+  double reached = target;
+  bool restart_predictor = false;
+  if (ws.lu.determinant_sign() != c.reference_sign) {
+    std::vector<SE3> X_hi = ws.X_trial;
+    double hi = target;
+    if (switch_branch(m, s, ws, opt, X_hi, hi, report)) {
+      report.warnings.push_back("between load factors " + fmt_number(lambda) + " and " + fmt_number(target) +
+                                " the followed equilibrium became unstable (critical load factor about " +
+                                fmt_number(hi) + "); the solution continued on a stable branch");
+      ws.X_trial = X_hi;
+      reached = hi;
+      restart_predictor = true;
+    } else {
+      report.warnings.push_back("at load factor " + fmt_number(target) + " the equilibrium is unstable (the "
+                                "tangent stiffness lost its definiteness) and no stable branch was found nearby");
+    }
+  }
+  c.X_prev = s.X_WN;
+  s.X_WN = ws.X_trial;
+  s.lambda = ws.lambda_trial;
+  const double accepted = reached - lambda;
+  c.last_dlambda = restart_predictor ? 0.0 : accepted;
+  s.load_factor = reached;
+  update_joint_coordinates(m, s.X_WN, s.joint_q);
+  evaluate(m, s.X_WN, s.lambda, s.joint_q, s.load_factor, false, ws);  // forces, strains, stresses of the state
+  // Next increment: aim the first correction at kTargetFirstCorrection (order 2 with a predictor).
+  double grow = 2.0;
+  if (n.first_correction > 0.0) {
+    const double q = kTargetFirstCorrection / n.first_correction;
+    grow = predicted ? std::sqrt(q) : q;
+  }
+  if (n.iterations > 8) grow = std::min(grow, 0.7);
+  c.dlambda = accepted * std::clamp(grow, 0.5, kMaxGrowth);
+  if (restart_predictor) c.dlambda = std::max(0.05 * (1.0 - s.load_factor), 1e-3);  // leave the critical point gently
+}
+
 }  // namespace
+
+void check_static_options(const StaticOptions& o) {
+  check_argument(o.load_steps >= 1, "StaticOptions::load_steps", "at least 1", o.load_steps);
+  check_argument(o.max_load_steps >= 1, "StaticOptions::max_load_steps", "at least 1", o.max_load_steps);
+  check_argument(o.min_step > 0.0 && o.min_step <= 1.0, "StaticOptions::min_step", "in (0, 1]", o.min_step);
+  check_argument(o.max_iterations >= 1, "StaticOptions::max_iterations", "at least 1", o.max_iterations);
+  check_argument(o.residual_tolerance > 0.0 && std::isfinite(o.residual_tolerance),
+                 "StaticOptions::residual_tolerance", "positive and finite", o.residual_tolerance);
+  check_argument(o.increment_tolerance > 0.0 && std::isfinite(o.increment_tolerance),
+                 "StaticOptions::increment_tolerance", "positive and finite", o.increment_tolerance);
+}
+
+IncrementReport step_static(const Model& m, State& s, Workspace& ws, const StaticOptions& opt) {
+  check_static_options(opt);
+  check_state(m, s);
+  check_argument_size(ws.n_dof, 6LL * m.n_nodes, "ws.n_dof (a workspace from make_workspace(model))");
+  check_argument(s.load_factor < 1.0, "state.load_factor", "below 1 (the loads are fully applied)", s.load_factor);
+  IncrementReport report;
+  StepControl& c = s.control;
+  if (c.reference_sign == 0 && !factorize_reference(m, s, ws)) {
+    report.failure = "the stiffness matrix is singular";
+    return report;
+  }
+  if (c.dlambda <= 0.0) c.dlambda = 1.0 / std::max(1, opt.load_steps);
+  const double lambda = s.load_factor;
+  for (;;) {
+    if (c.attempts++ >= opt.max_load_steps) {
+      report.failure = "the limit of " + std::to_string(opt.max_load_steps) + " load increments was reached";
+      return report;
+    }
+    c.dlambda = std::min(c.dlambda, 1.0 - lambda);
+    const double target = (1.0 - lambda - c.dlambda < 1e-12) ? 1.0 : lambda + c.dlambda;
+    const bool predicted = c.last_dlambda > 0.0 && c.X_prev.size() == s.X_WN.size();
+    // Secant predictor in strain space (see predict()).
+    ws.X_trial = s.X_WN;
+    ws.lambda_trial = s.lambda;
+    if (predicted) predict(build_predictor_tree(m), c.X_prev, s.X_WN, (target - lambda) / c.last_dlambda, ws.X_trial);
+
+    const Newton n = newton(m, s, ws, opt, ws.X_trial, target, predicted);
+    report.newton_iterations += n.iterations;
+    if (n.converged) {
+      accept_increment(m, s, ws, opt, n, target, predicted, report);
+      report.converged = true;
+      report.iterations = n.iterations;
+      return report;
+    }
+    ++report.rejected;
+    report.failure = n.failure;
+    c.dlambda *= n.cut;
+    if (c.dlambda < opt.min_step) {
+      report.failure = n.failure + "; the load increment fell below min_step = " + fmt_number(opt.min_step);
+      return report;
+    }
+  }
+}
 
 StaticResult solve_static(const Model& m, const StaticOptions& opt,
                           const std::function<void(const StaticStep&)>& on_step) {
+  check_static_options(opt);
   StaticResult res;
   Workspace ws = make_workspace(m);
-  std::vector<SE3> X = m.node_X0, X_prev = m.node_X0, X_trial;
-  const PredictorTree tree = build_predictor_tree(m);
-  const int n_all = ws.n_free + ws.n_constraints;
-  Eigen::VectorXd rhs(n_all), dx(n_all);
-  // Joint multipliers (forces and moments of the constraints) of the current and trial states.
-  Eigen::VectorXd lam = Eigen::VectorXd::Zero(ws.n_constraints), lam_trial = lam;
-
-  SparseLU lu;
-  lu.analyze(ws.K);  // the pattern never changes: symbolic analysis once
-
-  const Eigen::VectorXd* lam_now = &lam;  // multipliers used by evaluate()
-  auto evaluate = [&](const std::vector<SE3>& Xs, double lambda, bool tangent) {
-    compute_internal_forces(m, Xs, tangent, ws, {NAN, lambda});
-    compute_constraints(m, Xs, *lam_now, tangent, ws, {NAN, lambda});
-    compute_joint_springs(m, Xs, nullptr, tangent, 0.0, ws, {NAN, lambda});
-    compute_external_forces(m, Xs, lambda, tangent, ws);
-  };
-  // Largest constraint violation, lengths scaled by the model size.
-  auto violation = [&] {
-    double v = 0.0;
-    for (int r = 0; r < ws.n_constraints; ++r)
-      v = std::max(v, std::abs(ws.phi[r]) * (row_is_angular(m.joints[m.constraints[r].joint], m.constraints[r])
-                                                 ? 1.0 : 1.0 / m.characteristic_length));
-    return v;
+  State s = make_state(m);
+  auto report_step = [&](int step, int iterations) {
+    if (on_step) on_step({step, s.load_factor, iterations, &s.X_WN, &ws, &s.lambda, &s.joint_q, &s});
   };
 
   // The unloaded reference state is step 0.
-  evaluate(X, 0.0, false);
-  if (on_step) on_step({0, 0.0, 0, &X, &ws, &lam});
+  evaluate(m, s.X_WN, s.lambda, s.joint_q, 0.0, false, ws);
+  report_step(0, 0);
 
   if (ws.n_free == 0 && ws.n_constraints == 0) {
-    evaluate(X, 1.0, false);
+    evaluate(m, s.X_WN, s.lambda, s.joint_q, 1.0, false, ws);
+    s.load_factor = 1.0;
     res.converged = true;
     res.message = "every degree of freedom is held by supports; nothing to solve";
     res.load_factor = 1.0;
     res.steps = 1;
-    res.X_WN = X;
+    res.X_WN = s.X_WN;
     res.reactions = ws.g - ws.f;
-    if (on_step) on_step({1, 1.0, 0, &X, &ws, &lam});
+    report_step(1, 0);
     return res;
   }
 
   // The sign of det K in the unloaded state: a stable equilibrium keeps it (see the stability check).
-  evaluate(X, 0.0, true);
-  if (!lu.factorize(ws.K)) {
+  if (!factorize_reference(m, s, ws)) {
     res.message = "static solve failed at load factor 0: the stiffness matrix is singular (is every part held "
                   "by a support, directly or through other parts?)";
-    res.X_WN = X;
+    res.X_WN = s.X_WN;
     res.reactions = Eigen::VectorXd::Zero(ws.n_dof);
     return res;
   }
-  const int reference_sign = lu.determinant_sign();
 
-  struct Newton {
-    bool converged = false;
-    int iterations = 0;
-    double first_correction = 0.0;
-    double cut = 0.5;  // factor applied to dlambda when the increment fails
-    std::string failure;
-  };
-  // Newton at load factor `target` from Xs (updated in place).
-  auto newton = [&](std::vector<SE3>& Xs, double target, bool predicted) {
-    Newton n;
-    lam_now = &lam_trial;
-    double dx_norm = INFINITY, dx_prev = INFINITY;
-    int& it = n.iterations;
-    for (;; ++it) {
-      // After a correction below the tolerance the next check is expected to pass: forces only.
-      const bool tangent = !(it > 0 && dx_norm <= opt.increment_tolerance);
-      evaluate(Xs, target, tangent);
-      const Norms nr = residual_norms(m, ws);
-      if (!std::isfinite(nr.residual)) { n.failure = "the residual is not finite"; break; }
-      if (ws.max_relative_angle > kMaxElementAngle) {
-        n.failure = "an element turned by more than 3 rad across its length (use more elements)";
-        break;
-      }
-      // Rounding in stiff terms sets a floor under the residual (ws.force_roundoff).
-      const double r_tol = std::max(opt.residual_tolerance * nr.reference, ws.force_roundoff);
-      // Converged: residual and correction below their tolerances; or the correction has reached the
-      // working precision (1e-2 of its tolerance) with the residual at its rounding floor, which on
-      // long stiff chains (thousands of elements, EA/EI = 1e6) sits somewhat above the estimate.
-      const bool assembled = violation() <= opt.increment_tolerance;
-      const bool at_precision = it > 0 && dx_norm <= 1e-2 * opt.increment_tolerance && nr.residual <= 1e2 * r_tol;
-      if (assembled && (nr.reference == 0.0 || at_precision ||
-                        (nr.residual <= r_tol && it > 0 && dx_norm <= opt.increment_tolerance))) {
-        n.converged = true;
-        break;
-      }
-      if (!tangent) evaluate(Xs, target, true);  // the check failed after all: the tangent is needed
-      if (it >= opt.max_iterations) {
-        n.failure = "Newton did not converge in " + std::to_string(it) + " iterations";
-        break;
-      }
-      // Stiff beams give non-monotone but convergent sequences: only a clear blow-up counts as divergence.
-      if (it >= 3 && dx_norm > 4.0 * dx_prev && dx_norm > 1.0) { n.failure = "Newton diverged"; break; }
-      for (int i = 0; i < ws.n_dof; ++i)
-        if (ws.free_index[i] >= 0) rhs[ws.free_index[i]] = ws.f[i] - ws.g[i];
-      for (int r = 0; r < ws.n_constraints; ++r) rhs[ws.n_free + r] = -ws.phi[r];
-      if (!lu.factorize(ws.K)) {
-        n.failure = "the tangent stiffness is singular";
-        break;
-      }
-      dx = rhs;
-      lu.solve_in_place(dx);
-      if (it == 0) {
-        // A first correction that turns a node by more than the limit is outside Newton's
-        // convergence radius: shrink the increment right away in proportion.
-        double max_rot = 0.0;
-        for (int k = 0; k < m.n_nodes; ++k) {
-          double w2 = 0.0;
-          for (int j = 3; j < 6; ++j)
-            if (const int fi = ws.free_index[6 * k + j]; fi >= 0) w2 += dx[fi] * dx[fi];
-          max_rot = std::max(max_rot, w2);
-        }
-        max_rot = std::sqrt(max_rot);
-        if (!std::isfinite(max_rot)) { n.failure = "the Newton correction is not finite"; break; }
-        const double limit = predicted ? kMaxFirstRotation : kMaxFirstRotationUnpredicted;
-        if (max_rot > limit) {
-          const double ratio = limit / max_rot;
-          n.cut = std::clamp(0.9 * (predicted ? std::sqrt(ratio) : ratio), 0.01, 0.5);
-          n.failure = "the first Newton correction turned a node by " + fmt_number(max_rot) + " rad";
-          it = 1;
-          break;
-        }
-      }
-      dx_prev = dx_norm;
-      dx_norm = apply_correction(m, ws, dx, Xs).scaled_norm;
-      for (int r = 0; r < ws.n_constraints; ++r) lam_trial[r] += dx[ws.n_free + r];
-      if (it == 0) n.first_correction = dx_norm;
-      if (!std::isfinite(dx_norm)) { n.failure = "the Newton correction is not finite"; break; }
-    }
-    lam_now = &lam;
-    return n;
-  };
-
-  // After a converged increment, det K of the (nearly) converged state is known from the last
-  // factorisation. A sign different from the unloaded one means an odd number of eigenvalues crossed
-  // zero: the equilibrium found is unstable (a bifurcation or limit point was passed). The critical load
-  // is then bracketed by bisection along the followed path, and Newton restarts just past it from the
-  // state displaced along the critical mode (inverse iteration with the last factorisation), both ways,
-  // with growing amplitudes; a stable equilibrium there continues the solution.
-  auto try_mode_perturbations = [&](std::vector<SE3>& Xs, double target) {
-    Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(n_all, 1.0, 2.0);
-    for (int k = 0; k < 12; ++k) {
-      lu.solve_in_place(v);
-      v /= v.cwiseAbs().maxCoeff();
-    }
-    double peak = 0.0;  // largest nodal component, lengths scaled by the model size
-    for (int k = 0; k < m.n_nodes; ++k)
-      for (int j = 0; j < 6; ++j)
-        if (const int fi = ws.free_index[6 * k + j]; fi >= 0)
-          peak = std::max(peak, std::abs(v[fi]) * (j < 3 ? 1.0 / m.characteristic_length : 1.0));
-    for (double amplitude : {0.02, 0.05, 0.1, 0.3}) {
-      for (double sign : {1.0, -1.0}) {
-        std::vector<SE3> Xp = Xs;
-        const Eigen::VectorXd d = (sign * amplitude / peak) * v;
-        apply_correction(m, ws, d, Xp);
-        const Newton n = newton(Xp, target, false);
-        res.newton_iterations += n.iterations;
-        if (n.converged && lu.determinant_sign() == reference_sign) {
-          Xs = Xp;
-          return true;
-        }
-      }
-    }
-    return false;
-  };
-  // Stable state X_lo at lo, unstable X_hi at hi. On success X_hi is a stable state at hi (just past the
-  // critical load) and hi is returned through `at`.
-  auto switch_branch = [&](std::vector<SE3> X_lo, double lo, std::vector<SE3>& X_hi, double& hi) {
-    for (int k = 0; k < 10 && hi - lo > 1e-4 * hi; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      std::vector<SE3> Xm = X_lo;
-      const Newton n = newton(Xm, mid, false);
-      res.newton_iterations += n.iterations;
-      if (!n.converged) break;
-      if (lu.determinant_sign() == reference_sign) lo = mid, X_lo = Xm;
-      else hi = mid, X_hi = Xm;
-    }
-    // Refactorise at the unstable state so that the inverse iteration finds its critical mode.
-    evaluate(X_hi, hi, true);
-    if (!lu.factorize(ws.K)) return false;
-    return try_mode_perturbations(X_hi, hi);
-  };
-
-  double lambda = 0.0, dlambda = 1.0 / std::max(1, opt.load_steps), last_dlambda = 0.0;
-  int attempts = 0;
   std::string last_failure;
-  while (lambda < 1.0) {
-    if (attempts++ >= opt.max_load_steps) {
-      last_failure = "the limit of " + std::to_string(opt.max_load_steps) + " load increments was reached";
+  while (s.load_factor < 1.0) {
+    IncrementReport inc = step_static(m, s, ws, opt);
+    res.newton_iterations += inc.newton_iterations;
+    res.rejected_steps += inc.rejected;
+    for (std::string& w : inc.warnings) res.warnings.push_back(std::move(w));
+    if (!inc.converged) {
+      last_failure = inc.failure;
       break;
     }
-    dlambda = std::min(dlambda, 1.0 - lambda);
-    const double target = (1.0 - lambda - dlambda < 1e-12) ? 1.0 : lambda + dlambda;
-    const bool predicted = last_dlambda > 0.0;
-    // Secant predictor in strain space (see predict()).
-    X_trial = X;
-    lam_trial = lam;
-    if (predicted) predict(tree, X_prev, X, (target - lambda) / last_dlambda, X_trial);
-
-    const Newton n = newton(X_trial, target, predicted);
-    res.newton_iterations += n.iterations;
-    if (!n.converged) {
-      ++res.rejected_steps;
-      last_failure = n.failure;
-      dlambda *= n.cut;
-      if (dlambda < opt.min_step) {
-        last_failure = n.failure + "; the load increment fell below min_step = " + fmt_number(opt.min_step);
-        break;
-      }
-      continue;
-    }
-    double reached = target;
-    bool restart_predictor = false;
-    if (lu.determinant_sign() != reference_sign) {
-      std::vector<SE3> X_hi = X_trial;
-      double hi = target;
-      if (switch_branch(X, lambda, X_hi, hi)) {
-        res.warnings.push_back("between load factors " + fmt_number(lambda) + " and " + fmt_number(target) +
-                               " the followed equilibrium became unstable (critical load factor about " +
-                               fmt_number(hi) + "); the solution continued on a stable branch");
-        X_trial = X_hi;
-        reached = hi;
-        restart_predictor = true;
-      } else {
-        res.warnings.push_back("at load factor " + fmt_number(target) + " the equilibrium is unstable (the "
-                               "tangent stiffness lost its definiteness) and no stable branch was found nearby");
-      }
-    }
-    X_prev = X;
-    X = X_trial;
-    lam = lam_trial;
-    const double accepted = reached - lambda;
-    last_dlambda = restart_predictor ? 0.0 : accepted;
-    lambda = reached;
     ++res.steps;
-    update_joint_coordinates(m, X, ws);
-    evaluate(X, lambda, false);  // forces, strains and stresses of the accepted state for the callback
-    if (on_step) on_step({res.steps, lambda, n.iterations, &X, &ws, &lam});
-    // Next increment: aim the first correction at kTargetFirstCorrection (order 2 with a predictor).
-    double grow = 2.0;
-    if (n.first_correction > 0.0) {
-      const double q = kTargetFirstCorrection / n.first_correction;
-      grow = predicted ? std::sqrt(q) : q;
-    }
-    if (n.iterations > 8) grow = std::min(grow, 0.7);
-    dlambda = accepted * std::clamp(grow, 0.5, kMaxGrowth);
-    if (restart_predictor) dlambda = std::max(0.05 * (1.0 - lambda), 1e-3);  // leave the critical point gently
+    report_step(res.steps, inc.iterations);
   }
-  res.load_factor = lambda;
-  res.X_WN = X;
-  evaluate(X, lambda, false);
+  res.load_factor = s.load_factor;
+  res.X_WN = s.X_WN;
+  evaluate(m, s.X_WN, s.lambda, s.joint_q, s.load_factor, false, ws);
   res.reactions = ws.g - ws.f;
-  res.constraint_forces = lam;
-  res.converged = lambda >= 1.0;
+  res.constraint_forces = s.lambda;
+  res.converged = s.load_factor >= 1.0;
   if (res.converged)
     res.message = "converged in " + std::to_string(res.steps) + " load increments, " +
                   std::to_string(res.newton_iterations) + " Newton iterations";
   else
-    res.message = "static solve failed at load factor " + fmt_number(lambda) + ": " + last_failure;
+    res.message = "static solve failed at load factor " + fmt_number(s.load_factor) + ": " + last_failure;
   return res;
 }
 

@@ -7,6 +7,8 @@
 
 #include "solver/assembly.hpp"
 #include "solver/model.hpp"
+#include "solver/state.hpp"
+#include "solver/workspace.hpp"
 
 namespace rf::solver {
 
@@ -27,6 +29,8 @@ struct StaticStep {
   const std::vector<SE3>* X_WN = nullptr;  // node poses (valid during the callback)
   const Workspace* ws = nullptr;           // forces, strains and stresses at this state
   const Eigen::VectorXd* constraint_forces = nullptr;  // joint multipliers (n_constraints)
+  const std::vector<double>* joint_q = nullptr;        // joint coordinates (n_joints), continuous along the path
+  const State* state = nullptr;                        // all of the above
 };
 
 struct StaticResult {
@@ -43,8 +47,34 @@ struct StaticResult {
                                       // each constraint row exerts, at the last converged state
 };
 
-/// Solves g_int(H) = lambda f_ext(H) from lambda = 0 to 1. `on_step` is called after every converged
-/// increment (for streaming results to disk). Never throws on non-convergence: see result.message.
+/// What one call of step_static did.
+struct IncrementReport {
+  bool converged = false;        // the state advanced to a converged load factor
+  int iterations = 0;            // Newton iterations of the accepted increment
+  int newton_iterations = 0;     // all iterations: cut-back attempts and branch switching included
+  int rejected = 0;              // increments cut back
+  std::string failure;           // why no increment converged (when !converged)
+  std::vector<std::string> warnings;  // an unstable equilibrium passed, the branch switched
+};
+
+/// Advances `state` by one converged load increment towards load factor 1, with the step control of
+/// solve_static: a secant predictor from state.control, cut-back on failure, bisection of a critical load
+/// and a switch to a stable branch when the followed equilibrium turns unstable. On success state holds the
+/// new poses, multipliers, joint coordinates and load factor, and ws the forces, strains and stresses there;
+/// otherwise state is unchanged but for its step control. ws must come from make_workspace(model); keep it
+/// from call to call to repeat solve_static bit for bit (its factorisation is refactored in place; a fresh
+/// one gives the same solution to the tolerances).
+/// Throws std::invalid_argument for bad options or a state that does not fit the model (see check_state), or
+/// when state.load_factor is already 1.
+IncrementReport step_static(const Model& model, State& state, Workspace& ws, const StaticOptions& options);
+
+/// Throws std::invalid_argument naming the option that is out of range (load_steps >= 1, max_load_steps >= 1,
+/// 0 < min_step <= 1, max_iterations >= 1, tolerances > 0).
+void check_static_options(const StaticOptions& options);
+
+/// Solves g_int(H) = lambda f_ext(H) from lambda = 0 to 1 by step_static. `on_step` is called after every converged
+/// increment (for streaming results to disk). Never throws on non-convergence: see result.message; throws
+/// std::invalid_argument for options out of range.
 StaticResult solve_static(const Model& model, const StaticOptions& options,
                           const std::function<void(const StaticStep&)>& on_step = {});
 

@@ -63,7 +63,7 @@ GrmRun run(const Grm& g, double step) {
   double e0 = NAN;
   out.result = solver::solve_dynamic(g.model, o, [&](const solver::DynamicFrame& f) {
     const auto s = solver::compute_joint_states(g.model, *f.X_WN, *f.constraint_forces, f.v, f.vdot, {f.time},
-                                                &f.ws->joint_q);
+                                                f.joint_q);
     for (const auto& [j, to] : drives) {
       const solver::Joint& jt = g.model.joints[j];
       if (!jt.flexible()) {

@@ -237,7 +237,7 @@ TEST(FlexibleJoints, TorsionSpringKeepsCountingTurnsPastHalfARevolution) {
   double worst = 0.0, q_max = 0.0, e0 = -1.0, drift = 0.0;
   const auto r = solver::solve_dynamic(c.model, o, [&](const solver::DynamicFrame& f) {
     const auto s = solver::compute_joint_states(c.model, *f.X_WN, *f.constraint_forces, f.v, f.vdot, {f.time},
-                                                &f.ws->joint_q);
+                                                f.joint_q);
     worst = std::max(worst, std::abs(s[0].q - 5.0 * std::sin(10.0 * f.time)));
     q_max = std::max(q_max, std::abs(s[0].q));
     const double E = f.kinetic + f.elastic;
