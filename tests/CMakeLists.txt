@@ -73,3 +73,6 @@ rodforge_test(skin_binding_test exporter/skin_binding_test.cpp rf_exporter rf_to
 rodforge_test(branched_skin_test exporter/branched_skin_test.cpp rf_exporter rf_topology rf_solver)
 rodforge_test(gltf_writer_test exporter/gltf_writer_test.cpp rf_exporter nlohmann_json::nlohmann_json)
 target_compile_definitions(gltf_writer_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# solver: the static and dynamic solvers' steps, state and argument checks
+rodforge_test(static_solver_test solver/static_solver_test.cpp rf_model)
+rodforge_test(dynamic_solver_test solver/dynamic_solver_test.cpp rf_model)
