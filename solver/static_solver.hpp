@@ -72,8 +72,8 @@ IncrementReport step_static(const Model& model, State& state, Workspace& ws, con
 /// 0 < min_step <= 1, max_iterations >= 1, tolerances > 0).
 void check_static_options(const StaticOptions& options);
 
-/// Solves g_int(H) = lambda f_ext(H) from lambda = 0 to 1 by step_static. `on_step` is called after every converged
-/// increment (for streaming results to disk). Never throws on non-convergence: see result.message; throws
+/// Solves g_int(H) = lambda f_ext(H) from lambda = 0 to 1 by step_static. `on_step` is called after every
+/// converged increment (for streaming results to disk). Never throws on non-convergence: see result.message; throws
 /// std::invalid_argument for options out of range.
 StaticResult solve_static(const Model& model, const StaticOptions& options,
                           const std::function<void(const StaticStep&)>& on_step = {});

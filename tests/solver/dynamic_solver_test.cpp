@@ -210,7 +210,8 @@ TEST(DynamicChecks, OptionsOutOfRangeAreNamed) {
             "DynamicOptions::output_interval must be finite and >= 0, got -1");
   EXPECT_EQ(message([](auto& o) { o.max_iterations = 0; }), "DynamicOptions::max_iterations must be at least 1, got 0");
   EXPECT_EQ(message([](auto& o) { o.tolerance = 0.0; }), "DynamicOptions::tolerance must be finite and > 0, got 0");
-  EXPECT_EQ(message([](auto& o) { o.min_step = -1e-9; }), "DynamicOptions::min_step must be finite and > 0, got -1e-09");
+  EXPECT_EQ(message([](auto& o) { o.min_step = -1e-9; }),
+            "DynamicOptions::min_step must be finite and > 0, got -1e-09");
   EXPECT_EQ(message([](auto& o) { o.error_tolerance = -1.0; }),
             "DynamicOptions::error_tolerance must be finite and >= 0, got -1");
   EXPECT_EQ(message([](auto&) {}), "no std::invalid_argument");

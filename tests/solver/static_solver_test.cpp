@@ -16,8 +16,9 @@ using ::testing::HasSubstr;
 
 namespace {
 
-// A cantilever rolled up by a tip moment (1.5 rad in each half, 3.75 rad in the joint) (several increments, the secant predictor and
-// cut-backs), with a sprung revolute joint in the middle (multipliers and a joint coordinate past pi).
+// A cantilever rolled up by a follower tip moment, with a sprung revolute joint in the middle: 1.5 rad of bending
+// in each half and 3.75 rad in the joint (several increments, the secant predictor, cut-backs, multipliers and
+// a joint coordinate past pi).
 constexpr char kRollUp[] = R"(beams:
   - {name: a, start: [0, 0, 0], end: [0.5, 0, 0], elements: 10,
      section: {EA: 1.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 1.0, EI2: 1.0, EI3: 1.0}}
@@ -116,7 +117,8 @@ TEST(StaticChecks, OptionsOutOfRangeAreNamed) {
     return error_of([&] { solver::solve_static(m, o); });
   };
   EXPECT_EQ(message([](auto& o) { o.load_steps = 0; }), "StaticOptions::load_steps must be at least 1, got 0");
-  EXPECT_EQ(message([](auto& o) { o.max_load_steps = -2; }), "StaticOptions::max_load_steps must be at least 1, got -2");
+  EXPECT_EQ(message([](auto& o) { o.max_load_steps = -2; }),
+            "StaticOptions::max_load_steps must be at least 1, got -2");
   EXPECT_EQ(message([](auto& o) { o.min_step = 0.0; }), "StaticOptions::min_step must be in (0, 1], got 0");
   EXPECT_EQ(message([](auto& o) { o.min_step = 2.0; }), "StaticOptions::min_step must be in (0, 1], got 2");
   EXPECT_EQ(message([](auto& o) { o.max_iterations = 0; }), "StaticOptions::max_iterations must be at least 1, got 0");
@@ -133,7 +135,8 @@ TEST(StaticChecks, StepStaticChecksTheState) {
   solver::State s = s0;
   s.X_WN.resize(3);
   EXPECT_EQ(error_of([&] { solver::step_static(m, s, ws, {}); }),
-            "wrong argument size: expected " + std::to_string(m.n_nodes) + ", got 3 / hint: state.X_WN (node poses, n_nodes)");
+            "wrong argument size: expected " + std::to_string(m.n_nodes) +
+                ", got 3 / hint: state.X_WN (node poses, n_nodes)");
   s = s0;
   s.joint_q.clear();
   EXPECT_EQ(error_of([&] { solver::step_static(m, s, ws, {}); }),
