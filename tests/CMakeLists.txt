@@ -81,3 +81,6 @@ rodforge_test(gltf_writer_test exporter/gltf_writer_test.cpp rf_exporter nlohman
 # the dispatcher of a run's sinks (exporter/result_writer.hpp)
 rodforge_test(result_writer_test exporter/result_writer_test.cpp rf_exporter rf_model rf_solver)
 target_compile_definitions(gltf_writer_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# solver: the static and dynamic solvers' steps, state and argument checks
+rodforge_test(static_solver_test solver/static_solver_test.cpp rf_model)
+rodforge_test(dynamic_solver_test solver/dynamic_solver_test.cpp rf_model)
