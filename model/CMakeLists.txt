@@ -2,7 +2,18 @@
 # Model, the closed-form section shapes and the analysis options. No CGAL or OpenCASCADE here: a program that
 # only reads and solves model files links this and rf_solver.
 add_library(rf_model
+  key_table.cpp
+  model_keys.cpp
+  yaml_reader.cpp
   read_spec.cpp
+  read_sections.cpp
+  read_beams.cpp
+  read_rigid_bodies.cpp
+  read_time_profile.cpp
+  read_joints.cpp
+  read_loads.cpp
+  read_analysis.cpp
+  read_surfaces.cpp
   compile_model.cpp
   section_shapes.cpp
 )

@@ -1,0 +1,192 @@
+// model/model_keys.cpp — the key tables of the model file, one per kind of map, in the order messages list
+// the valid keys. What a table cannot say (which keys go together, which one of several forms is given)
+// the item's reader checks, and the schema says with oneOf / if-then.
+#include "model/model_keys.hpp"
+
+namespace rf::model {
+
+namespace {
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+}  // namespace
+
+const KeyTable kModelKeys{"#", {
+    string_key("title"),
+    map_key("materials"),
+    list_key("beams"),
+    list_key("rigid_bodies"),
+    list_key("supports"),
+    list_key("loads"),
+    list_key("joints"),
+    map_key("analysis"),
+    map_key("outputs"),
+    list_key("surfaces"),
+}};
+
+const KeyTable kMaterialKeys{"#/$defs/material", {
+    number_key("E", kPositive).required(),
+    number_key("nu", Range{-1.0, 0.5, true, true}),
+    number_key("G", kPositive),
+    number_key("density", kNonNegative).or_default(0.0),
+}};
+
+const KeyTable kShapeKeys{"#/$defs/shape", {
+    choice_key("type", {"circle", "tube", "rectangle"}).required(),
+    number_key("radius", kPositive),
+    number_key("outer_radius", kPositive),
+    number_key("inner_radius", kNonNegative),
+    number_key("width", kPositive),
+    number_key("height", kPositive),
+}};
+
+const KeyTable kSectionKeys{"#/$defs/section", {
+    number_key("EA", kPositive),
+    number_key("GA2", kPositive),
+    number_key("GA3", kPositive),
+    number_key("GJ", kPositive),
+    number_key("EI2", kPositive),
+    number_key("EI3", kPositive),
+    list_key("stiffness"),
+    number_key("mass_per_length", kNonNegative),
+    list_key("rotary_inertia", kNonNegative),
+    string_key("material"),
+    map_key("shape"),
+}};
+
+const KeyTable kArcKeys{"#/$defs/arc", {
+    list_key("center").required(),
+    list_key("axis").or_default(std::vector<double>{0, 0, 1}),
+    number_key("angle", Range{-kTwoPi, kTwoPi}),  // and nonzero
+    number_key("angle_deg", Range{-360.0, 360.0}),  // and nonzero
+}};
+
+const KeyTable kBeamKeys{"#/$defs/beam", {
+    string_key("name").required(),
+    point_key("start"),
+    point_key("end"),
+    list_key("points"),
+    map_key("arc"),
+    integer_key("elements", kAtLeastOne),
+    list_key("z_axis"),
+    map_key("section"),
+    list_key("stations"),
+}};
+
+const KeyTable kBeamStationKeys{"#/$defs/beam/properties/stations/items", {
+    list_key("position").required(),
+    list_key("z_axis"),
+    map_key("section").required(),
+}};
+
+const KeyTable kRigidBodyKeys{"#/$defs/rigid_body", {
+    string_key("name").required(),
+    number_key("mass", kPositive).required(),
+    list_key("inertia", kPositive).required(),  // the range of the principal moments
+    list_key("position").or_default(std::vector<double>{0, 0, 0}),
+    list_key("orientation").or_default(std::vector<double>{1, 0, 0, 0}),
+    string_key("attached_to"),
+    list_key("reference_point"),
+    list_key("velocity"),
+    list_key("angular_velocity"),
+}};
+
+const KeyTable kJointKeys{"#/$defs/joint", {
+    string_key("name").required(),
+    choice_key("type", {"fixed", "revolute", "prismatic", "cylindrical", "spherical", "universal", "planar"})
+        .required(),
+    string_key("a").required(),
+    string_key("b").required(),
+    list_key("position"),
+    list_key("axis").or_default(std::vector<double>{0, 0, 1}),
+    list_key("x_axis"),
+    number_key("stiffness", kNonNegative).or_default(0.0),
+    number_key("damping", kNonNegative).or_default(0.0),
+    number_key("rest").or_default(0.0),
+    map_key("motion"),
+    map_key("force"),
+}};
+
+const KeyTable kTimeProfileKeys{"#/$defs/profile", {
+    choice_key("type", {"constant", "ramp", "smooth", "sine", "bang_bang", "trapezoid", "polynomial", "spline",
+                        "table"}).required(),
+    number_key("value").or_default(1.0),
+    number_key("start", kNonNegative).or_default(0.0),
+    number_key("end", kPositive),
+    number_key("from").or_default(0.0),
+    number_key("to").or_default(1.0),
+    number_key("frequency", kPositive),
+    number_key("phase").or_default(0.0),
+    number_key("amplitude").or_default(1.0),
+    number_key("offset").or_default(0.0),
+    number_key("accel_fraction", Range{0.0, 0.5, true, false}).or_default(1.0 / 3.0),
+    integer_key("order").one_of({"3", "5", "7"}).or_default(5),
+    list_key("points"),
+    string_key("file"),
+    choice_key("ends", {"rest", "natural"}).or_default(std::string("rest")),
+    choice_key("interpolation", {"linear", "cubic"}).or_default(std::string("linear")),
+}};
+
+const KeyTable kSupportKeys{"#/$defs/support", {
+    string_key("point").required(),
+    choice_key("type", {"clamp", "pin"}).or_default(std::string("clamp")),
+}};
+
+const KeyTable kLoadKeys{"#/$defs/load", {
+    choice_key("type", {"force", "moment", "gravity", "distributed_force", "distributed_moment", "active_stress"})
+        .required(),
+    string_key("point"),
+    string_key("beam"),
+    list_key("value"),
+    boolean_key("follower").or_default(false),
+    map_key("profile"),
+    list_key("stress"),
+    list_key("stations", kNonNegative),  // [first, last], whole numbers
+}};
+
+const KeyTable kStaticAnalysisKeys{"#/$defs/analysis/oneOf/0", {
+    choice_key("type", {"static"}).or_default(std::string("static")),
+    integer_key("load_steps", kAtLeastOne).or_default(1),
+    integer_key("max_load_steps", kAtLeastOne).or_default(1000),
+    number_key("min_step", Range{0.0, 1.0, true, false}).or_default(1e-6),
+    integer_key("max_iterations", kAtLeastOne).or_default(25),
+    number_key("residual_tolerance", kPositive).or_default(1e-10),
+    number_key("increment_tolerance", kPositive).or_default(1e-10),
+}};
+
+const KeyTable kDynamicAnalysisKeys{"#/$defs/analysis/oneOf/1", {
+    choice_key("type", {"dynamic"}).required(),
+    number_key("duration", kPositive).required(),
+    number_key("step", kPositive).required(),
+    number_key("output_interval", kNonNegative).or_default(0.0),
+    number_key("rho_inf", Range{0.0, 1.0, false, false}).or_default(0.9),
+    integer_key("max_iterations", kAtLeastOne).or_default(20),
+    number_key("tolerance", kPositive).or_default(1e-8),
+    boolean_key("adaptive").or_default(true),
+    number_key("min_step", kPositive).or_default(1e-9),
+    number_key("error_tolerance", kNonNegative).or_default(0.0),
+    choice_key("initial_state", {"rest", "static"}).or_default(std::string("rest")),
+}};
+
+const KeyTable kOutputKeys{"#/$defs/outputs", {
+    list_key("points"),
+    boolean_key("all_steps").or_default(true),
+    boolean_key("png_plots").or_default(false),
+}};
+
+const KeyTable kSurfaceKeys{"#/$defs/surface", {
+    string_key("name").required(),
+    string_key("mesh").required(),
+    string_key("beam"),
+    list_key("beams"),
+    string_key("body"),
+}};
+
+const std::vector<const KeyTable*>& model_key_tables() {
+  static const std::vector<const KeyTable*> all = {
+      &kModelKeys,  &kMaterialKeys,    &kShapeKeys,   &kSectionKeys,        &kArcKeys,
+      &kBeamKeys,   &kBeamStationKeys, &kRigidBodyKeys, &kJointKeys,        &kTimeProfileKeys,
+      &kSupportKeys, &kLoadKeys,       &kStaticAnalysisKeys, &kDynamicAnalysisKeys, &kOutputKeys,
+      &kSurfaceKeys};
+  return all;
+}
+
+}  // namespace rf::model
