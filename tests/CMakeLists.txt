@@ -45,6 +45,9 @@ target_compile_definitions(grm_validation_test PRIVATE RODFORGE_SOURCE_DIR="${PR
 rodforge_test(schema_test schemas/schema_test.cpp)
 add_dependencies(schema_test rodforge)
 target_compile_definitions(schema_test PRIVATE RODFORGE_EXE="$<TARGET_FILE:rodforge>" RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# schemas: the reader's key tables against schemas/model.schema.json, key by key
+rodforge_test(model_keys_test schemas/model_keys_test.cpp rf_model nlohmann_json::nlohmann_json)
+target_compile_definitions(model_keys_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # topology: section extraction (issue 5)
 foreach(t slice_section section_properties shear_coefficients section_stiffness extract_beam)
   rodforge_test(${t}_test topology/${t}_test.cpp rf_topology)
