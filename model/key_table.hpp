@@ -5,6 +5,7 @@
 #pragma once
 #include <limits>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
