@@ -18,6 +18,7 @@
 #include "exporter/atomic_file.hpp"
 #include "tagging/resolve_project.hpp"
 #include "model/compile_model.hpp"
+#include "model/write_spec.hpp"
 
 namespace rf::cli {
 namespace {
@@ -63,6 +64,39 @@ bool resolve(const ProjectOptions& o, tagging::ResolvedProject& project) {
   return true;
 }
 
+// The CAD surfaces, in world metres at the reference state, as PLY files under `out`, and the model's surfaces
+// that bind them: a soft part's to its beam (a branched one's to all its beams), a rigid part's to its body,
+// the ground's to the ground. Mesh paths are relative to the project file's folder, as the spec's paths are.
+void write_surfaces(tagging::ResolvedProject& project, const fs::path& out) {
+  const fs::path project_dir = fs::absolute(fs::path(project.file)).parent_path();
+  std::set<std::string> used;
+  for (const auto& sf : project.surfaces) {
+    const std::string file = name_characters(sf.name);
+    const std::string folder = (sf.on_beam ? "parts/" : "bodies/") + sf.item + "/";
+    std::string rel = folder + file + ".ply";
+    for (int k = 2; used.count(rel); ++k) rel = folder + file + "_" + std::to_string(k) + ".ply";
+    used.insert(rel);
+    exporter::ensure_directory((out / rel).parent_path());
+    importer::Part part;
+    part.name = sf.name;
+    part.mesh = sf.mesh_W;
+    write_part_surface(part, out / rel);
+    model::SurfaceSpec s;
+    s.src = s.mesh_src = s.target_src = SourceLoc{project.file};
+    s.name = sf.name;
+    s.mesh = fs::relative(fs::absolute(out / rel), project_dir).string();
+    if (!sf.branches.empty()) {
+      s.beams = sf.branches;
+      s.beams_src.assign(sf.branches.size(), s.src);
+    } else if (sf.on_beam) {
+      s.beam = sf.item;
+    } else {
+      s.body = sf.item;
+    }
+    project.spec.surfaces.push_back(s);
+  }
+}
+
 }  // namespace
 
 bool is_project_file(const std::string& path) {
@@ -97,41 +131,15 @@ int run_build_project(const ProjectOptions& o) {
       exporter::write_file_atomically(dir / "stations.csv", stations_csv(b));
       exporter::write_file_atomically(dir / "outline.svg", outline_svg(b));
     }
-    // The CAD surfaces, in world metres at the reference state, and the `surfaces:` entries that bind them:
-    // a soft part's to its beam (a branched one's to all its beams), a rigid part's to its body, the ground's
-    // to the ground.
-    if (!project.surfaces.empty()) {
-      YAML::Node list(YAML::NodeType::Sequence);
-      std::set<std::string> used;
-      for (const auto& sf : project.surfaces) {
-        const std::string file = name_characters(sf.name);
-        std::string rel = (sf.on_beam ? "parts/" : "bodies/") + sf.item + "/" + file + ".ply";
-        for (int k = 2; used.count(rel); ++k) rel = (sf.on_beam ? "parts/" : "bodies/") + sf.item + "/" + file + "_" + std::to_string(k) + ".ply";
-        used.insert(rel);
-        exporter::ensure_directory((out / rel).parent_path());
-        importer::Part part;
-        part.name = sf.name;
-        part.mesh = sf.mesh_W;
-        write_part_surface(part, out / rel);
-        YAML::Node n;
-        n["name"] = sf.name;
-        n["mesh"] = rel;
-        if (!sf.branches.empty()) {
-          YAML::Node beams(YAML::NodeType::Sequence);
-          for (const auto& b : sf.branches) beams.push_back(b);
-          beams.SetStyle(YAML::EmitterStyle::Flow);
-          n["beams"] = beams;
-        } else {
-          n[sf.on_beam ? "beam" : "body"] = sf.item;
-        }
-        list.push_back(n);
-      }
-      project.model["surfaces"] = list;
-    }
+    write_surfaces(project, out);
     std::ostringstream choices;
     for (const auto& c : project.choices) choices << c << "\n";
     exporter::write_file_atomically(out / "choices.txt", choices.str());
-    exporter::write_file_atomically(out / "model.yaml", tagging::emit_model(project, out.string()));
+    model::WriteSpecOptions wo;
+    wo.base_dir = out.string();
+    wo.header = {"Written by `rodforge build " + fs::path(project.file).filename().string() +
+                 "`: the project resolved into an explicit model (rodforge solve runs it; edit freely)"};
+    exporter::write_file_atomically(out / "model.yaml", model::write_spec(project.spec, wo));
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge build: " << e.what() << "\n";
     return kOutputError;

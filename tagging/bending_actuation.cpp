@@ -22,6 +22,48 @@ Vec2 polygon_centroid(const topology::Polygon2& p) {
   return a != 0.0 ? Vec2(c / (3.0 * a)) : p.front();
 }
 
+// The actuation's own values: a moment (and axial force) in world axes, or a pressure (with a chamber area and
+// lever arm, or neither). False after an error.
+struct ActuationInput {
+  std::optional<Vec3> moment_W, lever_W;
+  double axial = 0.0, pressure = 0.0, area = 0.0;
+};
+bool read_actuation(const YAML::Node& l, const std::string& ctx, ProjectYaml& y, ActuationInput& in) {
+  if (l["moment"]) {
+    if (l["pressure"] || l["chamber_area"] || l["lever_arm"]) {
+      y.error(l["moment"], ctx + ": give moment, or pressure (with chamber_area and lever_arm, or neither), not both");
+      return false;
+    }
+    in.moment_W = y.vec3(l["moment"], ctx + ": moment");
+    if (!in.moment_W) return false;
+    if (l["axial_force"]) {
+      const auto f = y.number(l["axial_force"], ctx + ": axial_force");
+      if (!f) return false;
+      in.axial = *f;
+    }
+  } else {
+    if (!l["pressure"] || (l["chamber_area"] && !l["lever_arm"]) || (!l["chamber_area"] && l["lever_arm"])) {
+      y.error(l, ctx + ": bending_actuation needs moment [N m, world axes], or pressure [Pa] (with chamber_area and "
+                     "lever_arm, or neither to take the chamber from the part's cavity)");
+      return false;
+    }
+    const auto p = y.number(l["pressure"], ctx + ": pressure");
+    if (!p) return false;
+    in.pressure = *p;
+    if (l["chamber_area"]) {
+      const auto A = y.number(l["chamber_area"], ctx + ": chamber_area");
+      in.lever_W = y.vec3(l["lever_arm"], ctx + ": lever_arm");
+      if (!A || !in.lever_W) return false;
+      if (!(*A > 0)) {
+        y.error(l["chamber_area"], ctx + ": chamber_area must be positive");
+        return false;
+      }
+      in.area = *A;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 // A pneumatic bending actuator, as the internal stress its pressure makes: the material around a chamber of
@@ -29,45 +71,18 @@ Vec2 polygon_centroid(const topology::Polygon2& p) {
 // section's x axis and a moment p A (e x X), in every section between the walls. As an active stress
 // (loads: type active_stress) it stays self-equilibrated however the part bends; end forces standing in for
 // it would not (their lines of action part as the actuator curls), nor would a dead moment.
-std::optional<YAML::Node> resolve_bending_actuation(const YAML::Node& l, const std::string& ctx,
-                                                    const std::string& beam_name, const topology::ExtractedBeam& beam,
-                                                    ProjectYaml& y, std::vector<std::string>& choices) {
+std::optional<model::LoadSpec> resolve_bending_actuation(const YAML::Node& l, const std::string& ctx,
+                                                         const std::string& beam_name,
+                                                         const topology::ExtractedBeam& beam, ProjectYaml& y,
+                                                         std::vector<std::string>& choices) {
   // Given in world directions at the reference state (moment, lever_arm) and turned into each station's
   // section frame; or, with only a pressure, the chamber taken from the holes in the part's sections.
-  std::optional<Vec3> moment_W, lever_W;
-  double axial = 0.0, pressure = 0.0, area = 0.0;
-  if (l["moment"]) {
-    if (l["pressure"] || l["chamber_area"] || l["lever_arm"]) {
-      y.error(l["moment"], ctx + ": give moment, or pressure (with chamber_area and lever_arm, or neither), not both");
-      return std::nullopt;
-    }
-    moment_W = y.vec3(l["moment"], ctx + ": moment");
-    if (!moment_W) return std::nullopt;
-    if (l["axial_force"]) {
-      const auto f = y.number(l["axial_force"], ctx + ": axial_force");
-      if (!f) return std::nullopt;
-      axial = *f;
-    }
-  } else {
-    if (!l["pressure"] || (l["chamber_area"] && !l["lever_arm"]) || (!l["chamber_area"] && l["lever_arm"])) {
-      y.error(l, ctx + ": bending_actuation needs moment [N m, world axes], or pressure [Pa] (with chamber_area and "
-                     "lever_arm, or neither to take the chamber from the part's cavity)");
-      return std::nullopt;
-    }
-    const auto p = y.number(l["pressure"], ctx + ": pressure");
-    if (!p) return std::nullopt;
-    pressure = *p;
-    if (l["chamber_area"]) {
-      const auto A = y.number(l["chamber_area"], ctx + ": chamber_area");
-      lever_W = y.vec3(l["lever_arm"], ctx + ": lever_arm");
-      if (!A || !lever_W) return std::nullopt;
-      if (!(*A > 0)) {
-        y.error(l["chamber_area"], ctx + ": chamber_area must be positive");
-        return std::nullopt;
-      }
-      area = *A;
-    }
-  }
+  ActuationInput in;
+  if (!read_actuation(l, ctx, y, in)) return std::nullopt;
+  std::optional<Vec3>& lever_W = in.lever_W;
+  const std::optional<Vec3>& moment_W = in.moment_W;
+  const double axial = in.axial, pressure = in.pressure;
+  double area = in.area;
   const auto& S = beam.stations;
   const int n = static_cast<int>(S.size());
   auto station_at = [&](const char* key, double fallback) -> std::optional<int> {
@@ -147,20 +162,12 @@ std::optional<YAML::Node> resolve_bending_actuation(const YAML::Node& l, const s
     f_axial = pressure * area;
     m_local = f_axial * Vec3(0.0, e.y(), e.z()).cross(Vec3::UnitX());
   }
-  YAML::Node act;
-  act["type"] = "active_stress";
-  act["beam"] = beam_name;
-  YAML::Node range(YAML::NodeType::Sequence);
-  range.push_back(std::to_string(*k0));
-  range.push_back(std::to_string(*k1));
-  range.SetStyle(YAML::EmitterStyle::Flow);
-  act["stations"] = range;
-  YAML::Node stress(YAML::NodeType::Sequence);
-  for (double c : {f_axial, 0.0, 0.0, m_local.x(), m_local.y(), m_local.z()}) stress.push_back(exact_number(c));
-  stress.SetStyle(YAML::EmitterStyle::Flow);
-  act["stress"] = stress;
-  if (l["profile"]) act["profile"] = l["profile"];
-  
+  model::LoadSpec act;
+  act.kind = model::LoadSpec::Kind::ActiveStress;
+  act.beam = beam_name;
+  act.first_station = *k0;
+  act.last_station = *k1;
+  act.stress << f_axial, 0.0, 0.0, m_local.x(), m_local.y(), m_local.z();
   choices.push_back(ctx + ": bending actuation of '" + beam_name + "' between stations " + std::to_string(*k0) +
                          " and " + std::to_string(*k1) + ": active moment " + fmt_vec(m_local) +
                          " N m and axial force " + short_number(f_axial) + " N (section frame)" +

@@ -75,3 +75,7 @@ rodforge_test(skin_binding_test exporter/skin_binding_test.cpp rf_exporter rf_to
 rodforge_test(branched_skin_test exporter/branched_skin_test.cpp rf_exporter rf_topology rf_solver)
 rodforge_test(gltf_writer_test exporter/gltf_writer_test.cpp rf_exporter nlohmann_json::nlohmann_json)
 target_compile_definitions(gltf_writer_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# tagging passes, each from hand-made items (tests/tagging/pass_fixtures.hpp) rather than a project file
+rodforge_test(tagging_passes_test tagging/select_parts_test.cpp rf_tagging rf_topology)
+target_sources(tagging_passes_test PRIVATE tagging/make_beams_test.cpp tagging/place_joints_test.cpp
+                                           tagging/place_supports_test.cpp tagging/place_loads_test.cpp)

@@ -14,11 +14,12 @@
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
 #include "model/analysis_options.hpp"
-#include "tagging/beam_yaml.hpp"
+#include "tagging/make_beams.hpp"
 #include "tagging/contact_frame.hpp"
 #include "tagging/parameters.hpp"
 #include "tagging/resolve_project.hpp"
 #include "model/compile_model.hpp"
+#include "model/write_spec.hpp"
 #include "topology/swept_mesh.hpp"
 
 namespace {
@@ -167,7 +168,9 @@ TEST(Project, PartsBecomeBodiesAndBeamsJoinedWhereTheyTouch) {
   const auto r = rf::solver::solve_static(m, {});
   ASSERT_TRUE(r.converged) << r.message;
   // The written model reads back into the same spec.
-  const std::string text = rf::tagging::emit_model(p, (dir / "out").string());
+  rf::model::WriteSpecOptions wo;
+  wo.base_dir = (dir / "out").string();
+  const std::string text = rf::model::write_spec(p.spec, wo);
   DiagnosticSink again;
   const auto spec2 = rf::model::read_spec_from_string(text, (dir / "out" / "model.yaml").string(), again);
   ASSERT_FALSE(again.has_errors()) << again.format_all() << text;
@@ -418,7 +421,7 @@ namespace {
 
 // A beam turned around is the same beam: positions reversed, frames turned half a turn about z (still proper
 // rotations), stiffness T C T; turned twice it is the original, bit for bit.
-TEST(BeamYaml, ReversedBeamIsTheSameBeamRunTheOtherWay) {
+TEST(MakeBeams, ReversedBeamIsTheSameBeamRunTheOtherWay) {
   const fs::path dir = temp_dir("reverse");
   write_block_and_rod(dir);
   DiagnosticSink sink;

@@ -1,0 +1,42 @@
+// tests/tagging/make_beams_test.cpp — an extracted beam as the model's station-by-station beam: positions,
+// section axes, the symmetric part of the stiffness and the mass terms, exactly.
+#include <gtest/gtest.h>
+
+#include "tagging/make_beams.hpp"
+#include "tests/tagging/pass_fixtures.hpp"
+
+namespace {
+
+TEST(BeamSpec, StationsCarryTheExtractedFramesAndSections) {
+  const rf::topology::ExtractedBeam b = rf::test::straight_beam(3, 0.5);
+  const rf::SourceLoc at{"p.yaml", 7, 5};
+  const rf::model::BeamSpec spec = rf::tagging::beam_spec("arm", b, at);
+  EXPECT_EQ(spec.name, "arm");
+  EXPECT_EQ(spec.src.line, 7);
+  ASSERT_EQ(spec.stations.size(), 3u);
+  EXPECT_EQ(spec.elements, 2);
+  for (size_t k = 0; k < 3; ++k) {
+    const auto& st = spec.stations[k];
+    EXPECT_EQ(st.position, b.stations[k].X_WS.p);
+    EXPECT_EQ(*st.z_axis, rf::Vec3(b.stations[k].X_WS.R.col(2)));
+    const rf::Mat6& C = *st.section.stiffness;
+    EXPECT_EQ(C, C.transpose());
+    EXPECT_EQ(C(0, 5), 0.25);  // the mean of C(0, 5) = 0.5 and C(5, 0) = 0
+    EXPECT_EQ(C(1, 1), 1.0);
+    EXPECT_EQ(*st.section.mass_per_length, 1.5);
+    EXPECT_EQ(*st.section.rotary_inertia, rf::Vec3(0.25, 0.125, 0.125));
+  }
+}
+
+TEST(BeamSpec, AReversedBeamStartsWhereItEnded) {
+  rf::topology::ExtractedBeam b = rf::test::straight_beam(4, 0.5);
+  rf::tagging::reverse_beam(b);
+  const rf::model::BeamSpec spec = rf::tagging::beam_spec("arm", b, {});
+  EXPECT_EQ(spec.stations.front().position, rf::Vec3(0.5, 0, 0));
+  EXPECT_EQ(spec.stations.back().position, rf::Vec3(0, 0, 0));
+  EXPECT_EQ(b.stations.front().s, 0.0);
+  EXPECT_EQ(*spec.stations[0].z_axis, rf::Vec3(0, 0, 1));  // turned about z: z stays
+  EXPECT_EQ((*spec.stations[0].section.stiffness)(0, 5), -0.25);  // the axial-bending coupling turns with y
+}
+
+}  // namespace
