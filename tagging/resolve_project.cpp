@@ -135,16 +135,19 @@ bool valid_item_name(const std::string& s) {
 
 // Items made from parts join the ones the project wrote: names must be valid and unique among all of them.
 void check_part_item_names(const model::Spec& spec, size_t n_user_beams, size_t n_user_bodies, DiagnosticSink& sink) {
-  std::map<std::string, std::string> used;  // name -> "beams[0]"
+  std::map<std::string, std::pair<std::string, int>> used;  // name -> "beams[0]", line
   auto check = [&](const std::string& list, size_t i, const std::string& name, const SourceLoc& at, bool made) {
     const std::string item = list + "[" + std::to_string(i) + "]";
-    if (made && !valid_item_name(name))
+    if (made && !valid_item_name(name)) {
       sink.error(at, item + " '" + name + "': name '" + name + "' (from the parts section) is not a valid name "
                                             "(letters, digits, '_' and '-', starting with a letter or '_')");
-    else if (made && used.count(name))
-      sink.error(at, item + " '" + name + "': duplicate name '" + name + "': already used by " + used[name] +
+    } else if (const auto first = used.find(name); made && first != used.end()) {
+      const int line = first->second.second;
+      sink.error(at, item + " '" + name + "': duplicate name '" + name + "': already used by " + first->second.first +
+                         (line > 0 ? " (line " + std::to_string(line) + ")" : "") +
                          "; beams and rigid bodies share one set of names");
-    used.emplace(name, item);
+    }
+    used.emplace(name, std::make_pair(item, at.line));
   };
   for (size_t i = 0; i < spec.beams.size(); ++i) check("beams", i, spec.beams[i].name, spec.beams[i].src, i >= n_user_beams);
   for (size_t i = 0; i < spec.bodies.size(); ++i)
