@@ -77,5 +77,6 @@ rodforge_test(gltf_writer_test exporter/gltf_writer_test.cpp rf_exporter nlohman
 target_compile_definitions(gltf_writer_test PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # tagging passes, each from hand-made items (tests/tagging/pass_fixtures.hpp) rather than a project file
 rodforge_test(tagging_passes_test tagging/select_parts_test.cpp rf_tagging rf_topology)
-target_sources(tagging_passes_test PRIVATE tagging/make_beams_test.cpp tagging/place_joints_test.cpp
-                                           tagging/place_supports_test.cpp tagging/place_loads_test.cpp)
+target_sources(tagging_passes_test PRIVATE tagging/make_beams_test.cpp tagging/make_bodies_test.cpp
+                                           tagging/place_joints_test.cpp tagging/place_supports_test.cpp
+                                           tagging/place_loads_test.cpp)
