@@ -12,7 +12,6 @@ std::string exact_number(double x) {
   std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
 }
-YAML::Node number_node(double x) { return YAML::Node(exact_number(x)); }
 YAML::Node vec_node(const Vec3& v) {
   YAML::Node n(YAML::NodeType::Sequence);
   for (int i = 0; i < 3; ++i) n.push_back(exact_number(v(i)));

@@ -33,8 +33,7 @@ class ProjectYaml {
 
 /// A number as text that reads back to the same double (%.17g).
 std::string exact_number(double x);
-/// Generated nodes (no YAML mark): a number, a 3-vector in flow style.
-YAML::Node number_node(double x);
+/// A generated node (no YAML mark): a 3-vector in flow style, numbers as exact_number writes them.
 YAML::Node vec_node(const Vec3& v);
 /// For messages: "(x, y, z)" and numbers to 4 digits; a list of names, cut after `limit`.
 std::string fmt_vec(const Vec3& v);
