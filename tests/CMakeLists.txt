@@ -89,3 +89,8 @@ target_compile_definitions(gltf_writer_test PRIVATE RODFORGE_SOURCE_DIR="${PROJE
 # solver: the static and dynamic solvers' steps, state and argument checks
 rodforge_test(static_solver_test solver/static_solver_test.cpp rf_model)
 rodforge_test(dynamic_solver_test solver/dynamic_solver_test.cpp rf_model)
+# tagging passes, each from hand-made items (tests/tagging/pass_fixtures.hpp) rather than a project file
+rodforge_test(tagging_passes_test tagging/select_parts_test.cpp rf_tagging rf_topology)
+target_sources(tagging_passes_test PRIVATE tagging/make_beams_test.cpp tagging/make_bodies_test.cpp
+                                           tagging/place_joints_test.cpp tagging/place_supports_test.cpp
+                                           tagging/place_loads_test.cpp)
