@@ -6,13 +6,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
 
 #include "cli/parse_unit.hpp"
+#include "common/format_number.hpp"
 #include "cli/run_project.hpp"
 #include "cli/run_solve.hpp"
 #include "importer/import_assembly.hpp"
@@ -24,12 +24,6 @@ namespace rf::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 // "E=1e6,nu=0.45,rho=1100" (or G= instead of nu=) -> the project's material {E, nu or G, density}; false with a
 // message on error.
@@ -67,10 +61,10 @@ bool parse_material(const std::string& text, YAML::Node& material, std::string& 
     error = "E and rho must be positive and nu in (-1, 0.5)";
     return false;
   }
-  material["E"] = tagging::number_node(E);
-  if (kv.count("nu")) material["nu"] = tagging::number_node(kv["nu"]);
-  else material["G"] = tagging::number_node(kv["G"]);
-  material["density"] = tagging::number_node(rho);
+  material["E"] = YAML::Node(format_number(E));
+  if (kv.count("nu")) material["nu"] = YAML::Node(format_number(kv["nu"]));
+  else material["G"] = YAML::Node(format_number(kv["G"]));
+  material["density"] = YAML::Node(format_number(rho));
   return true;
 }
 
@@ -181,7 +175,7 @@ bool read_mesh_options(const BuildOptions& o, MeshProject& m) {
     }
     io.unit = unit;
     const bool named = o.unit == "m" || o.unit == "mm" || o.unit == "cm" || o.unit == "in";
-    m.unit = named ? YAML::Node(o.unit) : tagging::number_node(unit);
+    m.unit = named ? YAML::Node(o.unit) : YAML::Node(format_number(unit));
   }
   io.urdf_geometry = importer::UrdfGeometry::Visual;  // as the project's geometry reads it
   io.mass_properties = false;
