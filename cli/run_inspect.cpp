@@ -11,16 +11,13 @@
 #include "cli/parse_unit.hpp"
 #include "cli/run_solve.hpp"
 #include "common/diagnostics.hpp"
+#include "common/format_number.hpp"
 #include "importer/import_assembly.hpp"
 
 namespace rf::cli {
 namespace {
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
+std::string num(double x) { return format_significant(x, 6); }
 std::string vec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
 nlohmann::json jvec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json jmat(const Mat3& m) {

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace rf {
 
@@ -12,6 +13,12 @@ std::string format_number(double x) {
   char buf[32];  // the longest shortest form, "-2.2250738585072014e-308", has 24 characters
   const auto res = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, res.ptr);
+}
+
+std::string format_significant(double x, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
 }
 
 }  // namespace rf

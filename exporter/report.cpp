@@ -2,6 +2,8 @@
 // pulling in Python or Qt; what we need is axes, ticks, lines and a legend).
 #include "exporter/report.hpp"
 
+#include "common/format_number.hpp"
+
 #include <charconv>
 #include <cmath>
 
@@ -16,11 +18,7 @@ namespace {
 
 const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string num(double v) { return format_significant(v, 6); }
 
 // Screen coordinates with two decimals. Hand-formatted through integers: printf's "%.2f" went through
 // multi-precision arithmetic and was a third of a whole small run (callgrind), for SVGs with many

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "common/format_number.hpp"
+
 namespace rf::tagging {
 namespace {
 
@@ -15,11 +17,7 @@ SourceLoc loc_of(const std::string& file, const YAML::Node& n) {
   return {file, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0};
 }
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string number_text(double v) { return format_number(v); }
 
 // Evaluates one expression over `values`; false with a message naming what went wrong.
 class Evaluator {

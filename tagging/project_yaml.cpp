@@ -5,13 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/format_number.hpp"
+
 namespace rf::tagging {
 
-std::string exact_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+std::string exact_number(double x) { return format_number(x); }
 YAML::Node vec_node(const Vec3& v) {
   YAML::Node n(YAML::NodeType::Sequence);
   for (int i = 0; i < 3; ++i) n.push_back(exact_number(v(i)));
@@ -20,9 +18,7 @@ YAML::Node vec_node(const Vec3& v) {
 }
 
 std::string fmt_vec(const Vec3& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x(), v.y(), v.z());
-  return buf;
+  return "(" + format_significant(v.x(), 6) + ", " + format_significant(v.y(), 6) + ", " + format_significant(v.z(), 6) + ")";
 }
 
 std::string join_names(const std::vector<std::string>& w, size_t limit) {
@@ -32,11 +28,7 @@ std::string join_names(const std::vector<std::string>& w, size_t limit) {
   return s;
 }
 
-std::string short_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
-}
+std::string short_number(double x) { return format_significant(x, 4); }
 
 SourceLoc ProjectYaml::loc(const YAML::Node& n) const {
   const YAML::Mark m = n.Mark();
