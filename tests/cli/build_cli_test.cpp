@@ -23,7 +23,7 @@ using ::testing::HasSubstr;
 namespace {
 
 rf::test::ProcessResult run(const std::string& args) {
-  return rf::test::run_command(std::string(RODFORGE_EXE) + " " + args);
+  return rf::test::run_rodforge(args);
 }
 
 // OBJ with one named object per mesh (each becomes a part).

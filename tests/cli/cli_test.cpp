@@ -17,7 +17,7 @@ namespace {
 
 using rf::test::ProcessResult;
 
-ProcessResult run(const std::string& args) { return rf::test::run_command(std::string(RODFORGE_EXE) + " " + args); }
+ProcessResult run(const std::string& args) { return rf::test::run_rodforge(args); }
 
 fs::path temp_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_cli_test", name); }
 
@@ -29,7 +29,7 @@ fs::path write(const fs::path& dir, const std::string& name, const std::string& 
 
 std::string read(const fs::path& f) { return rf::test::read_text(f); }
 
-const std::string kSample = std::string(RODFORGE_SOURCE_DIR) + "/samples/benchmarks/cantilever_tip_load.yaml";
+const std::string kSample = rf::test::source_path("samples/benchmarks/cantilever_tip_load.yaml").string();
 
 constexpr char kGood[] = R"(beams:
   - name: arm
@@ -83,7 +83,7 @@ TEST(Cli, SolveWritesTheOutputContract) {
 }
 
 TEST(Cli, ValidateAcceptsEverySample) {
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(RODFORGE_SOURCE_DIR) / "samples")) {
+  for (const auto& e : fs::recursive_directory_iterator(rf::test::source_path("samples"))) {
     if (e.path().extension() != ".yaml") continue;
     const ProcessResult r = run("validate " + e.path().string());
     EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.output;
@@ -182,7 +182,7 @@ analysis: {type: static, min_step: 1.0e-3}
 TEST(Cli, DynamicSampleWritesEnergyAndJointTables) {
   const fs::path out = temp_dir("dynamic");
   const ProcessResult r =
-      run("solve " + std::string(RODFORGE_SOURCE_DIR) + "/samples/dynamics/flexible_pendulum_joint.yaml -o " + out.string());
+      run("solve " + rf::test::source_path("samples/dynamics/flexible_pendulum_joint.yaml").string() + " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(read(out / "summary.json"));
   EXPECT_EQ(j["analysis"], "dynamic");
@@ -238,8 +238,8 @@ outputs: {points: [disc.cog]}
 
 TEST(Cli, GrmSampleComparesItsThreeVariants) {
   const fs::path out = temp_dir("grm");
-  const ProcessResult r = rf::test::run_command("RODFORGE=" + std::string(RODFORGE_EXE) + " bash " +
-                                                std::string(RODFORGE_SOURCE_DIR) + "/samples/grm/run.sh " + out.string());
+  const ProcessResult r = rf::test::run_command("RODFORGE=" + rf::test::rodforge_exe() + " bash " +
+                                                rf::test::source_path("samples/grm/run.sh").string() + " " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* name : {"tip_displacement", "tip_velocity", "tip_acceleration", "joint4_angle", "joint4_rate",
                            "joint4_acceleration"}) {

@@ -18,36 +18,16 @@
 
 #include "tests/test_utils/assimp_vertices.hpp"
 #include "tests/test_utils/process.hpp"
+#include "tests/test_utils/tools.hpp"
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 namespace {
 
-const fs::path kSamples = fs::path(RODFORGE_SOURCE_DIR) / "samples";
+const fs::path kSamples = rf::test::source_path("samples");
 
-// A CSV table as rows of column -> text.
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::vector<std::string> header;
-  std::vector<std::map<std::string, std::string>> rows;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) out.push_back(cell);
-    return out;
-  };
-  if (std::getline(in, line)) header = split(line);
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    std::map<std::string, std::string> row;
-    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
-}
+using rf::test::read_csv;
 
 // The last row of `table` whose `column` is `value`.
 std::map<std::string, std::string> last_of(const fs::path& table, const std::string& column, const std::string& value) {
@@ -64,8 +44,8 @@ double num(const std::map<std::string, std::string>& row, const std::string& key
 // Runs a sample into a fresh folder; returns the folder.
 fs::path run_sample(const std::string& name) {
   const fs::path out = rf::test::fresh_temp_dir("rodforge_samples_test", name);
-  const auto r = rf::test::run_command(std::string(RODFORGE_EXE) + " run " + (kSamples / name / "project.yaml").string() +
-                                       " -o " + out.string() + " -q");
+  const auto r = rf::test::run_rodforge("run " + (kSamples / name / "project.yaml").string() +
+                                        " -o " + out.string() + " -q");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "model" / "model.yaml"));
   EXPECT_TRUE(fs::exists(out / "summary.json"));
@@ -86,8 +66,8 @@ SurfacePoints last_surfaces(const fs::path& out) {
   const auto at = pvd.rfind("file=\"");
   if (at == std::string::npos) return sp.why = "no file in surfaces.pvd", sp;
   const std::string file = pvd.substr(at + 6, pvd.find('"', at + 6) - at - 6);
-  const auto r = rf::test::run_command("/usr/bin/python3 " + std::string(RODFORGE_SOURCE_DIR) +
-                                           "/tests/exporter/read_vtk.py --values " + (out / file).string() + " 2>/dev/null",
+  const auto r = rf::test::run_command(rf::test::kPython + " " + rf::test::source_path("tests/exporter/read_vtk.py").string() +
+                                           " --values " + (out / file).string() + " 2>/dev/null",
                                        false);
   const auto j = nlohmann::json::parse(r.output, nullptr, false);
   if (r.exit_code != 0 || j.is_discarded()) return sp.why = r.output.substr(0, 2000), sp;
@@ -151,9 +131,9 @@ TEST(ProjectSamples, SoftFingerTipTurnsAsTheActiveMomentSays) {
 TEST(ProjectSamples, GrmFromTheProjectFileMatchesTheModelFile) {
   const fs::path out = run_sample("grm");
   const fs::path ref = rf::test::fresh_temp_dir("rodforge_samples_test", "grm_model");
-  const auto r = rf::test::run_command(std::string(RODFORGE_EXE) + " solve " +
-                                       (kSamples / "grm" / "grm_flexible_joints.yaml").string() + " -o " + ref.string() +
-                                       " -q");
+  const auto r = rf::test::run_rodforge("solve " +
+                                        (kSamples / "grm" / "grm_flexible_joints.yaml").string() + " -o " + ref.string() +
+                                        " -q");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto a = read_csv(out / "tables" / "points.csv"), b = read_csv(ref / "tables" / "points.csv");
   ASSERT_EQ(a.size(), b.size());
@@ -216,7 +196,7 @@ TEST(ProjectSamples, ParallelPlatformTiltsItsPayload) {
   const auto input = rf::test::assimp_vertices(base);
   ASSERT_FALSE(input.empty()) << base;
   const SurfacePoints sp = last_surfaces(out);
-  if (sp.xyz.empty() && rf::test::run_command("/usr/bin/python3 -c 'import vtk' 2>/dev/null").exit_code != 0)
+  if (sp.xyz.empty() && !rf::test::have_python_vtk())
     GTEST_SKIP() << "python3-vtk9 missing (scripts/setup.sh installs it)";
   ASSERT_EQ(sp.xyz.size(), sp.part.size()) << sp.why;
   const int ground_part = *std::max_element(sp.part.begin(), sp.part.end());  // the ground's parts come last
@@ -234,8 +214,8 @@ TEST(ProjectSamples, BadProjectWritesNothing) {
   const fs::path dir = rf::test::fresh_temp_dir("rodforge_samples_test", "bad_project");
   std::ofstream(dir / "project.yaml") << "geometry: [{file: " << (kSamples / "soft_finger" / "finger.stl").string()
                                       << ", unit: mm}]\nparts:\n  - {select: '*', role: soft, material: silicone}\n";
-  const auto r = rf::test::run_command(std::string(RODFORGE_EXE) + " run " + (dir / "project.yaml").string() + " -o " +
-                                       (dir / "out").string());
+  const auto r = rf::test::run_rodforge("run " + (dir / "project.yaml").string() + " -o " +
+                                        (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("project.yaml:3:41: error: parts: unknown material 'silicone'"));
   EXPECT_THAT(r.output, HasSubstr("nothing written"));

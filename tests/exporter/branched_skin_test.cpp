@@ -15,6 +15,7 @@
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
 #include "topology/swept_mesh.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
 #include "tests/test_utils/skin_checks.hpp"
 
 using namespace rf;
@@ -50,18 +51,8 @@ std::string y_model(double load) {
   return y.str();
 }
 
-struct YModel {
-  model::Spec spec;
-  solver::Model model;
-};
-YModel compile(double load) {
-  YModel y;
-  DiagnosticSink sink;
-  y.spec = model::read_spec_from_string(y_model(load), "y.yaml", sink);
-  y.model = model::compile_model(y.spec, sink);
-  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  return y;
-}
+using YModel = test::Compiled;
+YModel compile(double load) { return test::compile_yaml(y_model(load), "y.yaml"); }
 
 SkinPart bind_y(const solver::Model& m) {
   const importer::TriMesh t = topology::make_y_tube(kR, kL, kAround, kAlong);

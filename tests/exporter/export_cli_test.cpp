@@ -17,7 +17,7 @@ namespace {
 
 using rf::test::ProcessResult;
 
-ProcessResult run(const std::string& args) { return rf::test::run_command(std::string(RODFORGE_EXE) + " " + args); }
+ProcessResult run(const std::string& args) { return rf::test::run_rodforge(args); }
 
 fs::path temp_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_export_cli_test", name); }
 
@@ -36,7 +36,7 @@ Solved solve(const std::string& name) {
   Solved s;
   s.dir = temp_dir(name);
   s.model = s.dir / "model.yaml";
-  fs::copy_file(fs::path(RODFORGE_SOURCE_DIR) / "samples/benchmarks/cantilever_tip_load.yaml", s.model);
+  fs::copy_file(rf::test::source_path("samples/benchmarks/cantilever_tip_load.yaml"), s.model);
   s.out = s.dir / "out";
   const ProcessResult r = run("solve " + s.model.string() + " -o " + s.out.string() + " -q");
   EXPECT_EQ(r.exit_code, 0) << r.output;

@@ -23,10 +23,12 @@
 #include "exporter/skin.hpp"
 #include "exporter/vtk_writer.hpp"
 #include "solver/lie/se3.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
 #include "tests/test_utils/process.hpp"
 #include "tests/test_utils/solve_sample.hpp"
 #include "model/compile_model.hpp"
 #include "tests/test_utils/skin_checks.hpp"
+#include "tests/test_utils/tools.hpp"
 
 namespace fs = std::filesystem;
 using namespace rf;
@@ -46,18 +48,7 @@ supports:
   - {point: arm.start, type: clamp}
 )";
 
-solver::Model compile(const std::string& yaml) {
-  DiagnosticSink sink;
-  const model::Spec spec = model::read_spec_from_string(yaml, "test.yaml", sink);
-  solver::Model m = model::compile_model(spec, sink);
-  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  return m;
-}
-
-bool in_ci() {
-  const char* ci = std::getenv("CI");
-  return ci && std::string(ci) == "true";
-}
+using test::compile;
 
 // Runs a command; returns its exit code and stdout.
 int run(const std::string& cmd, std::string& out) {
@@ -71,32 +62,10 @@ int run(const std::string& cmd, std::string& out) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-const std::string kPython = "/usr/bin/python3";
-const std::string kNode = "/usr/bin/node";
+using test::kNode;
+using test::kPython;
 
-// The external readers; missing ones fail in CI (setup.sh installs them) and skip elsewhere.
-#define REQUIRE_TOOL(ok, what)                                                         \
-  do {                                                                                 \
-    if (!(ok)) {                                                                       \
-      if (in_ci()) FAIL() << what << " missing: run scripts/setup.sh";                 \
-      GTEST_SKIP() << what << " missing (scripts/setup.sh installs it)";               \
-    }                                                                                  \
-  } while (0)
-
-bool have_vtk() {
-  std::string out;
-  return run(kPython + " -c 'import vtk' 2>/dev/null", out) == 0;
-}
-bool have_validator() {
-  return fs::exists(kNode) && fs::exists(fs::path(RODFORGE_SOURCE_DIR) / "tools/node_modules/gltf-validator");
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rodforge_exporter_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return test::fresh_temp_dir("rodforge_exporter_test", name); }
 
 // A closed box mesh around the x axis: `nx` stations from x0 to x1, width w (y) and height h (z).
 void box_mesh(double x0, double x1, double w, double h, int nx, std::vector<Vec3>& V,
@@ -324,9 +293,9 @@ test::Solved* WrittenRun::solved_ = nullptr;
 std::vector<std::vector<Eigen::Vector3f>>* WrittenRun::last_ = nullptr;
 
 TEST_F(WrittenRun, ParaViewSeriesReadByVtk) {
-  REQUIRE_TOOL(have_vtk(), "python3-vtk9 (/usr/bin/python3 -c 'import vtk')");
+  REQUIRE_TOOL(test::have_python_vtk(), "python3-vtk9 (/usr/bin/python3 -c 'import vtk')");
   std::string out;
-  const std::string script = std::string(RODFORGE_SOURCE_DIR) + "/tests/exporter/read_vtk.py";
+  const std::string script = test::source_path("tests/exporter/read_vtk.py").string();
   const int rc = run(kPython + " " + script + " --values " + (*dir_ / "beams.pvd").string() + " " +
                          (*dir_ / "surfaces.pvd").string() + " 2>/dev/null",
                      out);
@@ -362,7 +331,7 @@ TEST_F(WrittenRun, ParaViewSeriesReadByVtk) {
 // A surface piece in zlib blocks, large enough for several blocks per array (1 MiB each), some arrays
 // pre-compressed (as the series does for the cells) and the rest stored: VTK reads back every value.
 TEST(VtuZlib, MultiBlockCompressedPieceReadBackByVtk) {
-  REQUIRE_TOOL(have_vtk(), "python3-vtk9 (/usr/bin/python3 -c 'import vtk')");
+  REQUIRE_TOOL(test::have_python_vtk(), "python3-vtk9 (/usr/bin/python3 -c 'import vtk')");
   const std::size_t nv = 90000, nc = 100000;  // points 1.08 MB, connectivity 1.2 MB: two blocks each
   std::vector<float> pts(3 * nv), disp(3 * nv);
   for (std::size_t i = 0; i < 3 * nv; ++i) pts[i] = static_cast<float>(i % 1013) * 0.25f, disp[i] = -pts[i];
@@ -394,7 +363,7 @@ TEST(VtuZlib, MultiBlockCompressedPieceReadBackByVtk) {
   const fs::path dir = temp_dir("vtu_zlib");
   exporter::write_vtu(dir / "big.vtu", pc);
   std::string out;
-  const int rc = run(kPython + " " + RODFORGE_SOURCE_DIR + "/tests/exporter/read_vtk.py --values " +
+  const int rc = run(kPython + " " + test::source_path("tests/exporter/read_vtk.py").string() + " --values " +
                          (dir / "big.vtu").string() + " 2>/dev/null",
                      out);
   const auto j = nlohmann::json::parse(out);
@@ -413,12 +382,12 @@ TEST(VtuZlib, MultiBlockCompressedPieceReadBackByVtk) {
 }
 
 TEST_F(WrittenRun, GltfFilesPassTheKhronosValidator) {
-  REQUIRE_TOOL(have_validator(), "node and tools/node_modules/gltf-validator (npm ci in tools/)");
+  REQUIRE_TOOL(test::have_gltf_validator(), "node and tools/node_modules/gltf-validator (npm ci in tools/)");
   std::string files;
   for (const auto& e : fs::recursive_directory_iterator(*dir_))
     if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") files += " " + e.path().string();
   std::string out;
-  const int rc = run(kNode + " " + RODFORGE_SOURCE_DIR + "/tools/validate_gltf.js" + files, out);
+  const int rc = run(kNode + " " + test::source_path("tools/validate_gltf.js").string() + files, out);
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(rc, 0) << j.dump(1);
   EXPECT_EQ(j.size(), 1u + 2u * 3u);  // animation.glb, 3 frames of .glb and of .gltf

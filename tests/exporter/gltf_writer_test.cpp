@@ -11,6 +11,7 @@
 
 #include "exporter/gltf_writer.hpp"
 #include "tests/test_utils/process.hpp"
+#include "tests/test_utils/tools.hpp"
 
 namespace fs = std::filesystem;
 using rf::exporter::GltfAnimationWriter;
@@ -50,10 +51,9 @@ std::vector<float> accessor_floats(const Glb& g, int a) {
 }
 
 void expect_valid(const fs::path& f) {
-  const bool have = fs::exists("/usr/bin/node") && fs::exists(fs::path(RODFORGE_SOURCE_DIR) / "tools/node_modules/gltf-validator");
-  if (!have) return;  // exporter_test requires the validator in CI; here it is an extra check
-  const auto r = rf::test::run_command("/usr/bin/node " + std::string(RODFORGE_SOURCE_DIR) + "/tools/validate_gltf.js " +
-                                       f.string(), false);
+  if (!rf::test::have_gltf_validator()) return;  // exporter_test requires the validator in CI; here it is an extra check
+  const auto r = rf::test::run_command(rf::test::kNode + " " + rf::test::source_path("tools/validate_gltf.js").string() +
+                                       " " + f.string(), false);
   const auto j = nlohmann::json::parse(r.output, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << r.output;
   for (const auto& e : j) EXPECT_EQ(e["errors"], 0) << e.dump(1);

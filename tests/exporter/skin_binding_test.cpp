@@ -12,6 +12,8 @@
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
 #include "topology/swept_mesh.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
+#include "tests/test_utils/process.hpp"
 #include "tests/test_utils/skin_checks.hpp"
 
 namespace fs = std::filesystem;
@@ -39,13 +41,7 @@ supports:
   - {point: finger.start, type: clamp}
 )";
 
-solver::Model compile(const std::string& yaml) {
-  DiagnosticSink sink;
-  const model::Spec spec = model::read_spec_from_string(yaml, "finger.yaml", sink);
-  solver::Model m = model::compile_model(spec, sink);
-  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  return m;
-}
+using test::compile;
 
 // The finger's soft part: a round tube swept along the same quarter circle, with flat end caps.
 SkinPart bind_finger(const solver::Model& m, const exporter::BeamBindOptions& options = {}) {
@@ -192,8 +188,7 @@ TEST(SkinBinding, BlendingIsStoredWithTheSkin) {
   const solver::Model m = compile(kFinger);
   exporter::Skin skin;
   skin.parts.push_back(bind_finger(m));
-  const fs::path d = fs::temp_directory_path() / ("rodforge_skin_binding_test_" + std::to_string(::getpid()));
-  fs::create_directories(d);
+  const fs::path d = test::fresh_temp_dir("rodforge_skin_binding_test", "save_load");
   exporter::save_skin(d / "skin.rfskin", skin);
   const exporter::Skin back = exporter::load_skin(d / "skin.rfskin");
   ASSERT_EQ(back.parts.size(), 1u);
@@ -264,8 +259,7 @@ TEST(SkinBinding, BlendsIntoTheGroundAtAJointToTheGround) {
     for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(weight(f[k]) - weight(f[(k + 1) % 3])), max_jump);
 
   // Stored with the skin (version 3) and placed the same after reading it back.
-  const fs::path dir = fs::temp_directory_path() / ("rodforge_skin_ground_blend_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_temp_dir("rodforge_skin_binding_test", "ground_blend");
   exporter::save_skin(dir / "skin.rfskin", exporter::Skin{{p}});
   EXPECT_EQ(place(m, exporter::load_skin(dir / "skin.rfskin").parts.at(0), X), x);
   fs::remove_all(dir);

@@ -18,6 +18,7 @@
 
 #include "tests/test_utils/assimp_vertices.hpp"
 #include "tests/test_utils/process.hpp"
+#include "tests/test_utils/tools.hpp"
 #include "topology/swept_mesh.hpp"
 
 namespace fs = std::filesystem;
@@ -25,26 +26,11 @@ using ::testing::HasSubstr;
 
 namespace {
 
-const std::string kPython = "/usr/bin/python3";
-const std::string kNode = "/usr/bin/node";
-
-bool in_ci() { return std::getenv("CI") != nullptr; }
-#define REQUIRE_TOOL(ok, what)                                                         \
-  do {                                                                                 \
-    if (!(ok)) {                                                                       \
-      if (in_ci()) FAIL() << what << " missing: run scripts/setup.sh";                 \
-      GTEST_SKIP() << what << " missing (scripts/setup.sh installs it)";               \
-    }                                                                                  \
-  } while (0)
-
-bool have_vtk() { return rf::test::run_command(kPython + " -c 'import vtk' 2>/dev/null").exit_code == 0; }
-bool have_validator() {
-  return fs::exists(kNode) && fs::exists(fs::path(RODFORGE_SOURCE_DIR) / "tools/node_modules/gltf-validator");
-}
-
-rf::test::ProcessResult rodforge(const std::string& args) {
-  return rf::test::run_command(std::string(RODFORGE_EXE) + " " + args);
-}
+using rf::test::kNode;
+using rf::test::kPython;
+using rf::test::have_python_vtk;
+using rf::test::have_gltf_validator;
+rf::test::ProcessResult rodforge(const std::string& args) { return rf::test::run_rodforge(args); }
 
 // A round bar along +x as binary STL (a triangle soup, as CAD tools write it): radius r, length L.
 constexpr double kR = 0.004, kL = 0.2;
@@ -69,7 +55,7 @@ void write_bar_stl(const fs::path& path, int around = 32, int along = 40) {
 
 // Points of one .vtu through VTK's reader (empty on a reader error, with the reason in `why`).
 std::vector<std::array<double, 3>> vtk_points(const fs::path& vtu, std::string& why) {
-  const auto r = rf::test::run_command(kPython + " " + RODFORGE_SOURCE_DIR + "/tests/exporter/read_vtk.py --values " +
+  const auto r = rf::test::run_command(kPython + " " + rf::test::source_path("tests/exporter/read_vtk.py").string() + " --values " +
                                            vtu.string() + " 2>/dev/null", false);
   std::vector<std::array<double, 3>> P;
   const auto j = nlohmann::json::parse(r.output, nullptr, false);
@@ -151,7 +137,7 @@ TEST(SkinCli, BuildWritesEachPartsSurfaceAndItsSurfacesEntry) {
 
 // An unloaded run writes back the input mesh bit for bit (the PLY's float coordinates, in its vertex order).
 TEST(SkinCli, UnloadedRunReproducesTheBuiltSurfaceExactly) {
-  REQUIRE_TOOL(have_vtk(), "python3-vtk9");
+  REQUIRE_TOOL(have_python_vtk(), "python3-vtk9");
   const fs::path d = rf::test::fresh_temp_dir("rodforge_skin_cli_test", "unloaded");
   const fs::path model = build_bar(d);
   const auto s = rodforge("solve " + model.string() + " -q -o " + (d / "out").string());
@@ -174,7 +160,7 @@ TEST(SkinCli, UnloadedRunReproducesTheBuiltSurfaceExactly) {
 // per coordinate, 1.3e-8 m in norm) and the solver's tolerance (1e-12 relative here). Tolerance 2e-8 m
 // (1e-7 L); measured 3.7e-9 m with 10 elements.
 TEST(SkinCli, RollUpCantileverMapsTheBuiltBarOntoTheCircle) {
-  REQUIRE_TOOL(have_vtk(), "python3-vtk9");
+  REQUIRE_TOOL(have_python_vtk(), "python3-vtk9");
   const fs::path d = rf::test::fresh_temp_dir("rodforge_skin_cli_test", "rollup");
   const fs::path model = build_bar(d, 11);
   const BuiltBeam beam = read_built(model);
@@ -217,7 +203,7 @@ TEST(SkinCli, RollUpCantileverMapsTheBuiltBarOntoTheCircle) {
 // tip's end face moved as the beam's tip did (rigidly with the end section: their centroid, on the axis of
 // this round bar, follows the tip point).
 TEST(SkinCli, TipLoadMovesTheEndFaceWithTheBeamTip) {
-  REQUIRE_TOOL(have_vtk(), "python3-vtk9");
+  REQUIRE_TOOL(have_python_vtk(), "python3-vtk9");
   const fs::path d = rf::test::fresh_temp_dir("rodforge_skin_cli_test", "tip");
   const fs::path model = build_bar(d);
   const BuiltBeam beam = read_built(model);
@@ -226,11 +212,11 @@ TEST(SkinCli, TipLoadMovesTheEndFaceWithTheBeamTip) {
   ASSERT_EQ(s.exit_code, 0) << s.output;
   for (const char* f : {"surfaces.pvd", "animation.glb", "geometry/skin.rfskin", "summary.json"})
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
-  const auto all = rf::test::run_command(kPython + " " + RODFORGE_SOURCE_DIR + "/tests/exporter/read_vtk.py " +
+  const auto all = rf::test::run_command(kPython + " " + rf::test::source_path("tests/exporter/read_vtk.py").string() + " " +
                                              (d / "out" / "surfaces.pvd").string() + " 2>/dev/null", false);
   EXPECT_EQ(all.exit_code, 0) << all.output.substr(0, 2000);
-  if (have_validator()) {
-    const auto g = rf::test::run_command(kNode + " " + RODFORGE_SOURCE_DIR + "/tools/validate_gltf.js " +
+  if (have_gltf_validator()) {
+    const auto g = rf::test::run_command(kNode + " " + rf::test::source_path("tools/validate_gltf.js").string() + " " +
                                              (d / "out" / "animation.glb").string(), false);
     const auto j = nlohmann::json::parse(g.output, nullptr, false);
     ASSERT_FALSE(j.is_discarded()) << g.output;
@@ -277,10 +263,9 @@ TEST(SkinCli, TipLoadMovesTheEndFaceWithTheBeamTip) {
 // surface, bound to all three (`beams:`), is in the outputs: every one of its vertices, in the built
 // surface's order, unchanged at the reference frame and moved by the load in the last one.
 TEST(SkinCli, CarotidBifurcationFromAProjectShowsItsCadSurface) {
-  const fs::path stl = fs::path(RODFORGE_SOURCE_DIR) / ".." / "shared" / "data" / "real" / "BeamAdapter" / "examples" /
-                       "mesh" / "carotids.stl";
-  if (!fs::exists(stl)) GTEST_SKIP() << "real data not present: " << stl;
-  REQUIRE_TOOL(have_vtk(), "python3-vtk9");
+  const fs::path stl = rf::test::real_data("BeamAdapter/examples/mesh/carotids.stl");
+  RF_REQUIRE_REAL(stl);
+  REQUIRE_TOOL(have_python_vtk(), "python3-vtk9");
   const fs::path d = rf::test::fresh_temp_dir("rodforge_skin_cli_test", "carotid");
   std::ofstream(d / "project.yaml")
       << "geometry: [{file: " << stl.string() << ", unit: mm}]\n"

@@ -142,7 +142,7 @@ END-ISO-10303-21;
 // Found by the fuzzer (a mutation of tests/importer/data/tetra.ply): a face with no index made assimp's
 // Triangulate abort(). The PLY check now stops this file earlier, at the first face line without its indices.
 TEST(BadInput, PlyFaceWithoutIndicesIsRejectedNotAborted) {
-  const auto f = std::string(RODFORGE_SOURCE_DIR) + "/tests/importer/data/corrupt_face_ply.bin";
+  const auto f = rf::test::source_path("tests/importer/data/corrupt_face_ply.bin").string();
   EXPECT_THAT(import_errors(f), ContainsRegex("corrupt_face_ply.bin:18: error: PLY element 'face' \\(header line 8\\) "
                                               "instance 4 of 4: list length 'element' is not a whole number"));
   // A well-formed file with an empty face passes the PLY check and reaches the check before Triangulate.

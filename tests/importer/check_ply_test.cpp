@@ -10,6 +10,7 @@
 
 #include "importer/check_ply.hpp"
 #include "importer/import_assembly.hpp"
+#include "tests/test_utils/paths.hpp"
 
 namespace rf::importer {
 namespace {
@@ -138,7 +139,7 @@ std::string read_bytes(const std::string& path) {
 // "end_header" only survives inside another line), fed the way the fuzzer feeds it: the first byte picks the
 // format hint (0: let assimp detect it).
 TEST(CheckPly, FuzzerFindIsRefusedThroughTheImporter) {
-  const std::string bytes = read_bytes(std::string(RODFORGE_SOURCE_DIR) + "/tests/importer/data/fuzz_timeout_ply_no_end_header.bin");
+  const std::string bytes = read_bytes(rf::test::source_path("tests/importer/data/fuzz_timeout_ply_no_end_header.bin").string());
   ASSERT_GT(bytes.size(), 1u);
   ASSERT_EQ(bytes[0], '\0');
   DiagnosticSink sink;

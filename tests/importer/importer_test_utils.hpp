@@ -1,4 +1,4 @@
-// tests/importer/importer_test_utils.hpp — temporary files, the shared real-data folder, mesh helpers.
+// tests/importer/importer_test_utils.hpp — temporary files and mesh helpers for the importer tests.
 #pragma once
 #include <gtest/gtest.h>
 
@@ -8,18 +8,14 @@
 #include <unistd.h>
 
 #include "importer/assembly.hpp"
+#include "tests/test_utils/paths.hpp"
+#include "tests/test_utils/process.hpp"
 
 namespace rf::importer::test {
 
 namespace fs = std::filesystem;
 
-/// A fresh folder under the system temp dir, unique to this process and `name`.
-inline fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rodforge_importer_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+inline fs::path temp_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_importer_test", name); }
 
 inline fs::path write_file(const fs::path& dir, const std::string& name, const std::string& bytes) {
   const fs::path f = dir / name;
@@ -27,13 +23,7 @@ inline fs::path write_file(const fs::path& dir, const std::string& name, const s
   return f;
 }
 
-/// ../shared/data/real relative to the source tree (never copied into the repository).
-inline fs::path real_data(const std::string& rel) {
-  return fs::path(RODFORGE_SOURCE_DIR) / ".." / "shared" / "data" / "real" / rel;
-}
-
-#define RF_REQUIRE_REAL(path)                                                  \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "real data not present: " << (path)
+using rf::test::real_data;
 
 inline Vec3 box_min(const TriMesh& m) { return m.V.colwise().minCoeff().transpose(); }
 inline Vec3 box_max(const TriMesh& m) { return m.V.colwise().maxCoeff().transpose(); }

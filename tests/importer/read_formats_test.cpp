@@ -258,7 +258,7 @@ namespace {
 TEST(ShippedData, TetrahedronInObjAndPly) {
   for (const char* name : {"tetra.obj", "tetra.ply"}) {
     DiagnosticSink sink;
-    const Assembly a = import_assembly(std::string(RODFORGE_SOURCE_DIR) + "/tests/importer/data/" + name, {}, sink);
+    const Assembly a = import_assembly((rf::test::source_path("tests/importer/data") / name).string(), {}, sink);
     ASSERT_EQ(a.parts.size(), 1u) << name << "\n" << sink.format_all();
     ASSERT_TRUE(a.parts[0].mass) << name;
     EXPECT_NEAR(a.parts[0].mass->volume, 1.0 / 3.0, 1e-12) << name;

@@ -11,6 +11,7 @@
 
 #include "importer/import_assembly.hpp"
 #include "importer/read_in_child.hpp"
+#include "tests/test_utils/paths.hpp"
 
 namespace rf::importer {
 namespace {
@@ -89,7 +90,7 @@ TEST(ReadInChild, EndlessReaderIsStoppedAtTheTimeLimit) {
 }
 
 std::string read_bytes(const std::string& name) {
-  std::ifstream in(std::string(RODFORGE_SOURCE_DIR) + "/tests/importer/data/" + name, std::ios::binary);
+  std::ifstream in(rf::test::source_path("tests/importer/data/" + name).string(), std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 

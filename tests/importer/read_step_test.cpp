@@ -7,11 +7,12 @@
 
 #include "importer/import_assembly.hpp"
 #include "importer/read_step.hpp"
+#include "tests/test_utils/paths.hpp"
 
 namespace rf::importer {
 namespace {
 
-const std::string kDir = std::string(RODFORGE_SOURCE_DIR) + "/samples/import/";
+const std::string kDir = rf::test::source_path("samples/import/").string();
 
 // Closed-form figures of the sample (m): palm 60x40x10 mm; finger 8x8x50 mm box + r 4 x 6 mm cylinder;
 // mount r 10 x 20 mm cylinder.

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "model/spec.hpp"
+#include "tests/test_utils/process.hpp"
 
 namespace rf::model {
 namespace {
@@ -356,7 +357,7 @@ beams:
 }
 
 TEST(LoadSpec, ReadsFromFile) {
-  const auto path = std::filesystem::temp_directory_path() / "rodforge_read_spec_test.yaml";
+  const auto path = rf::test::fresh_temp_dir("rodforge_read_spec_test", "from_file") / "model.yaml";
   {
     std::ofstream out(path);
     out << kMinimal;
@@ -1192,7 +1193,7 @@ surfaces:
 
 // Writes `yaml` as DIR/model.yaml next to an (empty) DIR/parts/arm.stl and loads it from there.
 Loaded load_in_dir(const std::string& yaml, std::string* path_out = nullptr) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rodforge_surfaces_" + std::to_string(::getpid()));
+  const auto dir = rf::test::fresh_temp_dir("rodforge_read_spec_test", "surfaces");
   std::filesystem::create_directories(dir / "parts");
   std::ofstream(dir / "parts" / "arm.stl") << "solid x\nendsolid x\n";
   const auto path = (dir / "model.yaml").string();

@@ -9,27 +9,16 @@
 #include <fstream>
 
 #include "tests/test_utils/process.hpp"
+#include "tests/test_utils/tools.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kSource = RODFORGE_SOURCE_DIR;
-const std::string kNode = "/usr/bin/node";
+const fs::path kSource = rf::test::source_dir();
+using rf::test::kNode;
 
-bool in_ci() {
-  const char* ci = std::getenv("CI");
-  return ci && std::string(ci) == "true";
-}
-bool have_ajv() { return fs::exists(kNode) && fs::exists(kSource / "tools/node_modules/ajv/dist/2020.js"); }
-
-#define REQUIRE_AJV()                                                                        \
-  do {                                                                                       \
-    if (!have_ajv()) {                                                                       \
-      if (in_ci()) FAIL() << "node and tools/node_modules/ajv missing: run scripts/setup.sh"; \
-      GTEST_SKIP() << "node and tools/node_modules/ajv missing (scripts/setup.sh installs them)"; \
-    }                                                                                        \
-  } while (0)
+#define REQUIRE_AJV() REQUIRE_TOOL(rf::test::have_ajv(), "node and tools/node_modules/ajv")
 
 rf::test::ProcessResult ajv(const std::string& files, const std::string& schema = "model") {
   return rf::test::run_command(kNode + " " + (kSource / "tools/validate_model_schema.js").string() + " " +
@@ -117,7 +106,7 @@ TEST(Schema, SchemaAndReaderAgreeOnValidAndInvalidFiles) {
   for (const Case& c : cases) {
     const std::string f = (dir / (c.name + ".yaml")).string();
     const bool schema_valid = schema.output.find(f + ": valid\n") != std::string::npos;
-    const auto reader = rf::test::run_command(std::string(RODFORGE_EXE) + " validate " + f);
+    const auto reader = rf::test::run_rodforge("validate " + f);
     EXPECT_EQ(schema_valid, c.valid) << c.name << " (ajv)\n" << schema.output;
     EXPECT_EQ(reader.exit_code == 0, c.valid) << c.name << " (rodforge validate)\n" << reader.output;
   }

@@ -20,6 +20,7 @@
 #include "tagging/resolve_project.hpp"
 #include "model/compile_model.hpp"
 #include "topology/swept_mesh.hpp"
+#include "tests/test_utils/process.hpp"
 
 namespace {
 
@@ -28,13 +29,7 @@ using rf::DiagnosticSink;
 using rf::Vec3;
 using ::testing::HasSubstr;
 
-// A fresh folder per test.
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rodforge_project_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_project_test", name); }
 
 rf::importer::TriMesh moved(rf::importer::TriMesh m, const Vec3& offset) {
   for (int i = 0; i < m.n_vertices(); ++i) m.V.row(i) += offset.transpose();
@@ -345,7 +340,7 @@ TEST(Project, CenterlineThroughMarkerFrames) {
 
 TEST(Project, BendingActuationTakesTheChamberFromTheCavity) {
   const fs::path dir = temp_dir("finger");
-  fs::copy_file(fs::path(RODFORGE_SOURCE_DIR) / "samples" / "soft_finger" / "finger.stl", dir / "finger.stl");
+  fs::copy_file(rf::test::source_path("samples/soft_finger/finger.stl"), dir / "finger.stl");
   DiagnosticSink sink;
   const auto p = resolve(dir, std::string("parameters: {p: 60e3}\ngeometry: [{file: finger.stl, unit: mm}]\n") +
                                   kMaterials +

@@ -13,6 +13,7 @@
 #include "tests/test_utils/process.hpp"
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
+#include "tests/test_utils/paths.hpp"
 
 namespace {
 
@@ -21,10 +22,9 @@ using rf::DiagnosticSink;
 using rf::Vec3;
 using ::testing::HasSubstr;
 
-const fs::path kReal = fs::path(RODFORGE_SOURCE_DIR) / ".." / "shared" / "data" / "real";
+const fs::path kReal = rf::test::real_data("");
 
-#define REQUIRE_REAL(rel) \
-  if (!fs::exists(kReal / (rel))) GTEST_SKIP() << "real data not present: " << (kReal / (rel))
+#define REQUIRE_REAL(rel) RF_REQUIRE_REAL(kReal / (rel))
 
 struct Solved {
   rf::tagging::ResolvedProject project;

@@ -10,12 +10,9 @@
 #include "solver/static_solver.hpp"
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
+#include "tests/test_utils/paths.hpp"
 
 namespace rf::test {
-
-inline std::filesystem::path source_path(const std::string& relative) {
-  return std::filesystem::path(RODFORGE_SOURCE_DIR) / relative;
-}
 
 struct Solved {
   model::Spec spec;

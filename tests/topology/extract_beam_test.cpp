@@ -15,6 +15,7 @@
 #include "model/section_shapes.hpp"
 #include "topology/swept_mesh.hpp"
 #include "tests/topology/implicit_mesh.hpp"
+#include "tests/test_utils/paths.hpp"
 
 namespace rf::topology {
 namespace {
@@ -271,9 +272,7 @@ TEST(ExtractBeam, UserCenterlineOutsideThePartNamesTheStation) {
 
 // --- real parts --------------------------------------------------------------------------------------------
 
-std::filesystem::path real_data(const std::string& rel_path) {
-  return std::filesystem::path(RODFORGE_SOURCE_DIR) / ".." / "shared" / "data" / "real" / rel_path;
-}
+using rf::test::real_data;
 
 struct RealPart {
   const char* file;
@@ -287,7 +286,7 @@ class RealSlenderPart : public ::testing::TestWithParam<RealPart> {};
 // and integrating the section areas gives the mesh volume within 2 %.
 TEST_P(RealSlenderPart, MakesAPhysicallySensibleBeam) {
   const auto f = real_data(GetParam().file);
-  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+  RF_REQUIRE_REAL(f);
   importer::ImportOptions io;
   io.unit = GetParam().unit;
   DiagnosticSink sink;
@@ -337,7 +336,7 @@ TEST(ExtractBeamReal, StockyFingersAreRejectedWithARigidSuggestion) {
   for (const char* file : {"SoftRobots/examples/tutorials/SoftFingerDesign/details/Data/finger.stl",
                            "softmatics/softmatics_description/meshes/visual/finger.stl"}) {
     const auto f = real_data(file);
-    if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+    RF_REQUIRE_REAL(f);
     DiagnosticSink sink;
     const auto a = importer::import_assembly(f.string(), {}, sink);
     ASSERT_EQ(a.parts.size(), 1u);
@@ -355,7 +354,7 @@ TEST(ExtractBeamReal, StockyFingersAreRejectedWithARigidSuggestion) {
 // other's (end to end 34 mm of about 155), not a line from base to tip, which would leave the material.
 TEST(ExtractBeamReal, SoftFingerDesignSkeletonIsTheHairpinOfItsTwoLegs) {
   const auto f = real_data("SoftRobots/examples/tutorials/SoftFingerDesign/details/Data/finger.stl");
-  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+  RF_REQUIRE_REAL(f);
   DiagnosticSink sink;
   const auto a = importer::import_assembly(f.string(), {}, sink);
   ASSERT_EQ(a.parts.size(), 1u);
@@ -402,7 +401,7 @@ TEST(ExtractBeamReal, SoftFingerDesignSkeletonIsTheHairpinOfItsTwoLegs) {
 // cross it.
 TEST(ExtractBeamReal, PneunetCavityBecomesHoles) {
   const auto f = real_data("SoftRobots/examples/tutorials/PneunetGripper/details/data/mesh/pneunetCut.stl");
-  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+  RF_REQUIRE_REAL(f);
   importer::ImportOptions io;
   io.unit = 1e-3;
   DiagnosticSink sink;
@@ -422,7 +421,7 @@ TEST(ExtractBeamReal, PneunetCavityBecomesHoles) {
 // minutes; the mesher is now capped and such a cut reported.)
 TEST(ExtractBeamReal, CarotidBifurcationIsThreeWeldedBeams) {
   const auto f = real_data("BeamAdapter/examples/mesh/carotids.stl");
-  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real data not present: " << f;
+  RF_REQUIRE_REAL(f);
   importer::ImportOptions io;
   io.unit = 1e-3;
   DiagnosticSink sink;

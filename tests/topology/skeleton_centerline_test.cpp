@@ -16,6 +16,7 @@
 #include "topology/inside_surface.hpp"
 #include "topology/skeleton_centerline.hpp"
 #include "topology/skeleton_graph.hpp"
+#include "tests/test_utils/paths.hpp"
 
 namespace rf::topology {
 namespace {
@@ -392,9 +393,7 @@ TEST(SkeletonCenterline, TooFewTrianglesAndBadIndicesAreRefused) {
 // ---------------------------------------------------------------------------------------------------
 // Real parts (../shared/data/real, see SOURCES.md there); millimetre files are read in metres.
 
-std::filesystem::path real_data(const std::string& rel) {
-  return std::filesystem::path(RODFORGE_SOURCE_DIR) / ".." / "shared" / "data" / "real" / rel;
-}
+using rf::test::real_data;
 
 struct RealPart {
   TriMesh mesh;        // as imported (all shells)
@@ -430,7 +429,7 @@ RealPart run_real(const std::filesystem::path& file, double unit) {
 
 #define RF_REAL_PART(var, rel, unit)                                                  \
   const auto var##_file = real_data(rel);                                              \
-  if (!std::filesystem::exists(var##_file)) GTEST_SKIP() << "real data not present: " << var##_file; \
+  RF_REQUIRE_REAL(var##_file);                                                         \
   const RealPart var = run_real(var##_file, unit)
 
 TEST(SkeletonRealParts, CableGripperFingerReachesItsFullLength) {

@@ -14,6 +14,7 @@
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
 
 namespace {
 
@@ -38,11 +39,7 @@ std::string bar_model(double N, double M, const std::string& stations, const std
          "loads:\n  - {type: active_stress, beam: bar" + stations + ", stress: [" + exact(N) + ", 0, 0, 0, 0, " + exact(M) + "]" + extra + "}\n";
 }
 
-rf::solver::Model compile(const std::string& yaml, DiagnosticSink& sink) {
-  const rf::model::Spec spec = rf::model::read_spec_from_string(yaml, "actuation.yaml", sink);
-  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  return rf::model::compile_model(spec, sink);
-}
+using rf::test::compile;
 
 rf::SE3 tip(const rf::solver::Model& m, const std::vector<rf::SE3>& X) {
   for (const auto& p : m.points)
@@ -57,8 +54,7 @@ TEST(ActiveStressValidation, UniformMomentAndTensionGiveTheExactStretchedArc) {
   const double N = 40.0, M = 1.6 * M_PI * kEI / kL;  // 0.8 of a full circle; axial strain 0.2 %
   const double kappa = M / kEI, e = N / kEA;
   for (int elements : {3, 8, 16}) {
-    DiagnosticSink sink;
-    const rf::solver::Model m = compile(bar_model(N, M, "", "", elements), sink);
+    const rf::solver::Model m = compile(bar_model(N, M, "", "", elements));
     rf::solver::StaticOptions opt;
     opt.load_steps = 4;
     const rf::solver::StaticResult r = rf::solver::solve_static(m, opt);
@@ -79,8 +75,7 @@ TEST(ActiveStressValidation, UniformMomentAndTensionGiveTheExactStretchedArc) {
 // kappa times the actuated length.
 TEST(ActiveStressValidation, ActuatedStretchBendsAndTheRestStaysStraight) {
   const double M = 0.4 * kEI / kL;
-  DiagnosticSink sink;
-  const rf::solver::Model m = compile(bar_model(0.0, M, ", stations: [2, 6]"), sink);
+  const rf::solver::Model m = compile(bar_model(0.0, M, ", stations: [2, 6]"));
   const rf::solver::StaticResult r = rf::solver::solve_static(m, {});
   ASSERT_TRUE(r.converged) << r.message;
   const double kappa = M / kEI, h = kL / 8, theta = kappa * 4 * h;

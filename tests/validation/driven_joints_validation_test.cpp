@@ -13,28 +13,16 @@
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
 #include "model/compile_model.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
 
 using namespace rf;
 using ::testing::HasSubstr;
 
 namespace {
 
-struct Compiled {
-  solver::Model model;
-  std::string diagnostics;
-  bool ok = false;
-};
-
-Compiled compile(const std::string& yaml, bool expect_ok = true, const std::string& name = "inline.yaml") {
-  Compiled c;
-  DiagnosticSink sink;
-  const model::Spec spec = model::read_spec_from_string(yaml, name, sink);
-  if (!sink.has_errors()) c.model = model::compile_model(spec, sink);
-  c.ok = !sink.has_errors();
-  if (expect_ok) EXPECT_TRUE(c.ok) << sink.format_all();
-  c.diagnostics = sink.format_all();
-  return c;
-}
+using test::Compiled;
+using test::compile_yaml;
+using test::Expect;
 
 int joint_index(const solver::Model& m, const std::string& name) {
   for (size_t j = 0; j < m.joints.size(); ++j)
@@ -102,7 +90,7 @@ TEST(DrivenJoints, FourBarDrivenAtItsCrankFollowsTheLoopClosureKinematics) {
   // Crank driven 0 -> 1 rad in 1 s (bang-bang acceleration). The rocker angle of the one-degree-of-freedom
   // loop is fixed by the geometry: theta4(theta2) from the two-circle intersection (e.g. Norton, Design of
   // Machinery, ch. 4); its rate by central differences of that closed form.
-  const Compiled c = compile(four_bar(", motion: {type: bang_bang, from: 0, to: 1.0, start: 0, end: 1.0}"));
+  const Compiled c = compile_yaml(four_bar(", motion: {type: bang_bang, from: 0, to: 1.0, start: 0, end: 1.0}"));
   ASSERT_TRUE(c.ok);
   const int j0 = joint_index(c.model, "j0"), j3 = joint_index(c.model, "j3");
   const double th4_0 = kTheta4_0;
@@ -147,9 +135,9 @@ TEST(DrivenJoints, SeriesElasticActuatorFollowsTheDampedOscillator) {
   // q_d = r t: with e = q - q_d, J e'' + D e' + K e = 0, e(0) = 0, e'(0) = -r, so
   // q = r t - r exp(-zeta w t) sin(wd t) / wd, w = sqrt(K / J), zeta = D / (2 sqrt(K J)).
   const double J = 0.01, K = 4.0, D = 0.08, rate = 0.5;
-  const Compiled c = compile("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.01, 0.01, 0.01]}\n"
-                             "joints: [{name: sea, type: revolute, a: ground, b: disc, stiffness: 4.0, damping: 0.08, "
-                             "motion: {type: ramp, from: 0, to: 5.0, start: 0, end: 10.0}}]\n");
+  const Compiled c = compile_yaml("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.01, 0.01, 0.01]}\n"
+                                  "joints: [{name: sea, type: revolute, a: ground, b: disc, stiffness: 4.0, damping: 0.08, "
+                                  "motion: {type: ramp, from: 0, to: 5.0, start: 0, end: 10.0}}]\n");
   ASSERT_TRUE(c.ok);
   const double w = std::sqrt(K / J), zeta = D / (2 * std::sqrt(K * J)), wd = w * std::sqrt(1 - zeta * zeta);
   for (double h : {2e-3, 1e-3}) {
@@ -174,8 +162,8 @@ TEST(DrivenJoints, SeriesElasticActuatorFollowsTheDampedOscillator) {
 TEST(DrivenJoints, PrescribedTorqueSpinsABodyUpAsTauTSquaredOverTwoJ) {
   // Constant tau on a free revolute joint: q = tau t^2 / (2 J), exactly reproduced by generalized-alpha
   // (quadratic motion); the drive's work tau q equals the kinetic energy.
-  const Compiled c = compile("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.02, 0.02, 0.01]}\n"
-                             "joints: [{name: motor, type: revolute, a: ground, b: disc, force: {type: constant, value: 0.02}}]\n");
+  const Compiled c = compile_yaml("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.02, 0.02, 0.01]}\n"
+                                  "joints: [{name: motor, type: revolute, a: ground, b: disc, force: {type: constant, value: 0.02}}]\n");
   ASSERT_TRUE(c.ok);
   double worst = 0.0, q_end = 0.0, kinetic = 0.0, work = 0.0;
   const auto r = solver::solve_dynamic(c.model, fixed_step(1.0, 1e-2), [&](const solver::DynamicFrame& f) {
@@ -204,7 +192,7 @@ TEST(DrivenJoints, StiffSeriesElasticActuatorApproachesTheRigidDrive) {
   };
   const std::string motion = ", motion: {type: smooth, from: 0, to: 1.0, start: 0, end: 1.0}";
   auto final_angle = [&](const std::string& extra) {
-    const Compiled c = compile(model(extra));
+    const Compiled c = compile_yaml(model(extra));
     double q = NAN;
     const auto r = solver::solve_dynamic(c.model, fixed_step(1.0, 1e-3), [&](const solver::DynamicFrame& f) {
       q = solver::compute_joint_states(c.model, *f.X_WN, *f.constraint_forces, f.v, f.vdot, {f.time})[0].q;
@@ -229,7 +217,7 @@ TEST(DrivenJoints, StiffSeriesElasticActuatorApproachesTheRigidDrive) {
 TEST(DrivenJoints, StaticsDrivesJointsToTheirFinalValue) {
   // In statics a drive moves its joint to load_factor times its final value: the crank of the four-bar
   // ends at 1 rad and the rocker where loop closure puts it.
-  const Compiled c = compile(four_bar(", motion: {type: bang_bang, from: 0, to: 1.0, start: 0, end: 1.0}"));
+  const Compiled c = compile_yaml(four_bar(", motion: {type: bang_bang, from: 0, to: 1.0, start: 0, end: 1.0}"));
   ASSERT_TRUE(c.ok);
   const auto r = solver::solve_static(c.model, solver::StaticOptions{});
   ASSERT_TRUE(r.converged) << r.message;
@@ -241,9 +229,9 @@ TEST(DrivenJoints, StaticsDrivesJointsToTheirFinalValue) {
 }
 
 TEST(DrivenJointsBadInput, DrivingAClosedLoopTwiceIsReportedAsOverConstrained) {
-  const Compiled c = compile(four_bar(", motion: {type: bang_bang, to: 1.0, end: 1.0}",
-                                      ", motion: {type: bang_bang, to: 0.5, end: 1.0}"),
-                             false);
+  const Compiled c = compile_yaml(four_bar(", motion: {type: bang_bang, to: 1.0, end: 1.0}",
+                                           ", motion: {type: bang_bang, to: 0.5, end: 1.0}"),
+                                  "inline.yaml", Expect::errors_allowed);
   EXPECT_FALSE(c.ok);
   EXPECT_THAT(c.diagnostics, HasSubstr("joint 'j3': its prescribed rotation about the joint's z is already fixed"));
   EXPECT_THAT(c.diagnostics, HasSubstr("over-constrained"));
@@ -271,7 +259,7 @@ TEST(DrivenJointsBadInput, ProfilesAndDrivesAreChecked) {
       {joint("type: revolute, motion: {type: table, file: no_such_table.csv}"), "cannot open the table"},
   };
   for (const Case& k : cases) {
-    const Compiled c = compile(k.yaml, false);
+    const Compiled c = compile_yaml(k.yaml, "inline.yaml", Expect::errors_allowed);
     EXPECT_FALSE(c.ok) << k.yaml;
     EXPECT_THAT(c.diagnostics, HasSubstr(k.message)) << k.yaml;
   }
@@ -285,11 +273,11 @@ TEST(DrivenJointsBadInput, ATableFileThatGoesBackInTimeNamesItsLine) {
   }
   const std::string yaml = "rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.01, 0.01, 0.01]}\n"
                            "joints: [{name: j, type: revolute, a: ground, b: disc, motion: {type: table, file: motion.csv}}]\n";
-  const Compiled bad = compile(yaml, false, (dir / "model.yaml").string());
+  const Compiled bad = compile_yaml(yaml, (dir / "model.yaml").string(), Expect::errors_allowed);
   EXPECT_THAT(bad.diagnostics, HasSubstr((dir / "motion.csv").string() + ":5:1: error: time 0.5 s is not after the "
                                                                        "previous row's 0.5 s"));
   { std::ofstream(dir / "motion.csv") << "time, angle\n0, 0\n0.5, 0.2\n1.0, 0.4\n"; }
-  const Compiled good = compile(yaml, true, (dir / "model.yaml").string());
+  const Compiled good = compile_yaml(yaml, (dir / "model.yaml").string());
   ASSERT_TRUE(good.ok);
   EXPECT_DOUBLE_EQ(good.model.profiles[0].value(0.75), 0.3);
   std::filesystem::remove_all(dir);

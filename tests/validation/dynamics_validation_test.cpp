@@ -11,19 +11,13 @@
 #include "solver/inertia.hpp"
 #include "solver/lie/se3.hpp"
 #include "model/compile_model.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
 
 using namespace rf;
 
 namespace {
 
-solver::Model compile(const std::string& yaml) {
-  DiagnosticSink sink;
-  const model::Spec spec = model::read_spec_from_string(yaml, "inline.yaml", sink);
-  solver::Model m;
-  if (!sink.has_errors()) m = model::compile_model(spec, sink);
-  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  return m;
-}
+using test::compile;
 
 solver::DynamicResult run(const solver::Model& m, double duration, double h, double rho = 0.9,
                           const std::function<void(const solver::DynamicFrame&)>& on_frame = {}) {

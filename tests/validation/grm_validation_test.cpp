@@ -10,6 +10,7 @@
 #include "solver/dynamic_solver.hpp"
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
+#include "tests/test_utils/paths.hpp"
 
 using namespace rf;
 
@@ -23,7 +24,7 @@ struct Grm {
 Grm load(const std::string& variant) {
   Grm g;
   DiagnosticSink sink;
-  g.spec = model::read_spec(std::string(RODFORGE_SOURCE_DIR) + "/samples/grm/grm_" + variant + ".yaml", sink);
+  g.spec = model::read_spec(test::source_path("samples/grm/grm_" + variant + ".yaml").string(), sink);
   if (!sink.has_errors()) g.model = model::compile_model(g.spec, sink);
   EXPECT_FALSE(sink.has_errors()) << sink.format_all();
   return g;

@@ -9,27 +9,15 @@
 #include "solver/dynamic_solver.hpp"
 #include "solver/static_solver.hpp"
 #include "model/compile_model.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
 
 using namespace rf;
 using ::testing::HasSubstr;
 
 namespace {
 
-struct Compiled {
-  model::Spec spec;
-  solver::Model model;
-  std::string diagnostics;
-};
-
-Compiled compile(const std::string& yaml) {
-  Compiled c;
-  DiagnosticSink sink;
-  c.spec = model::read_spec_from_string(yaml, "inline.yaml", sink);
-  if (!sink.has_errors()) c.model = model::compile_model(c.spec, sink);
-  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  c.diagnostics = sink.format_all();
-  return c;
-}
+using test::Compiled;
+using test::compile_yaml;
 
 SE3 pose(const solver::Model& m, const std::vector<SE3>& X, const std::string& name) {
   for (const auto& p : m.points)
@@ -56,8 +44,8 @@ loads: [{type: force, point: arm.end, value: [0, 0, -10.0]}]
 }  // namespace
 
 TEST(JointsStatics, FixedJointToGroundEqualsAClampAndCarriesTheReaction) {
-  const Compiled clamp = compile(kArm + "supports: [{point: arm.start, type: clamp}]\n");
-  const Compiled joint = compile(kArm + "joints: [{name: root, type: fixed, a: ground, b: arm.start}]\n");
+  const Compiled clamp = compile_yaml(kArm + "supports: [{point: arm.start, type: clamp}]\n");
+  const Compiled joint = compile_yaml(kArm + "joints: [{name: root, type: fixed, a: ground, b: arm.start}]\n");
   const auto r1 = statics(clamp.model), r2 = statics(joint.model);
   EXPECT_LT((pose(clamp.model, r1.X_WN, "arm.end").p - pose(joint.model, r2.X_WN, "arm.end").p).norm(), 1e-9);
   // The translation rows' multipliers are the world force the joint puts on the beam: +10 N along z.
@@ -73,8 +61,8 @@ TEST(JointsStatics, FixedJointBetweenBeamsEqualsASharedNode) {
                           "}\nsupports: [{point: a.start, type: clamp}]\n"
                           "joints: [{name: weld, type: fixed, a: a.end, b: b.start}]\n"
                           "loads: [{type: force, point: b.end, value: [0, 0, -10.0]}]\n";
-  const Compiled joined = compile(two);
-  const Compiled clamp = compile(kArm + "supports: [{point: arm.start, type: clamp}]\n");
+  const Compiled joined = compile_yaml(two);
+  const Compiled clamp = compile_yaml(kArm + "supports: [{point: arm.start, type: clamp}]\n");
   const auto r1 = statics(clamp.model), r2 = statics(joined.model);
   EXPECT_LT((pose(clamp.model, r1.X_WN, "arm.end").p - pose(joined.model, r2.X_WN, "b.end").p).norm(), 1e-8);
 }
@@ -85,11 +73,11 @@ TEST(JointsStatics, HingeBetweenTwoCantileversCarriesNoMoment) {
   // and each clamp carries a moment (P/2) L. A soft EA keeps the membrane force of the clamped span
   // (EA (w/L)^2 / 2) from stiffening it.
   const std::string sec = "{EA: 1.0e3, GA2: 1.0e9, GA3: 1.0e9, GJ: 10.0, EI2: 10.0, EI3: 10.0}";
-  const Compiled c = compile("beams:\n  - {name: l, start: [0, 0, 0], end: [1, 0, 0], elements: 16, section: " + sec +
-                             "}\n  - {name: r, start: [2, 0, 0], end: [1, 0, 0], elements: 16, section: " + sec +
-                             "}\nsupports: [{point: l.start, type: clamp}, {point: r.start, type: clamp}]\n"
-                             "joints: [{name: hinge, type: revolute, a: l.end, b: r.end, axis: [0, 1, 0]}]\n"
-                             "loads: [{type: force, point: l.end, value: [0, 0, -0.01]}]\n");
+  const Compiled c = compile_yaml("beams:\n  - {name: l, start: [0, 0, 0], end: [1, 0, 0], elements: 16, section: " + sec +
+                                  "}\n  - {name: r, start: [2, 0, 0], end: [1, 0, 0], elements: 16, section: " + sec +
+                                  "}\nsupports: [{point: l.start, type: clamp}, {point: r.start, type: clamp}]\n"
+                                  "joints: [{name: hinge, type: revolute, a: l.end, b: r.end, axis: [0, 1, 0]}]\n"
+                                  "loads: [{type: force, point: l.end, value: [0, 0, -0.01]}]\n");
   const auto r = statics(c.model);
   const double w = -pose(c.model, r.X_WN, "l.end").p.z(), exact = 0.005 / (3 * 10.0);
   // Discrete bending: midpoint-sampled moment, (1 - 1/(4 N^2)) (see SmallDeflectionCantilever).
@@ -107,10 +95,10 @@ TEST(JointsDynamics, PendulumOnARevoluteJointMatchesTheEllipticPeriod) {
   // centre of gravity, released from rest at 2 rad: T = 4 sqrt(I_p/(m g l)) K(sin(theta0/2)).
   const double l = 0.5, th0 = 2.0, Ip = 0.01 + l * l;
   const double T = 4.0 * std::sqrt(Ip / (9.81 * l)) * std::comp_ellint_1(std::sin(th0 / 2));
-  const Compiled c = compile("rigid_bodies:\n  - {name: bob, mass: 1.0, inertia: [0.01, 0.01, 0.01], position: [" +
-                             std::to_string(l * std::sin(th0)) + ", 0, " + std::to_string(-l * std::cos(th0)) +
-                             "]}\njoints: [{name: pivot, type: revolute, a: ground, b: bob, position: [0, 0, 0], "
-                             "axis: [0, 1, 0]}]\nloads: [{type: gravity, value: [0, 0, -9.81]}]\n");
+  const Compiled c = compile_yaml("rigid_bodies:\n  - {name: bob, mass: 1.0, inertia: [0.01, 0.01, 0.01], position: [" +
+                                  std::to_string(l * std::sin(th0)) + ", 0, " + std::to_string(-l * std::cos(th0)) +
+                                  "]}\njoints: [{name: pivot, type: revolute, a: ground, b: bob, position: [0, 0, 0], "
+                                  "axis: [0, 1, 0]}]\nloads: [{type: gravity, value: [0, 0, -9.81]}]\n");
   std::vector<double> crossings;
   double t_prev = 0.0, x_prev = l * std::sin(th0), max_violation = 0.0;
   solver::DynamicOptions o;
@@ -137,7 +125,7 @@ TEST(JointsDynamics, FourBarLoopDropsRedundantRowsAndStaysAssembled) {
   // Planar four-bar of rigid links (crank 0.2 m, coupler 0.6 m, rocker 0.5 m, ground 0.6 m) with revolute
   // joints about z, swinging under gravity along -y: 4 x 5 = 20 rows on 18 dofs with mobility 1, so 3 rows
   // are redundant (out-of-plane directions) and are reported; the loop stays closed.
-  const Compiled c = compile(R"(rigid_bodies:
+  const Compiled c = compile_yaml(R"(rigid_bodies:
   - {name: crank, mass: 0.2, inertia: [1.0e-4, 7.0e-4, 7.0e-4], position: [0.0, 0.1, 0]}
   - {name: coupler, mass: 0.6, inertia: [1.0e-4, 1.8e-2, 1.8e-2], position: [0.3, 0.2, 0], orientation: [1, 0, 0, 0]}
   - {name: rocker, mass: 0.5, inertia: [1.0e-4, 1.0e-2, 1.0e-2], position: [0.6, 0.1, 0]}
@@ -173,9 +161,9 @@ TEST(FlexibleJoints, SpringMassOnAPrismaticJointOscillatesAtSqrtKOverM) {
   // 2 kg on a prismatic joint along x with k = 50 N/m, launched at 0.3 m/s: x = v0/w sin(w t), w = 5 rad/s;
   // with c = 4 N s/m (zeta = c / (2 sqrt(k m)) = 0.2): x = v0/wd exp(-zeta w t) sin(wd t).
   for (double c : {0.0, 4.0}) {
-    const Compiled m = compile("rigid_bodies:\n  - {name: mass, mass: 2.0, inertia: [0.01, 0.01, 0.01], velocity: [0.3, 0, 0]}\n"
-                               "joints: [{name: slider, type: prismatic, a: ground, b: mass, axis: [1, 0, 0], "
-                               "stiffness: 50.0, damping: " + std::to_string(c) + "}]\n");
+    const Compiled m = compile_yaml("rigid_bodies:\n  - {name: mass, mass: 2.0, inertia: [0.01, 0.01, 0.01], velocity: [0.3, 0, 0]}\n"
+                                    "joints: [{name: slider, type: prismatic, a: ground, b: mass, axis: [1, 0, 0], "
+                                    "stiffness: 50.0, damping: " + std::to_string(c) + "}]\n");
     const double w = 5.0, zeta = c / (2 * std::sqrt(50.0 * 2.0)), wd = w * std::sqrt(1 - zeta * zeta);
     double worst = 0.0, energy0 = -1.0, energy_end = 0.0, dissipated = 0.0;
     solver::DynamicOptions o;
@@ -213,7 +201,7 @@ loads: [{type: force, point: arm.end, value: [0, 0, -0.01]}]
 )";
   const double bending = 0.01 / 30.0 * (1 - 1.0 / (4 * 20 * 20));
   for (double K : {1.0, 100.0, 1e4}) {
-    const Compiled c = compile(beam + "joints: [{name: root, type: revolute, a: ground, b: arm.start, axis: [0, 1, 0], "
+    const Compiled c = compile_yaml(beam + "joints: [{name: root, type: revolute, a: ground, b: arm.start, axis: [0, 1, 0], "
                                       "stiffness: " + std::to_string(K) + "}]\n");
     const auto r = statics(c.model);
     const double w = -pose(c.model, r.X_WN, "arm.end").p.z();
@@ -225,9 +213,9 @@ TEST(FlexibleJoints, TorsionSpringKeepsCountingTurnsPastHalfARevolution) {
   // A disc (J = 0.01) on a torsion spring K = 1 launched at 50 rad/s: q = 5 sin(10 t), swinging through
   // +-5 rad. The spring must see the continuous angle, not atan2's (-pi, pi] (which would snap its
   // torque at pi): the motion stays the harmonic one and the energy is kept (rho_inf = 1).
-  const Compiled c = compile("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.01, 0.01, 0.01], "
-                             "angular_velocity: [0, 0, 50]}\n"
-                             "joints: [{name: spring, type: revolute, a: ground, b: disc, stiffness: 1.0}]\n");
+  const Compiled c = compile_yaml("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.01, 0.01, 0.01], "
+                                  "angular_velocity: [0, 0, 50]}\n"
+                                  "joints: [{name: spring, type: revolute, a: ground, b: disc, stiffness: 1.0}]\n");
   solver::DynamicOptions o;
   o.duration = 1.0;
   o.step = 1e-3;
@@ -254,9 +242,9 @@ TEST(FlexibleJoints, TorsionSpringKeepsCountingTurnsPastHalfARevolution) {
 TEST(JointsDynamics, EveryJointReportsItsRelativePoseAndRates) {
   // A disc on a cylindrical joint along z, launched at 0.3 m/s and 2 rad/s along and about the axis (no
   // other load): its relative pose is (0, 0, 0.3 t) and rotation vector (0, 0, 2 t), at constant rates.
-  const Compiled c = compile("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.02, 0.02, 0.01], "
-                             "velocity: [0, 0, 0.3], angular_velocity: [0, 0, 2]}\n"
-                             "joints: [{name: shaft, type: cylindrical, a: ground, b: disc}]\n");
+  const Compiled c = compile_yaml("rigid_bodies:\n  - {name: disc, mass: 1.0, inertia: [0.02, 0.02, 0.01], "
+                                  "velocity: [0, 0, 0.3], angular_velocity: [0, 0, 2]}\n"
+                                  "joints: [{name: shaft, type: cylindrical, a: ground, b: disc}]\n");
   solver::DynamicOptions o;
   o.duration = 0.5;
   o.step = 1e-2;

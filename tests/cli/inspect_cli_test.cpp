@@ -1,4 +1,4 @@
-// tests/importer/inspect_cli_test.cpp — `rodforge inspect` end to end: text and JSON output, exit codes.
+// tests/cli/inspect_cli_test.cpp — `rodforge inspect` end to end: text and JSON output, exit codes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -18,11 +18,11 @@ struct Result {
 };
 
 Result run(const std::string& args, bool with_stderr = true) {
-  const rf::test::ProcessResult p = rf::test::run_command(std::string(RODFORGE_EXE) + " " + args, with_stderr);
+  const rf::test::ProcessResult p = rf::test::run_rodforge(args, with_stderr);
   return {p.exit_code, p.output};
 }
 
-const std::string kSamples = std::string(RODFORGE_SOURCE_DIR) + "/samples/import/";
+const std::string kSamples = rf::test::source_path("samples/import/").string();
 
 TEST(InspectCli, PrintsPartsFramesRepairAndMass) {
   const Result r = run("inspect " + kSamples + "gripper.glb");
