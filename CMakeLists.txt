@@ -14,6 +14,21 @@ endif()
 option(RODFORGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RODFORGE_BUILD_TESTS "Build the test suite" ON)
 option(RODFORGE_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
+# The sanitizer build in CI (scripts/run-tests.sh) takes the two heaviest units from the Release tree it has
+# just built instead of compiling them again with the sanitizers: the CGAL skeleton unit and the OpenCASCADE
+# STEP module. They then run unchecked by ASan and UBSan (docs/benchmarks.md, CI time).
+set(RODFORGE_REUSE_HEAVY_UNITS_FROM "" CACHE PATH
+    "A built Release tree of the same sources whose CGAL skeleton unit and STEP module this build links")
+if(RODFORGE_REUSE_HEAVY_UNITS_FROM)
+  # Both trees must define NDEBUG alike, or the reused units would see other class layouts (Eigen, CGAL).
+  load_cache("${RODFORGE_REUSE_HEAVY_UNITS_FROM}" READ_WITH_PREFIX reused_ CMAKE_BUILD_TYPE RODFORGE_SANITIZE)
+  if(NOT reused_CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" OR reused_RODFORGE_SANITIZE
+     OR NOT CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+    message(FATAL_ERROR "RODFORGE_REUSE_HEAVY_UNITS_FROM needs a Release tree without sanitizers (got "
+                        "'${reused_CMAKE_BUILD_TYPE}', RODFORGE_SANITIZE=${reused_RODFORGE_SANITIZE}) and a "
+                        "Release or RelWithDebInfo build here")
+  endif()
+endif()
 
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)

@@ -12,8 +12,10 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 build="${here}/build-fuzz"
+# The fuzzer reads no STEP (kHints in fuzz_mesh_import.cpp), so OpenCASCADE's module is not built here.
 cmake -S "${here}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DRODFORGE_FUZZ=ON -DRODFORGE_BUILD_TESTS=OFF -DRODFORGE_BUILD_BENCH=OFF >/dev/null
+  -DRODFORGE_FUZZ=ON -DRODFORGE_BUILD_TESTS=OFF -DRODFORGE_BUILD_BENCH=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_OpenCASCADE=ON >/dev/null
 ninja -C "${build}" -j"${JOBS:-2}" fuzz_mesh_import
 corpus="${build}/fuzz-corpus"
 mkdir -p "${corpus}" "${build}/fuzz-artifacts"

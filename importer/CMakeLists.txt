@@ -16,7 +16,15 @@ target_link_libraries(rf_importer PUBLIC rf_common PRIVATE assimp::assimp urdfdo
 target_include_directories(rf_importer SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 rodforge_warnings(rf_importer)
 
-if(OpenCASCADE_FOUND)
+if(OpenCASCADE_FOUND AND RODFORGE_REUSE_HEAVY_UNITS_FROM)
+  set(step_module "${RODFORGE_REUSE_HEAVY_UNITS_FROM}/importer/librodforge_step.so")
+  if(NOT EXISTS "${step_module}")
+    message(FATAL_ERROR "RODFORGE_REUSE_HEAVY_UNITS_FROM: ${step_module} is missing; build that tree first")
+  endif()
+  target_compile_definitions(rf_importer PRIVATE RODFORGE_STEP_MODULE_PATH="${step_module}"
+                                                 RODFORGE_STEP_MODULE_NAME="librodforge_step.so")
+  message(STATUS "rf_importer: STEP through ${step_module} (not sanitized)")
+elseif(OpenCASCADE_FOUND)
   # read_step.cpp is the only translation unit that sees OpenCASCADE; it is a module loaded on demand
   # (importer/step_module.cpp) so that only runs reading STEP pay for loading OpenCASCADE's libraries.
   add_library(rf_step_module MODULE read_step.cpp)

@@ -3,7 +3,8 @@
 # One command from a fresh Debian 12 machine to every test run:
 #   1. installs missing Debian packages (scripts/setup.sh)
 #   2. builds Release in build/ (tests + benchmarks) and runs ctest there
-#   3. builds RelWithDebInfo with ASan+UBSan in build-asan/ and runs ctest there
+#   3. builds RelWithDebInfo (-O2, line tables) with ASan+UBSan in build-asan/ and runs ctest there; the CGAL
+#      skeleton unit and the STEP module are linked from build/ when it built (docs/benchmarks.md, CI time)
 #   4. builds the mesh-import fuzzer with clang in build-fuzz/ and runs it for FUZZ_SECONDS
 #      (fuzz/run-fuzz.sh; a crash, a hang or an out-of-memory fails the run)
 # Every phase runs even if an earlier test phase failed (a failed build skips
@@ -96,16 +97,21 @@ run_phase "setup: Debian packages" bash "${ROOT}/scripts/setup.sh" || {
   exit 1
 }
 
+REUSE_FROM=""   # build/, once it has built: the sanitizer build links its heaviest units
 if run_phase "build: Release (build/)" configure_and_build build \
-    -DCMAKE_BUILD_TYPE=Release -DRODFORGE_SANITIZE=OFF \
+    -DCMAKE_BUILD_TYPE=Release -DRODFORGE_SANITIZE=OFF -DRODFORGE_REUSE_HEAVY_UNITS_FROM= \
     -DRODFORGE_BUILD_TESTS=ON -DRODFORGE_BUILD_BENCH=ON; then
+  REUSE_FROM="${ROOT}/build"
   run_phase "test: Release (build/)" run_ctest build
 else
   skip_phase "test: Release (build/)" "build failed"
 fi
 
+# -g1: line tables are all the sanitizers' reports need, and full debug information makes every unit and
+# link slower. Without a built Release tree everything is compiled here.
 if run_phase "build: ASan+UBSan RelWithDebInfo (build-asan/)" configure_and_build build-asan \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRODFORGE_SANITIZE=ON \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+    -DRODFORGE_SANITIZE=ON -DRODFORGE_REUSE_HEAVY_UNITS_FROM="${REUSE_FROM}" \
     -DRODFORGE_BUILD_TESTS=ON -DRODFORGE_BUILD_BENCH=OFF; then
   run_phase "test: ASan+UBSan (build-asan/)" run_ctest build-asan \
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \

@@ -16,8 +16,16 @@ rodforge_warnings(rf_topology)
 # rf_skeleton: the CGAL part of the topology stage (skeleton centerlines, point-in-solid queries), its own
 # library so that CGAL's headers and flags reach only these units; skeleton_centerline.cpp, the only unit
 # with CGAL's skeletonization, takes about a minute and over a gigabyte to compile.
+set(skeleton_unit skeleton_centerline.cpp)
+if(RODFORGE_REUSE_HEAVY_UNITS_FROM)
+  set(skeleton_unit "${RODFORGE_REUSE_HEAVY_UNITS_FROM}/topology/CMakeFiles/rf_skeleton.dir/skeleton_centerline.cpp.o")
+  if(NOT EXISTS "${skeleton_unit}")
+    message(FATAL_ERROR "RODFORGE_REUSE_HEAVY_UNITS_FROM: ${skeleton_unit} is missing; build that tree first")
+  endif()
+  message(STATUS "rf_skeleton: skeleton_centerline.cpp from ${RODFORGE_REUSE_HEAVY_UNITS_FROM} (not sanitized)")
+endif()
 add_library(rf_skeleton
-  skeleton_centerline.cpp
+  ${skeleton_unit}
   skeleton_graph.cpp
   centerline_polyline.cpp
   inside_surface.cpp
