@@ -15,6 +15,7 @@
 
 #include "model/spec.hpp"
 #include "tests/model/read_spec_test_util.hpp"
+#include "tests/test_utils/process.hpp"
 
 namespace rf::model {
 namespace {
@@ -368,7 +369,7 @@ beams:
 }
 
 TEST(LoadSpec, ReadsFromFile) {
-  const auto path = std::filesystem::temp_directory_path() / "rodforge_read_spec_test.yaml";
+  const auto path = rf::test::fresh_temp_dir("rodforge_read_spec_test", "from_file") / "model.yaml";
   {
     std::ofstream out(path);
     out << kMinimal;

@@ -15,6 +15,7 @@
 
 #include "model/spec.hpp"
 #include "tests/model/read_spec_test_util.hpp"
+#include "tests/test_utils/process.hpp"
 
 namespace rf::model {
 namespace {
@@ -38,7 +39,7 @@ surfaces:
 
 // Writes `yaml` as DIR/model.yaml next to an (empty) DIR/parts/arm.stl and loads it from there.
 Loaded load_in_dir(const std::string& yaml, std::string* path_out = nullptr) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rodforge_surfaces_" + std::to_string(::getpid()));
+  const auto dir = rf::test::fresh_temp_dir("rodforge_read_spec_test", "surfaces");
   std::filesystem::create_directories(dir / "parts");
   std::ofstream(dir / "parts" / "arm.stl") << "solid x\nendsolid x\n";
   const auto path = (dir / "model.yaml").string();

@@ -10,6 +10,7 @@
 #include "model/compile_model.hpp"
 #include "model/write_spec.hpp"
 #include "tagging/resolve_project.hpp"
+#include "tests/test_utils/paths.hpp"
 
 using namespace rf;
 namespace fs = std::filesystem;
@@ -18,7 +19,7 @@ namespace {
 
 std::vector<fs::path> sample_projects() {
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(fs::path(RODFORGE_SOURCE_DIR) / "samples"))
+  for (const auto& e : fs::directory_iterator(rf::test::source_path("samples")))
     if (e.is_directory() && fs::is_regular_file(e.path() / "project.yaml")) files.push_back(e.path() / "project.yaml");
   std::sort(files.begin(), files.end());
   return files;

@@ -18,6 +18,7 @@
 #include "model/write_spec.hpp"
 #include "solver/static_solver.hpp"
 #include "model/analysis_options.hpp"
+#include "tests/test_utils/paths.hpp"
 
 using namespace rf;
 namespace fs = std::filesystem;
@@ -37,7 +38,7 @@ model::Spec read_text(const std::string& yaml, const std::string& name) {
 // Every model file of the samples: benchmarks, dynamics and the GRM variants, found at run time.
 std::vector<fs::path> sample_models() {
   std::vector<fs::path> files;
-  const fs::path root = fs::path(RODFORGE_SOURCE_DIR) / "samples";
+  const fs::path root = rf::test::source_path("samples");
   for (const char* dir : {"benchmarks", "dynamics", "grm"})
     for (const auto& e : fs::directory_iterator(root / dir)) {
       const fs::path& p = e.path();
@@ -173,7 +174,7 @@ TEST(WriteSpec, EverySampleModelRoundTrips) {
 }
 
 TEST(WriteSpec, WrittenSampleSolvesBitForBit) {
-  const fs::path file = fs::path(RODFORGE_SOURCE_DIR) / "samples/benchmarks/cantilever_tip_load.yaml";
+  const fs::path file = rf::test::source_path("samples/benchmarks/cantilever_tip_load.yaml");
   DiagnosticSink sink;
   const model::Spec spec = model::read_spec(file.string(), sink);
   const model::Spec back = read_text(model::write_spec(spec), file.string());

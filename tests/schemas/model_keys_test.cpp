@@ -14,6 +14,7 @@
 
 #include "model/model_keys.hpp"
 #include "model/spec.hpp"
+#include "tests/test_utils/paths.hpp"
 
 namespace rf::model {
 namespace {
@@ -22,7 +23,7 @@ using nlohmann::json;
 
 const json& schema() {
   static const json s = [] {
-    std::ifstream in(std::string(RODFORGE_SOURCE_DIR) + "/schemas/model.schema.json");
+    std::ifstream in(rf::test::source_path("schemas/model.schema.json"));
     return json::parse(in);
   }();
   return s;
