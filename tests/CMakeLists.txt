@@ -26,14 +26,14 @@ rodforge_test(compile_model_test model/compile_model_test.cpp rf_model)
 rodforge_test(write_spec_test model/write_spec_test.cpp rf_model)
 # the models the sample projects resolve into, through the tagging stage
 rodforge_test(write_spec_project_test model/write_spec_project_test.cpp rf_tagging rf_model)
-# importer (issue 4)
+# importer
 foreach(t mass_properties union_mass_properties read_binary_stl repair_mesh read_formats bad_input real_data read_step read_urdf check_ply read_in_child)
   rodforge_test(${t}_test importer/${t}_test.cpp rf_importer)
 endforeach()
 target_link_libraries(read_formats_test PRIVATE assimp::assimp)
 rodforge_test(inspect_cli_test cli/inspect_cli_test.cpp rf_importer nlohmann_json::nlohmann_json)
 add_dependencies(inspect_cli_test rodforge)
-# exporter (issue 6): outputs read back by VTK (python3-vtk9), the Khronos glTF validator and assimp
+# exporter: outputs read back by VTK (python3-vtk9), the Khronos glTF validator and assimp
 rodforge_test(exporter_test exporter/exporter_test.cpp rf_exporter rf_topology rf_solver assimp::assimp nlohmann_json::nlohmann_json)
 find_package(PNG REQUIRED)  # libpng decodes the PNG plots (libpng-dev)
 rodforge_test(svg_to_png_test exporter/svg_to_png_test.cpp rf_exporter PNG::PNG)
@@ -50,22 +50,22 @@ rodforge_test(schema_test schemas/schema_test.cpp)
 add_dependencies(schema_test rodforge)
 # schemas: the reader's key tables against schemas/model.schema.json, key by key
 rodforge_test(model_keys_test schemas/model_keys_test.cpp rf_model nlohmann_json::nlohmann_json)
-# topology: section extraction (issue 5)
+# topology: section extraction
 foreach(t slice_section section_properties shear_coefficients section_stiffness extract_beam)
   rodforge_test(${t}_test topology/${t}_test.cpp rf_topology)
 endforeach()
 rodforge_test(build_cli_test cli/build_cli_test.cpp rf_topology nlohmann_json::nlohmann_json)
 add_dependencies(build_cli_test rodforge)
-# topology: skeleton centerlines (issue 5); the real parts come from ../shared/data/real
+# topology: skeleton centerlines; the real parts come from ../shared/data/real
 rodforge_test(skeleton_centerline_test topology/skeleton_centerline_test.cpp rf_skeleton rf_importer)
-# tagging (issue 7): project files, and the active stress that pneumatic actuation resolves into
+# tagging: project files, and the active stress that pneumatic actuation resolves into
 rodforge_test(actuation_validation_test validation/actuation_validation_test.cpp rf_topology rf_solver)
 rodforge_test(project_test tagging/project_test.cpp rf_tagging rf_topology rf_solver)
 rodforge_test(project_samples_test cli/project_samples_test.cpp assimp::assimp nlohmann_json::nlohmann_json)
 add_dependencies(project_samples_test rodforge)
 rodforge_test(real_projects_test tagging/real_projects_test.cpp rf_tagging rf_topology rf_solver)
 rodforge_test(mesh_build_forms_test tagging/mesh_build_forms_test.cpp rf_tagging rf_topology)
-# exporter (issue 6): CAD soft parts through build and solve, and the binding's junction blending
+# exporter: CAD soft parts through build and solve, and the binding's junction blending
 rodforge_test(skin_cli_test exporter/skin_cli_test.cpp rf_topology assimp::assimp nlohmann_json::nlohmann_json)
 add_dependencies(skin_cli_test rodforge)
 rodforge_test(skin_binding_test exporter/skin_binding_test.cpp rf_exporter rf_topology rf_solver)
