@@ -19,6 +19,35 @@
 #define RODFORGE_VERSION "unknown"
 #endif
 
+namespace {
+
+// A mistyped command is named, with the nearest one (CLI11 alone reports only that arguments were unexpected).
+// Options (a leading '-') are left to CLI11.
+bool is_known_command(CLI::App& app, const std::string& word) {
+  if (word.empty() || word[0] == '-') return true;
+  std::vector<std::string> commands;
+  for (const auto* sub : app.get_subcommands([](CLI::App*) { return true; })) commands.push_back(sub->get_name());
+  if (std::find(commands.begin(), commands.end(), word) != commands.end()) return true;
+  const std::string guess = rf::closest_match(word, commands);
+  std::cerr << "rodforge: unknown command '" << word << "'" << (guess.empty() ? "" : " (did you mean '" + guess + "'?)")
+            << "; commands: ";
+  for (size_t i = 0; i < commands.size(); ++i) std::cerr << (i ? ", " : "") << commands[i];
+  std::cerr << "\n";
+  return false;
+}
+
+// `solve` of a project file points to `run` instead of reporting every project key as unknown.
+int solve_model_file(const rf::cli::SolveOptions& solve) {
+  if (rf::cli::is_project_file(solve.model_path)) {
+    std::cerr << "rodforge solve: '" << solve.model_path << "' is a project file (it has parameters, geometry or "
+              << "parts): use `rodforge run " << solve.model_path << " -o " << solve.out_dir << "`\n";
+    return rf::cli::kInputError;
+  }
+  return rf::cli::run_solve(solve);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"rodforge: CAD assemblies of robots with deformable bodies and flexible joints to geometrically "
                "exact simulation models and results"};
@@ -101,33 +130,14 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--set", project.set, "NAME=VALUE overrides a parameter of the project (repeatable)");
   cmd_run->add_flag("-q,--quiet", project.quiet, "no progress or summary on stderr");
 
-  // A mistyped command is named, with the nearest one (CLI11 alone reports only that arguments were unexpected).
-  if (argc > 1 && argv[1][0] != '-') {
-    std::vector<std::string> commands;
-    for (const auto* sub : app.get_subcommands([](CLI::App*) { return true; })) commands.push_back(sub->get_name());
-    if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
-      const std::string guess = rf::closest_match(argv[1], commands);
-      std::cerr << "rodforge: unknown command '" << argv[1] << "'"
-                << (guess.empty() ? "" : " (did you mean '" + guess + "'?)") << "; commands: ";
-      for (size_t i = 0; i < commands.size(); ++i) std::cerr << (i ? ", " : "") << commands[i];
-      std::cerr << "\n";
-      return rf::cli::kInputError;
-    }
-  }
+  if (argc > 1 && !is_known_command(app, argv[1])) return rf::cli::kInputError;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : rf::cli::kInputError;
   }
   try {
-    if (*cmd_solve) {
-      if (rf::cli::is_project_file(solve.model_path)) {
-        std::cerr << "rodforge solve: '" << solve.model_path << "' is a project file (it has parameters, geometry or "
-                  << "parts): use `rodforge run " << solve.model_path << " -o " << solve.out_dir << "`\n";
-        return rf::cli::kInputError;
-      }
-      return rf::cli::run_solve(solve);
-    }
+    if (*cmd_solve) return solve_model_file(solve);
     if (*cmd_validate)
       return rf::cli::is_project_file(validate_path) ? rf::cli::run_validate_project(validate_path)
                                                      : rf::cli::run_validate(validate_path);

@@ -89,23 +89,60 @@ std::string resolve_urdf_uri(const std::string& uri, const std::string& urdf_pat
   return fs::exists(p, ec) && fs::is_regular_file(p, ec) ? p.string() : "";
 }
 
+// urdfdom's model of the file at `path` (null when it cannot be read, with urdfdom's own words in
+// `parser_text`); `urdf_text` receives the file's text, for the places of messages.
+static urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path, std::string& urdf_text,
+                                                     std::string& parser_text) {
+  static std::mutex mutex;  // console_bridge's handler is global
+  std::lock_guard<std::mutex> lock(mutex);
+  CaptureHandler capture;
+  console_bridge::useOutputHandler(&capture);
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  urdf_text = ss.str();
+  urdf::ModelInterfaceSharedPtr model;
+  if (in) model = urdf::parseURDF(urdf_text);
+  console_bridge::restorePreviousOutputHandler();
+  parser_text = capture.text_;
+  return model;
+}
+
+// One URDF joint below a link placed at X_WL (the zero configuration).
+static Joint urdf_joint(const urdf::Joint& joint, const SE3& X_WL, const std::string& path,
+                        const std::string& urdf_text, DiagnosticSink& sink) {
+  Joint j;
+  j.name = joint.name;
+  j.type = joint_type(joint.type);
+  j.parent_link = joint.parent_link_name;
+  j.child_link = joint.child_link_name;
+  j.X_PJ = to_se3(joint.parent_to_joint_origin_transform);
+  j.X_WJ = X_WL * j.X_PJ;
+  j.axis_J = Vec3(joint.axis.x, joint.axis.y, joint.axis.z);
+  // urdfdom takes `<axis xyz="0 0 0"/>` as given; a moving joint without a direction would silently become
+  // another joint downstream, so it is refused here.
+  const bool moving = j.type == "revolute" || j.type == "continuous" || j.type == "prismatic" || j.type == "planar";
+  if (moving && !(j.axis_J.norm() > 0 && j.axis_J.allFinite())) {
+    sink.error(joint_location(path, urdf_text, j.name),
+               "joint '" + j.name + "' (" + j.type + "): its axis is zero; give a direction, e.g. <axis xyz=\"0 0 1\"/>");
+  } else if (j.axis_J.norm() > 0) {
+    j.axis_J.normalize();
+  }
+  if (joint.limits) {
+    if (j.type == "revolute" || j.type == "prismatic") {
+      j.lower = joint.limits->lower;
+      j.upper = joint.limits->upper;
+    }
+    j.effort = joint.limits->effort;
+    j.velocity = joint.limits->velocity;
+  }
+  return j;
+}
+
 Assembly read_urdf(const std::string& path, const ImportOptions& options, DiagnosticSink& sink) {
   Assembly out;
-  urdf::ModelInterfaceSharedPtr model;
   std::string parser_text, urdf_text;
-  {
-    static std::mutex mutex;  // console_bridge's handler is global
-    std::lock_guard<std::mutex> lock(mutex);
-    CaptureHandler capture;
-    console_bridge::useOutputHandler(&capture);
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    urdf_text = ss.str();
-    if (in) model = urdf::parseURDF(urdf_text);
-    console_bridge::restorePreviousOutputHandler();
-    parser_text = capture.text_;
-  }
+  const urdf::ModelInterfaceSharedPtr model = parse_urdf_file(path, urdf_text, parser_text);
   if (!model) {
     sink.error({path}, "cannot read the URDF" + (parser_text.empty() ? std::string() : " (urdfdom: " + parser_text + ")"));
     return out;
@@ -215,31 +252,7 @@ Assembly read_urdf(const std::string& path, const ImportOptions& options, Diagno
         }
         for (const auto& joint : link->child_joints) {
           if (!joint) continue;
-          Joint j;
-          j.name = joint->name;
-          j.type = joint_type(joint->type);
-          j.parent_link = joint->parent_link_name;
-          j.child_link = joint->child_link_name;
-          j.X_PJ = to_se3(joint->parent_to_joint_origin_transform);
-          j.X_WJ = X_WL * j.X_PJ;
-          j.axis_J = Vec3(joint->axis.x, joint->axis.y, joint->axis.z);
-          // urdfdom takes `<axis xyz="0 0 0"/>` as given; a moving joint without a direction would silently
-          // become another joint downstream, so it is refused here.
-          const bool moving = j.type == "revolute" || j.type == "continuous" || j.type == "prismatic" || j.type == "planar";
-          if (moving && !(j.axis_J.norm() > 0 && j.axis_J.allFinite())) {
-            sink.error(joint_location(path, urdf_text, j.name),
-                       "joint '" + j.name + "' (" + j.type + "): its axis is zero; give a direction, e.g. <axis xyz=\"0 0 1\"/>");
-          } else if (j.axis_J.norm() > 0) {
-            j.axis_J.normalize();
-          }
-          if (joint->limits) {
-            if (j.type == "revolute" || j.type == "prismatic") {
-              j.lower = joint->limits->lower;
-              j.upper = joint->limits->upper;
-            }
-            j.effort = joint->limits->effort;
-            j.velocity = joint->limits->velocity;
-          }
+          const Joint j = urdf_joint(*joint, X_WL, path, urdf_text, sink);
           out.joints.push_back(j);
           auto child = model->getLink(joint->child_link_name);
           if (child) visit(child, j.X_WJ, depth + 1);  // zero configuration: X_WC = X_WJ
