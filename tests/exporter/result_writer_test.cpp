@@ -11,6 +11,8 @@
 
 #include "exporter/result_writer.hpp"
 #include "model/compile_model.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
+#include "tests/test_utils/process.hpp"
 
 namespace fs = std::filesystem;
 using namespace rf;
@@ -30,19 +32,9 @@ supports:
   - {point: arm.start, type: clamp}
 )";
 
-solver::Model compile(const std::string& yaml) {
-  DiagnosticSink sink;
-  const model::Spec spec = model::read_spec_from_string(yaml, "test.yaml", sink);
-  solver::Model m = model::compile_model(spec, sink);
-  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  return m;
-}
+using rf::test::compile;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rodforge_result_writer_test_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_result_writer_test", name); }
 
 // Every file and folder under `dir`, relative to it.
 std::set<std::string> listing(const fs::path& dir) {

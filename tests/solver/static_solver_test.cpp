@@ -10,6 +10,7 @@
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
 #include "solver/static_solver.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
 
 using namespace rf;
 using ::testing::HasSubstr;
@@ -29,14 +30,7 @@ joints: [{name: knee, type: revolute, a: a.end, b: b.start, position: [0.5, 0, 0
 loads: [{type: moment, point: b.end, value: [0, -3.0, 0], follower: true}]
 )";
 
-solver::Model compile(const char* yaml) {
-  DiagnosticSink sink;
-  const model::Spec spec = model::read_spec_from_string(yaml, "inline.yaml", sink);
-  solver::Model m;
-  if (!sink.has_errors()) m = model::compile_model(spec, sink);
-  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
-  return m;
-}
+using rf::test::compile;
 
 std::string error_of(const std::function<void()>& f) {
   try {
