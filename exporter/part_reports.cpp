@@ -5,17 +5,14 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/format_number.hpp"
 #include "topology/extract_beam.hpp"
 
 namespace rf::exporter {
 namespace {
 
-// Round-trip precision for the table.
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+// 17 significant digits: every value of the table reads back exactly.
+std::string table_number(double x) { return format_significant(x, 17); }
 
 }  // namespace
 
@@ -30,12 +27,14 @@ std::string stations_csv(const topology::ExtractedBeam& b) {
     int holes = 0;
     for (const auto& r : st.shape.regions) holes += static_cast<int>(r.holes.size());
     const Mat6& C = st.stiffness.C;
-    c << i << "," << num(st.s) << "," << num(st.X_WS.p.x()) << "," << num(st.X_WS.p.y()) << "," << num(st.X_WS.p.z())
-      << "," << num(p.area) << "," << num(p.I_y) << "," << num(p.I_z) << "," << num(p.I_yz) << ","
-      << num(p.torsion_constant) << "," << num(p.centroid.x()) << "," << num(p.centroid.y()) << ","
-      << st.shape.regions.size() << "," << holes;
-    for (int k = 0; k < 6; ++k) c << "," << num(C(k, k));
-    c << "," << num(st.stiffness.M(0)) << "," << (st.section_from < 0 ? "" : std::to_string(st.section_from)) << "\n";
+    c << i << "," << table_number(st.s) << "," << table_number(st.X_WS.p.x()) << "," << table_number(st.X_WS.p.y())
+      << "," << table_number(st.X_WS.p.z()) << "," << table_number(p.area) << "," << table_number(p.I_y) << ","
+      << table_number(p.I_z) << "," << table_number(p.I_yz) << "," << table_number(p.torsion_constant) << ","
+      << table_number(p.centroid.x()) << "," << table_number(p.centroid.y()) << "," << st.shape.regions.size() << ","
+      << holes;
+    for (int k = 0; k < 6; ++k) c << "," << table_number(C(k, k));
+    c << "," << table_number(st.stiffness.M(0)) << "," << (st.section_from < 0 ? "" : std::to_string(st.section_from))
+      << "\n";
   }
   return c.str();
 }

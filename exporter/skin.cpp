@@ -232,14 +232,14 @@ namespace {
 
 // The stations of one beam (section origins at element starts, and the end of the last element) with their
 // arc lengths, in a uniform hash grid so that the nearest station costs O(1) on average.
-struct BeamStations {
+struct StationGrid {
   int beam = -1, adr = 0, num = 0;
   std::vector<Vec3> station;
   std::vector<double> arc;
   double length = 0.0, h = 1.0;
   std::unordered_multimap<std::uint64_t, int> grid;
 
-  BeamStations(const solver::Model& m, const ElementFrames& ef0, int b) : beam(b) {
+  StationGrid(const solver::Model& m, const ElementFrames& ef0, int b) : beam(b) {
     adr = m.beam_elem_adr[b];
     num = m.beam_elem_num[b];
     station.resize(num + 1);
@@ -307,7 +307,7 @@ SkinPart bind_beams_part(const solver::Model& m, const std::vector<int>& beams, 
   p.F = std::move(F);
   ElementFrames ef0;
   compute_element_frames(m, m.node_X0, ef0);
-  std::vector<BeamStations> branch;
+  std::vector<StationGrid> branch;
   for (int b : beams) branch.emplace_back(m, ef0, b);
   // The section plane of element e through x: l(s) = exp(-s d) H_A^-1 x has dl/ds = -(u + w x l), so Newton
   // on l.x(s) = 0 is s += l.x / (u.x + (w x l).x). Returns false when the root is not in [0, 1]; s and l are
@@ -348,7 +348,7 @@ SkinPart bind_beams_part(const solver::Model& m, const std::vector<int>& beams, 
     Vec3 best_l = Vec3::Zero();
     // Candidates: the elements around the nearest station of every beam; the best over all of them.
     for (std::size_t bi = 0; bi < branch.size(); ++bi) {
-      const BeamStations& B = branch[bi];
+      const StationGrid& B = branch[bi];
       const int k = B.nearest(x);
       for (int e = B.adr + std::max(0, k - 2); e <= B.adr + std::min(B.num - 1, k + 1); ++e) {
         double s;
@@ -360,7 +360,7 @@ SkinPart bind_beams_part(const solver::Model& m, const std::vector<int>& beams, 
           best_e = e, best_b = static_cast<int>(bi), best_s = s, best_l = l, best_r = r, best_inside = inside;
       }
     }
-    const BeamStations& B = branch[best_b];
+    const StationGrid& B = branch[best_b];
     p.v_target[i] = best_e;
     p.v_s[i] = best_s;
     p.v_local[i] = best_l;
@@ -382,7 +382,7 @@ SkinPart bind_beams_part(const solver::Model& m, const std::vector<int>& beams, 
   }
   if (options.blend && any) {
     for (std::size_t i = 0; i < p.X_ref.size(); ++i) {
-      const BeamStations& B = branch[v_branch[i]];
+      const StationGrid& B = branch[v_branch[i]];
       const double r = p.v_local[i].tail<2>().norm();
       if (p.v_target[i] == B.adr) radius[v_branch[i]][0] = std::max(radius[v_branch[i]][0], r);
       if (p.v_target[i] == B.adr + B.num - 1) radius[v_branch[i]][1] = std::max(radius[v_branch[i]][1], r);

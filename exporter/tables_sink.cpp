@@ -2,17 +2,6 @@
 #include "exporter/tables_sink.hpp"
 
 namespace rf::exporter {
-namespace {
-
-Quat quat_of(const Mat3& R) {
-  Quat q(R);
-  q.normalize();
-  if (q.w() < 0.0) q.coeffs() *= -1.0;
-  return q;
-}
-
-}  // namespace
-
 void TablesSink::begin(const SinkContext& run) {
   run_ = &run;
   const WriterOptions& o = run.options;
@@ -72,7 +61,7 @@ void TablesSink::write_points(const Frame& frame) {
     const auto& pt = m.points[k];
     const SE3 P = solver::point_pose(m, X, pt), P0 = solver::point_pose(m, m.node_X0, pt);
     const Vec3 u = P.p - P0.p;
-    const Quat q = quat_of(P.R);
+    const Quat q = table_quaternion(P.R);
     os << f.step << ',' << f.time << ',' << pt.name << ',' << P.p.x() << ',' << P.p.y() << ',' << P.p.z() << ','
        << u.x() << ',' << u.y() << ',' << u.z() << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z();
     if (run_->options.dynamics) {

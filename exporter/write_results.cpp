@@ -6,16 +6,13 @@
 #include <nlohmann/json.hpp>
 
 namespace rf::exporter {
-namespace {
 
-Quat quat_of(const Mat3& R) {
+Quat table_quaternion(const Mat3& R) {
   Quat q(R);
   q.normalize();
-  if (q.w() < 0.0) q.coeffs() *= -1.0;  // one sign, so tables are comparable
+  if (q.w() < 0.0) q.coeffs() *= -1.0;
   return q;
 }
-
-}  // namespace
 
 std::string file_content_hash(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -55,7 +52,7 @@ void NodeTableWriter::write_step(int step, double time, const solver::Model& m, 
                                  const std::vector<Vec6>* v, const std::vector<Vec6>* vdot) {
   std::ostream& os = file_.stream();
   for (int n = 0; n < m.n_nodes; ++n) {
-    const Quat q = quat_of(X[n].R);
+    const Quat q = table_quaternion(X[n].R);
     os << step << ',' << time << ',' << m.node_name[n] << ',' << X[n].p.x() << ',' << X[n].p.y() << ','
        << X[n].p.z() << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z();
     if (with_rates_) {
@@ -115,7 +112,7 @@ void write_summary(const std::filesystem::path& path, const solver::Model& m, co
   ordered_json points = ordered_json::object();
   auto add_point = [&](const solver::NamedPoint& p) {
     const SE3 X = solver::point_pose(m, run.X_WN, p);
-    const Quat q = quat_of(X.R);
+    const Quat q = table_quaternion(X.R);
     points[p.name] = {{"position", {X.p.x(), X.p.y(), X.p.z()}}, {"rotation", {q.w(), q.x(), q.y(), q.z()}}};
   };
   if (run.output_points.empty()) {

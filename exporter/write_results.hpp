@@ -18,6 +18,9 @@ struct PointMotion {
 };
 PointMotion point_motion(const SE3& X_WN, const Vec6& v, const Vec6& vdot, const Vec3& r_N);
 
+/// The unit quaternion of a rotation as the tables write it: w >= 0, so that tables are comparable.
+Quat table_quaternion(const Mat3& R);
+
 /// Streams tables/nodes.csv one step at a time (header step,time,node,x,y,z,qw,qx,qy,qz and, for dynamics,
 /// vx,vy,vz,wx,wy,wz,ax,ay,az,alpha_x,alpha_y,alpha_z in world axes), so long runs never hold their history
 /// in memory. The file appears under its name at close().

@@ -86,7 +86,7 @@ std::optional<uint64_t> whole_number(std::string_view s) {
 }
 
 // A word of the file as it goes into a message: bytes that are not printable ASCII as \xNN.
-std::string quoted(std::string_view w) {
+std::string in_quotes(std::string_view w) {
   static const char* const hex = "0123456789abcdef";
   std::string out = "'";
   for (char c : w.substr(0, 40)) {
@@ -154,7 +154,8 @@ std::optional<Header> parse_header(AssimpLines& lines, const std::string& file, 
     if (w[1] == "ascii") h.format = Format::Ascii;
     else if (w[1] == "binary_little_endian") h.format = Format::BinaryLittle;
     else if (w[1] == "binary_big_endian") h.format = Format::BinaryBig;
-    else return fail(lines.line_number(), "unknown format " + quoted(w[1]));
+    else
+      return fail(lines.line_number(), "unknown format " + in_quotes(w[1]));
   }
   // In assimp 5.2.5 an element's property list ends at the first line that is not a property (a comment too:
   // its comment skipping works on a copy); properties after that are silently dropped.
@@ -171,9 +172,10 @@ std::optional<Header> parse_header(AssimpLines& lines, const std::string& file, 
       if (w.size() != 3) return fail(n, "'element' needs a name and a count (\"element vertex 8\")");
       const auto count = whole_number(w[2]);
       if (!count || *count > 0xffffffffu)
-        return fail(n, "element " + quoted(w[1]) + " count " + quoted(w[2]) + " is not a whole number below 2^32");
+        return fail(n,
+                    "element " + in_quotes(w[1]) + " count " + in_quotes(w[2]) + " is not a whole number below 2^32");
       if (!is_semantic(w[1]) && leading_digits(w[1]) != *count)
-        return fail(n, "element " + quoted(w[1]) + " is not one assimp reads (vertex, face, tristrips, edge, " +
+        return fail(n, "element " + in_quotes(w[1]) + " is not one assimp reads (vertex, face, tristrips, edge, " +
                            "material); its " + std::string(w[2]) + " instances would be read as the next element's");
       h.elements.push_back({std::string(w[1]), *count, n, {}});
       in_element = true;
@@ -191,22 +193,23 @@ std::optional<Header> parse_header(AssimpLines& lines, const std::string& file, 
       const auto value_type = parse_type(w[list ? 3 : 1]);
       const auto count_type = list ? parse_type(w[2]) : ScalarType{};
       if (!value_type || !count_type)
-        return fail(n, "property type " + quoted(!count_type ? w[2] : w[list ? 3 : 1]) + " is not one of " + kTypeNames);
+        return fail(
+            n, "property type " + in_quotes(!count_type ? w[2] : w[list ? 3 : 1]) + " is not one of " + kTypeNames);
       p.is_list = list;
       p.value_type = *value_type;
       p.count_type = *count_type;
       h.elements.back().properties.push_back(p);
       continue;
     }
-    return fail(n, "unknown keyword " + quoted(w[0]) + " (a PLY header has only comment, obj_info, element, " +
+    return fail(n, "unknown keyword " + in_quotes(w[0]) + " (a PLY header has only comment, obj_info, element, " +
                        "property and end_header lines)");
   }
   return fail(lines.line_number(), "no 'end_header' line (truncated or corrupted file); assimp would read forever");
 }
 
 std::string instance_name(const Element& e, uint64_t i) {
-  return "element " + quoted(e.name) + " (header line " + std::to_string(e.line) + ") instance " + std::to_string(i + 1) +
-         " of " + std::to_string(e.count);
+  return "element " + in_quotes(e.name) + " (header line " + std::to_string(e.line) + ") instance " +
+         std::to_string(i + 1) + " of " + std::to_string(e.count);
 }
 
 bool walk_ascii(AssimpLines& lines, const Header& h, const std::string& file, DiagnosticSink& sink) {
@@ -226,7 +229,8 @@ bool walk_ascii(AssimpLines& lines, const Header& h, const std::string& file, Di
           const auto n = at < w.size() ? whole_number(w[at]) : std::nullopt;
           if (!n) {
             sink.error({file, lines.line_number()}, "PLY " + instance_name(e, i) + ": list length " +
-                                                        quoted(at < w.size() ? w[at] : "") + " is not a whole number");
+                                                        in_quotes(at < w.size() ? w[at] : "") +
+                                                        " is not a whole number");
             return false;
           }
           needed = 1 + *n;
@@ -258,8 +262,8 @@ bool walk_binary(const char* data, size_t size, size_t body, const Header& h, co
   for (const Element& e : h.elements) {
     // An element of no bytes costs assimp a loop turn per instance; more turns than bytes in the file is a hang.
     if (e.properties.empty() && e.count > size) {
-      sink.error({file, e.line}, "PLY element " + quoted(e.name) + " has no properties but " + std::to_string(e.count) +
-                                     " instances");
+      sink.error({file, e.line}, "PLY element " + in_quotes(e.name) + " has no properties but " +
+                                     std::to_string(e.count) + " instances");
       return false;
     }
     for (uint64_t i = 0; i < e.count && !e.properties.empty(); ++i) {

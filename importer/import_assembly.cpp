@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/format_number.hpp"
 #include "importer/mass_properties.hpp"
 #include "importer/part_label.hpp"
 #include "importer/read_assimp.hpp"
@@ -55,13 +56,6 @@ std::string sniff_mesh_format(const std::string& head, uintmax_t size) {
 }
 
 bool is_step_ext(const std::string& e) { return e == "step" || e == "stp" || e == "p21"; }
-
-std::string fmt(double x) {
-  std::ostringstream os;
-  os.precision(4);
-  os << x;
-  return os.str();
-}
 
 }  // namespace
 
@@ -148,7 +142,8 @@ void process_parts(Assembly& assembly, const ImportOptions& options, bool unit_k
     }
     const double max_world = max_abs * part.scale.cwiseAbs().maxCoeff() + part.X_WP.p.cwiseAbs().maxCoeff();
     if (max_world > options.max_coordinate) {
-      sink.error(loc, who + "coordinates reach " + fmt(max_world) + " (limit " + fmt(options.max_coordinate) +
+      sink.error(loc, who + "coordinates reach " + format_significant(max_world, 4) + " (limit " +
+                          format_significant(options.max_coordinate, 4) +
                           "); the file is corrupt or in the wrong unit; part dropped");
       continue;
     }
@@ -179,8 +174,9 @@ void process_parts(Assembly& assembly, const ImportOptions& options, bool unit_k
       const TriMesh W = world_mesh(part);
       const double diag = (W.V.colwise().maxCoeff() - W.V.colwise().minCoeff()).norm();
       if (diag > options.mm_warning_size)
-        sink.warning(loc, who + fmt(diag) + " m across, which is large for a robot part: if the file is in "
-                                "millimetres, give the unit (--unit mm)");
+        sink.warning(loc, who + format_significant(diag, 4) +
+                              " m across, which is large for a robot part: if the file is in "
+                              "millimetres, give the unit (--unit mm)");
     }
     kept.push_back(std::move(part));
   }

@@ -4,10 +4,11 @@
 #include "importer/mass_properties.hpp"
 
 #include <algorithm>
-#include <string>
 #include <cmath>
 #include <sstream>
+#include <string>
 
+#include "common/format_number.hpp"
 #include "importer/part_label.hpp"
 #include "importer/repair_mesh.hpp"
 
@@ -21,13 +22,6 @@ Vec3 box_centre(const Eigen::MatrixXd& V) {
 
 // Inertia about the centre of gravity from the second moment C = integral of (x - c)(x - c)^T dm.
 Mat3 inertia_from_second_moment(const Mat3& C) { return C.trace() * Mat3::Identity() - C; }
-
-std::string fmt(double x) {
-  std::ostringstream os;
-  os.precision(4);
-  os << x;
-  return os.str();
-}
 
 }  // namespace
 
@@ -130,8 +124,8 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
   if (part.mesh.n_faces() == 0) return std::nullopt;
   const TriMesh W = world_mesh(part);
   auto from_inertial = [&](const std::string& why) {
-    sink.warning(loc, who + why + "; using the <inertial> of URDF link '" +
-                          link_inertial->link + "' (mass " + fmt(link_inertial->mass) + " kg) instead");
+    sink.warning(loc, who + why + "; using the <inertial> of URDF link '" + link_inertial->link + "' (mass " +
+                          format_significant(link_inertial->mass, 4) + " kg) instead");
     MassProperties mp;
     mp.method = "urdf inertial";
     mp.mass = link_inertial->mass;
@@ -159,13 +153,13 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
           exact ? "exact for the polyhedra"
                 : "approximate: more than " + std::to_string(options.union_max_slabs) +
                       " slab levels, merged; raise --union-slabs for an exact result";
-      sink.warning(loc, who + why + "; mass properties integrated over their union (volume " + fmt(mp.volume) +
-                            " m^3, " + accuracy + ")");
+      sink.warning(loc, who + why + "; mass properties integrated over their union (volume " +
+                            format_significant(mp.volume, 4) + " m^3, " + accuracy + ")");
       return mp;
     }
     MassProperties mp = compute_polyhedron_mass_properties(W, options.density);
     if (!(mp.volume > 0)) {
-      sink.warning(loc, who + "closed surface encloses no volume (" + fmt(mp.volume) +
+      sink.warning(loc, who + "closed surface encloses no volume (" + format_significant(mp.volume, 4) +
                             " m^3); no mass properties");
       return std::nullopt;
     }
@@ -184,7 +178,7 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
     case OpenPartFallback::ThinShell: {
       MassProperties mp = compute_thin_shell_mass_properties(W, options.shell_thickness, options.density);
       sink.warning(loc, who + why.str() + "; mass properties of a thin shell " +
-                            fmt(options.shell_thickness) + " m thick");
+                            format_significant(options.shell_thickness, 4) + " m thick");
       return mp;
     }
     case OpenPartFallback::Given: {
@@ -194,8 +188,8 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
       mp.mass = options.given_mass;
       mp.volume = 0.0;
       mp.method = "given";
-      sink.warning(loc, who + why.str() + "; using the given mass " +
-                            fmt(options.given_mass) + " kg spread over its surface");
+      sink.warning(loc, who + why.str() + "; using the given mass " + format_significant(options.given_mass, 4) +
+                            " kg spread over its surface");
       return mp;
     }
   }

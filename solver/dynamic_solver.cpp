@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/format_number.hpp"
 #include "solver/check_argument.hpp"
 #include "solver/inertia.hpp"
 #include "solver/lie/se3.hpp"
@@ -17,13 +18,6 @@
 
 namespace rf::solver {
 namespace {
-
-std::string fmt_number(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
 
 // Gravitational potential of the gravity loads and power of the others at the current state.
 void load_energies(const Model& m, const std::vector<SE3>& X, const std::vector<Vec6>& v, double t, double& V_g,
@@ -63,7 +57,7 @@ std::string worst_element_message(const Model& m, const Workspace& ws) {
   }
   const int b = m.elem_beam[worst];
   return "beam '" + m.beam_name[b] + "' element " + std::to_string(worst - m.beam_elem_adr[b]) + " bends by about " +
-         fmt_number(angle) + " rad within itself: use more elements";
+         format_significant(angle, 6) + " rad within itself: use more elements";
 }
 
 // Generalized-alpha parameters (Chung & Hulbert 1993, as used by Arnold & Bruls 2007).
@@ -398,11 +392,12 @@ StepReport step_dynamic(const Model& m, State& s, Workspace& ws, const DynamicOp
                       "ws.n_constraints (a workspace from make_workspace(model))");
   const double t_end = opt.duration;
   if (!(s.time < t_end - 1e-12 * t_end))
-    throw std::invalid_argument("state.time = " + fmt_number(s.time) + " s has reached DynamicOptions::duration = " +
-                                fmt_number(t_end) + " s: nothing left to integrate");
+    throw std::invalid_argument("state.time = " + format_significant(s.time, 6) +
+                                " s has reached DynamicOptions::duration = " + format_significant(t_end, 6) +
+                                " s: nothing left to integrate");
   if (t_output <= s.time || std::isnan(t_output))
-    throw std::invalid_argument("t_output = " + fmt_number(t_output) + " s must be after state.time = " +
-                                fmt_number(s.time) + " s");
+    throw std::invalid_argument("t_output = " + format_significant(t_output, 6) +
+                                " s must be after state.time = " + format_significant(s.time, 6) + " s");
   const GeneralizedAlpha ga = generalized_alpha(opt.rho_inf);
   const double out_dt = opt.output_interval > 0.0 ? opt.output_interval : 0.0;
   StepControl& c = s.control;
@@ -425,8 +420,8 @@ StepReport step_dynamic(const Model& m, State& s, Workspace& ws, const DynamicOp
       ++report.rejected;
       std::string where = n.where;
       if (where.empty() && n.worst_node >= 0) where = "largest correction at node '" + m.node_name[n.worst_node] + "'";
-      report.failure = "Newton did not converge at t = " + fmt_number(t1) + " s with step " + fmt_number(h_try) +
-                       " s" + (where.empty() ? "" : " (" + where + ")");
+      report.failure = "Newton did not converge at t = " + format_significant(t1, 6) + " s with step " +
+                       format_significant(h_try, 6) + " s" + (where.empty() ? "" : " (" + where + ")");
       if (!opt.adaptive || h_try * 0.5 < opt.min_step) return report;
       c.h = 0.5 * h_try;
       c.easy_steps = 0;
@@ -508,10 +503,10 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   res.v = s.v;
   res.completed = s.time >= t_end - 1e-12 * t_end;
   if (res.completed)
-    res.message = "integrated to t = " + fmt_number(s.time) + " s in " + std::to_string(res.steps) + " steps, " +
-                  std::to_string(res.newton_iterations) + " Newton iterations";
+    res.message = "integrated to t = " + format_significant(s.time, 6) + " s in " + std::to_string(res.steps) +
+                  " steps, " + std::to_string(res.newton_iterations) + " Newton iterations";
   else
-    res.message = "dynamic solve stopped at t = " + fmt_number(s.time) + " s: " + failure +
+    res.message = "dynamic solve stopped at t = " + format_significant(s.time, 6) + " s: " + failure +
                   (opt.adaptive ? " (even at the minimum step)" : "");
   return res;
 }

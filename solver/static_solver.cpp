@@ -12,6 +12,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/format_number.hpp"
 #include "solver/check_argument.hpp"
 #include "solver/lie/se3.hpp"
 
@@ -42,13 +43,6 @@ Norms residual_norms(const Model& m, const Workspace& ws) {
     g2 += ws.g[i] * w * ws.g[i] * w;
   }
   return {std::sqrt(r2), std::sqrt(std::max(f2, g2))};
-}
-
-std::string fmt_number(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
 }
 
 struct Correction {
@@ -219,7 +213,7 @@ Newton newton(const Model& m, const State& s, Workspace& ws, const StaticOptions
       if (max_rot > limit) {
         const double ratio = limit / max_rot;
         n.cut = std::clamp(0.9 * (predicted ? std::sqrt(ratio) : ratio), 0.01, 0.5);
-        n.failure = "the first Newton correction turned a node by " + fmt_number(max_rot) + " rad";
+        n.failure = "the first Newton correction turned a node by " + format_significant(max_rot, 6) + " rad";
         it = 1;
         break;
       }
@@ -308,14 +302,16 @@ void accept_increment(const Model& m, State& s, Workspace& ws, const StaticOptio
     std::vector<SE3> X_hi = ws.X_trial;
     double hi = target;
     if (switch_branch(m, s, ws, opt, X_hi, hi, report)) {
-      report.warnings.push_back("between load factors " + fmt_number(lambda) + " and " + fmt_number(target) +
+      report.warnings.push_back("between load factors " + format_significant(lambda, 6) + " and " +
+                                format_significant(target, 6) +
                                 " the followed equilibrium became unstable (critical load factor about " +
-                                fmt_number(hi) + "); the solution continued on a stable branch");
+                                format_significant(hi, 6) + "); the solution continued on a stable branch");
       ws.X_trial = X_hi;
       reached = hi;
       restart_predictor = true;
     } else {
-      report.warnings.push_back("at load factor " + fmt_number(target) + " the equilibrium is unstable (the "
+      report.warnings.push_back("at load factor " + format_significant(target, 6) +
+                                " the equilibrium is unstable (the "
                                 "tangent stiffness lost its definiteness) and no stable branch was found nearby");
     }
   }
@@ -389,7 +385,7 @@ IncrementReport step_static(const Model& m, State& s, Workspace& ws, const Stati
     report.failure = n.failure;
     c.dlambda *= n.cut;
     if (c.dlambda < opt.min_step) {
-      report.failure = n.failure + "; the load increment fell below min_step = " + fmt_number(opt.min_step);
+      report.failure = n.failure + "; the load increment fell below min_step = " + format_significant(opt.min_step, 6);
       return report;
     }
   }
@@ -454,7 +450,7 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
     res.message = "converged in " + std::to_string(res.steps) + " load increments, " +
                   std::to_string(res.newton_iterations) + " Newton iterations";
   else
-    res.message = "static solve failed at load factor " + fmt_number(s.load_factor) + ": " + last_failure;
+    res.message = "static solve failed at load factor " + format_significant(s.load_factor, 6) + ": " + last_failure;
   return res;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/format_number.hpp"
 #include "importer/mass_properties.hpp"
 #include "topology/fill_holes.hpp"
 #include "topology/polyline.hpp"
@@ -25,13 +26,6 @@ Mat3 frame(const Vec3& x, const Vec3& y) {
 
 // Rotates a section's 2D data by -angle (so an axis at `angle` becomes the new y axis).
 Vec2 to_station(const Vec2& q, double angle) { return Eigen::Rotation2Dd(-angle) * q; }
-
-std::string fmt(double x) {
-  std::ostringstream o;
-  o.precision(3);
-  o << x;
-  return o.str();
-}
 
 void forward(const DiagnosticSink& from, DiagnosticSink& to, const SourceLoc& fallback) {
   for (const auto& d : from.diagnostics()) {
@@ -209,7 +203,9 @@ std::optional<Centerline> find_centerline(const importer::Part& part, const impo
       return std::nullopt;
     }
     sink.warning(at, "part '" + name + "' is not a straight or gently curved prismatic part (" +
-                         (fp ? "slenderness " + fmt(fp->slenderness) + ", bend " + fmt(fp->max_bend) : "no fast path") +
+                         (fp ? "slenderness " + format_significant(fp->slenderness, 3) + ", bend " +
+                                   format_significant(fp->max_bend, 3)
+                             : "no fast path") +
                          "): its centerline comes from the skeleton");
   }
   Centerline c = skeleton_centerline(mesh, opt.skeleton, sink, name);
@@ -334,7 +330,8 @@ std::optional<ExtractedPart> extract_part(const importer::Part& part, const Beam
     }
     if (first_clean < 0) {
       sink.error({}, label + ": all " + std::to_string(cuts[k].size()) + " stations lie within " +
-                         fmt(std::max(zone_start, zone_end)) + " m of a junction (the branch is " + fmt(length) +
+                         format_significant(std::max(zone_start, zone_end), 3) + " m of a junction (the branch is " +
+                         format_significant(length, 3) +
                          " m long), so none has a well-defined section; the branch is too short for a beam");
       branch_ok = false;
     }
@@ -372,7 +369,8 @@ std::optional<ExtractedPart> extract_part(const importer::Part& part, const Beam
       std::ostringstream o;
       o << label << ": " << borrowed.size() << " station(s) (";
       for (size_t b = 0; b < borrowed.size(); ++b) o << (b ? ", " : "") << borrowed[b];
-      o << ") lie within " << fmt(std::max(zone_start, zone_end)) << " m of a junction, where a plane cut is "
+      o << ") lie within " << format_significant(std::max(zone_start, zone_end), 3)
+        << " m of a junction, where a plane cut is "
         << "ill-defined; they take the section of the nearest station outside (" << first_clean
         << (first_clean != last_clean ? " or " + std::to_string(last_clean) : "") << ")";
       sink.warning({}, o.str());

@@ -4,6 +4,7 @@
 
 // Before any CGAL header: CGAL's node containers in this unit allocate from the address-ordered arena (see
 // there why), which makes the skeleton a function of the part alone.
+#include "common/format_number.hpp"
 #include "topology/address_ordered_arena.hpp"
 #define CGAL_ALLOCATOR(T) rf::topology::AddressOrderedAllocator<T>
 
@@ -44,13 +45,6 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_tri
 
 Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 Point to_point(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-std::string fmt(double x) {
-  std::ostringstream os;
-  os.precision(3);
-  os << x;
-  return os.str();
-}
 
 class Extraction {
  public:
@@ -140,8 +134,9 @@ class Extraction {
       }
       if (perimeter > opt_.max_hole_perimeter * diag) {
         error("the surface is open and cannot be closed: a hole of " + std::to_string(n_edges) + " edges is " +
-              fmt(perimeter) + " around, more than " + fmt(opt_.max_hole_perimeter) + " x the part's size (" +
-              fmt(diag) + "), so a side is missing rather than an end left open");
+              format_significant(perimeter, 3) + " around, more than " +
+              format_significant(opt_.max_hole_perimeter, 3) + " x the part's size (" + format_significant(diag, 3) +
+              "), so a side is missing rather than an end left open");
         return false;
       }
       std::vector<Mesh::Face_index> patch;
@@ -368,8 +363,9 @@ class Extraction {
               "surface along their tangent and stop about a section radius short of the tip");
     // All branches together: a side branch that survived pruning must not make a slender part look compact.
     if (total < opt_.min_slenderness * thickness) {
-      error("the part is not slender enough for a beam: its centerline is " + fmt(total) + " long in all and " +
-            fmt(thickness) + " thick (less than " + fmt(opt_.min_slenderness) + " x); model it as a rigid body");
+      error("the part is not slender enough for a beam: its centerline is " + format_significant(total, 3) +
+            " long in all and " + format_significant(thickness, 3) + " thick (less than " +
+            format_significant(opt_.min_slenderness, 3) + " x); model it as a rigid body");
       out.branches.clear();
       return out;
     }

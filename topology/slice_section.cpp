@@ -16,22 +16,22 @@
 namespace rf::topology {
 
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point3 = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point3>;
-using Slicer = CGAL::Polygon_mesh_slicer<Mesh, Kernel>;
+using SliceKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SlicePoint = SliceKernel::Point_3;
+using SliceMesh = CGAL::Surface_mesh<SlicePoint>;
+using Slicer = CGAL::Polygon_mesh_slicer<SliceMesh, SliceKernel>;
 }  // namespace
 
 struct MeshSlicer::Impl {
-  Mesh mesh;
+  SliceMesh mesh;
   std::unique_ptr<Slicer> slicer;
   Eigen::MatrixXd V;  // vertices, to keep planes off them
   double size = 0.0;  // bounding-box diagonal
 };
 
 MeshSlicer::MeshSlicer(const importer::TriMesh& m) : impl_(std::make_unique<Impl>()) {
-  std::vector<Mesh::Vertex_index> v(m.n_vertices());
-  for (int i = 0; i < m.n_vertices(); ++i) v[i] = impl_->mesh.add_vertex(Point3(m.V(i, 0), m.V(i, 1), m.V(i, 2)));
+  std::vector<SliceMesh::Vertex_index> v(m.n_vertices());
+  for (int i = 0; i < m.n_vertices(); ++i) v[i] = impl_->mesh.add_vertex(SlicePoint(m.V(i, 0), m.V(i, 1), m.V(i, 2)));
   for (int f = 0; f < m.n_faces(); ++f) impl_->mesh.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]);
   impl_->slicer = std::make_unique<Slicer>(impl_->mesh);
   impl_->V = m.V;
@@ -52,8 +52,8 @@ SectionCut MeshSlicer::cut(const SectionPlane& plane_in) const {
     if (!((d > 0.0) && (d <= near)).any()) break;  // exactly through a vertex is handled exactly
     plane.origin += shift * n;
   }
-  const Kernel::Plane_3 p(n.x(), n.y(), n.z(), -n.dot(plane.origin));
-  std::vector<std::vector<Point3>> polylines;
+  const SliceKernel::Plane_3 p(n.x(), n.y(), n.z(), -n.dot(plane.origin));
+  std::vector<std::vector<SlicePoint>> polylines;
   (*impl_->slicer)(p, std::back_inserter(polylines));
   const Vec3 ey = plane.y_axis, ez = plane.z_axis();
   SectionCut out;
