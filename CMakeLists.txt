@@ -30,6 +30,14 @@ if(RODFORGE_REUSE_HEAVY_UNITS_FROM)
   endif()
 endif()
 
+# A unity build compiles each library, and each stage's tests, as a few large units: Eigen's, CGAL's,
+# yaml-cpp's and GoogleTest's templates are then instantiated and optimised once per batch of files rather
+# than once per file, which is most of a fresh build's time (docs/benchmarks.md, CI time). The scripts that
+# build from scratch turn it on; day-to-day work leaves it off, so that a changed file recompiles alone.
+option(RODFORGE_UNITY_BUILD "Compile batches of source files as one unit each (for fresh builds)" OFF)
+set(CMAKE_UNITY_BUILD ${RODFORGE_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -32,7 +32,7 @@ bash "${ROOT}/scripts/setup.sh"
 
 banner "configure: ${BUILD}/ (Release)"
 check_generator "${BUILD}"
-cmake -S . -B "${BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B "${BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRODFORGE_UNITY_BUILD=ON  # a fresh build: batched units
 
 banner "build: ${BUILD}/ (-j${JOBS})"
 cmake --build "${BUILD}" --target rodforge -j"${JOBS}"   # the program only; run-tests.sh builds the rest

@@ -2,7 +2,7 @@
 # shellcheck disable=SC2317  # helpers are invoked indirectly via run_phase "$@"
 # One command from a fresh Debian 12 machine to every test run:
 #   1. installs missing Debian packages (scripts/setup.sh)
-#   2. builds Release in build/ (tests + benchmarks) and runs ctest there
+#   2. builds Release in build/ (tests + benchmarks; a unity build, as the sanitizer tree) and runs ctest there
 #   3. builds RelWithDebInfo (-O2, line tables) with ASan+UBSan in build-asan/ and runs ctest there; the CGAL
 #      skeleton unit and the STEP module are linked from build/ when it built (docs/benchmarks.md, CI time)
 #   4. builds the mesh-import fuzzer with clang in build-fuzz/ and runs it for FUZZ_SECONDS
@@ -68,11 +68,11 @@ check_generator() {  # an existing tree made with another generator cannot be re
   fi
 }
 
-configure_and_build() {  # DIR CMAKE_ARGS...
+configure_and_build() {  # DIR CMAKE_ARGS...; unity builds: batched units compile a fresh tree faster
   local dir="$1"
   shift
   check_generator "${dir}" &&
-    cmake -S . -B "${dir}" -G Ninja "$@" &&
+    cmake -S . -B "${dir}" -G Ninja -DRODFORGE_UNITY_BUILD=ON "$@" &&
     cmake --build "${dir}" -j"${JOBS}"
 }
 

@@ -42,4 +42,6 @@ if(RODFORGE_SANITIZE)
   # did not help); line tables (-g1) still give symbolised sanitizer reports (docs/benchmarks.md, Skeleton).
   list(APPEND skeleton_unit_options -g1)
 endif()
-set_source_files_properties(skeleton_centerline.cpp PROPERTIES COMPILE_OPTIONS "${skeleton_unit_options}")
+# A unit of its own in a unity build too: the sanitizer tree links this object from the Release tree by name.
+set_source_files_properties(skeleton_centerline.cpp PROPERTIES COMPILE_OPTIONS "${skeleton_unit_options}"
+                                                               SKIP_UNITY_BUILD_INCLUSION ON)

@@ -23,7 +23,7 @@ using ::testing::HasSubstr;
 
 namespace {
 
-rf::test::ProcessResult run(const std::string& args) {
+rf::test::ProcessResult run_build(const std::string& args) {
   return rf::test::run_rodforge(args);
 }
 
@@ -56,7 +56,7 @@ rf::importer::TriMesh rod() {
 TEST(BuildCli, RodBecomesACantileverThatBendsAsBeamTheorySays) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "rod");
   std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
-  const auto b = run("build " + (d / "rod.obj").string() + " --material E=1e6,nu=0.45,rho=1100 --stations 21 -o " +
+  const auto b = run_build("build " + (d / "rod.obj").string() + " --material E=1e6,nu=0.45,rho=1100 --stations 21 -o " +
                      (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_THAT(b.output, ContainsRegex("part 'rod': soft, beam 'rod' of 21 stations \\(fast path centerline\\), length 0.2 m"));
@@ -67,7 +67,7 @@ TEST(BuildCli, RodBecomesACantileverThatBendsAsBeamTheorySays) {
   const double P = 1e-4;
   std::ofstream(d / "out" / "model.yaml", std::ios::app)
       << "loads:\n  - {type: force, point: rod.end, value: [0, 0, " << -P << "]}\n";
-  const auto s = run("solve " + (d / "out" / "model.yaml").string() + " -q -o " + (d / "res").string());
+  const auto s = run_build("solve " + (d / "out" / "model.yaml").string() + " -q -o " + (d / "res").string());
   ASSERT_EQ(s.exit_code, 0) << s.output;
   const auto j = nlohmann::json::parse(rf::test::read_text(d / "res" / "summary.json"));
   const auto& end = j["points"]["rod.end"]["position"];
@@ -83,13 +83,13 @@ TEST(BuildCli, StockyPartIsNamedAndTheSlenderOneStillWritten) {
   rf::importer::TriMesh block = rf::importer::make_box(rf::Vec3(0.05, 0.04, 0.06));
   block.V.col(0).array() += 0.5;
   std::ofstream(d / "two.obj") << obj({{"rod", rod()}, {"block", block}});
-  const auto b = run("build " + (d / "two.obj").string() + " -o " + (d / "out").string());
+  const auto b = run_build("build " + (d / "two.obj").string() + " -o " + (d / "out").string());
   EXPECT_EQ(b.exit_code, 2) << b.output;
   EXPECT_THAT(b.output, ContainsRegex("part 'block' is not slender enough for a beam.*suggest making it a rigid body"));
   const std::string model = rf::test::read_text(d / "out" / "model.yaml");
   EXPECT_THAT(model, HasSubstr("- name: rod"));
   EXPECT_THAT(model, Not(HasSubstr("block")));
-  EXPECT_EQ(run("validate " + (d / "out" / "model.yaml").string()).exit_code, 0);
+  EXPECT_EQ(run_build("validate " + (d / "out" / "model.yaml").string()).exit_code, 0);
 }
 
 // A given centerline replaces the fast path: the stations lie on it, here along the rod's axis between
@@ -97,7 +97,7 @@ TEST(BuildCli, StockyPartIsNamedAndTheSlenderOneStillWritten) {
 TEST(BuildCli, GivenCenterlineIsUsed) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "centerline");
   std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
-  const auto b = run("build " + (d / "rod.obj").string() + " --stations 5 --centerline '0.02,0,0;0.18,0,0' -o " +
+  const auto b = run_build("build " + (d / "rod.obj").string() + " --stations 5 --centerline '0.02,0,0;0.18,0,0' -o " +
                      (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_THAT(b.output, HasSubstr("part 'rod': soft, beam 'rod' of 5 stations (user centerline), length 0.16 m"));
@@ -122,7 +122,7 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
                                             t::capsule(rf::Vec3::Zero(), tips[2], r)}),
                                   rf::Vec3(-0.04, -0.06, -0.01), rf::Vec3(0.06, 0.06, 0.01), 0.0015);
   std::ofstream(d / "y.obj") << obj({{"y", y}});
-  const auto b = run("build " + (d / "y.obj").string() + " --stations 12 -o " + (d / "out").string());
+  const auto b = run_build("build " + (d / "y.obj").string() + " --stations 12 -o " + (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
   for (const std::string beam : {"y_1", "y_2", "y_3"}) {
     EXPECT_THAT(b.output, HasSubstr("part 'y': soft, beam '" + beam + "' of 12 stations (skeleton centerline)"));
@@ -153,7 +153,7 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
   const double P = 1e-5;
   std::ofstream(d / "out" / "model.yaml", std::ios::app)
       << "loads:\n  - {type: force, point: y_2.end, value: [0, 0, " << -P << "]}\n";
-  const auto s = run("solve " + (d / "out" / "model.yaml").string() + " -q -o " + (d / "res").string());
+  const auto s = run_build("solve " + (d / "out" / "model.yaml").string() + " -q -o " + (d / "res").string());
   ASSERT_EQ(s.exit_code, 0) << s.output;
   const auto j = nlohmann::json::parse(rf::test::read_text(d / "res" / "summary.json"));
   EXPECT_EQ(j["status"], "converged");
@@ -189,7 +189,7 @@ TEST(BuildCli, ClampOptionPlacesTheSupport) {
   std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
   for (const std::string clamp : {"start", "end", "none"}) {
     const fs::path out = d / clamp;
-    const auto b = run("build " + (d / "rod.obj").string() + " --stations 5 --clamp " + clamp + " -q -o " + out.string());
+    const auto b = run_build("build " + (d / "rod.obj").string() + " --stations 5 --clamp " + clamp + " -q -o " + out.string());
     ASSERT_EQ(b.exit_code, 0) << b.output;
     rf::DiagnosticSink sink;
     const rf::model::Spec spec = rf::model::read_spec((out / "model.yaml").string(), sink);
@@ -221,7 +221,7 @@ TEST(BuildCli, BadOptionsAreNamed) {
       {"--centerline '0,0,0;0.1,0,0'", "--centerline is for one part; " + file + " has 2 (choose one with --part)"},
   };
   for (const auto& [option, message] : cases) {
-    const auto b = run("build " + file + " " + option + " -o " + (d / "out").string());
+    const auto b = run_build("build " + file + " " + option + " -o " + (d / "out").string());
     EXPECT_EQ(b.exit_code, 2) << option;
     EXPECT_THAT(b.output, HasSubstr("rodforge build: " + message)) << option;
     EXPECT_FALSE(fs::exists(d / "out")) << option;
@@ -231,7 +231,7 @@ TEST(BuildCli, BadOptionsAreNamed) {
 TEST(BuildCli, BadMaterialIsAnInputError) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "material");
   std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
-  const auto b = run("build " + (d / "rod.obj").string() + " --material E=1e6,rho=1100 -o " + (d / "out").string());
+  const auto b = run_build("build " + (d / "rod.obj").string() + " --material E=1e6,rho=1100 -o " + (d / "out").string());
   EXPECT_EQ(b.exit_code, 2);
   EXPECT_THAT(b.output, HasSubstr("--material E=1e6,rho=1100: needs E, rho and one of nu or G"));
   EXPECT_FALSE(fs::exists(d / "out" / "model.yaml"));

@@ -18,15 +18,15 @@ struct Result {
   std::string out;
 };
 
-Result run(const std::string& args, bool with_stderr = true) {
+Result run_inspect(const std::string& args, bool with_stderr = true) {
   const rf::test::ProcessResult p = rf::test::run_rodforge(args, with_stderr);
   return {p.exit_code, p.output};
 }
 
-const std::string kSamples = rf::test::source_path("samples/import/").string();
+const std::string kImportSamples = rf::test::source_path("samples/import/").string();
 
 TEST(InspectCli, PrintsPartsFramesRepairAndMass) {
-  const Result r = run("inspect " + kSamples + "gripper.glb");
+  const Result r = run_inspect("inspect " + kImportSamples + "gripper.glb");
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("4 parts"));
   EXPECT_THAT(r.out, ContainsRegex("part '.*finger_l'"));
@@ -35,7 +35,7 @@ TEST(InspectCli, PrintsPartsFramesRepairAndMass) {
 }
 
 TEST(InspectCli, JsonIsMachineReadable) {
-  const Result r = run("inspect --json --density 1100 " + kSamples + "gripper.glb", false);
+  const Result r = run_inspect("inspect --json --density 1100 " + kImportSamples + "gripper.glb", false);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["parts"].size(), 4u);
@@ -51,13 +51,13 @@ TEST(InspectCli, JsonIsMachineReadable) {
 // with the flag named and exit 2, before anything is read.
 TEST(InspectCli, NonPositiveDensityThicknessOrDeflectionIsRefused) {
   for (const std::string flag : {"--density -5", "--density 0", "--density nan", "--thickness -1e-3", "--deflection 0"}) {
-    const Result r = run("inspect " + flag + " " + kSamples + "gripper.glb");
+    const Result r = run_inspect("inspect " + flag + " " + kImportSamples + "gripper.glb");
     EXPECT_EQ(r.exit_code, 2) << flag << ": " << r.out;
     EXPECT_THAT(r.out, HasSubstr("error: " + flag.substr(0, flag.find(' ')))) << r.out;
     EXPECT_THAT(r.out, HasSubstr("must be a positive number")) << r.out;
     EXPECT_THAT(r.out, Not(HasSubstr("mass "))) << r.out;
   }
-  const Result given = run("inspect --open-part given " + kSamples + "gripper.glb");
+  const Result given = run_inspect("inspect --open-part given " + kImportSamples + "gripper.glb");
   EXPECT_EQ(given.exit_code, 2) << given.out;
   EXPECT_THAT(given.out, HasSubstr("--open-part given needs --mass"));
 }
@@ -65,10 +65,10 @@ TEST(InspectCli, NonPositiveDensityThicknessOrDeflectionIsRefused) {
 TEST(InspectCli, BadInputExitsWithTwoAndNamesTheFile) {
   const auto dir = rf::importer::test::temp_dir("cli");
   const auto f = rf::importer::test::write_file(dir, "empty.stl", "");
-  const Result r = run("inspect " + f.string());
+  const Result r = run_inspect("inspect " + f.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.out, HasSubstr("empty.stl: error: the file is empty"));
-  const Result u = run("inspect --unit furlong " + f.string());
+  const Result u = run_inspect("inspect --unit furlong " + f.string());
   EXPECT_EQ(u.exit_code, 2);
   EXPECT_THAT(u.out, HasSubstr("--unit 'furlong'"));
 }

@@ -23,11 +23,10 @@ using exporter::SkinPart;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kR = 0.02, kL = 0.3;  // tube radius and branch length [m]
+constexpr double kRadius = 0.02, kLength = 0.3;  // tube radius and branch length [m]
 constexpr int kAround = 32, kAlong = 30;
 
-Vec3 branch_direction(int k) { return Vec3(std::cos(2 * kPi * k / 3), std::sin(2 * kPi * k / 3), 0.0); }
+Vec3 branch_direction(int k) { return Vec3(std::cos(2 * EIGEN_PI * k / 3), std::sin(2 * EIGEN_PI * k / 3), 0.0); }
 
 // Three beams y_1..y_3 from the junction at the origin along the Y-tube's branches, welded there by fixed
 // joints as a branched part's beams are (tagging/resolve_project), the first clamped at its far end. `load`:
@@ -36,7 +35,7 @@ std::string y_model(double load) {
   std::ostringstream y;
   y << std::setprecision(17) << "beams:\n";
   for (int k = 0; k < 3; ++k) {
-    const Vec3 e = kL * branch_direction(k);
+    const Vec3 e = kLength * branch_direction(k);
     y << "  - {name: y_" << k + 1 << ", start: [0, 0, 0], end: [" << e.x() << ", " << e.y() << ", " << e.z()
       << "], elements: 6, section: {EA: 1.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 0.8, EI2: 1.0, EI3: 1.0}}\n";
   }
@@ -55,7 +54,7 @@ using YModel = test::Compiled;
 YModel compile(double load) { return test::compile_yaml(y_model(load), "y.yaml"); }
 
 SkinPart bind_y(const solver::Model& m) {
-  const importer::TriMesh t = topology::make_y_tube(kR, kL, kAround, kAlong);
+  const importer::TriMesh t = topology::make_y_tube(kRadius, kLength, kAround, kAlong);
   std::vector<Vec3> V(t.n_vertices());
   for (int v = 0; v < t.n_vertices(); ++v) V[v] = t.V.row(v).transpose();
   std::vector<std::array<std::uint32_t, 3>> F(t.n_faces());
@@ -76,7 +75,7 @@ int branch_of(const Vec3& x) {
     const double d = t > 0 ? (x - t * branch_direction(k)).norm() : x.norm();
     if (d < best_d) best_d = d, best = k;
   }
-  return x.norm() > 2 * kR ? best : -1;
+  return x.norm() > 2 * kRadius ? best : -1;
 }
 
 }  // namespace
@@ -130,11 +129,11 @@ TEST(BranchedSkin, BentByALoadTheSurfaceDoesNotTearAtTheWeld) {
     kappa = std::max(kappa, ef.d[e].tail<3>().norm() / m.elem_length[e]);
     strain = std::max(strain, std::abs(ef.d[e].head<3>().norm() / m.elem_length[e] - 1.0));
   }
-  ASSERT_GT(kappa * kR, 0.01);  // bent enough for the bound to mean something
+  ASSERT_GT(kappa * kRadius, 0.01);  // bent enough for the bound to mean something
   const std::vector<Vec3> x = place(m, p, r.X_WN);
   // The tips moved (out of plane, with the load).
   EXPECT_LT((r.X_WN[m.elem_node_b[m.beam_elem_adr[1] + m.beam_elem_num[1] - 1]].p).z(), -0.02);
-  const double allowed = kappa * kR + strain;
+  const double allowed = kappa * kRadius + strain;
   double worst = 0.0;
   for (const auto& t : p.F)
     for (int k = 0; k < 3; ++k) {
@@ -143,6 +142,6 @@ TEST(BranchedSkin, BentByALoadTheSurfaceDoesNotTearAtTheWeld) {
       worst = std::max(worst, std::abs(ratio - 1.0));
       EXPECT_LE(std::abs(ratio - 1.0), allowed) << "edge " << a << "-" << b;
     }
-  std::cout << "kappa r = " << kappa * kR << ", axial strain " << strain << ", worst edge |ratio - 1| = " << worst
+  std::cout << "kappa r = " << kappa * kRadius << ", axial strain " << strain << ", worst edge |ratio - 1| = " << worst
             << " (allowed " << allowed << ")\n";
 }

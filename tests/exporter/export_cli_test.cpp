@@ -19,7 +19,7 @@ using rf::test::ProcessResult;
 
 ProcessResult run(const std::string& args) { return rf::test::run_rodforge(args); }
 
-fs::path temp_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_export_cli_test", name); }
+fs::path export_temp_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_export_cli_test", name); }
 
 std::string read(const fs::path& f) { return rf::test::read_text(f); }
 
@@ -34,7 +34,7 @@ struct Solved {
 };
 Solved solve(const std::string& name) {
   Solved s;
-  s.dir = temp_dir(name);
+  s.dir = export_temp_dir(name);
   s.model = s.dir / "model.yaml";
   fs::copy_file(rf::test::source_path("samples/benchmarks/cantilever_tip_load.yaml"), s.model);
   s.out = s.dir / "out";

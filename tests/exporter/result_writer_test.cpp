@@ -20,7 +20,7 @@ using exporter::OutputFamily;
 
 namespace {
 
-constexpr char kBeamAndBody[] = R"(beams:
+constexpr char kBeamAndBodyModel[] = R"(beams:
   - name: arm
     start: [0, 0, 0]
     end: [1, 0, 0]
@@ -121,7 +121,7 @@ TEST(OutputFamilies, FollowTheWriterOptions) {
 }
 
 TEST(ResultWriter, OnlyTheTablesSinkWritesOnlyTables) {
-  const solver::Model m = compile(kBeamAndBody);
+  const solver::Model m = compile(kBeamAndBodyModel);
   const fs::path dir = fresh_dir("tables");
   {
     exporter::ResultWriter w(m, dir, exporter::WriterOptions{}, {OutputFamily::tables});
@@ -137,7 +137,7 @@ TEST(ResultWriter, OnlyTheTablesSinkWritesOnlyTables) {
 }
 
 TEST(ResultWriter, EverySinkSeesEveryStoredFrameOnceAndFinishesOnceBeforeTheSummary) {
-  const solver::Model m = compile(kBeamAndBody);
+  const solver::Model m = compile(kBeamAndBodyModel);
   const fs::path dir = fresh_dir("recording");
   exporter::WriterOptions o;
   o.all_steps = false;  // stored: the reference and the last frame
@@ -160,7 +160,7 @@ TEST(ResultWriter, EverySinkSeesEveryStoredFrameOnceAndFinishesOnceBeforeTheSumm
 }
 
 TEST(ResultWriter, FamiliesAreFedInTheirOrderWhateverTheListOrder) {
-  const solver::Model m = compile(kBeamAndBody);
+  const solver::Model m = compile(kBeamAndBodyModel);
   const fs::path a = fresh_dir("ordered"), b = fresh_dir("reversed");
   for (const auto& [dir, families] :
        {std::make_pair(a, std::vector<OutputFamily>{OutputFamily::plots, OutputFamily::report}),

@@ -89,7 +89,7 @@ TEST(ReadInChild, EndlessReaderIsStoppedAtTheTimeLimit) {
               HasSubstr("bad.fbx: error: reading stopped after 0 s (the reader did not finish"));
 }
 
-std::string read_bytes(const std::string& name) {
+std::string read_file_bytes(const std::string& name) {
   std::ifstream in(rf::test::source_path("tests/importer/data/" + name).string(), std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
@@ -99,7 +99,7 @@ std::string read_bytes(const std::string& name) {
 // an OFF file with binary garbage in its first face line (segmentation fault).
 TEST(ReadInChild, AssimpCrashesFoundByTheFuzzerAreErrors) {
   for (const char* name : {"fuzz_crash_3mf_no_root_stream.bin", "fuzz_crash_off_face_count.bin"}) {
-    const std::string bytes = read_bytes(name);
+    const std::string bytes = read_file_bytes(name);
     ASSERT_GT(bytes.size(), 1u) << name;
     static const char* const kHints[] = {"", "stl", "obj", "ply", "off", "gltf", "glb", "3mf", "dae", "fbx"};
     DiagnosticSink sink;

@@ -1,6 +1,6 @@
 // tests/model/write_spec_project_test.cpp — the models that the sample projects (samples/*/project.yaml)
-// resolve into, written by write_spec and read back equal, written again to the same text, and compiled to
-// the same solver Model's node poses and elements.
+// resolve into, written by write_spec and read back equal, written again to the same_pose text, and compiled to
+// the same_pose solver Model's node poses and elements.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,7 +25,7 @@ std::vector<fs::path> sample_projects() {
   return files;
 }
 
-bool same(const SE3& a, const SE3& b) { return a.R == b.R && a.p == b.p; }
+bool same_pose(const SE3& a, const SE3& b) { return a.R == b.R && a.p == b.p; }
 
 TEST(WriteSpecProject, EverySampleProjectModelRoundTrips) {
   const std::vector<fs::path> files = sample_projects();
@@ -46,9 +46,9 @@ TEST(WriteSpecProject, EverySampleProjectModelRoundTrips) {
     ASSERT_FALSE(sink.has_errors()) << sink.format_all();
     ASSERT_EQ(a.n_nodes, b.n_nodes);
     ASSERT_EQ(a.n_elements, b.n_elements);
-    for (int i = 0; i < a.n_nodes; ++i) EXPECT_TRUE(same(a.node_X0[i], b.node_X0[i])) << "node " << i;
+    for (int i = 0; i < a.n_nodes; ++i) EXPECT_TRUE(same_pose(a.node_X0[i], b.node_X0[i])) << "node " << i;
     for (int e = 0; e < a.n_elements; ++e) {
-      EXPECT_TRUE(same(a.elem_X_NA[e], b.elem_X_NA[e]) && same(a.elem_X_NB[e], b.elem_X_NB[e])) << "element " << e;
+      EXPECT_TRUE(same_pose(a.elem_X_NA[e], b.elem_X_NA[e]) && same_pose(a.elem_X_NB[e], b.elem_X_NB[e])) << "element " << e;
       EXPECT_EQ(a.elem_stiffness[e], b.elem_stiffness[e]) << "element " << e;
       EXPECT_EQ(a.elem_mass[e], b.elem_mass[e]) << "element " << e;
       EXPECT_EQ(a.elem_strain0[e], b.elem_strain0[e]) << "element " << e;

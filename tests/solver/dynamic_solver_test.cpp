@@ -36,7 +36,7 @@ loads: [{type: gravity, value: [0, 0, -9.81]}]
 
 using rf::test::compile;
 
-std::string error_of(const std::function<void()>& f) {
+std::string dynamic_error_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const std::invalid_argument& e) {
@@ -60,7 +60,7 @@ Frame copy_frame(const solver::DynamicFrame& f) {
 }
 
 // Exact equality, entry by entry (NaN joint coordinates compare equal to NaN).
-void expect_identical(const solver::State& a, const solver::State& b) {
+void expect_same_state(const solver::State& a, const solver::State& b) {
   ASSERT_EQ(a.X_WN.size(), b.X_WN.size());
   EXPECT_EQ(a.time, b.time);
   for (size_t n = 0; n < a.X_WN.size(); ++n) {
@@ -85,7 +85,7 @@ void compare_by_hand(const solver::Model& m, const solver::DynamicOptions& o, co
   solver::Workspace ws = solver::make_workspace(m);
   solver::State s = solver::initial_dynamic_state(m, ws);
   size_t frame = 0;
-  expect_identical(s, frames[frame++].state);
+  expect_same_state(s, frames[frame++].state);
   const double dt = o.output_interval;
   double next_output = dt > 0.0 ? dt : INFINITY;
   int steps = 0, rejected = 0, iterations = 0, factorizations = 0;
@@ -99,7 +99,7 @@ void compare_by_hand(const solver::Model& m, const solver::DynamicOptions& o, co
     if (!step.on_output && dt > 0.0) continue;
     ASSERT_LT(frame, frames.size());
     const Frame& f = frames[frame++];
-    expect_identical(s, f.state);
+    expect_same_state(s, f.state);
     EXPECT_EQ(step.iterations, f.iterations);
     EXPECT_EQ(s.energy.gravitational, f.gravitational);
     EXPECT_EQ(s.energy.external_work, f.external_work);
@@ -172,17 +172,17 @@ TEST(DynamicChecks, InitialPoseAndVelocityMustFitTheModel) {
   solver::DynamicOptions o;
   o.duration = 0.01;
   const std::vector<Vec6> v_short(3, Vec6::Zero());
-  EXPECT_EQ(error_of([&] { solver::solve_dynamic(m, o, {}, &v_short); }),
+  EXPECT_EQ(dynamic_error_of([&] { solver::solve_dynamic(m, o, {}, &v_short); }),
             "wrong argument size: expected " + std::to_string(m.n_nodes) +
                 ", got 3 / hint: initial_velocity (node body twists, n_nodes)");
   std::vector<SE3> X = m.node_X0;
   X[2].p.x() = NAN;
-  EXPECT_EQ(error_of([&] { solver::solve_dynamic(m, o, {}, nullptr, &X); }), "initial_pose[2] is not finite");
+  EXPECT_EQ(dynamic_error_of([&] { solver::solve_dynamic(m, o, {}, nullptr, &X); }), "initial_pose[2] is not finite");
   std::vector<Vec6> v(m.n_nodes, Vec6::Zero());
   v[1][4] = INFINITY;
-  EXPECT_EQ(error_of([&] { solver::solve_dynamic(m, o, {}, &v); }), "initial_velocity[1] is not finite");
+  EXPECT_EQ(dynamic_error_of([&] { solver::solve_dynamic(m, o, {}, &v); }), "initial_velocity[1] is not finite");
   const std::vector<SE3> X_long(m.n_nodes + 1);
-  EXPECT_THAT(error_of([&] { solver::solve_dynamic(m, o, {}, nullptr, &X_long); }),
+  EXPECT_THAT(dynamic_error_of([&] { solver::solve_dynamic(m, o, {}, nullptr, &X_long); }),
               HasSubstr("wrong argument size: expected " + std::to_string(m.n_nodes) + ", got " +
                         std::to_string(m.n_nodes + 1) + " / hint: initial_pose"));
 }
@@ -193,7 +193,7 @@ TEST(DynamicChecks, OptionsOutOfRangeAreNamed) {
     solver::DynamicOptions o;
     o.duration = 0.01;
     edit(o);
-    return error_of([&] { solver::solve_dynamic(m, o); });
+    return dynamic_error_of([&] { solver::solve_dynamic(m, o); });
   };
   EXPECT_EQ(message([](auto& o) { o.step = 0.0; }), "DynamicOptions::step must be finite and > 0, got 0");
   EXPECT_EQ(message([](auto& o) { o.step = NAN; }), "DynamicOptions::step must be finite and > 0, got nan");
@@ -219,21 +219,21 @@ TEST(DynamicChecks, StepDynamicChecksTheStateAndTheTimes) {
   const solver::State s0 = solver::initial_dynamic_state(m, ws);
   solver::State s = s0;
   s.v.pop_back();
-  EXPECT_EQ(error_of([&] { solver::step_dynamic(m, s, ws, o); }),
+  EXPECT_EQ(dynamic_error_of([&] { solver::step_dynamic(m, s, ws, o); }),
             "wrong argument size: expected " + std::to_string(m.n_nodes) + ", got " + std::to_string(m.n_nodes - 1) +
                 " / hint: state.v (node twists, n_nodes)");
   s = s0;
   s.lambda.resize(0);
-  EXPECT_THAT(error_of([&] { solver::step_dynamic(m, s, ws, o); }), HasSubstr("hint: state.lambda"));
+  EXPECT_THAT(dynamic_error_of([&] { solver::step_dynamic(m, s, ws, o); }), HasSubstr("hint: state.lambda"));
   s = s0;
   s.a[3][0] = NAN;
-  EXPECT_EQ(error_of([&] { solver::step_dynamic(m, s, ws, o); }), "state.a[3] is not finite");
+  EXPECT_EQ(dynamic_error_of([&] { solver::step_dynamic(m, s, ws, o); }), "state.a[3] is not finite");
   s = s0;
   s.time = 0.01;
-  EXPECT_THAT(error_of([&] { solver::step_dynamic(m, s, ws, o); }),
+  EXPECT_THAT(dynamic_error_of([&] { solver::step_dynamic(m, s, ws, o); }),
               HasSubstr("state.time = 0.01 s has reached DynamicOptions::duration = 0.01 s"));
   s = s0;
-  EXPECT_THAT(error_of([&] { solver::step_dynamic(m, s, ws, o, 0.0); }),
+  EXPECT_THAT(dynamic_error_of([&] { solver::step_dynamic(m, s, ws, o, 0.0); }),
               HasSubstr("t_output = 0 s must be after state.time = 0 s"));
   const solver::Model other = compile(R"(beams:
   - {name: r, start: [0, 0, 0], end: [1, 0, 0], elements: 2,
@@ -242,5 +242,5 @@ supports: [{point: r.start, type: clamp}]
 )");
   solver::Workspace small = solver::make_workspace(other);
   s = s0;
-  EXPECT_THAT(error_of([&] { solver::step_dynamic(m, s, small, o); }), HasSubstr("hint: ws.n_dof"));
+  EXPECT_THAT(dynamic_error_of([&] { solver::step_dynamic(m, s, small, o); }), HasSubstr("hint: ws.n_dof"));
 }

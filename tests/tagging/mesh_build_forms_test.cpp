@@ -22,7 +22,7 @@ using rf::Vec3;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-fs::path temp_dir(const std::string& name) {
+fs::path forms_temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("rodforge_mesh_build_forms_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
@@ -30,7 +30,7 @@ fs::path temp_dir(const std::string& name) {
 }
 
 // OBJ with one named object per mesh (each becomes a part).
-void write_obj(const fs::path& path, const std::vector<std::pair<std::string, rf::importer::TriMesh>>& meshes) {
+void write_forms_obj(const fs::path& path, const std::vector<std::pair<std::string, rf::importer::TriMesh>>& meshes) {
   std::ofstream s(path);
   s.precision(17);
   int base = 1;
@@ -60,7 +60,7 @@ rf::importer::TriMesh y_part() {
 
 const char* kMaterial = "materials:\n  rubber: {E: 1.0e6, nu: 0.45, density: 1100}\n";
 
-rf::tagging::ResolvedProject resolve(const fs::path& dir, const std::string& yaml, DiagnosticSink& sink,
+rf::tagging::ResolvedProject resolve_in(const fs::path& dir, const std::string& yaml, DiagnosticSink& sink,
                                      bool leave_out_failed_parts = false) {
   rf::tagging::ResolveOptions o;
   o.leave_out_failed_parts = leave_out_failed_parts;
@@ -74,10 +74,10 @@ std::vector<std::string> support_points(const rf::tagging::ResolvedProject& p) {
 }
 
 TEST(SupportAtTips, AreAnUnbranchedPartsEnd) {
-  const fs::path d = temp_dir("rod_tips");
-  write_obj(d / "rod.obj", {{"rod", rod()}});
+  const fs::path d = forms_temp_dir("rod_tips");
+  write_forms_obj(d / "rod.obj", {{"rod", rod()}});
   DiagnosticSink sink;
-  const auto p = resolve(d, std::string("geometry: rod.obj\n") + kMaterial +
+  const auto p = resolve_in(d, std::string("geometry: rod.obj\n") + kMaterial +
                                 "parts:\n  - {select: rod, role: soft, material: rubber, stations: 5}\n"
                                 "supports:\n  - {part: rod, end: tips, type: pin}\n",
                          sink);
@@ -89,10 +89,10 @@ TEST(SupportAtTips, AreAnUnbranchedPartsEnd) {
 // The root (the first beam's start) is the part's start; the tips are the free ends of the other branches,
 // not the ends at the junction.
 TEST(SupportAtTips, AreEveryFreeEndOfABranchedPartButItsRoot) {
-  const fs::path d = temp_dir("y_tips");
-  write_obj(d / "y.obj", {{"y", y_part()}});
+  const fs::path d = forms_temp_dir("y_tips");
+  write_forms_obj(d / "y.obj", {{"y", y_part()}});
   DiagnosticSink sink;
-  const auto p = resolve(d, std::string("geometry: y.obj\n") + kMaterial +
+  const auto p = resolve_in(d, std::string("geometry: y.obj\n") + kMaterial +
                                 "parts:\n  - {select: y, role: soft, material: rubber, stations: 8}\n"
                                 "supports:\n  - {part: y, end: tips}\n  - {part: y, end: start}\n",
                          sink);
@@ -102,10 +102,10 @@ TEST(SupportAtTips, AreEveryFreeEndOfABranchedPartButItsRoot) {
 }
 
 TEST(SupportAtTips, AnyOtherEndIsAnErrorListingTheChoices) {
-  const fs::path d = temp_dir("bad_end");
-  write_obj(d / "rod.obj", {{"rod", rod()}});
+  const fs::path d = forms_temp_dir("bad_end");
+  write_forms_obj(d / "rod.obj", {{"rod", rod()}});
   DiagnosticSink sink;
-  resolve(d, std::string("geometry: rod.obj\n") + kMaterial +
+  resolve_in(d, std::string("geometry: rod.obj\n") + kMaterial +
                  "parts:\n  - {select: rod, role: soft, material: rubber, stations: 5}\n"
                  "supports:\n  - {part: rod, end: tip}\n",
           sink);
@@ -117,7 +117,7 @@ TEST(SupportAtTips, AnyOtherEndIsAnErrorListingTheChoices) {
 std::string rod_and_block(const fs::path& d) {
   rf::importer::TriMesh block = rf::importer::make_box(Vec3(0.05, 0.04, 0.06));
   block.V.col(0).array() += 0.5;
-  write_obj(d / "two.obj", {{"rod", rod()}, {"block", block}});
+  write_forms_obj(d / "two.obj", {{"rod", rod()}, {"block", block}});
   return std::string("geometry: two.obj\n") + kMaterial +
          "parts:\n  - {select: '*', role: soft, material: rubber, stations: 5}\n"
          "supports:\n  - {part: rod, end: start}\n  - {part: block, end: start}\n"
@@ -125,17 +125,17 @@ std::string rod_and_block(const fs::path& d) {
 }
 
 TEST(LeaveOutFailedParts, OffAPartThatBecomesNoBeamFailsTheProject) {
-  const fs::path d = temp_dir("fails");
+  const fs::path d = forms_temp_dir("fails");
   DiagnosticSink sink;
-  const auto p = resolve(d, rod_and_block(d), sink);
+  const auto p = resolve_in(d, rod_and_block(d), sink);
   EXPECT_THAT(sink.format_all(), HasSubstr("part 'block' is not slender enough for a beam"));
   EXPECT_TRUE(p.left_out_parts.empty());
 }
 
 TEST(LeaveOutFailedParts, OnTheOtherPartsStillMakeTheModel) {
-  const fs::path d = temp_dir("left_out");
+  const fs::path d = forms_temp_dir("left_out");
   DiagnosticSink sink;
-  const auto p = resolve(d, rod_and_block(d), sink, true);
+  const auto p = resolve_in(d, rod_and_block(d), sink, true);
   ASSERT_FALSE(sink.has_errors()) << sink.format_all();
   ASSERT_EQ(p.spec.beams.size(), 1u);
   EXPECT_EQ(p.spec.beams[0].name, "rod");

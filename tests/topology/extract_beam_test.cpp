@@ -39,7 +39,7 @@ BeamExtractionOptions options(int n) {
   return o;
 }
 
-double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+double rel_diff(double a, double b) { return std::abs(a - b) / std::abs(b); }
 // Area and second moment of a regular n-gon inscribed in a circle of radius r.
 double ngon_area(double r, int n) { return 0.5 * n * r * r * std::sin(2 * M_PI / n); }
 double ngon_I(double r, int n) { return n * std::pow(r, 4) / 24 * (2 + std::cos(2 * M_PI / n)) * std::sin(2 * M_PI / n); }
@@ -77,15 +77,15 @@ TEST(ExtractBeam, TaperedConeHasLinearRadiusAlongItsAxis) {
     const double inset = BeamExtractionOptions{}.end_inset;  // end cuts are taken this fraction inside
     const double t = std::clamp((st.X_WS.p - start).dot(a) / L, inset, 1 - inset);
     const double r = r0 + (r1 - r0) * t;
-    EXPECT_LT(rel(st.properties.area, ngon_area(r, n_around)), 5e-3) << "s = " << st.s;
-    EXPECT_LT(rel(st.properties.I_y, ngon_I(r, n_around)), 5e-3) << "s = " << st.s;
-    EXPECT_LT(rel(st.properties.torsion_constant, 2 * ngon_I(r, n_around)), 0.01) << "s = " << st.s;
+    EXPECT_LT(rel_diff(st.properties.area, ngon_area(r, n_around)), 5e-3) << "s = " << st.s;
+    EXPECT_LT(rel_diff(st.properties.I_y, ngon_I(r, n_around)), 5e-3) << "s = " << st.s;
+    EXPECT_LT(rel_diff(st.properties.torsion_constant, 2 * ngon_I(r, n_around)), 0.01) << "s = " << st.s;
     const double E = 1.0e6;
     EXPECT_NEAR(st.stiffness.C(0, 0), E * st.properties.area, 1e-9 * E * st.properties.area);
     EXPECT_NEAR(st.stiffness.C(4, 4), E * st.properties.I_y, 1e-9 * E * st.properties.I_y);
   }
   expect_continuous_frames(*beam, 1e-6);
-  EXPECT_LT(rel(beam->section_volume, beam->mesh_volume), 0.01);
+  EXPECT_LT(rel_diff(beam->section_volume, beam->mesh_volume), 0.01);
 }
 
 // Torus segment: a disc of radius r swept along a 60-degree arc of radius R. The centerline is that arc and
@@ -105,11 +105,11 @@ TEST(ExtractBeam, TorusSegmentCenterlineIsTheArcAndCutsAreNormal) {
     // Interior tangents within 0.1 degree; the end ones come from a one-sided fit (within 1 degree).
     const bool end = &st == &beam->stations.front() || &st == &beam->stations.back();
     EXPECT_LT(std::abs(st.X_WS.R.col(0).dot(radial)), end ? 0.017 : 2e-3) << "s = " << st.s;
-    EXPECT_LT(rel(st.properties.area, ngon_area(r, n_around)), 5e-3) << "s = " << st.s;
+    EXPECT_LT(rel_diff(st.properties.area, ngon_area(r, n_around)), 5e-3) << "s = " << st.s;
   }
   EXPECT_LT((beam->stations.front().X_WS.p - Vec3(R, 0, 0)).norm(), 0.01 * r);
   EXPECT_LT((beam->stations.back().X_WS.p - Vec3(R * std::cos(angle), R * std::sin(angle), 0)).norm(), 0.01 * r);
-  EXPECT_LT(rel(beam->length, R * angle), 2e-3);
+  EXPECT_LT(rel_diff(beam->length, R * angle), 2e-3);
   expect_continuous_frames(*beam, 0.2);
   EXPECT_EQ(beam->centerline.method, "fast path");  // gently curved: curvature x radius 0.08
 }
@@ -136,16 +136,16 @@ TEST(ExtractBeam, CurledTorusSegmentGoesThroughTheSkeletonAndStaysOnTheArc) {
     ASSERT_EQ(st.shape.regions.size(), 1u) << "s = " << st.s;
     // A cut tilted by a from the normal plane is an ellipse of area A / cos(a): the skeleton's tangent is
     // within a few degrees of the arc's (area within 1 %).
-    EXPECT_LT(rel(st.properties.area, ngon_area(r, n_around)), 0.01) << "s = " << st.s;
+    EXPECT_LT(rel_diff(st.properties.area, ngon_area(r, n_around)), 0.01) << "s = " << st.s;
   }
   // The ends reach the end faces (at angles 0 and 270 degrees).
   const Vec3 a0 = beam.stations.front().X_WS.p, a1 = beam.stations.back().X_WS.p;
   const Vec3 e0(R, 0, 0), e1(R * std::cos(angle), R * std::sin(angle), 0);
   EXPECT_LT(std::min((a0 - e0).norm(), (a1 - e0).norm()), 0.2 * r);
   EXPECT_LT(std::min((a0 - e1).norm(), (a1 - e1).norm()), 0.2 * r);
-  EXPECT_LT(rel(beam.length, R * angle), 0.01);
+  EXPECT_LT(rel_diff(beam.length, R * angle), 0.01);
   expect_continuous_frames(beam, 0.3);
-  EXPECT_LT(rel(beam.section_volume, beam.mesh_volume), 0.01);
+  EXPECT_LT(rel_diff(beam.section_volume, beam.mesh_volume), 0.01);
 }
 
 // A Y of three capsules (arms of length L, radius r, 120 degrees apart) becomes three beams welded at one
@@ -193,7 +193,7 @@ TEST(ExtractBeam, YOfThreeCapsulesIsThreeBeamsWeldedAtTheJunction) {
         EXPECT_LT(from_junction, 2 * r + 1e-9) << b.part << " s = " << st.s;
         EXPECT_EQ(b.stations[st.section_from].section_from, -1);
       } else if ((st.X_WS.p - free_end).norm() > r) {  // not in the round tip
-        EXPECT_LT(rel(st.properties.area, disc), 0.02) << "s = " << st.s;
+        EXPECT_LT(rel_diff(st.properties.area, disc), 0.02) << "s = " << st.s;
       }
       for (int k = 0; k < 6; ++k) EXPECT_GT(st.stiffness.C(k, k), 0.0);
     }
@@ -216,9 +216,9 @@ TEST(ExtractBeam, RectangularBarFollowsItsPrincipalAxes) {
   ASSERT_TRUE(beam) << sink.format_all();
   for (const auto& st : beam->stations) {
     EXPECT_GT(std::abs(st.X_WS.R.col(1).x()), 1 - 1e-9);  // y along the 20 mm side (world x)
-    EXPECT_LT(rel(st.properties.I_z, h * w * w * w / 12), 1e-9);
-    EXPECT_LT(rel(st.properties.I_y, w * h * h * h / 12), 1e-9);
-    EXPECT_LT(rel(st.properties.torsion_constant, model::rectangle_torsion_constant(w, h)), 0.01);
+    EXPECT_LT(rel_diff(st.properties.I_z, h * w * w * w / 12), 1e-9);
+    EXPECT_LT(rel_diff(st.properties.I_y, w * h * h * h / 12), 1e-9);
+    EXPECT_LT(rel_diff(st.properties.torsion_constant, model::rectangle_torsion_constant(w, h)), 0.01);
   }
   expect_continuous_frames(*beam, 1e-6);
   EXPECT_NEAR(beam->stations.front().X_WS.p.z(), 0.0, 1e-9);
@@ -238,7 +238,7 @@ TEST(ExtractBeam, TubeSectionsHaveTheirHole) {
     ASSERT_EQ(st.shape.regions.size(), 1u);
     EXPECT_EQ(st.shape.regions[0].holes.size(), 1u);
     const double J = 2 * (ngon_I(ro, n) - ngon_I(ri, n));
-    EXPECT_LT(rel(st.properties.torsion_constant, J), 1e-3);
+    EXPECT_LT(rel_diff(st.properties.torsion_constant, J), 1e-3);
   }
 }
 
@@ -317,7 +317,7 @@ TEST_P(RealSlenderPart, MakesAPhysicallySensibleBeam) {
   std::cout << a.parts[0].name << ": centerline inside the outline at " << n_inside << " of " << beam->stations.size()
             << " stations; section volume / mesh volume " << beam->section_volume / beam->mesh_volume << "\n";
   expect_continuous_frames(*beam, 0.5);
-  EXPECT_LT(rel(beam->section_volume, beam->mesh_volume), 0.02)
+  EXPECT_LT(rel_diff(beam->section_volume, beam->mesh_volume), 0.02)
       << "sections " << beam->section_volume << " mesh " << beam->mesh_volume;
 }
 

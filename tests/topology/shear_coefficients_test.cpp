@@ -11,9 +11,9 @@
 namespace rf::topology {
 namespace {
 
-SectionShape solid(const Polygon2& outer) { return SectionShape{{SectionRegion{outer, {}}}}; }
+SectionShape solid_shape(const Polygon2& outer) { return SectionShape{{SectionRegion{outer, {}}}}; }
 
-double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+double rel_error(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 // The coefficient along a physical direction (0: y, 1: z) from the principal ones.
 double k_along(const CrossSectionProperties& p, double nu, int direction) {
@@ -38,11 +38,11 @@ double rectangle_k(double H, double B, double nu) {
 TEST(ShearCoefficients, RectanglesMatchTheSeriesSolutionForEveryAspectAndPoissonRatio) {
   for (double aspect : {1.0, 4.0, 0.25}) {
     const double a = 0.01 * aspect, b = 0.01;  // a along y, b along z
-    const auto p = compute_section_properties(solid(rectangle_polygon(a, b)));
+    const auto p = compute_section_properties(solid_shape(rectangle_polygon(a, b)));
     ASSERT_TRUE(p.has_shear);
     for (double nu : {0.0, 0.3, 0.49}) {
-      EXPECT_LT(rel(k_along(p, nu, 0), rectangle_k(a, b, nu)), 1e-5) << "aspect " << aspect << ", nu " << nu;
-      EXPECT_LT(rel(k_along(p, nu, 1), rectangle_k(b, a, nu)), 1e-5) << "aspect " << aspect << ", nu " << nu;
+      EXPECT_LT(rel_error(k_along(p, nu, 0), rectangle_k(a, b, nu)), 1e-5) << "aspect " << aspect << ", nu " << nu;
+      EXPECT_LT(rel_error(k_along(p, nu, 1), rectangle_k(b, a, nu)), 1e-5) << "aspect " << aspect << ", nu " << nu;
     }
   }
   // The anticlastic part is large for a plank sheared through its thickness: k = 0.584 at nu = 0.3, 4:1.
@@ -54,7 +54,7 @@ TEST(ShearCoefficients, ErrorFallsWithMeshRefinement) {
   const double k_ref = rectangle_k(b, a, nu);
   double previous = 1.0;
   for (int n : {30, 120, 480, 1920}) {
-    const double err = rel(k_along(compute_section_properties(solid(rectangle_polygon(a, b)), {n}), nu, 1), k_ref);
+    const double err = rel_error(k_along(compute_section_properties(solid_shape(rectangle_polygon(a, b)), {n}), nu, 1), k_ref);
     EXPECT_LT(err, previous) << n << " triangles";
     previous = err;
   }
@@ -65,12 +65,12 @@ TEST(ShearCoefficients, ErrorFallsWithMeshRefinement) {
 // (V / I) (r^2 - z^2 - (1 - 2 nu) / (3 + 2 nu) y^2), tau_y = -(1 + 2 nu) / (4 (1 + nu)) (V / I) y z. Their
 // energy, integrated by hand over the disc, gives k = 6 (1 + nu)^2 / (7 + 14 nu + 8 nu^2) (6/7 at nu = 0).
 TEST(ShearCoefficients, CircleMatchesTheClosedFormFlexureSolution) {
-  const auto p = compute_section_properties(solid(circle_polygon(0.01, 512)));
+  const auto p = compute_section_properties(solid_shape(circle_polygon(0.01, 512)));
   for (double nu : {0.0, 0.3, 0.45}) {
     const double k = 6 * (1 + nu) * (1 + nu) / (7 + 14 * nu + 8 * nu * nu);
     const Vec2 k12 = p.shear_coefficients(nu);
-    EXPECT_LT(rel(k12.x(), k), 2e-5) << nu;
-    EXPECT_LT(rel(k12.y(), k), 2e-5) << nu;
+    EXPECT_LT(rel_error(k12.x(), k), 2e-5) << nu;
+    EXPECT_LT(rel_error(k12.y(), k), 2e-5) << nu;
   }
 }
 
@@ -98,8 +98,8 @@ TEST(ShearCoefficients, TubesMatchTheAnalyticFlexureSolution) {
     const auto p = compute_section_properties(
         SectionShape{{SectionRegion{circle_polygon(ro, 512), {circle_polygon(ri, 512, true)}}}});
     const double k = tube_k_nu0(ro, ri);
-    EXPECT_LT(rel(p.shear_coefficients(0.0).x(), k), 2e-4) << ratio;
-    EXPECT_LT(rel(p.shear_coefficients(0.0).y(), k), 2e-4) << ratio;
+    EXPECT_LT(rel_error(p.shear_coefficients(0.0).x(), k), 2e-4) << ratio;
+    EXPECT_LT(rel_error(p.shear_coefficients(0.0).y(), k), 2e-4) << ratio;
   }
   EXPECT_NEAR(tube_k_nu0(1.0, 0.999), 0.5, 1e-3);  // the thin-walled limit
 }
@@ -123,13 +123,13 @@ TEST(ShearCoefficients, StiffnessCarriesThemAlongThePrincipalAxes) {
   Polygon2 poly = rectangle_polygon(a, b);
   for (auto& q : poly) q = Eigen::Rotation2Dd(angle) * q;
   const BeamMaterial mat{2e6, 0.45, 1000};
-  const auto p = compute_section_properties(solid(poly));
+  const auto p = compute_section_properties(solid_shape(poly));
   const auto s = compute_section_stiffness(p, mat);
   const Eigen::Matrix2d shear = s.C.block<2, 2>(1, 1);
   const Vec2 u_long(std::cos(angle), std::sin(angle)), u_short(-u_long.y(), u_long.x());
   const double GA = mat.G() * a * b;
-  EXPECT_LT(rel(u_long.dot(shear * u_long), GA * rectangle_k(a, b, mat.nu)), 1e-5);
-  EXPECT_LT(rel(u_short.dot(shear * u_short), GA * rectangle_k(b, a, mat.nu)), 1e-5);
+  EXPECT_LT(rel_error(u_long.dot(shear * u_long), GA * rectangle_k(a, b, mat.nu)), 1e-5);
+  EXPECT_LT(rel_error(u_short.dot(shear * u_short), GA * rectangle_k(b, a, mat.nu)), 1e-5);
   EXPECT_LT(std::abs(u_long.dot(shear * u_short)), 1e-6 * GA);
 }
 

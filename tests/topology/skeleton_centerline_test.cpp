@@ -395,15 +395,15 @@ TEST(SkeletonCenterline, TooFewTrianglesAndBadIndicesAreRefused) {
 
 using rf::test::real_data;
 
-struct RealPart {
+struct RealSkeletonPart {
   TriMesh mesh;        // as imported (all shells)
   TriMesh outer;       // the largest shell, for the inside test
   Centerline centerline;
   std::string diagnostics;
 };
 
-RealPart run_real(const std::filesystem::path& file, double unit) {
-  RealPart r;
+RealSkeletonPart run_real(const std::filesystem::path& file, double unit) {
+  RealSkeletonPart r;
   importer::ImportOptions io;
   io.unit = unit;
   DiagnosticSink import_sink;
@@ -430,7 +430,7 @@ RealPart run_real(const std::filesystem::path& file, double unit) {
 #define RF_REAL_PART(var, rel, unit)                                                  \
   const auto var##_file = real_data(rel);                                              \
   RF_REQUIRE_REAL(var##_file);                                                         \
-  const RealPart var = run_real(var##_file, unit)
+  const RealSkeletonPart var = run_real(var##_file, unit)
 
 TEST(SkeletonRealParts, CableGripperFingerReachesItsFullLength) {
   RF_REAL_PART(p, "SoftRobots/examples/tutorials/CableGripper/details/data/mesh/finger.stl", 1e-3);

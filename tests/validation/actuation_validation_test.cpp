@@ -2,7 +2,7 @@
 // closed-form solutions. A uniform active moment M and tension N make a free-ended clamped bar take the strain
 // C^-1 [N, 0, 0, 0, 0, M] everywhere: an arc of curvature kappa = M / EI per unit reference length, stretched
 // by N / EA (Euler's elastica under a pure end moment, the roll-up case of Simo & Vu-Quoc 1986). The
-// helicoidal element interpolates constant strain exactly, so the tip is exact for any element count.
+// helicoidal element interpolates constant strain exactly, so the tip_pose is exact for any element count.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -41,7 +41,7 @@ std::string bar_model(double N, double M, const std::string& stations, const std
 
 using rf::test::compile;
 
-rf::SE3 tip(const rf::solver::Model& m, const std::vector<rf::SE3>& X) {
+rf::SE3 tip_pose(const rf::solver::Model& m, const std::vector<rf::SE3>& X) {
   for (const auto& p : m.points)
     if (p.name == "bar.end") return X[p.node] * p.X_NP;
   ADD_FAILURE() << "no bar.end";
@@ -49,7 +49,7 @@ rf::SE3 tip(const rf::solver::Model& m, const std::vector<rf::SE3>& X) {
 }
 
 // Every element count gives the exact arc: x = (1 + e) sin(k L) / k, y = (1 + e)(1 - cos(k L)) / k, with the
-// tip section turned by k L about z. Half a turn and more, so that nothing small-angle could pass.
+// tip_pose section turned by k L about z. Half a turn and more, so that nothing small-angle could pass.
 TEST(ActiveStressValidation, UniformMomentAndTensionGiveTheExactStretchedArc) {
   const double N = 40.0, M = 1.6 * M_PI * kEI / kL;  // 0.8 of a full circle; axial strain 0.2 %
   const double kappa = M / kEI, e = N / kEA;
@@ -59,7 +59,7 @@ TEST(ActiveStressValidation, UniformMomentAndTensionGiveTheExactStretchedArc) {
     opt.load_steps = 4;
     const rf::solver::StaticResult r = rf::solver::solve_static(m, opt);
     ASSERT_TRUE(r.converged) << r.message;
-    const rf::SE3 X = tip(m, r.X_WN);
+    const rf::SE3 X = tip_pose(m, r.X_WN);
     const double theta = kappa * kL;
     EXPECT_NEAR(X.p.x(), (1 + e) * std::sin(theta) / kappa, 1e-10 * kL) << elements << " elements";
     EXPECT_NEAR(X.p.y(), (1 + e) * (1 - std::cos(theta)) / kappa, 1e-10 * kL) << elements << " elements";
@@ -71,7 +71,7 @@ TEST(ActiveStressValidation, UniformMomentAndTensionGiveTheExactStretchedArc) {
   }
 }
 
-// Actuating stations [2, 6] of 8 elements: the bar bends only there, straight before and after; the tip turns by
+// Actuating stations [2, 6] of 8 elements: the bar bends only there, straight before and after; the tip_pose turns by
 // kappa times the actuated length.
 TEST(ActiveStressValidation, ActuatedStretchBendsAndTheRestStaysStraight) {
   const double M = 0.4 * kEI / kL;
@@ -79,7 +79,7 @@ TEST(ActiveStressValidation, ActuatedStretchBendsAndTheRestStaysStraight) {
   const rf::solver::StaticResult r = rf::solver::solve_static(m, {});
   ASSERT_TRUE(r.converged) << r.message;
   const double kappa = M / kEI, h = kL / 8, theta = kappa * 4 * h;
-  const rf::SE3 X = tip(m, r.X_WN);
+  const rf::SE3 X = tip_pose(m, r.X_WN);
   // Straight to x = 2h, an arc of 4h, then straight 2h along the turned tangent.
   const double x = 2 * h + std::sin(theta) / kappa + 2 * h * std::cos(theta);
   const double y = (1 - std::cos(theta)) / kappa + 2 * h * std::sin(theta);
@@ -105,16 +105,16 @@ TEST(ActiveStressValidation, ProfileDrivesTheActuationInTime) {
       m, rf::model::dynamic_options(spec.analysis.dynamics), [&](const rf::solver::DynamicFrame& f) {
         if (std::abs(f.time - 0.25) < 1e-9) {
           seen_half = true;
-          X_half = tip(m, *f.X_WN);
+          X_half = tip_pose(m, *f.X_WN);
         }
       });
   ASSERT_TRUE(r.completed) << r.message;
   ASSERT_TRUE(seen_half);
-  // At t = 0.5 the smooth ramp is complete: the tip is near the full arc (slow ramp: quasi-static).
+  // At t = 0.5 the smooth ramp is complete: the tip_pose is near the full arc (slow ramp: quasi-static).
   const double theta = M / kEI * kL;
-  const rf::SE3 X = tip(m, r.X_WN);
+  const rf::SE3 X = tip_pose(m, r.X_WN);
   EXPECT_NEAR(std::atan2(X.R(1, 0), X.R(0, 0)), theta, 0.02 * theta);
-  // Half way the smooth ramp stands at half its value: the tip has turned about half as far.
+  // Half way the smooth ramp stands at half its value: the tip_pose has turned about half as far.
   EXPECT_NEAR(std::atan2(X_half.R(1, 0), X_half.R(0, 0)), 0.5 * theta, 0.05 * theta);
 }
 
