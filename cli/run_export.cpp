@@ -300,6 +300,7 @@ int run_export(const ExportOptions& opt) {
   const bool same = fs::exists(out) && fs::equivalent(out, in, ec);
   w.save_skin = !same;
   w.contract_tables = !same;  // never rewrite the stored results being read
+  w.step_tables = false;      // energies and joint forces are not among the stored results
   exporter::RunSummary run = stored_summary(stored);
   try {
     TableReader tables(in / "tables" / "nodes.csv", in / "tables" / "elements.csv", model);

@@ -9,8 +9,6 @@
 
 #include "cli/bind_surfaces.hpp"
 #include "exporter/result_writer.hpp"
-#include "exporter/write_energy.hpp"
-#include "exporter/write_joints.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/static_solver.hpp"
@@ -46,10 +44,6 @@ bool load_model(const std::string& path, model::Spec& spec, solver::Model& model
 // The dynamic branch of `solve`: frames and energies streamed as they are computed.
 int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::Model& model,
                 exporter::ResultWriter& writer, Clock::time_point t0, bool progress) {
-  const std::filesystem::path out(opt.out_dir);
-  exporter::EnergyTableWriter energy(out / "tables" / "energy.csv");
-  std::unique_ptr<exporter::JointTableWriter> joints;
-  if (!model.joints.empty()) joints = std::make_unique<exporter::JointTableWriter>(out / "tables" / "joints.csv");
   bool progress_shown = false;
   const double duration = spec.analysis.dynamics.duration;
   auto on_frame = [&](const solver::DynamicFrame& f) {
@@ -61,7 +55,8 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     fd.acceleration = f.vdot;
     fd.elem_strain = &f.ws->elem_strain;
     fd.elem_stress = &f.ws->elem_stress;
-    writer.write_frame(fd, f.time >= duration * (1.0 - 1e-12));
+    fd.constraint_forces = f.constraint_forces;
+    fd.joint_q = f.joint_q;
     exporter::EnergyRow e;
     e.step = f.step;
     e.time = f.time;
@@ -71,8 +66,8 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     e.external_work = f.external_work;
     e.dissipated = f.dissipated;
     e.actuation_work = f.drive_work;
-    energy.write(e);
-    if (joints) joints->write(f.step, f.time, model, solver::compute_joint_states(model, *f.X_WN, *f.constraint_forces, f.v, f.vdot, {f.time}, f.joint_q));
+    fd.energy = &e;
+    writer.write_frame(fd, f.time >= duration * (1.0 - 1e-12));
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (progress && elapsed > 1.0) {
       std::fprintf(stderr, "\rrodforge: dynamic, t = %.4g of %.4g s, %.1f s   ", f.time, duration, elapsed);
@@ -85,8 +80,6 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     const solver::StaticResult eq =
         solver::solve_equilibrium_at(model, 0.0, model::static_options(spec.analysis.statics));
     if (!eq.converged) {
-      energy.close();
-      if (joints) joints->close();
       exporter::RunSummary run;
       run.status = "failed";
       run.analysis = "dynamic";
@@ -102,8 +95,6 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
   const solver::DynamicResult r = solver::solve_dynamic(model, model::dynamic_options(spec.analysis.dynamics), on_frame,
                                                         nullptr, start_pose.empty() ? nullptr : &start_pose);
   if (progress_shown) std::fprintf(stderr, "\n");
-  energy.close();
-  if (joints) joints->close();
   exporter::RunSummary run;
   run.status = r.completed ? "converged" : "failed";
   run.analysis = "dynamic";
@@ -166,17 +157,15 @@ int run_solve(const SolveOptions& opt) {
     // Every output family the options switch on (the run's choice of outputs plugs in here).
     exporter::ResultWriter writer(model, opt.out_dir, wopt, exporter::output_families(wopt));
     if (spec.analysis.type == "dynamic") return run_dynamic(opt, spec, model, writer, t0, progress);
-    std::unique_ptr<exporter::JointTableWriter> joints;
-    if (!model.joints.empty())
-      joints = std::make_unique<exporter::JointTableWriter>(std::filesystem::path(opt.out_dir) / "tables" / "joints.csv");
     auto on_step = [&](const solver::StaticStep& s) {
-      if (joints) joints->write(s.step, s.load_factor, model, solver::compute_joint_states(model, *s.X_WN, *s.constraint_forces, nullptr, nullptr, {NAN, s.load_factor}, s.joint_q));
       exporter::FrameData f;
       f.step = s.step;
       f.time = s.load_factor;
       f.X_WN = s.X_WN;
       f.elem_strain = &s.ws->elem_strain;
       f.elem_stress = &s.ws->elem_stress;
+      f.constraint_forces = s.constraint_forces;
+      f.joint_q = s.joint_q;
       writer.write_frame(f, s.load_factor >= 1.0);
       const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
       if (progress && elapsed > 1.0) {
@@ -205,7 +194,6 @@ int run_solve(const SolveOptions& opt) {
     run.warnings = r.warnings;
     run.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     // Converged increments are kept even when the solve fails.
-    if (joints) joints->close();
     writer.finish(run);
     const std::string out = opt.out_dir;
     if (!r.converged) {

@@ -113,6 +113,7 @@ const Skin& ResultWriter::skin() const {
 }
 
 void ResultWriter::write_frame(const FrameData& f, bool last) {
+  for (const auto& sink : sinks_) sink->on_step(f);
   if (!(options_.all_steps || last || f.step == 0)) return;
   compute_element_frames(model_, *f.X_WN, element_frames_);
   if (surfaces_.skin)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "exporter/skin.hpp"
+#include "exporter/write_energy.hpp"
 #include "exporter/write_results.hpp"
 #include "solver/model.hpp"
 
@@ -23,6 +24,9 @@ struct FrameData {
   const std::vector<Vec6>* elem_stress = nullptr;  // (n_elements) section forces and moments
   const Eigen::VectorXd* reactions = nullptr;      // (6 n_nodes) support reactions, node body frames; optional:
                                                    // without it tables/reactions.csv has the final state only
+  const Eigen::VectorXd* constraint_forces = nullptr;  // joint multipliers (n_constraints): tables/joints.csv
+  const std::vector<double>* joint_q = nullptr;        // joint coordinates (n_joints), continuous along the run
+  const EnergyRow* energy = nullptr;                   // dynamics: the step's energies (tables/energy.csv)
 };
 
 /// What a run writes (docs/outputs.md). The defaults are what `rodforge solve` writes; the model file's
@@ -34,6 +38,8 @@ struct WriterOptions {
   // ---- which outputs
   bool contract_tables = true;  // tables/nodes.csv and elements.csv; `rodforge export` turns it off when
                                 // it writes into the results folder it reads from
+  bool step_tables = true;      // with contract_tables: tables/energy.csv (dynamics) and joints.csv (a model
+                                // with joints), a row per solver step; `rodforge export` has no steps for them
   bool tables = true;      // tables/stations.csv, points.csv, reactions.csv (summary.json is always written)
   bool vtk = true;         // ParaView series: beams.pvd, surfaces.pvd and vtk/*.vtu
   bool animation = true;   // animation.glb: the whole run, morph-target animated
@@ -79,13 +85,17 @@ struct Frame {
   const ElementFrames& element_frames;  // compute_element_frames(model, *data.X_WN)
 };
 
-/// An output family. ResultWriter calls begin() once, on_frame() for every stored frame in order, then
+/// An output family. ResultWriter calls begin() once, on_step() for every step and on_frame() for every
+/// stored frame in order, then
 /// finish() once (converged or not). Files are written atomically; errors throw OutputError.
 class Sink {
  public:
   virtual ~Sink() = default;
   /// Headers, temporary files and folders; `run` outlives the sink's finish().
   virtual void begin(const SinkContext& run) = 0;
+  /// Every step the solver reports, stored as a frame or not (for tables with a row per step); before
+  /// on_frame() when the step is stored.
+  virtual void on_step(const FrameData& /*step*/) {}
   virtual void on_frame(const Frame& frame) = 0;
   /// `run` has its model_hash filled in.
   virtual void finish(const RunSummary& run) = 0;

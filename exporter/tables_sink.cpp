@@ -1,7 +1,10 @@
 // exporter/tables_sink.cpp — tables/*.csv of a run, streamed frame by frame.
 #include "exporter/tables_sink.hpp"
 
+#include <cmath>
+
 namespace rf::exporter {
+
 void TablesSink::begin(const SinkContext& run) {
   run_ = &run;
   const WriterOptions& o = run.options;
@@ -17,6 +20,21 @@ void TablesSink::begin(const SinkContext& run) {
     points_->stream() << "step,time,point,x,y,z,ux,uy,uz,qw,qx,qy,qz" << (o.dynamics ? ",vx,vy,vz,ax,ay,az" : "")
                       << "\n";
     point_index_ = output_point_indices(run.model, o.points);
+  }
+  const bool step_tables = o.contract_tables && o.step_tables;
+  if (step_tables && o.dynamics) energy_ = std::make_unique<EnergyTableWriter>(dir / "energy.csv");
+  if (step_tables && !run.model.joints.empty())
+    joints_ = std::make_unique<JointTableWriter>(dir / "joints.csv");
+}
+
+void TablesSink::on_step(const FrameData& f) {
+  if (energy_ && f.energy) energy_->write(*f.energy);
+  if (joints_ && f.constraint_forces) {
+    // Drives are evaluated at the step's time in dynamics and at its load factor in statics.
+    const solver::DriveTime when = run_->options.dynamics ? solver::DriveTime{f.time} : solver::DriveTime{NAN, f.time};
+    joints_->write(f.step, f.time, run_->model,
+                   solver::compute_joint_states(run_->model, *f.X_WN, *f.constraint_forces, f.velocity,
+                                                f.acceleration, when, f.joint_q));
   }
 }
 
@@ -100,6 +118,8 @@ void TablesSink::finish(const RunSummary& run) {
   if (elements_) elements_->close();
   if (stations_) stations_->commit();
   if (points_) points_->commit();
+  if (energy_) energy_->close();
+  if (joints_) joints_->close();
   if (run_->options.tables) write_reactions(run);
 }
 

@@ -75,7 +75,7 @@ exporter::RunSummary converged(const solver::Model& m) {
 // Records what the dispatcher calls.
 struct Calls {
   int begin = 0, finish = 0;
-  std::vector<int> steps;
+  std::vector<int> steps, every_step;
   std::vector<std::size_t> element_frames;  // size of each frame's element frames
   bool summary_before_finish = false;
 };
@@ -87,6 +87,7 @@ class RecordingSink : public exporter::Sink {
     ++calls_.begin;
     out_ = run.out;
   }
+  void on_step(const exporter::FrameData& step) override { calls_.every_step.push_back(step.step); }
   void on_frame(const exporter::Frame& frame) override {
     calls_.steps.push_back(frame.data.step);
     calls_.element_frames.push_back(frame.element_frames.H_A.size());
@@ -150,6 +151,7 @@ TEST(ResultWriter, EverySinkSeesEveryStoredFrameOnceAndFinishesOnceBeforeTheSumm
     w.finish(converged(m));
   }
   EXPECT_EQ(calls.begin, 1);
+  EXPECT_EQ(calls.every_step, (std::vector<int>{0, 1, 2, 3}));
   EXPECT_EQ(calls.steps, (std::vector<int>{0, 3}));
   EXPECT_EQ(calls.element_frames, (std::vector<std::size_t>(2, static_cast<std::size_t>(m.n_elements))));
   EXPECT_EQ(calls.finish, 1);
@@ -179,4 +181,53 @@ TEST(ResultWriter, FamiliesAreFedInTheirOrderWhateverTheListOrder) {
   EXPECT_EQ(report, read(b / "report.html"));
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// energy.csv has a row for every step of a dynamic run, stored as a frame or not; nodes.csv the stored ones.
+TEST(ResultWriter, TheEnergyTableHasEveryStepAndTheNodeTableTheStoredFrames) {
+  const solver::Model m = compile(kBeamAndBodyModel);
+  const fs::path dir = fresh_dir("energy");
+  exporter::WriterOptions o;
+  o.all_steps = false;
+  o.dynamics = true;
+  {
+    exporter::ResultWriter w(m, dir, o, {OutputFamily::tables});
+    static const std::vector<Vec6> zero(m.n_elements, Vec6::Zero()), still(m.n_nodes, Vec6::Zero());
+    for (int k = 0; k < 5; ++k) {
+      exporter::EnergyRow e;
+      e.step = k;
+      e.time = 0.25 * k;
+      e.kinetic = 1.5 * k;
+      exporter::FrameData f;
+      f.step = k;
+      f.time = e.time;
+      f.X_WN = &m.node_X0;
+      f.velocity = f.acceleration = &still;
+      f.elem_strain = f.elem_stress = &zero;
+      f.energy = &e;
+      w.write_frame(f, k == 4);
+    }
+    exporter::RunSummary run = converged(m);
+    run.analysis = "dynamic";
+    w.finish(run);
+  }
+  const auto rows = rf::test::read_csv(dir / "tables" / "energy.csv");
+  ASSERT_EQ(rows.size(), 5u);  // steps 0..4
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(rows[k].at("step"), std::to_string(k));
+    EXPECT_DOUBLE_EQ(std::stod(rows[k].at("kinetic")), 1.5 * k);
+  }
+  EXPECT_EQ(line_count(dir / "tables" / "nodes.csv"), 1 + 2 * static_cast<std::size_t>(m.n_nodes));
+  EXPECT_FALSE(fs::exists(dir / "tables" / "joints.csv"));  // the model has no joints
+  fs::remove_all(dir);
+  // `rodforge export` has no solver steps: no energy table at all, rather than an empty one.
+  o.step_tables = false;
+  {
+    exporter::ResultWriter w(m, dir, o, {OutputFamily::tables});
+    feed(w, m, 2);
+    w.finish(converged(m));
+  }
+  EXPECT_TRUE(fs::exists(dir / "tables" / "nodes.csv"));
+  EXPECT_FALSE(fs::exists(dir / "tables" / "energy.csv"));
+  fs::remove_all(dir);
 }
