@@ -497,6 +497,10 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       emit(step.iterations);
       if (out_dt > 0.0) next_output = std::min(t_end, (std::floor(s.time / out_dt + 0.5) + 1.0) * out_dt);
     }
+    if (opt.stop && opt.stop->load() && s.time < t_end - 1e-12 * t_end) {
+      res.interrupted = true;
+      break;
+    }
   }
   res.time = s.time;
   res.X_WN = s.X_WN;
@@ -505,6 +509,9 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   if (res.completed)
     res.message = "integrated to t = " + format_significant(s.time, 6) + " s in " + std::to_string(res.steps) +
                   " steps, " + std::to_string(res.newton_iterations) + " Newton iterations";
+  else if (res.interrupted)
+    res.message = "interrupted at t = " + format_significant(s.time, 6) + " s after " + std::to_string(res.steps) +
+                  " steps";
   else
     res.message = "dynamic solve stopped at t = " + format_significant(s.time, 6) + " s: " + failure +
                   (opt.adaptive ? " (even at the minimum step)" : "");

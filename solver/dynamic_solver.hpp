@@ -2,6 +2,7 @@
 // Cardona & Arnold (Mech. Mach. Theory 48 (2012) 121-137) for M v_dot - ad(v)^T M v + g_int(H) = f_ext(H, t),
 // with body twists v, H <- H exp(h dq) and Newton iterations on the accelerations.
 #pragma once
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -28,6 +29,9 @@ struct DynamicOptions {
   // accelerations; translations over the model size, rotations in rad) exceeds this, and grown when it
   // is well below.
   double error_tolerance = 0.0;
+  // Read after every accepted step: once it holds true, solve_dynamic stops there (result.interrupted). Not
+  // owned; set from a signal handler, for example. Null: never.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// One stored state.
@@ -52,6 +56,7 @@ struct DynamicFrame {
 
 struct DynamicResult {
   bool completed = false;
+  bool interrupted = false;      // stopped by options.stop before the end
   std::string message;
   double time = 0.0;             // time reached
   int steps = 0;                 // accepted time steps

@@ -439,6 +439,10 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
     }
     ++res.steps;
     report_step(res.steps, inc.iterations);
+    if (opt.stop && opt.stop->load() && s.load_factor < 1.0) {
+      res.interrupted = true;
+      break;
+    }
   }
   res.load_factor = s.load_factor;
   res.X_WN = s.X_WN;
@@ -449,6 +453,9 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
   if (res.converged)
     res.message = "converged in " + std::to_string(res.steps) + " load increments, " +
                   std::to_string(res.newton_iterations) + " Newton iterations";
+  else if (res.interrupted)
+    res.message = "interrupted at load factor " + format_significant(s.load_factor, 6) + " after " +
+                  std::to_string(res.steps) + " load increments";
   else
     res.message = "static solve failed at load factor " + format_significant(s.load_factor, 6) + ": " + last_failure;
   return res;

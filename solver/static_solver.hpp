@@ -1,6 +1,7 @@
 // solver/static_solver.hpp — large-deformation statics: Newton-Raphson on the Lie group with incremental
 // loading and automatic cut-back. Node updates are H <- H exp(hat(dh)) with body-frame increments.
 #pragma once
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,6 +20,9 @@ struct StaticOptions {
   int max_iterations = 25;             // Newton iterations per increment
   double residual_tolerance = 1e-10;   // ||r|| <= tol * max(||f_ext||, ||g_int||) (moments / model size)
   double increment_tolerance = 1e-10;  // ||dh|| (translations / model size, rotations in rad)
+  // Read after every converged increment: once it holds true, solve_static stops there (result.interrupted).
+  // Not owned; set from a signal handler, for example. Null: never.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// One converged load increment.
@@ -35,6 +39,7 @@ struct StaticStep {
 
 struct StaticResult {
   bool converged = false;
+  bool interrupted = false;     // stopped by options.stop before load factor 1
   std::string message;          // why it stopped, with the load factor reached
   double load_factor = 0.0;     // last converged load factor
   int steps = 0;                // accepted increments

@@ -27,14 +27,15 @@ Mat6 random_spd(std::mt19937& rng) {
   return A * A.transpose() + Mat6::Identity();
 }
 
+}  // namespace
+
 // Configurations: reference, small deformation, large deformation (element turning ~2.5 rad).
-struct Case {
+struct BeamElementCase {
   double deform;
 };
 
-}  // namespace
-
-class BeamElementFd : public ::testing::TestWithParam<Case> {};
+// Outside the anonymous namespace: GoogleTest derives the test classes from it at file scope.
+class BeamElementFd : public ::testing::TestWithParam<BeamElementCase> {};
 
 TEST_P(BeamElementFd, ForceIsEnergyGradientAndTangentMatchesFiniteDifferences) {
   std::mt19937 rng(42);
@@ -77,7 +78,9 @@ TEST_P(BeamElementFd, ForceIsEnergyGradientAndTangentMatchesFiniteDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Deformations, BeamElementFd, ::testing::Values(Case{0.0}, Case{1e-3}, Case{0.3}, Case{1.0}));
+INSTANTIATE_TEST_SUITE_P(Deformations, BeamElementFd,
+                         ::testing::Values(BeamElementCase{0.0}, BeamElementCase{1e-3}, BeamElementCase{0.3},
+                                           BeamElementCase{1.0}));
 
 TEST(BeamElement, ReferenceStateIsStressFreeAndRigidMotionInvariant) {
   std::mt19937 rng(3);

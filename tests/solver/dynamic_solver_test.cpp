@@ -3,10 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 
+#include "common/format_number.hpp"
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
 #include "solver/dynamic_solver.hpp"
@@ -243,4 +245,26 @@ supports: [{point: r.start, type: clamp}]
   solver::Workspace small = solver::make_workspace(other);
   s = s0;
   EXPECT_THAT(dynamic_error_of([&] { solver::step_dynamic(m, s, small, o); }), HasSubstr("hint: ws.n_dof"));
+}
+
+// A stop flag raised at an output ends the integration after the next accepted step, before the end.
+TEST(SolveDynamic, StopsAfterTheStepDuringWhichTheStopFlagWasRaised) {
+  const solver::Model m = compile(kRodAndBob);
+  std::atomic<bool> stop{false};
+  solver::DynamicOptions o;
+  o.duration = 0.2;
+  o.step = 5e-3;
+  o.adaptive = false;
+  o.stop = &stop;
+  int frames = 0;
+  const solver::DynamicResult r = solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) {
+    ++frames;
+    if (f.step == 3) stop = true;
+  });
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.steps, 3);   // every step is an output here: stopped right after the third
+  EXPECT_EQ(frames, 4);    // t = 0 and three steps
+  EXPECT_NEAR(r.time, 3 * o.step, 1e-15);
+  EXPECT_EQ(r.message, "interrupted at t = " + rf::format_significant(r.time, 6) + " s after 3 steps");
 }

@@ -3,10 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 
+#include "common/format_number.hpp"
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
 #include "solver/static_solver.hpp"
@@ -141,4 +143,26 @@ TEST(StaticChecks, StepStaticChecksTheState) {
   s = s0;
   s.load_factor = NAN;
   EXPECT_EQ(error_of([&] { solver::step_static(m, s, ws, {}); }), "state.load_factor must be finite, got nan");
+}
+
+// A stop flag raised during increment 2 ends the solve after it, at the state reached, as an interruption.
+TEST(SolveStatic, StopsAfterTheIncrementDuringWhichTheStopFlagWasRaised) {
+  const solver::Model m = compile(kRollUp);
+  std::atomic<bool> stop{false};
+  solver::StaticOptions o;
+  o.load_steps = 10;
+  o.stop = &stop;
+  std::vector<double> load_factors;
+  const solver::StaticResult r = solver::solve_static(m, o, [&](const solver::StaticStep& s) {
+    load_factors.push_back(s.load_factor);
+    if (s.step == 2) stop = true;
+  });
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.steps, 2);
+  ASSERT_EQ(load_factors.size(), 3u);  // the reference and two increments
+  EXPECT_EQ(r.load_factor, load_factors.back());
+  EXPECT_LT(r.load_factor, 1.0);
+  EXPECT_EQ(r.message, "interrupted at load factor " + rf::format_significant(r.load_factor, 6) +
+                           " after 2 load increments");
 }
