@@ -22,3 +22,5 @@ target_sources(rf_cli PRIVATE run_project.cpp)
 target_link_libraries(rf_cli PUBLIC rf_tagging)
 # CAD surfaces of the model file bound for `solve`
 target_sources(rf_cli PRIVATE bind_surfaces.cpp write_part_surface.cpp)
+# the output folder's lock and an earlier run's results; SIGINT and SIGTERM during a solve
+target_sources(rf_cli PRIVATE output_folder.cpp interrupt.cpp)

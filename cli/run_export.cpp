@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/output_folder.hpp"
 #include "cli/run_solve.hpp"
 #include "exporter/result_writer.hpp"
 #include "model/compile_model.hpp"
@@ -296,6 +298,12 @@ int run_export(const ExportOptions& opt) {
     return kInputError;
   }
   const fs::path out = opt.out_dir.empty() ? in : fs::path(opt.out_dir);
+  std::string lock_error;
+  const std::optional<OutputLock> lock = lock_output_folder(out.string(), lock_error);
+  if (!lock) {
+    std::cerr << "rodforge export: " << lock_error << "\n";
+    return kOutputError;
+  }
   std::error_code ec;
   const bool same = fs::exists(out) && fs::equivalent(out, in, ec);
   w.save_skin = !same;

@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "common/item_names.hpp"
+#include "cli/output_folder.hpp"
 #include "cli/run_build.hpp"
 #include "cli/run_solve.hpp"
 #include "cli/write_part_surface.hpp"
@@ -126,7 +128,17 @@ int run_build_project(const ProjectOptions& o) {
   return write_built_project(project, o.out_dir, o.quiet);
 }
 
-int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet) {
+int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet,
+                        bool output_locked) {
+  std::optional<OutputLock> lock;
+  if (!output_locked) {
+    std::string error;
+    lock = lock_output_folder(out_dir, error);
+    if (!lock) {
+      std::cerr << "rodforge build: " << error << "\n";
+      return kOutputError;
+    }
+  }
   try {
     const fs::path out(out_dir);
     exporter::ensure_directory(out);
@@ -157,13 +169,23 @@ int write_built_project(tagging::ResolvedProject& project, const std::string& ou
 }
 
 int run_project(const ProjectOptions& o) {
-  ProjectOptions build = o;
-  build.out_dir = (fs::path(o.out_dir) / "model").string();
-  if (const int rc = run_build_project(build); rc != kOk) return rc;
+  tagging::ResolvedProject project;
+  if (!resolve(o, project)) return kInputError;
+  // OUT is locked once, for the build into OUT/model/ and the solve into OUT: the results always belong to
+  // the model beside them.
+  std::string error;
+  const std::optional<OutputLock> lock = lock_output_folder(o.out_dir, error);
+  if (!lock) {
+    std::cerr << "rodforge run: " << error << "\n";
+    return kOutputError;
+  }
+  const std::string model_dir = (fs::path(o.out_dir) / "model").string();
+  if (const int rc = write_built_project(project, model_dir, o.quiet, true); rc != kOk) return rc;
   SolveOptions solve;
-  solve.model_path = (fs::path(build.out_dir) / "model.yaml").string();
+  solve.model_path = (fs::path(model_dir) / "model.yaml").string();
   solve.out_dir = o.out_dir;
   solve.quiet = o.quiet;
+  solve.output_locked = true;
   return run_solve(solve);
 }
 

@@ -23,8 +23,10 @@ struct ProjectOptions {
 int run_build_project(const ProjectOptions& options);
 
 /// The files of `build` for a resolved project without errors (model.yaml, choices.txt, parts/, bodies/), as
-/// run_build_project writes them; the choices go to stderr unless `quiet`. kOk, or kOutputError.
-int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet);
+/// run_build_project writes them; the choices go to stderr unless `quiet`. Locks out_dir for the writing
+/// (cli/output_folder.hpp) unless the caller holds a lock already. kOk, or kOutputError.
+int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet,
+                        bool output_locked = false);
 
 /// Builds into OUT/model/, then solves OUT/model/model.yaml into OUT (tables, VTK, GLB, plots, report).
 int run_project(const ProjectOptions& options);

@@ -6,8 +6,11 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "cli/bind_surfaces.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/output_folder.hpp"
 #include "exporter/result_writer.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/initial_state.hpp"
@@ -41,9 +44,14 @@ bool load_model(const std::string& path, model::Spec& spec, solver::Model& model
 
 
 
+int interrupted_exit(const InterruptHandler& interrupt) {
+  std::cerr << "rodforge: stopped by " << signal_name(interrupt.signal_received()) << "\n";
+  return 128 + interrupt.signal_received();
+}
+
 // The dynamic branch of `solve`: frames and energies streamed as they are computed.
 int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::Model& model,
-                exporter::ResultWriter& writer, Clock::time_point t0, bool progress) {
+                exporter::ResultWriter& writer, Clock::time_point t0, bool progress, const InterruptHandler& interrupt) {
   bool progress_shown = false;
   const double duration = spec.analysis.dynamics.duration;
   auto on_frame = [&](const solver::DynamicFrame& f) {
@@ -77,26 +85,31 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
   // Optionally from the static equilibrium under the loads and drives at t = 0 (e.g. sagged under gravity).
   std::vector<SE3> start_pose;
   if (spec.analysis.dynamics.initial_state == "static") {
-    const solver::StaticResult eq =
-        solver::solve_equilibrium_at(model, 0.0, model::static_options(spec.analysis.statics));
+    solver::StaticOptions initial = model::static_options(spec.analysis.statics);
+    initial.stop = interrupt.stop_flag();
+    const solver::StaticResult eq = solver::solve_equilibrium_at(model, 0.0, initial);
     if (!eq.converged) {
       exporter::RunSummary run;
-      run.status = "failed";
+      run.status = eq.interrupted ? "interrupted" : "failed";
       run.analysis = "dynamic";
-      run.message = "the initial static equilibrium (initial_state: static) did not converge: " + eq.message;
+      run.message = eq.interrupted ? "interrupted during the initial static equilibrium (initial_state: static)"
+                                   : "the initial static equilibrium (initial_state: static) did not converge: " +
+                                         eq.message;
       run.model_file = opt.model_path;
       run.X_WN = model.node_X0;
       writer.finish(run);
       std::cerr << "rodforge: " << opt.model_path << ": " << run.message << "\n";
-      return kSolveFailed;
+      return eq.interrupted ? interrupted_exit(interrupt) : kSolveFailed;
     }
     start_pose = eq.X_WN;
   }
-  const solver::DynamicResult r = solver::solve_dynamic(model, model::dynamic_options(spec.analysis.dynamics), on_frame,
-                                                        nullptr, start_pose.empty() ? nullptr : &start_pose);
+  solver::DynamicOptions options = model::dynamic_options(spec.analysis.dynamics);
+  options.stop = interrupt.stop_flag();
+  const solver::DynamicResult r =
+      solver::solve_dynamic(model, options, on_frame, nullptr, start_pose.empty() ? nullptr : &start_pose);
   if (progress_shown) std::fprintf(stderr, "\n");
   exporter::RunSummary run;
-  run.status = r.completed ? "converged" : "failed";
+  run.status = r.completed ? "converged" : r.interrupted ? "interrupted" : "failed";
   run.analysis = "dynamic";
   run.message = r.message;
   run.model_file = opt.model_path;
@@ -112,7 +125,7 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
   if (!r.completed) {
     std::cerr << "rodforge: " << opt.model_path << ": " << r.message << "\n"
               << "rodforge: results up to t = " << r.time << " s are in " << opt.out_dir << "\n";
-    return kSolveFailed;
+    return r.interrupted ? interrupted_exit(interrupt) : kSolveFailed;
   }
   if (!opt.quiet) std::cerr << "rodforge: " << r.message << "\n";
   std::cout << "results: " << opt.out_dir << "/summary.json, " << opt.out_dir << "/tables/\n";
@@ -136,6 +149,16 @@ int run_solve(const SolveOptions& opt) {
   model::Spec spec;
   solver::Model model;
   if (!load_model(opt.model_path, spec, model)) return kInputError;
+  std::optional<OutputLock> lock;
+  if (!opt.output_locked) {
+    std::string error;
+    lock = lock_output_folder(opt.out_dir, error);
+    if (!lock) {
+      std::cerr << "rodforge: " << error << "\n";
+      return kOutputError;
+    }
+  }
+  const InterruptHandler interrupt;
 
   const bool progress = !opt.quiet && ::isatty(STDERR_FILENO);
   bool progress_shown = false;
@@ -155,8 +178,9 @@ int run_solve(const SolveOptions& opt) {
       }
     }
     // Every output family the options switch on (the run's choice of outputs plugs in here).
+    clear_previous_results(opt.out_dir);  // an earlier run's results never mix with this one's
     exporter::ResultWriter writer(model, opt.out_dir, wopt, exporter::output_families(wopt));
-    if (spec.analysis.type == "dynamic") return run_dynamic(opt, spec, model, writer, t0, progress);
+    if (spec.analysis.type == "dynamic") return run_dynamic(opt, spec, model, writer, t0, progress, interrupt);
     auto on_step = [&](const solver::StaticStep& s) {
       exporter::FrameData f;
       f.step = s.step;
@@ -174,12 +198,14 @@ int run_solve(const SolveOptions& opt) {
         progress_shown = true;
       }
     };
-    const solver::StaticResult r = solver::solve_static(model, model::static_options(spec.analysis.statics), on_step);
+    solver::StaticOptions options = model::static_options(spec.analysis.statics);
+    options.stop = interrupt.stop_flag();
+    const solver::StaticResult r = solver::solve_static(model, options, on_step);
     if (progress_shown) std::fprintf(stderr, "\n");
     for (const auto& w : r.warnings) std::cerr << opt.model_path << ": warning: " << w << "\n";
 
     exporter::RunSummary run;
-    run.status = r.converged ? "converged" : "failed";
+    run.status = r.converged ? "converged" : r.interrupted ? "interrupted" : "failed";
     run.analysis = spec.analysis.type;
     run.message = r.message;
     run.model_file = opt.model_path;
@@ -199,7 +225,7 @@ int run_solve(const SolveOptions& opt) {
     if (!r.converged) {
       std::cerr << "rodforge: " << opt.model_path << ": " << r.message << "\n"
                 << "rodforge: results of the converged increments are in " << out << "\n";
-      return kSolveFailed;
+      return r.interrupted ? interrupted_exit(interrupt) : kSolveFailed;
     }
     if (!opt.quiet) std::cerr << "rodforge: " << r.message << "\n";
     std::cout << "results: " << out << "/summary.json, " << out << "/tables/\n";

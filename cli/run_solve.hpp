@@ -12,12 +12,14 @@ enum ExitCode : int {
   kInputError = 2,    // the model file is unusable (messages name file:line:col)
   kOutputError = 3,   // results could not be written
   kInternalError = 4,
+  // 128 + SIGINT (130) or SIGTERM (143): interrupted; the frames computed so far were written
 };
 
 struct SolveOptions {
   std::string model_path;
   std::string out_dir;
   bool quiet = false;     // no progress line
+  bool output_locked = false;  // the caller holds out_dir's lock already (`run`: for the build and the solve)
 };
 
 int run_solve(const SolveOptions& options);

@@ -49,7 +49,7 @@ class ElementTableWriter {
 };
 
 struct RunSummary {
-  std::string status;            // "converged" or "failed"
+  std::string status;            // "converged", "failed" or "interrupted"
   std::string analysis;          // "static"
   std::string message;
   std::string model_file;

@@ -69,5 +69,6 @@ rodforge_tests(exporter_tests exporter
 
 rodforge_tests(cli_tests cli
   FILES cli inspect_cli build_cli project_samples
+        output_folder                     # the folder lock, interruptions and an earlier run's results
   LIBS rf_importer rf_topology assimp::assimp nlohmann_json::nlohmann_json
   NEEDS rodforge)

@@ -1,0 +1,43 @@
+// cli/output_folder.hpp — the output folder of a command (solve, run, build, export): one rodforge writes it
+// at a time, temporaries that ended processes left are removed, and a new run clears the results of an
+// earlier one before writing its own, so that old and new are never mistaken for one result.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace rf::cli {
+
+/// An advisory lock (flock) on DIR/.rodforge.lock, held until destroyed. The kernel releases it when the
+/// process ends, however it ends, so a killed run never leaves the folder locked. The file holds the
+/// holder's process id and command line, for the message another rodforge gives.
+class OutputLock {
+ public:
+  OutputLock(OutputLock&& other) noexcept;
+  OutputLock& operator=(OutputLock&& other) noexcept;
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+  ~OutputLock();
+
+ private:
+  friend std::optional<OutputLock> lock_output_folder(const std::string& dir, std::string& error);
+  explicit OutputLock(int fd) : fd_(fd) {}
+  int fd_ = -1;
+};
+
+/// Creates `dir` when missing and locks it for this process. nullopt with `error` set when another process
+/// holds the lock (its process id and command named) or the folder cannot be made or locked. Once locked,
+/// removes the temporary files (NAME.tmp.PID) under `dir` whose process has ended.
+std::optional<OutputLock> lock_output_folder(const std::string& dir, std::string& error);
+
+/// Removes, in `dir`, every temporary file NAME.tmp.PID (at any depth) whose process PID no longer runs;
+/// returns how many. Temporaries of running processes are kept.
+int remove_stale_temporaries(const std::filesystem::path& dir);
+
+/// Removes what a solve writes (docs/outputs.md: summary.json first, then tables/, vtk/, beams.pvd,
+/// surfaces.pvd, animation.glb, meshes/, plots/, report.html and geometry/) from `dir`; other files, such as
+/// the model that `run` builds in DIR/model/, stay. Returns whether there was anything to remove; throws
+/// exporter::OutputError naming the entry that cannot be removed.
+bool clear_previous_results(const std::filesystem::path& dir);
+
+}  // namespace rf::cli

@@ -1,0 +1,207 @@
+// tests/cli/output_folder_test.cpp — the output folder of a run (cli/output_folder.hpp, cli/interrupt.hpp),
+// with real rodforge processes: a second run into a folder in use is refused and names the first; SIGINT
+// and SIGTERM stop a run at the end of a step with its files finished and summary.json saying so; a new run
+// clears an earlier one's results and the temporaries that ended processes left.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/test_utils/paths.hpp"
+#include "tests/test_utils/process.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// A soft cantilever swinging under gravity for far longer than any test waits: only a signal ends it.
+constexpr char kEndless[] = R"(title: "Cantilever swinging until interrupted"
+beams:
+  - name: rod
+    start: [0, 0, 0]
+    end: [1, 0, 0]
+    elements: 20
+    section: {EA: 1.0e6, GA2: 1.0e6, GA3: 1.0e6, GJ: 1.0, EI2: 1.0, EI3: 1.0,
+              mass_per_length: 0.1, rotary_inertia: [1.0e-4, 1.0e-4, 1.0e-4]}
+supports:
+  - {point: rod.start, type: clamp}
+loads:
+  - {type: gravity, value: [0, 0, -9.81]}
+analysis:
+  type: dynamic
+  duration: 1.0e5
+  step: 1.0e-3
+  output_interval: 0.02
+  adaptive: false
+)";
+
+// A rodforge started in the background, killed and reaped at the end of the test whatever happened.
+class Background {
+ public:
+  Background(const std::vector<std::string>& args, const fs::path& log) {
+    std::vector<std::string> argv_s = {rf::test::rodforge_exe()};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Background() {
+    if (pid_ > 0 && !reaped_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  pid_t pid() const { return pid_; }
+  // The exit code, or 128 + the signal that ended it.
+  int wait() {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    reaped_ = true;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+};
+
+// Whether another process holds the folder's lock (as the kernel says, not the file's contents).
+bool locked_by_another(const fs::path& out) {
+  const int fd = ::open((out / ".rodforge.lock").c_str(), O_RDWR | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+  ::close(fd);  // releases it again when it was free
+  return !free;
+}
+
+// Polls `ready` for up to 10 minutes (sanitized builds on a loaded machine are slow to start a run).
+template <class Ready>
+bool eventually(Ready ready) {
+  for (int i = 0; i < 6000; ++i) {
+    if (ready()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
+std::vector<fs::path> temporaries(const fs::path& dir) {
+  std::vector<fs::path> found;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) found.push_back(e.path());
+  return found;
+}
+
+nlohmann::json read_json(const fs::path& f) {
+  std::ifstream in(f);
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+class Interrupted : public ::testing::TestWithParam<int> {};
+
+TEST_P(Interrupted, RunStopsAtAStepWithItsFilesFinishedAndTheFolderLockedUntilThen) {
+  const int sig = GetParam();
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_output_folder_test", sig == SIGINT ? "int" : "term");
+  std::ofstream(dir / "endless.yaml") << kEndless;
+  const fs::path out = dir / "out";
+  Background first({"solve", (dir / "endless.yaml").string(), "-o", out.string(), "-q"}, dir / "first.log");
+  ASSERT_GT(first.pid(), 0);
+  ASSERT_TRUE(eventually([&] { return fs::exists(out / "vtk" / "beams_000002.vtu"); }));
+  ASSERT_TRUE(locked_by_another(out));
+
+  // A second run into the same folder is refused, naming the first; it writes nothing there.
+  const rf::test::ProcessResult second =
+      rf::test::run_rodforge("solve " + (dir / "endless.yaml").string() + " -o " + out.string());
+  EXPECT_EQ(second.exit_code, 3) << second.output;
+  EXPECT_THAT(second.output, HasSubstr("the output folder '" + out.string() +
+                                       "' is being written by another rodforge (process " +
+                                       std::to_string(first.pid()) + ": "));
+  EXPECT_THAT(second.output, HasSubstr("wait for it to end, or choose another output folder"));
+
+  ASSERT_EQ(::kill(first.pid(), sig), 0);
+  EXPECT_EQ(first.wait(), 128 + sig);
+  std::ifstream log(dir / "first.log");
+  const std::string printed((std::istreambuf_iterator<char>(log)), {});
+  EXPECT_THAT(printed, HasSubstr(sig == SIGINT ? "stopped by SIGINT" : "stopped by SIGTERM"));
+
+  const nlohmann::json summary = read_json(out / "summary.json");
+  ASSERT_FALSE(summary.is_discarded());
+  EXPECT_EQ(summary["status"], "interrupted");
+  const double reached = summary["load_factor"];  // dynamics: the time reached [s]
+  EXPECT_GT(reached, 0.04);
+  EXPECT_THAT(summary["message"].get<std::string>(), HasSubstr("interrupted at t = "));
+  EXPECT_TRUE(temporaries(out).empty());
+  // The tables end at the last stored frame before the stop, whole; the series lists every frame written.
+  const auto nodes = rf::test::read_csv(out / "tables" / "nodes.csv");
+  ASSERT_FALSE(nodes.empty());
+  EXPECT_LE(std::stod(nodes.back().at("time")), reached + 1e-12);
+  const int frames = std::stoi(nodes.back().at("step")) + 1;
+  EXPECT_EQ(static_cast<int>(nodes.size()), frames * 21);  // 21 nodes per stored frame
+  EXPECT_EQ(rf::test::read_csv(out / "tables" / "energy.csv").size(), static_cast<size_t>(frames));
+  std::ifstream pvd(out / "beams.pvd");
+  const std::string series((std::istreambuf_iterator<char>(pvd)), {});
+  EXPECT_THAT(series, HasSubstr("beams_" + std::string(6 - std::to_string(frames - 1).size(), '0') +
+                                std::to_string(frames - 1) + ".vtu"));
+  EXPECT_FALSE(locked_by_another(out));
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, Interrupted, ::testing::Values(SIGINT, SIGTERM),
+                         [](const auto& info) { return info.param == SIGINT ? "SIGINT" : "SIGTERM"; });
+
+// The pid of a process that has ended (spawned, reaped): no process has it until the kernel reuses it.
+pid_t ended_process() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+TEST(OutputFolder, ANewRunClearsTheEarlierResultsAndTheTemporariesOfEndedProcesses) {
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_output_folder_test", "rerun");
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "tables");
+  fs::create_directories(out / "vtk");
+  std::ofstream(out / "summary.json") << R"({"status": "converged", "model": {"file": "older.yaml"}})";
+  std::ofstream(out / "tables" / "older.csv") << "a,b\n1,2\n";
+  std::ofstream(out / "vtk" / "beams_000999.vtu") << "<VTKFile/>\n";
+  const fs::path dead = out / ("animation.glb.tmp." + std::to_string(ended_process()));
+  const fs::path alive = out / ("notes.txt.tmp." + std::to_string(::getpid()));  // this test runs
+  std::ofstream(dead) << "left by a killed run";
+  std::ofstream(alive) << "still being written";
+  std::ofstream(out / "notes.txt") << "the user's own file";
+
+  const fs::path model = rf::test::source_path("samples/benchmarks/cantilever_tip_load.yaml");
+  const rf::test::ProcessResult r = rf::test::run_rodforge("solve " + model.string() + " -o " + out.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_json(out / "summary.json")["model"]["file"], model.string());
+  EXPECT_FALSE(fs::exists(out / "tables" / "older.csv"));
+  EXPECT_FALSE(fs::exists(out / "vtk" / "beams_000999.vtu"));
+  EXPECT_TRUE(fs::exists(out / "tables" / "nodes.csv"));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));
+  EXPECT_TRUE(fs::exists(out / "notes.txt"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
