@@ -32,12 +32,15 @@ bool process_running(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pi
 
 }  // namespace
 
-OutputLock::OutputLock(OutputLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+OutputLock::OutputLock(OutputLock&& other) noexcept : fd_(other.fd_), used_before_(other.used_before_) {
+  other.fd_ = -1;
+}
 
 OutputLock& OutputLock::operator=(OutputLock&& other) noexcept {
   if (this != &other) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = other.fd_;
+    used_before_ = other.used_before_;
     other.fd_ = -1;
   }
   return *this;
@@ -55,6 +58,8 @@ std::optional<OutputLock> lock_output_folder(const std::string& dir, std::string
     return std::nullopt;
   }
   const fs::path file = fs::path(dir) / ".rodforge.lock";
+  std::error_code ec;
+  const bool used_before = fs::exists(file, ec) || fs::exists(fs::path(dir) / "summary.json", ec);
   const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) {
     error = "cannot open '" + file.string() + "': " + std::strerror(errno);
@@ -80,7 +85,7 @@ std::optional<OutputLock> lock_output_folder(const std::string& dir, std::string
   if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, holder.data(), holder.size(), 0) < 0) {
     // The lock holds without its note; the other process's message then names no process.
   }
-  OutputLock lock(fd);
+  OutputLock lock(fd, used_before);
   remove_stale_temporaries(dir);
   return lock;
 }

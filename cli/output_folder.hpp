@@ -19,10 +19,15 @@ class OutputLock {
   OutputLock& operator=(const OutputLock&) = delete;
   ~OutputLock();
 
+  /// Whether rodforge wrote into the folder before: it held a summary.json or a lock file when locked (a
+  /// run that was killed leaves its lock file but no summary). Only then are earlier results cleared.
+  bool used_before() const { return used_before_; }
+
  private:
   friend std::optional<OutputLock> lock_output_folder(const std::string& dir, std::string& error);
-  explicit OutputLock(int fd) : fd_(fd) {}
+  OutputLock(int fd, bool used_before) : fd_(fd), used_before_(used_before) {}
   int fd_ = -1;
+  bool used_before_ = false;
 };
 
 /// Creates `dir` when missing and locks it for this process. nullopt with `error` set when another process
@@ -36,8 +41,9 @@ int remove_stale_temporaries(const std::filesystem::path& dir);
 
 /// Removes what a solve writes (docs/outputs.md: summary.json first, then tables/, vtk/, beams.pvd,
 /// surfaces.pvd, animation.glb, meshes/, plots/, report.html and geometry/) from `dir`; other files, such as
-/// the model that `run` builds in DIR/model/, stay. Returns whether there was anything to remove; throws
-/// exporter::OutputError naming the entry that cannot be removed.
+/// the model that `run` builds in DIR/model/, stay. For a folder rodforge used before (OutputLock::used_before:
+/// a folder of the user's own that happens to hold a tables/ is left alone). Returns whether there was
+/// anything to remove; throws exporter::OutputError naming the entry that cannot be removed.
 bool clear_previous_results(const std::filesystem::path& dir);
 
 }  // namespace rf::cli

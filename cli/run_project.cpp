@@ -186,6 +186,7 @@ int run_project(const ProjectOptions& o) {
   solve.out_dir = o.out_dir;
   solve.quiet = o.quiet;
   solve.output_locked = true;
+  solve.output_used_before = lock->used_before();
   return run_solve(solve);
 }
 

@@ -178,7 +178,8 @@ int run_solve(const SolveOptions& opt) {
       }
     }
     // Every output family the options switch on (the run's choice of outputs plugs in here).
-    clear_previous_results(opt.out_dir);  // an earlier run's results never mix with this one's
+    // An earlier run's results never mix with this one's.
+    if (lock ? lock->used_before() : opt.output_used_before) clear_previous_results(opt.out_dir);
     exporter::ResultWriter writer(model, opt.out_dir, wopt, exporter::output_families(wopt));
     if (spec.analysis.type == "dynamic") return run_dynamic(opt, spec, model, writer, t0, progress, interrupt);
     auto on_step = [&](const solver::StaticStep& s) {

@@ -20,6 +20,7 @@ struct SolveOptions {
   std::string out_dir;
   bool quiet = false;     // no progress line
   bool output_locked = false;  // the caller holds out_dir's lock already (`run`: for the build and the solve)
+  bool output_used_before = false;  // with output_locked: the caller's OutputLock::used_before()
 };
 
 int run_solve(const SolveOptions& options);

@@ -204,4 +204,17 @@ TEST(OutputFolder, ANewRunClearsTheEarlierResultsAndTheTemporariesOfEndedProcess
   fs::remove_all(dir);
 }
 
+// A folder of the user's that rodforge never wrote (no summary.json, no lock file) keeps a tables/ of its own.
+TEST(OutputFolder, AFolderRodforgeNeverWroteIntoKeepsItsFiles) {
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_output_folder_test", "users");
+  fs::create_directories(dir / "tables");
+  std::ofstream(dir / "tables" / "measured.csv") << "t,x\n0,0\n";
+  const fs::path model = rf::test::source_path("samples/benchmarks/cantilever_tip_load.yaml");
+  const rf::test::ProcessResult r = rf::test::run_rodforge("solve " + model.string() + " -o " + dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "tables" / "measured.csv"));
+  EXPECT_TRUE(fs::exists(dir / "tables" / "nodes.csv"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
