@@ -124,4 +124,21 @@ bool clear_previous_results(const fs::path& dir) {
   return any;
 }
 
+std::string input_among_outputs(const std::vector<std::string>& inputs, const std::vector<fs::path>& outputs) {
+  for (const std::string& input : inputs) {
+    std::error_code ec;
+    const fs::path in = fs::weakly_canonical(input, ec);
+    if (ec) continue;
+    for (const fs::path& output : outputs) {
+      const fs::path o = fs::weakly_canonical(output, ec);
+      if (ec) continue;
+      // `in` is `o` or lies below it: compare component by component.
+      auto i = in.begin(), k = o.begin();
+      while (i != in.end() && k != o.end() && *i == *k) ++i, ++k;
+      if (k == o.end()) return input;
+    }
+  }
+  return {};
+}
+
 }  // namespace rf::cli

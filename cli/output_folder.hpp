@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rf::cli {
 
@@ -45,5 +46,10 @@ int remove_stale_temporaries(const std::filesystem::path& dir);
 /// a folder of the user's own that happens to hold a tables/ is left alone). Returns whether there was
 /// anything to remove; throws exporter::OutputError naming the entry that cannot be removed.
 bool clear_previous_results(const std::filesystem::path& dir);
+
+/// The first of `inputs` that writing `outputs` (files, or folders written anywhere below) would overwrite,
+/// comparing paths with symbolic links resolved; empty when none would.
+std::string input_among_outputs(const std::vector<std::string>& inputs,
+                                const std::vector<std::filesystem::path>& outputs);
 
 }  // namespace rf::cli

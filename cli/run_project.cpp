@@ -130,6 +130,15 @@ int run_build_project(const ProjectOptions& o) {
 
 int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet,
                         bool output_locked) {
+  const fs::path target(out_dir);
+  if (const std::string input = input_among_outputs(
+          project.input_files, {target / "model.yaml", target / "choices.txt", target / "parts", target / "bodies"});
+      !input.empty()) {
+    std::cerr << "rodforge build: writing into '" << out_dir << "' would overwrite the input '" << input
+              << "' (the build writes model.yaml, choices.txt, parts/ and bodies/ there); choose another output "
+                 "folder; nothing written\n";
+    return kInputError;
+  }
   std::optional<OutputLock> lock;
   if (!output_locked) {
     std::string error;

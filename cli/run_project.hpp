@@ -24,7 +24,8 @@ int run_build_project(const ProjectOptions& options);
 
 /// The files of `build` for a resolved project without errors (model.yaml, choices.txt, parts/, bodies/), as
 /// run_build_project writes them; the choices go to stderr unless `quiet`. Locks out_dir for the writing
-/// (cli/output_folder.hpp) unless the caller holds a lock already. kOk, or kOutputError.
+/// (cli/output_folder.hpp) unless the caller holds a lock already. kOk; kInputError, with nothing written, when
+/// one of project.input_files is where it would write (symbolic links followed); or kOutputError.
 int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet,
                         bool output_locked = false);
 

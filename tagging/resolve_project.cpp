@@ -188,6 +188,11 @@ void resolve(YAML::Node& root, const ResolveOptions& options, ProjectYaml& y, Re
   found.dir = fs::path(y.file()).parent_path().string();
   found.leave_out_failed_parts = options.leave_out_failed_parts;
   if (const YAML::Node g = root["geometry"]) import_geometry(g, y, found);
+  out.input_files.push_back(y.file());
+  for (const importer::Part& p : found.assembly.parts)
+    if (!p.source_file.empty() &&
+        std::find(out.input_files.begin(), out.input_files.end(), p.source_file) == out.input_files.end())
+      out.input_files.push_back(p.source_file);
   if (const YAML::Node p = root["parts"]) select_parts(p, root["materials"], y, found);
   root.remove("geometry");
   root.remove("parts");

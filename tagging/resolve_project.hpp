@@ -30,6 +30,7 @@ struct ResolvedProject {
                                                            // mass sources, supports found in regions)
   std::vector<std::string> left_out_parts;                 // ResolveOptions::leave_out_failed_parts: soft parts
   std::vector<Diagnostic> left_out_problems;               // that became no beam, and their errors
+  std::vector<std::string> input_files;                    // the project file and every geometry file read
 };
 
 struct ResolveOptions {

@@ -238,3 +238,35 @@ TEST(BuildCli, BadMaterialIsAnInputError) {
 }
 
 }  // namespace
+
+// build never writes over its own input: a project called model.yaml built into its own folder, a mesh
+// inside the parts/ folder the build writes, and a model.yaml there that is a link to the project.
+TEST(BuildCli, RefusesToWriteOverItsInputs) {
+  const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "inputs");
+  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  const std::string project = "geometry: [{file: rod.obj}]\nmaterials: {soft: {E: 1.0e6, nu: 0.45, density: 1100}}\n"
+                              "parts:\n  - {select: rod, role: soft, material: soft}\n";
+  std::ofstream(d / "model.yaml") << project;
+  const auto r = run_build("build " + (d / "model.yaml").string() + " -o " + d.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("would overwrite the input '" + (d / "model.yaml").string() + "'"));
+  EXPECT_THAT(r.output, HasSubstr("nothing written"));
+  std::ifstream in(d / "model.yaml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), project);
+  EXPECT_FALSE(fs::exists(d / "choices.txt"));
+
+  fs::create_directories(d / "out" / "parts" / "rod");
+  std::ofstream(d / "out" / "parts" / "rod" / "rod.obj") << obj({{"rod", rod()}});
+  const auto mesh = run_build("build " + (d / "out" / "parts" / "rod" / "rod.obj").string() +
+                              " --material E=1e6,nu=0.45,rho=1100 -o " + (d / "out").string());
+  EXPECT_EQ(mesh.exit_code, 2) << mesh.output;
+  EXPECT_THAT(mesh.output, HasSubstr("would overwrite the input '"));
+
+  fs::create_directories(d / "linked");
+  std::ofstream(d / "project.yaml") << project;
+  fs::create_symlink(d / "project.yaml", d / "linked" / "model.yaml");
+  const auto linked = run_build("build " + (d / "project.yaml").string() + " -o " + (d / "linked").string());
+  EXPECT_EQ(linked.exit_code, 2) << linked.output;
+  EXPECT_THAT(linked.output, HasSubstr("would overwrite the input '" + (d / "project.yaml").string() + "'"));
+  fs::remove_all(d);
+}
