@@ -5,7 +5,7 @@ rodforge_warnings(rf_cli)
 
 add_executable(rodforge main.cpp)
 target_compile_definitions(rodforge PRIVATE RODFORGE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rodforge PRIVATE rf_cli CLI11::CLI11)
+target_link_libraries(rodforge PRIVATE rf_cli CLI11::CLI11 rf_leak_suppressions)
 rodforge_warnings(rodforge)
 # `inspect` subcommand (importer)
 target_sources(rf_cli PRIVATE run_inspect.cpp)

@@ -3,3 +3,6 @@ add_library(rf_common diagnostics.cpp format_number.cpp item_names.cpp)
 target_include_directories(rf_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rf_common PUBLIC Eigen3::Eigen)
 rodforge_warnings(rf_common)
+
+# LeakSanitizer's suppressions, linked as an object into every program (see the file)
+add_library(rf_leak_suppressions OBJECT leak_suppressions.cpp)

@@ -17,15 +17,6 @@
 #define RODFORGE_STEP_MODULE_NAME ""
 #endif
 
-#if defined(__SANITIZE_ADDRESS__)
-// OpenCASCADE allocates its STEP reader tables once per process and never frees them (about 3 KB, the same
-// for one file or a hundred); LeakSanitizer would fail every sanitized program that reads STEP otherwise.
-// (In the program, not the module: the sanitizer reads this at start-up.) A program has one such hook, so it
-// also lists fontconfig, which keeps its font configuration for the life of the process when librsvg lays
-// out the text of PNG plots (exporter/svg_to_png.cpp).
-extern "C" const char* __lsan_default_suppressions() { return "leak:libTK\nleak:libfontconfig.so\n"; }
-#endif
-
 namespace rf::importer {
 namespace {
 

@@ -83,9 +83,3 @@ TEST(SvgToPng, UnreadableSvgIsAnError) {
 
 }  // namespace
 }  // namespace rf::exporter
-
-#if defined(__SANITIZE_ADDRESS__)
-// fontconfig keeps its font configuration for the life of the process (as importer/step_module.cpp says for
-// the program, which has this hook there; this test does not link the importer).
-extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
-#endif
