@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/output_folder.hpp"
+#include "common/regular_file.hpp"
 #include "cli/run_solve.hpp"
 #include "exporter/result_writer.hpp"
 #include "model/compile_model.hpp"
@@ -37,7 +38,11 @@ std::vector<std::string> split(const std::string& line) {
 class TableReader {
  public:
   TableReader(const fs::path& nodes, const fs::path& elements, const solver::Model& m)
-      : m_(m), nodes_(nodes), elements_(elements) {
+      : m_(m) {
+    if (const std::string problem = regular_file_problem(nodes); !problem.empty())
+      throw std::runtime_error("cannot read '" + nodes.string() + "': " + problem);
+    nodes_.open(nodes);
+    if (regular_file_problem(elements).empty()) elements_.open(elements);  // optional; never a FIFO or device
     if (!nodes_) throw std::runtime_error("cannot read '" + nodes.string() + "'");
     std::string header;
     std::getline(nodes_, header);
@@ -137,6 +142,11 @@ struct StoredRun {
 // Reads summary.json; prints the error and returns false when it is missing or not JSON.
 bool read_summary(const fs::path& in, nlohmann::json& summary) {
   const fs::path summary_path = in / "summary.json";
+  if (const std::string problem = regular_file_problem(summary_path);
+      !problem.empty() && problem != "no such file") {
+    std::cerr << "rodforge: cannot read '" << summary_path.string() << "': " << problem << "\n";
+    return false;
+  }
   std::ifstream s(summary_path);
   if (!s) {
     std::cerr << "rodforge: no results in '" << in.string() << "': " << summary_path.string()
@@ -163,6 +173,11 @@ bool load_stored_run(const fs::path& in, StoredRun& r) {
   if (r.model_file.empty() || !fs::exists(r.model_file)) {
     std::cerr << "rodforge: the model file of these results, '" << jm.value("file", std::string())
               << "', no longer exists; solve again\n";
+    return false;
+  }
+  if (const std::string problem = regular_file_problem(r.model_file); !problem.empty()) {
+    std::cerr << "rodforge: the model file of these results, '" << r.model_file << "', cannot be read: " << problem
+              << "\n";
     return false;
   }
   const std::string now = exporter::file_content_hash(r.model_file);

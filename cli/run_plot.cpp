@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "common/regular_file.hpp"
 #include "cli/run_solve.hpp"
 #include "exporter/atomic_file.hpp"
 #include "exporter/report.hpp"
@@ -35,6 +36,8 @@ int column_of(const std::vector<std::string>& header, const std::string& name, c
 }
 
 exporter::PlotSeries read_series(const std::string& label, const std::string& file, const PlotOptions& o) {
+  if (const std::string problem = regular_file_problem(file); !problem.empty())
+    throw InputProblem("cannot read '" + file + "': " + problem);
   std::ifstream in(file);
   if (!in) throw InputProblem("cannot read '" + file + "'");
   std::string line;

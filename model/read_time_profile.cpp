@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/regular_file.hpp"
 #include "model/model_keys.hpp"
 #include "model/read_items.hpp"
 
@@ -26,6 +27,10 @@ bool read_profile_csv(Reader& r, const std::string& path, const SourceLoc& at, c
                       solver::TimeProfile& p) {
   std::filesystem::path file(path);
   if (file.is_relative() && !r.file.empty()) file = std::filesystem::path(r.file).parent_path() / file;
+  if (const std::string problem = regular_file_problem(file); !problem.empty()) {
+    r.error(at, label + ": cannot read the table '" + file.string() + "': " + problem);
+    return false;
+  }
   std::ifstream in(file);
   if (!in) {
     r.error(at, label + ": cannot open the table '" + file.string() + "'");

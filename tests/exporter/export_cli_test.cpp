@@ -3,6 +3,7 @@
 // no temporary or truncated file left under a final name.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "tests/test_utils/process.hpp"
 
@@ -136,6 +137,18 @@ TEST(ExportCli, ResultsOfAChangedModelAreRefused) {
   const ProcessResult none = run("export " + (s.dir / "nothing").string() + " --format vtk");
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_THAT(none.output, HasSubstr("summary.json not found"));
+}
+
+// A model file that has become a FIFO (or a device) is refused, not read: reading it would block forever.
+TEST(ExportCli, AModelFileThatIsNoLongerARegularFileIsRefused) {
+  const Solved s = solve("fifo");
+  fs::remove(s.model);
+  ASSERT_EQ(::mkfifo(s.model.c_str(), 0600), 0);
+  const ProcessResult r = run("export " + s.out.string() + " --format vtk");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("the model file of these results, '" + s.model.string() +
+                                  "', cannot be read: not a regular file"));
+  fs::remove(s.model);
 }
 
 TEST(ExportCli, UnwritableOutputFolderIsReported) {

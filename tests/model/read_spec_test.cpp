@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "model/spec.hpp"
@@ -528,6 +529,32 @@ TEST(LoadSpec, ReportsDirectoryAsUnreadable) {
   read_spec(dir, sink);
   ASSERT_EQ(sink.error_count(), 1);
   EXPECT_THAT(sink.errors()[0].format(), HasSubstr("not a regular file"));
+}
+
+// A profile table that is a FIFO, a device or a folder is refused at its entry without being read (a FIFO
+// would block the reader forever, /dev/zero never end).
+TEST(LoadSpec, ProfileTablesMustBeRegularFiles) {
+  const auto dir = rf::test::fresh_temp_dir("rodforge_read_spec_test", "tables");
+  ASSERT_EQ(::mkfifo((dir / "fifo.csv").c_str(), 0600), 0);
+  std::filesystem::create_directories(dir / "folder.csv");
+  for (const auto& [table, problem] : {std::make_pair(std::string("fifo.csv"), std::string("not a regular file")),
+                                       std::make_pair(std::string("/dev/zero"), std::string("not a regular file")),
+                                       std::make_pair(std::string("folder.csv"), std::string("a folder, not a file"))}) {
+    const auto path = dir / "model.yaml";
+    std::ofstream(path) << "beams:\n  - {name: arm, start: [0, 0, 0], end: [1, 0, 0], elements: 2,\n"
+                           "     section: {EA: 1, GA2: 1, GA3: 1, GJ: 1, EI2: 1, EI3: 1}}\n"
+                           "supports:\n  - {point: arm.start, type: clamp}\n"
+                           "loads:\n  - {type: force, point: arm.end, value: [0, 0, 1],\n"
+                           "     profile: {type: table, file: "
+                        << table << "}}\n";
+    DiagnosticSink sink;
+    read_spec(path.string(), sink);
+    ASSERT_EQ(sink.error_count(), 1) << table;
+    const std::string shown = table[0] == '/' ? table : (dir / table).string();
+    EXPECT_THAT(sink.errors()[0].format(), HasSubstr(path.string() + ":8:35: error: loads[0]: profile: file: "));
+    EXPECT_THAT(sink.errors()[0].format(), HasSubstr("cannot read the table '" + shown + "': " + problem));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(LoadSpec, RejectsEmptyFile) {

@@ -256,7 +256,7 @@ TEST(DrivenJointsBadInput, ProfilesAndDrivesAreChecked) {
       {joint("type: revolute, motion: {type: bang_bang_, end: 1}"), "did you mean 'bang_bang'?"},
       {joint("type: revolute, motion: {type: ramp, from: 0.2, to: 1, end: 1}") + dyn,
        "the prescribed motion starts at 0.2"},
-      {joint("type: revolute, motion: {type: table, file: no_such_table.csv}"), "cannot open the table"},
+      {joint("type: revolute, motion: {type: table, file: no_such_table.csv}"), "cannot read the table"},
   };
   for (const Case& k : cases) {
     const Compiled c = compile_yaml(k.yaml, "inline.yaml", Expect::errors_allowed);
