@@ -144,6 +144,16 @@ Assembly read_urdf(const std::string& path, const ImportOptions& options, Diagno
   std::string parser_text, urdf_text;
   const urdf::ModelInterfaceSharedPtr model = parse_urdf_file(path, urdf_text, parser_text);
   if (!model) {
+    // TinyXML, urdfdom's parser, stops at a document type declaration and then finds no <robot>: name it.
+    if (const size_t dtd = urdf_text.find("<!DOCTYPE"); dtd != std::string::npos) {
+      const auto before = urdf_text.begin() + static_cast<std::ptrdiff_t>(dtd);
+      const int line = 1 + static_cast<int>(std::count(urdf_text.begin(), before, '\n'));
+      const size_t line_start = urdf_text.rfind('\n', dtd);
+      const int col = static_cast<int>(dtd - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+      sink.error({path, line, col}, "a document type declaration (<!DOCTYPE ...>) is not read in a URDF (urdfdom's "
+                                    "XML parser stops there); remove it, with any entities it declares");
+      return out;
+    }
     sink.error({path}, "cannot read the URDF" + (parser_text.empty() ? std::string() : " (urdfdom: " + parser_text + ")"));
     return out;
   }

@@ -153,6 +153,17 @@ std::optional<YAML::Node> parse_yaml_document(const std::string& yaml, const std
   Reader r{name, sink};
   const std::string empty = "the " + what + " is empty; expected a map of sections (title, materials, beams, "
                             "rigid_bodies, supports, loads, analysis, outputs)";
+  // A NUL byte means binary data (a binary STL given as a model, say): say so, rather than echo the bytes in
+  // a syntax error.
+  if (const size_t nul = yaml.find('\0'); nul != std::string::npos) {
+    const auto before = yaml.begin() + static_cast<std::ptrdiff_t>(nul);
+    const int line = 1 + static_cast<int>(std::count(yaml.begin(), before, '\n'));
+    const size_t line_start = yaml.rfind('\n', nul);
+    const int col = static_cast<int>(nul - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+    r.error(SourceLoc{name, line, col}, "not a text file: a NUL byte here (binary data, such as a binary STL); a " +
+                                            what + " is YAML text");
+    return std::nullopt;
+  }
   YAML::Node root;
   try {
     // Syntax first, over every document, without building nodes (see DocumentProbe for why).

@@ -111,6 +111,22 @@ TEST(ReadUrdf, ZeroJointAxisIsRefusedAtItsLine) {
   EXPECT_NE(all.find(f.string() + ":5:3: error: joint 'elbow' (revolute): its axis is zero"), std::string::npos) << all;
 }
 
+// A document type declaration stops urdfdom's XML parser before <robot>: the message names it at its place.
+TEST(ReadUrdf, DocumentTypeDeclarationIsNamedAtItsLine) {
+  const auto dir = temp_dir("urdf_dtd");
+  const auto f = write_file(dir, "arm.urdf", R"(<?xml version="1.0"?>
+<!DOCTYPE robot [ <!ENTITY len "0.1"> ]>
+<robot name="arm">
+  <link name="base"><visual><geometry><box size="&len; 0.1 0.1"/></geometry></visual></link>
+</robot>)");
+  DiagnosticSink sink;
+  import_assembly(f.string(), {}, sink);
+  ASSERT_TRUE(sink.has_errors());
+  EXPECT_EQ(sink.errors()[0].format(),
+            f.string() + ":2:1: error: a document type declaration (<!DOCTYPE ...>) is not read in a URDF (urdfdom's "
+                         "XML parser stops there); remove it, with any entities it declares");
+}
+
 // A fixed joint's axis means nothing, so a zero one there is accepted.
 TEST(ReadUrdf, ZeroAxisOfAFixedJointIsAccepted) {
   const auto dir = temp_dir("urdf_zero_axis_fixed");

@@ -557,6 +557,14 @@ TEST(LoadSpec, ProfileTablesMustBeRegularFiles) {
   std::filesystem::remove_all(dir);
 }
 
+// Binary data (a binary STL given as a model file) is named as such, at its first NUL byte, and not echoed.
+TEST(LoadSpec, RejectsBinaryDataWithoutEchoingIt) {
+  const std::string binary("title: x\nsolid part\0\0\x01\x02", 22);
+  EXPECT_EQ(single_error(binary),
+            "inline.yaml:2:11: error: not a text file: a NUL byte here (binary data, such as a binary STL); a model "
+            "file is YAML text");
+}
+
 TEST(LoadSpec, RejectsEmptyFile) {
   EXPECT_THAT(single_error(""), MatchesRegex("inline.yaml: error: the model file is empty; .*"));
   EXPECT_THAT(single_error("# nothing but a comment\n"), HasSubstr("the model file is empty"));
