@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "common/format_number.hpp"
@@ -19,12 +22,22 @@ SourceLoc loc_of(const std::string& file, const YAML::Node& n) {
 
 std::string number_text(double v) { return format_number(v); }
 
-// Evaluates one expression over `values`; false with a message naming what went wrong.
+// Evaluates one expression over `values`; false with a message naming what went wrong. Parameters are
+// evaluated in the file's order, each from those above it, so an unknown name may be the parameter itself, one
+// defined further down, or one whose own definition failed: each gets its own message.
 class Evaluator {
  public:
   explicit Evaluator(std::map<std::string, double>& values) : values_(values) {}
 
+  std::map<std::string, int> declared;  // every name of the parameters section -> its line
+  std::set<std::string> failed;         // parameters whose definition had an error
+  std::string current;                  // the parameter being defined, if any
+
   bool eval(const std::string& expr, double& out, std::string& error) {
+    if (expr.find("${") != std::string::npos) {
+      error = "'${' inside '${...}' in '" + expr + "': an expression names parameters without '${'";
+      return false;
+    }
     try {
       mu::Parser p;
       for (auto& [name, v] : values_) p.DefineVar(name, &v);
@@ -32,13 +45,7 @@ class Evaluator {
       out = p.Eval();
     } catch (const mu::Parser::exception_type& e) {
       if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN) {
-        std::vector<std::string> names;
-        for (const auto& [name, v] : values_) names.push_back(name);
-        const std::string guess = closest_match(e.GetToken(), names);
-        error = "unknown parameter '" + e.GetToken() + "'" +
-                (guess.empty() ? (names.empty() ? std::string(" (the file has no parameters section)")
-                                                : " (parameters: " + join(names) + ")")
-                               : " (did you mean '" + guess + "'?)");
+        error = unknown_name_message(e.GetToken());
       } else {
         error = "bad expression '" + expr + "': " + e.GetMsg();
       }
@@ -52,6 +59,20 @@ class Evaluator {
   }
 
  private:
+  std::string unknown_name_message(const std::string& token) const {
+    if (!current.empty() && token == current) return "parameter '" + token + "' refers to itself";
+    if (failed.count(token)) return "parameter '" + token + "' has no value: its own definition has an error";
+    if (const auto d = declared.find(token); d != declared.end() && !values_.count(token))
+      return "parameter '" + token + "' is defined further down (line " + std::to_string(d->second) +
+             "); a parameter may use only those above it";
+    std::vector<std::string> names;
+    for (const auto& [name, v] : values_) names.push_back(name);
+    const std::string guess = closest_match(token, names);
+    if (!guess.empty()) return "unknown parameter '" + token + "' (did you mean '" + guess + "'?)";
+    if (declared.empty()) return "unknown parameter '" + token + "' (the file has no parameters section)";
+    return "unknown parameter '" + token + "'" + (names.empty() ? "" : " (parameters: " + join(names) + ")");
+  }
+
   static std::string join(const std::vector<std::string>& w) {
     std::string s;
     for (const auto& x : w) s += (s.empty() ? "" : ", ") + x;
@@ -134,6 +155,8 @@ std::map<std::string, double> substitute_parameters(YAML::Node& root, const std:
     if (!params.IsMap()) {
       sink.error(loc_of(file, params), "parameters: expected a map of names to numbers");
     } else {
+      for (auto it = params.begin(); it != params.end(); ++it)
+        ev.declared.emplace(it->first.Scalar(), loc_of(file, it->first).line);
       for (auto it = params.begin(); it != params.end(); ++it) {
         const std::string name = it->first.Scalar();
         const YAML::Node v = it->second;
@@ -156,8 +179,12 @@ std::map<std::string, double> substitute_parameters(YAML::Node& root, const std:
         } else {
           std::string text = v.Scalar();
           if (text.size() > 3 && text.rfind("${", 0) == 0 && text.back() == '}') text = text.substr(2, text.size() - 3);
-          if (!ev.eval(text, x, error)) {
+          ev.current = name;
+          const bool ok = ev.eval(text, x, error);
+          ev.current.clear();
+          if (!ok) {
             sink.error(loc_of(file, v), "parameters: '" + name + "': " + error);
+            ev.failed.insert(name);
             continue;
           }
         }

@@ -88,6 +88,29 @@ TEST(Parameters, UnknownNamesAndBadExpressionsAreReportedAtTheirPlace) {
   EXPECT_THAT(all, HasSubstr("--set widht: the file has no parameter 'widht'"));
 }
 
+// Parameters are evaluated in order: a reference to itself, to one further down, to one whose definition failed,
+// and a '${' nested in an expression each say which it is.
+TEST(Parameters, SelfForwardAndNestedReferencesSayWhatTheyAre) {
+  auto errors_of = [](const std::string& yaml) {
+    YAML::Node root = YAML::Load(yaml);
+    DiagnosticSink sink;
+    rf::tagging::substitute_parameters(root, "p.yaml", {}, sink);
+    return sink.format_all();
+  };
+  EXPECT_THAT(errors_of("parameters:\n  p: \"${p}\"\n"),
+              HasSubstr("p.yaml:2:6: error: parameters: 'p': parameter 'p' refers to itself"));
+  const std::string forward = errors_of("parameters:\n  a: \"${2 * b}\"\n  b: 3\n");
+  EXPECT_THAT(forward, HasSubstr("p.yaml:2:6: error: parameters: 'a': parameter 'b' is defined further down (line 3); "
+                                 "a parameter may use only those above it"));
+  const std::string mutual = errors_of("parameters:\n  a: \"${b}\"\n  b: \"${a}\"\n");
+  EXPECT_THAT(mutual, HasSubstr("p.yaml:2:6: error: parameters: 'a': parameter 'b' is defined further down (line 3)"));
+  EXPECT_THAT(mutual, HasSubstr("p.yaml:3:6: error: parameters: 'b': parameter 'a' has no value: its own definition "
+                                "has an error"));
+  EXPECT_THAT(errors_of("parameters:\n  x: 1\nbeams:\n  - {elements: \"${${x}}\"}\n"),
+              HasSubstr("p.yaml:4:16: error: '${' inside '${...}' in '${x': an expression names parameters without "
+                        "'${'"));
+}
+
 // ---- contact frames -----------------------------------------------------------------------------------------
 
 // A shaft in a bushing: the region where they come closest is the bore, and its normals are radial, so the
