@@ -35,7 +35,9 @@ int column_of(const std::vector<std::string>& header, const std::string& name, c
   throw InputProblem(file + ":1: no column '" + name + "' (columns: " + known + ")");
 }
 
-exporter::PlotSeries read_series(const std::string& label, const std::string& file, const PlotOptions& o) {
+// One series from a table; rows with a non-finite value are left out with a warning in `warnings`.
+exporter::PlotSeries read_series(const std::string& label, const std::string& file, const PlotOptions& o,
+                                 std::vector<std::string>& warnings) {
   if (const std::string problem = regular_file_problem(file); !problem.empty())
     throw InputProblem("cannot read '" + file + "': " + problem);
   std::ifstream in(file);
@@ -58,6 +60,7 @@ exporter::PlotSeries read_series(const std::string& label, const std::string& fi
   }
   exporter::PlotSeries s;
   s.label = label;
+  int non_finite = 0, first_non_finite = 0;
   for (int row = 2; std::getline(in, line); ++row) {
     if (line.empty()) continue;
     const auto f = split(line, ',');
@@ -84,9 +87,19 @@ exporter::PlotSeries read_series(const std::string& label, const std::string& fi
     } else {
       y = number(yc[0]);
     }
-    s.x.push_back(number(xc));
+    const double x = number(xc);
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      if (non_finite++ == 0) first_non_finite = row;
+      continue;
+    }
+    s.x.push_back(x);
     s.y.push_back(y);
   }
+  if (non_finite > 0)
+    warnings.push_back(file + ":" + std::to_string(first_non_finite) + ": warning: " + std::to_string(non_finite) +
+                       (non_finite == 1 ? " row has" : " rows have") +
+                       " a non-finite value (nan or inf) and " + (non_finite == 1 ? "is" : "are") +
+                       " left out of the plot (the first on this line)");
   if (s.x.empty())
     throw InputProblem(file + ": no rows" + (o.where.empty() ? std::string() : " with " + o.where));
   return s;
@@ -102,7 +115,9 @@ int run_plot(const PlotOptions& o) {
       const size_t eq = spec.find('=');
       if (eq == std::string::npos || eq == 0)
         throw InputProblem("--series takes LABEL=TABLE.csv, got '" + spec + "'");
-      series.push_back(read_series(spec.substr(0, eq), spec.substr(eq + 1), o));
+      std::vector<std::string> warnings;
+      series.push_back(read_series(spec.substr(0, eq), spec.substr(eq + 1), o, warnings));
+      for (const auto& w : warnings) std::cerr << w << "\n";
     }
   } catch (const InputProblem& e) {
     std::cerr << "rodforge plot: " << e.what() << "\n";

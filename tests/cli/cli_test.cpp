@@ -294,6 +294,17 @@ TEST(Cli, PlotReportsBadTablesAndColumns) {
   EXPECT_FALSE(fs::exists(dir / "p.svg"));
 }
 
+// Rows with nan or inf are left out of the plot, and the user is told how many and where the first is.
+TEST(Cli, PlotSaysWhichRowsItLeavesOut) {
+  const fs::path dir = temp_dir("plot_nan");
+  const fs::path table = write(dir, "t.csv", "time,ux\n0,0\n0.25,nan\n0.5,1\n0.75,inf\n1,2\n");
+  const ProcessResult r = run("plot " + (dir / "p.svg").string() + " -s A=" + table.string() + " -x time -y ux");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(table.string() + ":3: warning: 2 rows have a non-finite value (nan or inf) and are "
+                                                   "left out of the plot (the first on this line)"));
+  EXPECT_TRUE(fs::exists(dir / "p.svg"));
+}
+
 TEST(Cli, DynamicSolveThatCannotConvergeKeepsItsFramesAndNamesTheTimeAndElement) {
   // A follower end moment winding a two-element rod into 6 turns: the elements cannot follow past
   // about pi each; the step halves down to min_step and the run stops with what it reached.
