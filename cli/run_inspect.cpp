@@ -172,7 +172,7 @@ int run_inspect(const InspectOptions& o) {
   io.union_max_slabs = o.union_slabs;
   const importer::Assembly a = importer::import_assembly(o.path, io, sink);
   if (o.json) {
-    std::cout << to_json(a, sink, o.path).dump(2) << "\n";
+    std::cout << to_json(a, sink, o.path).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     print_text(a, o.path, std::cout);
   }

@@ -15,6 +15,15 @@ std::string SourceLoc::str() const {
   return s;
 }
 
+SourceLoc source_loc_at(const std::string& file, std::string_view text, size_t offset) {
+  offset = std::min(offset, text.size());
+  const std::string_view before = text.substr(0, offset);
+  const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+  const size_t line_start = before.rfind('\n');
+  const int column = static_cast<int>(offset - (line_start == std::string_view::npos ? 0 : line_start + 1)) + 1;
+  return {file, line, column};
+}
+
 std::string Diagnostic::format() const {
   return loc.str() + (severity == Severity::Error ? ": error: " : ": warning: ") + message;
 }

@@ -3,6 +3,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rf {
@@ -14,6 +15,10 @@ struct SourceLoc {
   int column = 0;
   std::string str() const;  // "file:line:col" (parts that are unknown are left out)
 };
+
+/// The place of byte `offset` of `text`, the whole content of `file`, for readers whose parser keeps none.
+/// Columns count bytes, as yaml-cpp's marks do.
+SourceLoc source_loc_at(const std::string& file, std::string_view text, size_t offset);
 
 enum class Severity { Warning, Error };
 

@@ -106,7 +106,7 @@ void base64_append(std::string& out, const unsigned char* p, std::size_t n) {
 
 // Writes the GLB container: header, JSON chunk (space padded), BIN chunk (segments, zero padded).
 void write_glb(const std::filesystem::path& path, const json& doc, const BufferBuilder& buf, std::istream* frames) {
-  std::string js = doc.dump();
+  std::string js = doc.dump(-1, ' ', false, json::error_handler_t::replace);  // a file path may not be UTF-8
   while (js.size() % 4) js += ' ';
   const std::uint64_t bin = (buf.size + 3) / 4 * 4;
   const std::uint64_t total = 12 + 8 + js.size() + (bin ? 8 + bin : 0);
@@ -163,7 +163,7 @@ std::vector<std::size_t> frames_to_keep(std::size_t n, int max_frames) {
 bool finish_in_place(std::fstream& file, const std::filesystem::path& tmp, const std::filesystem::path& path,
                      const json& doc, const BufferBuilder& buf, std::uint64_t json_reserved,
                      std::uint64_t frames_base, std::uint64_t frames_end) {
-  std::string js = doc.dump();
+  std::string js = doc.dump(-1, ' ', false, json::error_handler_t::replace);  // a file path may not be UTF-8
   if (js.size() > json_reserved) return false;
   js.resize(json_reserved, ' ');  // JSON allows trailing spaces; the chunk must be padded with them anyway
   const std::uint64_t bin = (buf.size + 3) / 4 * 4;
@@ -230,7 +230,7 @@ void write_gltf_meshes(const std::filesystem::path& path, const std::vector<Gltf
   }
   base64_append(uri, all.data(), all.size());
   doc["buffers"] = json::array({{{"byteLength", buf.size}, {"uri", uri}}});
-  write_file_atomically(path, doc.dump() + "\n");
+  write_file_atomically(path, doc.dump(-1, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 GltfAnimationWriter::GltfAnimationWriter(std::filesystem::path path, std::vector<std::string> names,

@@ -138,7 +138,7 @@ void write_summary(const std::filesystem::path& path, const solver::Model& m, co
         }
   }
   j["reactions"] = reactions;
-  write_file_atomically(path, j.dump(2) + "\n");
+  write_file_atomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace rf::exporter

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/format_number.hpp"
+#include "common/utf8.hpp"
 #include "importer/mass_properties.hpp"
 #include "importer/part_label.hpp"
 #include "importer/read_assimp.hpp"
@@ -190,6 +191,31 @@ void process_parts(Assembly& assembly, const ImportOptions& options, bool unit_k
   }
 }
 
+// Names from CAD files become valid UTF-8 (common/utf8.hpp): they go on into YAML, JSON, SVG and file names.
+static void make_names_utf8(Assembly& a, const std::string& path, DiagnosticSink& sink) {
+  int n_changed = 0;
+  std::string first;
+  const auto fix = [&](std::string& name) {
+    if (!first_invalid_utf8(name)) return;
+    name = to_valid_utf8(name);
+    if (n_changed++ == 0) first = name;
+  };
+  for (Part& p : a.parts) {
+    fix(p.name);
+    fix(p.urdf_link);
+  }
+  for (Frame& f : a.frames) fix(f.name);
+  for (Joint& j : a.joints) {
+    fix(j.name);
+    fix(j.parent_link);
+    fix(j.child_link);
+  }
+  for (LinkInertial& li : a.inertials) fix(li.link);
+  if (n_changed > 0)
+    sink.warning({path}, std::to_string(n_changed) + (n_changed == 1 ? " name is" : " names are") +
+                             " not UTF-8 in the file; read as Windows-1252 (first: '" + first + "')");
+}
+
 static void apply_unit(Assembly& a, double u) {
   if (u == 1.0) return;
   for (auto& p : a.parts) {
@@ -202,6 +228,7 @@ static void apply_unit(Assembly& a, double u) {
 Assembly import_assembly(const std::string& path, const ImportOptions& options, DiagnosticSink& sink) {
   const int errors_before = sink.error_count();
   Assembly a = read_geometry_file(path, options, sink);
+  make_names_utf8(a, path, sink);
   std::error_code ec;
   const FileKind kind = fs::is_regular_file(path, ec) ? detect_file_kind(path) : FileKind::Mesh;
   bool unit_known = options.unit.has_value();
@@ -225,6 +252,7 @@ Assembly import_mesh_from_memory(const void* data, size_t size, const std::strin
   Assembly a = stl_hint && is_exact_binary_stl(static_cast<const char*>(data), size, size)
                    ? read_binary_stl(static_cast<const char*>(data), size, name, sink)
                    : read_assimp_from_memory(data, size, hint, name, options, sink);
+  make_names_utf8(a, name, sink);
   apply_unit(a, options.unit.value_or(1.0));
   process_parts(a, options, options.unit.has_value(), sink);
   return a;

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/utf8.hpp"
 #include "importer/import_assembly.hpp"
 #include "importer/primitive_meshes.hpp"
 
@@ -58,10 +59,7 @@ static SourceLoc joint_location(const std::string& path, const std::string& text
     const std::string tag = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
     if (tag.find("name=\"" + name + "\"") == std::string::npos && tag.find("name='" + name + "'") == std::string::npos)
       continue;
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    const size_t line_start = text.rfind('\n', at);
-    const int column = static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
-    return {path, line, column};
+    return source_loc_at(path, text, at);
   }
   return {path};
 }
@@ -143,15 +141,19 @@ Assembly read_urdf(const std::string& path, const ImportOptions& options, Diagno
   Assembly out;
   std::string parser_text, urdf_text;
   const urdf::ModelInterfaceSharedPtr model = parse_urdf_file(path, urdf_text, parser_text);
+  // Names and titles go on into YAML, JSON and SVG, all UTF-8 (common/utf8.hpp).
+  if (const std::optional<size_t> bad = first_invalid_utf8(urdf_text)) {
+    sink.error(source_loc_at(path, urdf_text, *bad),
+               "not UTF-8 text: " + utf8_problem(urdf_text, *bad) + "; save the URDF as UTF-8");
+    return out;
+  }
   if (!model) {
     // TinyXML, urdfdom's parser, stops at a document type declaration and then finds no <robot>: name it.
     if (const size_t dtd = urdf_text.find("<!DOCTYPE"); dtd != std::string::npos) {
-      const auto before = urdf_text.begin() + static_cast<std::ptrdiff_t>(dtd);
-      const int line = 1 + static_cast<int>(std::count(urdf_text.begin(), before, '\n'));
-      const size_t line_start = urdf_text.rfind('\n', dtd);
-      const int col = static_cast<int>(dtd - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
-      sink.error({path, line, col}, "a document type declaration (<!DOCTYPE ...>) is not read in a URDF (urdfdom's "
-                                    "XML parser stops there); remove it, with any entities it declares");
+      sink.error(source_loc_at(path, urdf_text, dtd),
+                 "a document type declaration (<!DOCTYPE ...>) is not read in a "
+                 "URDF (urdfdom's XML parser stops there); remove it, with any "
+                 "entities it declares");
       return out;
     }
     sink.error({path}, "cannot read the URDF" + (parser_text.empty() ? std::string() : " (urdfdom: " + parser_text + ")"));

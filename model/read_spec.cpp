@@ -4,9 +4,6 @@
 // physical range, and every problem goes to the DiagnosticSink with file:line:col, the item's path and name,
 // and a suggestion for a misspelt key. The items are read by model/read_*.cpp. Nothing is resolved here:
 // cross-references between items are compile_model's job.
-#include "model/spec.hpp"
-#include "model/read_spec_yaml.hpp"
-
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -16,8 +13,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/utf8.hpp"
 #include "model/model_keys.hpp"
 #include "model/read_items.hpp"
+#include "model/read_spec_yaml.hpp"
+#include "model/spec.hpp"
 
 namespace rf::model {
 
@@ -156,12 +156,15 @@ std::optional<YAML::Node> parse_yaml_document(const std::string& yaml, const std
   // A NUL byte means binary data (a binary STL given as a model, say): say so, rather than echo the bytes in
   // a syntax error.
   if (const size_t nul = yaml.find('\0'); nul != std::string::npos) {
-    const auto before = yaml.begin() + static_cast<std::ptrdiff_t>(nul);
-    const int line = 1 + static_cast<int>(std::count(yaml.begin(), before, '\n'));
-    const size_t line_start = yaml.rfind('\n', nul);
-    const int col = static_cast<int>(nul - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
-    r.error(SourceLoc{name, line, col}, "not a text file: a NUL byte here (binary data, such as a binary STL); a " +
-                                            what + " is YAML text");
+    r.error(source_loc_at(name, yaml, nul),
+            "not a text file: a NUL byte here (binary data, such as a binary STL); a " + what + " is YAML text");
+    return std::nullopt;
+  }
+  // One encoding for every text we read and write (common/utf8.hpp): a Latin-1 title would otherwise pass here
+  // and break the JSON and SVG written after the solve.
+  if (const std::optional<size_t> bad = first_invalid_utf8(yaml)) {
+    r.error(source_loc_at(name, yaml, *bad),
+            "not UTF-8 text: " + utf8_problem(yaml, *bad) + "; save the " + what + " as UTF-8");
     return std::nullopt;
   }
   YAML::Node root;

@@ -24,6 +24,8 @@ function(rodforge_tests name folder)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+rodforge_tests(common_tests common FILES utf8 LIBS rf_common)
+
 rodforge_tests(solver_tests solver
   FILES lie beam_element joints time_profile
         static_solver dynamic_solver      # the solvers' steps, state and argument checks

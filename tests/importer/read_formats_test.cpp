@@ -170,6 +170,53 @@ TEST(ReadStl, UnitOptionConvertsMillimetresAndTheHeuristicWarns) {
   EXPECT_NEAR(a.parts[0].mass->volume, 2e-5, 1e-12);
 }
 
+// A solid name written in Windows-1252 (as older CAD tools on Windows do) becomes a valid UTF-8 part name, with a
+// warning, so that model.yaml, summary.json and the SVG written from it stay UTF-8 (common/utf8.hpp).
+TEST(ReadStl, SolidNameThatIsNotUtf8IsReadAsWindows1252) {
+  const auto f = write_file(temp_dir("latin1_solid"), "tet.stl",
+                            R"(solid Bras_d)"
+                            "\xE9"
+                            R"(port
+facet normal 0 0 -1
+ outer loop
+  vertex 0 0 0
+  vertex 0 1 0
+  vertex 1 0 0
+ endloop
+endfacet
+facet normal 0 -1 0
+ outer loop
+  vertex 0 0 0
+  vertex 1 0 0
+  vertex 0 0 1
+ endloop
+endfacet
+facet normal -1 0 0
+ outer loop
+  vertex 0 0 0
+  vertex 0 0 1
+  vertex 0 1 0
+ endloop
+endfacet
+facet normal 1 1 1
+ outer loop
+  vertex 1 0 0
+  vertex 0 1 0
+  vertex 0 0 1
+ endloop
+endfacet
+endsolid
+)");
+  DiagnosticSink sink;
+  const Assembly a = import_assembly(f.string(), {}, sink);
+  ASSERT_EQ(a.parts.size(), 1u) << sink.format_all();
+  EXPECT_EQ(a.parts[0].name, "Bras_déport");
+  EXPECT_NE(sink.format_all().find("tet.stl: warning: 1 name is not UTF-8 in the file; read as Windows-1252 (first: "
+                                   "'Bras_déport')"),
+            std::string::npos)
+      << sink.format_all();
+}
+
 // FBX: assimp 5.2.5's FBX exporter writes files its own reader rejects, so the round trip above cannot cover
 // it; this is a minimal ASCII FBX 7.4 written by hand (a tetrahedron model under a parent node, with
 // translations), the layout Autodesk's SDK writes: Objects (Geometry, Model), then Connections (child, parent).

@@ -127,6 +127,21 @@ TEST(ReadUrdf, DocumentTypeDeclarationIsNamedAtItsLine) {
                          "XML parser stops there); remove it, with any entities it declares");
 }
 
+// The URDF is text the user writes: a byte that is not UTF-8 is named at its place (common/utf8.hpp).
+TEST(ReadUrdf, TextThatIsNotUtf8IsNamedAtItsPlace) {
+  const auto dir = temp_dir("urdf_latin1");
+  const auto f = write_file(dir, "arm.urdf",
+                            "<?xml version=\"1.0\"?>\n<robot name=\"arm\">\n"
+                            "  <link name=\"bras_d\xE9port\"><visual><geometry><box size=\"0.1 0.1 "
+                            "0.1\"/></geometry></visual></link>\n</robot>\n");
+  DiagnosticSink sink;
+  import_assembly(f.string(), {}, sink);
+  ASSERT_TRUE(sink.has_errors());
+  EXPECT_EQ(sink.errors()[0].format(), f.string() +
+                                           ":3:21: error: not UTF-8 text: the byte 0xE9 is not UTF-8 (text "
+                                           "saved as Latin-1 or Windows-1252?); save the URDF as UTF-8");
+}
+
 // A fixed joint's axis means nothing, so a zero one there is accepted.
 TEST(ReadUrdf, ZeroAxisOfAFixedJointIsAccepted) {
   const auto dir = temp_dir("urdf_zero_axis_fixed");

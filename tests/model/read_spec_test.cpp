@@ -565,6 +565,16 @@ TEST(LoadSpec, RejectsBinaryDataWithoutEchoingIt) {
             "file is YAML text");
 }
 
+// One encoding (common/utf8.hpp): a Latin-1 byte is named at its place, before it can reach JSON or SVG.
+TEST(LoadSpec, RejectsTextThatIsNotUtf8AtItsPlace) {
+  EXPECT_EQ(single_error("title: ok\n# comment\ntitle2: Caf\xE9 design\n"),
+            "inline.yaml:3:12: error: not UTF-8 text: the byte 0xE9 is not UTF-8 (text saved as Latin-1 or "
+            "Windows-1252?); save the model file as UTF-8");
+  const Loaded utf8 = load(std::string("title: Café, λ = 1 \xE2\x82\xAC\n") + kMinimal);
+  EXPECT_FALSE(utf8.sink.has_errors()) << utf8.sink.format_all();
+  EXPECT_EQ(utf8.spec.title, "Café, λ = 1 €");
+}
+
 TEST(LoadSpec, RejectsEmptyFile) {
   EXPECT_THAT(single_error(""), MatchesRegex("inline.yaml: error: the model file is empty; .*"));
   EXPECT_THAT(single_error("# nothing but a comment\n"), HasSubstr("the model file is empty"));
