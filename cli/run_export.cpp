@@ -2,16 +2,18 @@
 // that writes only the requested formats.
 #include "cli/run_export.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "cli/output_folder.hpp"
-#include "common/regular_file.hpp"
 #include "cli/run_solve.hpp"
+#include "common/regular_file.hpp"
 #include "exporter/result_writer.hpp"
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
@@ -35,23 +37,28 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 // Streams the steps of nodes.csv and elements.csv (rows grouped by step, nodes and elements in model order).
+// Every problem is a std::runtime_error naming the table and its line.
 class TableReader {
  public:
   TableReader(const fs::path& nodes, const fs::path& elements, const solver::Model& m)
-      : m_(m) {
+      : m_(m), nodes_path_(nodes.string()), elements_path_(elements.string()) {
     if (const std::string problem = regular_file_problem(nodes); !problem.empty())
-      throw std::runtime_error("cannot read '" + nodes.string() + "': " + problem);
+      throw std::runtime_error("cannot read '" + nodes_path_ + "': " + problem);
     nodes_.open(nodes);
     if (regular_file_problem(elements).empty()) elements_.open(elements);  // optional; never a FIFO or device
-    if (!nodes_) throw std::runtime_error("cannot read '" + nodes.string() + "'");
+    if (!nodes_) throw std::runtime_error("cannot read '" + nodes_path_ + "'");
     std::string header;
     std::getline(nodes_, header);
+    nodes_line_ = 1;
     // Dynamics appends velocities and accelerations, which re-export does not need.
     static const std::string kPoses = "step,time,node,x,y,z,qw,qx,qy,qz";
     if (header != kPoses && header != kPoses + ",vx,vy,vz,wx,wy,wz,ax,ay,az,alpha_x,alpha_y,alpha_z")
-      throw std::runtime_error("'" + nodes.string() + "' has an unexpected header");
+      throw std::runtime_error(nodes_path_ + ":1: unexpected header; expected '" + kPoses + "'");
     columns_ = header == kPoses ? 10 : 22;
-    if (elements_) std::getline(elements_, header);
+    if (elements_) {
+      std::getline(elements_, header);
+      elements_line_ = 1;
+    }
     X_.resize(m.n_nodes);
     strain_.resize(m.n_elements);
     stress_.resize(m.n_elements);
@@ -62,31 +69,56 @@ class TableReader {
     for (int n = 0; n < m_.n_nodes; ++n) {
       if (!std::getline(nodes_, line) || line.empty()) {
         if (n == 0) return false;
-        throw std::runtime_error("tables/nodes.csv is truncated");
+        throw std::runtime_error(nodes_path_ + ":" + std::to_string(nodes_line_) + ": the table ends within step " +
+                                 std::to_string(step) + ", after " + std::to_string(n) + " of its " +
+                                 std::to_string(m_.n_nodes) + " node rows (truncated)");
       }
+      ++nodes_line_;
       const auto f = split(line);
+      const Place at{nodes_path_, nodes_line_};
       // (a row's trailing empty rate fields are not counted by split)
       if (f.size() != static_cast<size_t>(columns_) && !(columns_ > 10 && f.size() >= 10))
-        throw std::runtime_error("tables/nodes.csv: bad row '" + line + "'");
-      step = std::stoi(f[0]);
-      time = std::stod(f[1]);
-      X_[n].p = Vec3(std::stod(f[3]), std::stod(f[4]), std::stod(f[5]));
-      X_[n].R = Quat(std::stod(f[6]), std::stod(f[7]), std::stod(f[8]), std::stod(f[9])).normalized().toRotationMatrix();
+        throw std::runtime_error(at.str() + ": expected " + std::to_string(columns_) + " fields, got " +
+                                 std::to_string(f.size()) + " (truncated or edited?)");
+      const int row_step = whole_number(f[0], at, "step");
+      if (n > 0 && row_step != step)
+        throw std::runtime_error(at.str() + ": step " + f[0] + " where step " + std::to_string(step) +
+                                 " still has nodes to list");
+      step = row_step;
+      if (f[2] != m_.node_name[n])
+        throw std::runtime_error(at.str() + ": node '" + f[2] + "' where the model's node " + std::to_string(n) +
+                                 ", '" + m_.node_name[n] + "', comes (the table belongs to another model?)");
+      time = number(f[1], at, "time");
+      X_[n].p = Vec3(number(f[3], at, "x"), number(f[4], at, "y"), number(f[5], at, "z"));
+      const Quat q(number(f[6], at, "qw"), number(f[7], at, "qx"), number(f[8], at, "qy"), number(f[9], at, "qz"));
+      if (!(q.norm() > 0.5)) throw std::runtime_error(at.str() + ": the quaternion is not a rotation");
+      X_[n].R = q.normalized().toRotationMatrix();
     }
     have_elements = false;
     if (elements_ && m_.n_elements > 0) {
       const auto pos = elements_.tellg();
-      if (std::getline(elements_, line) && !line.empty() && std::stoi(split(line)[0]) == step) {
+      const int line_before = elements_line_;
+      if (std::getline(elements_, line) && !line.empty() && split(line)[0] == std::to_string(step)) {
         for (int e = 0; e < m_.n_elements; ++e) {
-          if (e > 0 && !std::getline(elements_, line)) throw std::runtime_error("tables/elements.csv is truncated");
+          if (e > 0 && !std::getline(elements_, line))
+            throw std::runtime_error(elements_path_ + ":" + std::to_string(elements_line_) +
+                                     ": the table ends within step " + std::to_string(step) + " (truncated)");
+          ++elements_line_;
           const auto f = split(line);
-          if (f.size() != 16) throw std::runtime_error("tables/elements.csv: bad row '" + line + "'");
-          for (int k = 0; k < 6; ++k) strain_[e][k] = std::stod(f[4 + k]), stress_[e][k] = std::stod(f[10 + k]);
+          const Place at{elements_path_, elements_line_};
+          if (f.size() != 16)
+            throw std::runtime_error(at.str() + ": expected 16 fields, got " + std::to_string(f.size()) +
+                                     " (truncated or edited?)");
+          for (int k = 0; k < 6; ++k) {
+            strain_[e][k] = number(f[4 + k], at, "strain");
+            stress_[e][k] = number(f[10 + k], at, "stress");
+          }
         }
         have_elements = true;
       } else {
         elements_.clear();
         elements_.seekg(pos);
+        elements_line_ = line_before;
       }
     }
     return true;
@@ -95,8 +127,29 @@ class TableReader {
   std::vector<Vec6> strain_, stress_;
 
  private:
+  struct Place {
+    const std::string& file;
+    int line;
+    std::string str() const { return file + ":" + std::to_string(line); }
+  };
+  static double number(const std::string& text, const Place& at, const char* column) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size())
+      throw std::runtime_error(at.str() + ": " + column + " '" + text + "' is not a number");
+    return v;
+  }
+  static int whole_number(const std::string& text, const Place& at, const char* column) {
+    const double v = number(text, at, column);
+    if (!(v >= 0 && v < 2e9) || v != std::floor(v))
+      throw std::runtime_error(at.str() + ": " + column + " '" + text + "' is not a whole number");
+    return static_cast<int>(v);
+  }
+
   const solver::Model& m_;
+  std::string nodes_path_, elements_path_;
   int columns_ = 10;
+  int nodes_line_ = 0, elements_line_ = 0;
   std::ifstream nodes_, elements_;
 };
 
@@ -326,6 +379,16 @@ int run_export(const ExportOptions& opt) {
   w.step_tables = false;      // energies and joint forces are not among the stored results
   exporter::RunSummary run = stored_summary(stored);
   try {
+    // Check first, write after: a truncated or edited table must not leave half the formats rewritten.
+    {
+      TableReader check(in / "tables" / "nodes.csv", in / "tables" / "elements.csv", model);
+      int step = 0;
+      double time = 0.0;
+      bool have_elem = false;
+      int frames = 0;
+      while (check.next(step, time, have_elem)) ++frames;
+      if (frames == 0) throw std::runtime_error("tables/nodes.csv holds no step");
+    }
     TableReader tables(in / "tables" / "nodes.csv", in / "tables" / "elements.csv", model);
     exporter::ResultWriter writer(model, out, w, exporter::output_families(w));
     const int frames = feed_frames(tables, writer, run);

@@ -74,7 +74,7 @@ void write_surfaces(tagging::ResolvedProject& project, const fs::path& out) {
   const fs::path project_dir = fs::absolute(fs::path(project.file)).parent_path();
   std::set<std::string> used;
   for (const auto& sf : project.surfaces) {
-    const std::string file = name_characters(sf.name);
+    const std::string file = name_characters(sf.name).substr(0, kMaxItemNameLength);  // CAD node paths can be long
     const std::string folder = (sf.on_beam ? "parts/" : "bodies/") + sf.item + "/";
     std::string rel = folder + file + ".ply";
     for (int k = 2; used.count(rel); ++k) rel = folder + file + "_" + std::to_string(k) + ".ply";

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/item_names.hpp"
 #include "common/utf8.hpp"
 #include "model/model_keys.hpp"
 #include "model/read_items.hpp"
@@ -27,8 +28,10 @@ std::string item_ctx(const std::string& list, size_t index, const YAML::Node& n)
   std::string ctx = list + "[" + std::to_string(index) + "]";
   if (n.IsMap())
     for (auto it = n.begin(); it != n.end(); ++it)
-      if (it->first.IsScalar() && it->first.Scalar() == "name" && it->second.IsScalar())
-        return ctx + " '" + it->second.Scalar() + "'";
+      if (it->first.IsScalar() && it->first.Scalar() == "name" && it->second.IsScalar()) {
+        const std::string& name = it->second.Scalar();  // a long one is named by its start
+        return ctx + " '" + (name.size() > 40 ? name.substr(0, 40) + "..." : name) + "'";
+      }
   return ctx;
 }
 
@@ -46,6 +49,10 @@ std::string read_name(Reader& r, MapReader& m, const std::string& item, NameTabl
   } else if (s.empty() || !is_start(s[0]) || !std::all_of(s.begin(), s.end(), is_rest)) {
     r.error(at, m.prefix() + "name '" + s +
                     "' is not a valid name (letters, digits, '_' and '-', starting with a letter or '_')");
+  } else if (s.size() > kMaxItemNameLength) {
+    r.error(at, m.prefix() + "name '" + s.substr(0, 40) + "...' is " + std::to_string(s.size()) +
+                    " characters long; names are at most " + std::to_string(kMaxItemNameLength) +
+                    " (they become parts of file names)");
   } else if (const auto it = names.uses.find(s); it != names.uses.end()) {
     r.error(at, m.prefix() + "duplicate name '" + s + "': already used by " + it->second.item + " (line " +
                     std::to_string(it->second.at.line) + "); beams and rigid bodies share one set of names");

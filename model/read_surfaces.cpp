@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "common/item_names.hpp"
 #include "model/model_keys.hpp"
 #include "model/read_items.hpp"
 
@@ -20,6 +21,10 @@ SurfaceSpec read_surface(Reader& r, const YAML::Node& n, const SourceLoc& at, co
   if (const auto name = m.string("name")) {
     sur.name = *name;
     if (name->empty()) r.error(m.value_loc("name"), m.label("name") + " must not be empty");
+    if (name->size() > kMaxItemNameLength)
+      r.error(m.value_loc("name"), m.label("name") + " is " + std::to_string(name->size()) +
+                                       " characters long; names are at most " + std::to_string(kMaxItemNameLength) +
+                                       " (the surface's mesh file is named after it)");
   }
   if (const auto mesh = m.string("mesh")) {
     sur.mesh = *mesh;

@@ -5,11 +5,12 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-#include "tests/test_utils/process.hpp"
-
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "tests/test_utils/process.hpp"
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -166,4 +167,36 @@ TEST(ExportCli, UnwritableOutputFolderIsReported) {
     EXPECT_EQ(r2.exit_code, 3);
     fs::permissions(ro, fs::perms::owner_all);
   }
+}
+
+// A truncated or edited table is found before anything is written: the message names the table's line, and the
+// formats asked for are not half rewritten.
+TEST(ExportCli, ATruncatedTableIsNamedAtItsLineBeforeAnythingIsWritten) {
+  const Solved s = solve("truncated");
+  const fs::path nodes = s.out / "tables/nodes.csv";
+  const std::string original = read(nodes);
+  std::string text = original;
+  const size_t lines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+  ASSERT_GT(lines, 20u);
+  // Cut the table in the middle of a row, two thirds through.
+  size_t cut = 0;
+  for (size_t k = 0; k < lines * 2 / 3; ++k) cut = text.find('\n', cut) + 1;
+  const int cut_line = static_cast<int>(lines * 2 / 3) + 1;
+  text.resize(cut + 7);
+  std::ofstream(nodes, std::ios::binary | std::ios::trunc) << text;
+  const fs::path other = s.dir / "other";
+  const ProcessResult r = run("export " + s.out.string() + " --format vtk,obj -o " + other.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(nodes.string() + ":" + std::to_string(cut_line) + ": expected "));
+  EXPECT_FALSE(fs::exists(other / "vtk")) << r.output;
+  EXPECT_FALSE(fs::exists(other / "meshes")) << r.output;
+  // A number that is not one is named too, with its column: the first row's z made a word.
+  std::string header_and_row = original.substr(0, original.find('\n', original.find('\n') + 1) + 1);
+  size_t z = header_and_row.find('\n') + 1;
+  for (int comma = 0; comma < 5; ++comma) z = header_and_row.find(',', z) + 1;
+  header_and_row.replace(z, header_and_row.find(',', z) - z, "zero");
+  std::ofstream(nodes, std::ios::binary | std::ios::trunc) << header_and_row;
+  const ProcessResult r2 = run("export " + s.out.string() + " --format vtk -o " + other.string());
+  EXPECT_EQ(r2.exit_code, 2) << r2.output;
+  EXPECT_THAT(r2.output, HasSubstr(nodes.string() + ":2: z 'zero' is not a number"));
 }

@@ -575,6 +575,18 @@ TEST(LoadSpec, RejectsTextThatIsNotUtf8AtItsPlace) {
   EXPECT_EQ(utf8.spec.title, "Café, λ = 1 €");
 }
 
+// Names become parts of file names (plots/forces_NAME.svg): one longer than a file system takes is refused here,
+// not after the solve.
+TEST(LoadSpec, RejectsANameTooLongForAFileName) {
+  std::string yaml = kMinimal;
+  const std::string long_name(5000, 'a');
+  yaml.replace(yaml.find("name: arm"), 9, "name: " + long_name);
+  const std::string start = long_name.substr(0, 40) + "...";
+  EXPECT_EQ(single_error(yaml), "inline.yaml:3:11: error: beams[0] '" + start + "': name '" + start +
+                                    "' is 5000 characters long; names are at most 128 (they become parts of "
+                                    "file names)");
+}
+
 TEST(LoadSpec, RejectsEmptyFile) {
   EXPECT_THAT(single_error(""), MatchesRegex("inline.yaml: error: the model file is empty; .*"));
   EXPECT_THAT(single_error("# nothing but a comment\n"), HasSubstr("the model file is empty"));
