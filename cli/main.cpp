@@ -2,18 +2,20 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include "common/diagnostics.hpp"
-
 #include "cli/run_build.hpp"
-#include "cli/run_inspect.hpp"
-#include "cli/run_solve.hpp"
 #include "cli/run_export.hpp"
+#include "cli/run_inspect.hpp"
 #include "cli/run_plot.hpp"
 #include "cli/run_project.hpp"
+#include "cli/run_size_check.hpp"
+#include "cli/run_solve.hpp"
+#include "common/diagnostics.hpp"
+#include "common/regular_file.hpp"
 
 #ifndef RODFORGE_VERSION
 #define RODFORGE_VERSION "unknown"
@@ -48,6 +50,18 @@ int solve_model_file(const rf::cli::SolveOptions& solve) {
 
 }  // namespace
 
+// CLI11's ExistingFile, in the words of every other reader (a loop of links, a FIFO, a folder named as such).
+const CLI::Validator kInputFile(
+    [](const std::string& path) {
+      const std::string problem = rf::regular_file_problem(path);
+      return problem.empty() ? std::string() : "cannot read '" + path + "': " + problem;
+    },
+    "FILE");
+
+constexpr const char* kAllowLarge =
+    "run past the size limits (input files over 16 MB, memory beyond this machine's, more than 10,000 frames or "
+    "more output than the disk has free; docs/limits.md)";
+
 int main(int argc, char** argv) {
   CLI::App app{"rodforge: CAD assemblies of robots with deformable bodies and flexible joints to geometrically "
                "exact simulation models and results"};
@@ -56,13 +70,16 @@ int main(int argc, char** argv) {
 
   rf::cli::SolveOptions solve;
   auto* cmd_solve = app.add_subcommand("solve", "solve a model file and write results to a folder");
-  cmd_solve->add_option("model", solve.model_path, "model file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd_solve->add_option("model", solve.model_path, "model file (YAML)")->required()->check(kInputFile);
   cmd_solve->add_option("-o,--out", solve.out_dir, "output folder (created if missing)")->required();
   cmd_solve->add_flag("-q,--quiet", solve.quiet, "no progress or summary on stderr");
+  cmd_solve->add_flag("--allow-large", solve.allow_large, kAllowLarge);
 
   std::string validate_path;
   auto* cmd_validate = app.add_subcommand("validate", "check a model file and report every problem in it");
   cmd_validate->add_option("file", validate_path, "model file (YAML)")->required();
+  bool validate_allow_large = false;
+  cmd_validate->add_flag("--allow-large", validate_allow_large, kAllowLarge);
 
   rf::cli::InspectOptions inspect;
   auto* cmd_inspect = app.add_subcommand("inspect", "import a CAD, mesh or URDF file; print its parts, frames, "
@@ -108,7 +125,9 @@ int main(int argc, char** argv) {
   auto* cmd_build = app.add_subcommand("build", "resolve a project file, or a mesh file as a project whose parts are "
                                                "all soft, into a model file and per-beam reports (fast path or "
                                                "skeleton centerline, sections; a branched part as welded beams)");
-  cmd_build->add_option("file", build.file, "project file (.yaml) or mesh file (STL, OBJ, ...)")->required()->check(CLI::ExistingFile);
+  cmd_build->add_option("file", build.file, "project file (.yaml) or mesh file (STL, OBJ, ...)")
+      ->required()
+      ->check(kInputFile);
   cmd_build->add_option("-o,--out", build.out_dir, "output folder: model.yaml and parts/<beam>/")->required();
   cmd_build->add_option("--part", build.part, "mesh file: only this part");
   cmd_build->add_option("--material", build.material, "mesh file: E=Pa,nu=-,rho=kg/m^3 (or G=Pa for nu)")->capture_default_str();
@@ -121,14 +140,16 @@ int main(int argc, char** argv) {
                                                "end (its tips), or none")->capture_default_str();
   cmd_build->add_flag("-q,--quiet", build.quiet, "no summary on stderr");
   cmd_build->add_option("--set", build.set, "project file: NAME=VALUE overrides a parameter (repeatable)");
+  cmd_build->add_flag("--allow-large", build.allow_large, kAllowLarge);
 
   rf::cli::ProjectOptions project;
   auto* cmd_run = app.add_subcommand("run", "a project file from CAD to results in one go: import, extract beams and "
                                              "bodies, place joints, supports and loads, solve, export");
-  cmd_run->add_option("project", project.project_path, "project file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd_run->add_option("project", project.project_path, "project file (YAML)")->required()->check(kInputFile);
   cmd_run->add_option("-o,--out", project.out_dir, "output folder: results, and the built model in OUT/model/")->required();
   cmd_run->add_option("--set", project.set, "NAME=VALUE overrides a parameter of the project (repeatable)");
   cmd_run->add_flag("-q,--quiet", project.quiet, "no progress or summary on stderr");
+  cmd_run->add_flag("--allow-large", project.allow_large, kAllowLarge);
 
   if (argc > 1 && !is_known_command(app, argv[1])) return rf::cli::kInputError;
   try {
@@ -137,10 +158,21 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : rf::cli::kInputError;
   }
   try {
+    // A YAML file's size first: parsing a huge one takes minutes and gigabytes before any message.
+    const auto yaml_fits = [](const std::string& path, bool allow_large) {
+      const std::string ext = std::filesystem::path(path).extension().string();
+      return (ext != ".yaml" && ext != ".yml") || rf::cli::input_file_fits(path, allow_large);
+    };
+    if ((*cmd_solve && !rf::cli::input_file_fits(solve.model_path, solve.allow_large)) ||
+        (*cmd_validate && !rf::cli::input_file_fits(validate_path, validate_allow_large)) ||
+        (*cmd_run && !rf::cli::input_file_fits(project.project_path, project.allow_large)) ||
+        (*cmd_build && !yaml_fits(build.file, build.allow_large)))
+      return rf::cli::kInputError;
     if (*cmd_solve) return solve_model_file(solve);
     if (*cmd_validate)
-      return rf::cli::is_project_file(validate_path) ? rf::cli::run_validate_project(validate_path)
-                                                     : rf::cli::run_validate(validate_path);
+      return rf::cli::is_project_file(validate_path)
+                 ? rf::cli::run_validate_project(validate_path, validate_allow_large)
+                 : rf::cli::run_validate(validate_path, validate_allow_large);
     if (*cmd_export) return rf::cli::run_export(export_opt);
     if (*cmd_plot) return rf::cli::run_plot(plot_opt);
     if (*cmd_inspect) return rf::cli::run_inspect(inspect);

@@ -158,6 +158,11 @@ bool read_mesh_options(const BuildOptions& o, MeshProject& m) {
     std::cerr << "rodforge build: --clamp must be start, end or none, not '" << o.clamp << "'\n";
     return false;
   }
+  if (o.stations > topology::BeamExtractionOptions::kMaxStations) {
+    std::cerr << "rodforge build: --stations is at most " << topology::BeamExtractionOptions::kMaxStations
+              << " (each slices the whole mesh)\n";
+    return false;
+  }
   if (o.stations < 2) {
     std::cerr << "rodforge build: --stations must be at least 2\n";
     return false;
@@ -244,6 +249,7 @@ int run_build(const BuildOptions& o) {
     p.out_dir = o.out_dir;
     p.set = o.set;
     p.quiet = o.quiet;
+    p.allow_large = o.allow_large;
     return run_build_project(p);
   }
   return run_build_mesh(o);

@@ -22,6 +22,7 @@ struct BuildOptions {
                                      // polyline (needs --part when the file has several parts)
   int stations = 20;
   bool quiet = false;
+  bool allow_large = false;  // project file: past the size limits of cli/run_size_check.hpp
 };
 
 /// Exit codes as for solve: 0 when every part became a beam; 2 (input error) when a part could not (the

@@ -12,16 +12,17 @@
 #include <set>
 #include <sstream>
 
-#include "common/item_names.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/run_build.hpp"
+#include "cli/run_size_check.hpp"
 #include "cli/run_solve.hpp"
 #include "cli/write_part_surface.hpp"
+#include "common/item_names.hpp"
 #include "exporter/atomic_file.hpp"
 #include "exporter/part_reports.hpp"
-#include "tagging/resolve_project.hpp"
 #include "model/compile_model.hpp"
 #include "model/write_spec.hpp"
+#include "tagging/resolve_project.hpp"
 
 namespace rf::cli {
 namespace {
@@ -57,6 +58,7 @@ bool resolve(const ProjectOptions& o, tagging::ResolvedProject& project) {
   if (!parse_overrides(o.set, ro.parameter_overrides)) return false;
   DiagnosticSink sink;
   project = tagging::resolve_project(o.project_path, ro, sink);
+  if (!sink.has_errors()) check_run_fits(project.spec, {o.allow_large, o.out_dir}, sink);  // before compiling
   if (!sink.has_errors()) model::compile_model(project.spec, sink);
   for (const auto& d : sink.diagnostics()) std::cerr << d.format() << "\n";
   if (sink.has_errors()) {
@@ -111,9 +113,10 @@ bool is_project_file(const std::string& path) {
   }
 }
 
-int run_validate_project(const std::string& path) {
+int run_validate_project(const std::string& path, bool allow_large) {
   ProjectOptions o;
   o.project_path = path;
+  o.allow_large = allow_large;
   tagging::ResolvedProject project;
   if (!resolve(o, project)) return kInputError;
   std::cout << path << ": valid project (" << project.spec.beams.size() << " beams, " << project.spec.bodies.size()
@@ -196,6 +199,7 @@ int run_project(const ProjectOptions& o) {
   solve.quiet = o.quiet;
   solve.output_locked = true;
   solve.output_used_before = lock->used_before();
+  solve.allow_large = o.allow_large;
   return run_solve(solve);
 }
 

@@ -16,6 +16,7 @@ struct ProjectOptions {
   std::string out_dir;
   std::vector<std::string> set;   // NAME=VALUE parameter overrides
   bool quiet = false;
+  bool allow_large = false;  // past the size limits of cli/run_size_check.hpp
 };
 
 /// Writes OUT/model.yaml, OUT/choices.txt (what was decided) and OUT/parts/<beam>/{stations.csv,outline.svg}.
@@ -33,7 +34,7 @@ int write_built_project(tagging::ResolvedProject& project, const std::string& ou
 int run_project(const ProjectOptions& options);
 
 /// `validate` of a project file: resolves and compiles it, prints every problem; writes nothing.
-int run_validate_project(const std::string& path);
+int run_validate_project(const std::string& path, bool allow_large = false);
 
 /// Whether a YAML file is a project file (has a parameters, geometry or parts section) rather than a model.
 bool is_project_file(const std::string& path);

@@ -11,13 +11,14 @@
 #include "cli/bind_surfaces.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/output_folder.hpp"
+#include "cli/run_size_check.hpp"
 #include "exporter/result_writer.hpp"
-#include "solver/dynamic_solver.hpp"
-#include "solver/initial_state.hpp"
-#include "solver/static_solver.hpp"
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
+#include "solver/dynamic_solver.hpp"
+#include "solver/initial_state.hpp"
+#include "solver/static_solver.hpp"
 
 namespace rf::cli {
 namespace {
@@ -28,10 +29,14 @@ void print_diagnostics(const DiagnosticSink& sink) {
   for (const auto& d : sink.diagnostics()) std::cerr << d.format() << "\n";
 }
 
-// Loads and compiles; prints diagnostics. Returns false when the model is unusable.
-bool load_model(const std::string& path, model::Spec& spec, solver::Model& model) {
+// Loads and compiles, within the run size limits (cli/run_size_check.hpp; main checks the file's size first);
+// prints diagnostics. Returns false when
+// the model is unusable.
+bool load_model(const std::string& path, const RunSizeCheck& check, model::Spec& spec, solver::Model& model,
+                model::RunSizeEstimate& size) {
   DiagnosticSink sink;
   spec = model::read_spec(path, sink);
+  if (!sink.has_errors()) size = check_run_fits(spec, check, sink);  // before compile_model allocates
   if (!sink.has_errors()) model = model::compile_model(spec, sink);
   print_diagnostics(sink);
   if (sink.has_errors()) {
@@ -41,8 +46,6 @@ bool load_model(const std::string& path, model::Spec& spec, solver::Model& model
   }
   return true;
 }
-
-
 
 int interrupted_exit(const InterruptHandler& interrupt) {
   std::cerr << "rodforge: stopped by " << signal_name(interrupt.signal_received()) << "\n";
@@ -134,13 +137,14 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
 
 }  // namespace
 
-int run_validate(const std::string& path) {
+int run_validate(const std::string& path, bool allow_large) {
   model::Spec spec;
   solver::Model model;
-  if (!load_model(path, spec, model)) return kInputError;
+  model::RunSizeEstimate size;
+  if (!load_model(path, {allow_large, ""}, spec, model, size)) return kInputError;
   std::cout << path << ": valid (" << model.beam_name.size() << " beams, " << model.n_elements << " elements, "
             << model.body_name.size() << " rigid bodies, " << model.n_nodes << " nodes, " << spec.supports.size()
-            << " supports, " << model.loads.size() << " nodal loads)\n";
+            << " supports, " << model.loads.size() << " nodal loads); a run " << describe_run_size(size) << "\n";
   return kOk;
 }
 
@@ -148,7 +152,9 @@ int run_solve(const SolveOptions& opt) {
   const auto t0 = Clock::now();
   model::Spec spec;
   solver::Model model;
-  if (!load_model(opt.model_path, spec, model)) return kInputError;
+  model::RunSizeEstimate size;
+  if (!load_model(opt.model_path, {opt.allow_large, opt.out_dir}, spec, model, size)) return kInputError;
+  if (!opt.quiet && worth_reporting(size)) std::cerr << "rodforge: this run " << describe_run_size(size) << "\n";
   std::optional<OutputLock> lock;
   if (!opt.output_locked) {
     std::string error;

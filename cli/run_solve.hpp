@@ -21,9 +21,10 @@ struct SolveOptions {
   bool quiet = false;     // no progress line
   bool output_locked = false;  // the caller holds out_dir's lock already (`run`: for the build and the solve)
   bool output_used_before = false;  // with output_locked: the caller's OutputLock::used_before()
+  bool allow_large = false;         // past the size limits of cli/run_size_check.hpp
 };
 
 int run_solve(const SolveOptions& options);
-int run_validate(const std::string& path);
+int run_validate(const std::string& path, bool allow_large = false);
 
 }  // namespace rf::cli

@@ -8,7 +8,7 @@
 namespace rf {
 
 /// Empty when `path` is a regular file (symbolic links followed); otherwise why not: "no such file", "a
-/// folder, not a file", "not a regular file (a FIFO, socket or device)".
+/// folder, not a file", "not a regular file (a FIFO, socket or device)", a loop of symbolic links.
 std::string regular_file_problem(const std::filesystem::path& path);
 
 }  // namespace rf

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/format_number.hpp"
+#include "common/regular_file.hpp"
 #include "common/utf8.hpp"
 #include "importer/mass_properties.hpp"
 #include "importer/part_label.hpp"
@@ -71,15 +72,11 @@ FileKind detect_file_kind(const std::string& path) {
 }
 
 Assembly read_geometry_file(const std::string& path, const ImportOptions& options, DiagnosticSink& sink) {
+  if (const std::string problem = regular_file_problem(path); !problem.empty()) {
+    sink.error({path}, problem);
+    return {};
+  }
   std::error_code ec;
-  if (!fs::exists(path, ec)) {
-    sink.error({path}, "no such file");
-    return {};
-  }
-  if (!fs::is_regular_file(path, ec)) {
-    sink.error({path}, "not a regular file");
-    return {};
-  }
   const uintmax_t size = fs::file_size(path, ec);
   if (ec || size == 0) {
     sink.error({path}, "the file is empty");

@@ -15,6 +15,7 @@ add_library(rf_model
   read_analysis.cpp
   read_surfaces.cpp
   compile_model.cpp
+  run_size.cpp
   section_shapes.cpp
   write_spec.cpp
   compare_spec.cpp

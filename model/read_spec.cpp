@@ -4,6 +4,7 @@
 // physical range, and every problem goes to the DiagnosticSink with file:line:col, the item's path and name,
 // and a suggestion for a misspelt key. The items are read by model/read_*.cpp. Nothing is resolved here:
 // cross-references between items are compile_model's job.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -14,6 +15,7 @@
 #include <sstream>
 
 #include "common/item_names.hpp"
+#include "common/regular_file.hpp"
 #include "common/utf8.hpp"
 #include "model/model_keys.hpp"
 #include "model/read_items.hpp"
@@ -198,6 +200,10 @@ std::optional<YAML::Node> parse_yaml_document(const std::string& yaml, const std
       r.error(r.loc(probe.starts[1]), "the file holds " + std::to_string(probe.starts.size()) +
                                           " YAML documents; a " + what + " holds exactly one");
     root = YAML::Load(yaml);  // the first document only
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp says "bad file" for this
+    r.error(r.loc(e.mark), "the YAML is nested too deeply here (yaml-cpp stops at depth " + std::to_string(e.depth()) +
+                               "); a " + what + " is a few levels deep");
+    return std::nullopt;
   } catch (const YAML::Exception& e) {  // ParserException and its kin carry the place of the problem
     r.error(r.loc(e.mark), "YAML syntax error: " + e.msg);
     return std::nullopt;
@@ -235,17 +241,14 @@ Spec read_spec_from_string(const std::string& yaml, const std::string& name, Dia
 }
 
 Spec read_spec(const std::string& path, DiagnosticSink& sink) {
-  std::error_code ec;
-  const bool regular = std::filesystem::is_regular_file(path, ec);
+  const std::string problem = regular_file_problem(path);
   std::ifstream in;
-  if (regular) in.open(path, std::ios::binary);
-  if (!regular || !in) {
+  if (problem.empty()) in.open(path, std::ios::binary);
+  if (!problem.empty() || !in) {
     Spec spec;
     spec.file = path;
-    const bool exists = std::filesystem::exists(path, ec);
-    sink.error(SourceLoc{path}, !exists   ? "cannot open model file '" + path + "': no such file"
-                                : !regular ? "cannot open model file '" + path + "': not a regular file"
-                                           : "cannot open model file '" + path + "': permission denied or unreadable");
+    sink.error(SourceLoc{path}, "cannot open model file '" + path +
+                                    "': " + (problem.empty() ? "permission denied or unreadable" : problem));
     return spec;
   }
   std::ostringstream text;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/format_number.hpp"
 #include "common/item_names.hpp"
 
 namespace rf::tagging {
@@ -26,6 +27,11 @@ std::optional<topology::BeamExtractionOptions> extraction_options(const YAML::No
     const int k = static_cast<int>(*x) + (sel["stations"] ? 0 : 1);
     if (*x != std::floor(*x) || k < 2) {
       y.error(n, ctx + ": needs at least 2 stations (1 element), as a whole number");
+      return std::nullopt;
+    }
+    if (*x > topology::BeamExtractionOptions::kMaxStations) {
+      y.error(n, ctx + ": at most " + std::to_string(topology::BeamExtractionOptions::kMaxStations) +
+                     " stations (each slices the whole mesh), got " + format_significant(*x, 6));
       return std::nullopt;
     }
     ex.n_stations = k;

@@ -32,7 +32,7 @@ rodforge_tests(solver_tests solver
   LIBS rf_solver rf_model)
 
 rodforge_tests(model_tests model
-  FILES read_spec read_spec_values read_surfaces compile_model write_spec
+  FILES read_spec read_spec_values read_surfaces compile_model write_spec run_size
         write_spec_project                # the models the sample projects resolve into, through tagging
   LIBS rf_tagging rf_model)
 

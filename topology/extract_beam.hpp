@@ -24,6 +24,7 @@ enum class CenterlineMethod { Auto, FastPath, Skeleton };
 
 struct BeamExtractionOptions {
   int n_stations = 20;                      // >= 2 per beam, evenly spaced in arc length, the first and last at the ends
+  static constexpr int kMaxStations = 10000;  // each is a slice of the whole mesh: more would take hours
   std::optional<Centerline> centerline;     // user-given (first branch used); overrides `method`
   CenterlineMethod method = CenterlineMethod::Auto;
   FastPathOptions fast_path;

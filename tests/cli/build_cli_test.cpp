@@ -270,3 +270,13 @@ TEST(BuildCli, RefusesToWriteOverItsInputs) {
   EXPECT_THAT(linked.output, HasSubstr("would overwrite the input '" + (d / "project.yaml").string() + "'"));
   fs::remove_all(d);
 }
+
+// Each station slices the whole mesh: ten million of them would run for days, so the count is bounded.
+TEST(BuildCli, StationsPastTheLimitAreRefused) {
+  const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "stations_limit");
+  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  const auto b = run_build("build " + (d / "rod.obj").string() + " --stations 10000000 -o " + (d / "out").string());
+  EXPECT_EQ(b.exit_code, 2) << b.output;
+  EXPECT_THAT(b.output, HasSubstr("--stations is at most 10000 (each slices the whole mesh)"));
+  EXPECT_FALSE(fs::exists(d / "out"));
+}

@@ -368,3 +368,72 @@ analysis: {type: dynamic, duration: 0.1, step: 0.01, initial_state: statik}
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("did you mean 'static'?"));
 }
+
+// Size limits (cli/run_size_check.hpp, docs/limits.md): a model that would need far more memory than any machine
+// has, or frames by the hundred billion, is refused at its line before anything is allocated or written;
+// --allow-large lifts the frame limit; a long run reports its expected output before it starts.
+TEST(Cli, RunsPastTheSizeLimitsAreRefusedBeforeAnythingIsAllocated) {
+  const fs::path d = temp_dir("size_limits");
+  std::string huge_model = kGood;
+  huge_model.replace(huge_model.find("elements: 4"), 11, "elements: 10000000");
+  const ProcessResult big = run("validate " + write(d, "big.yaml", huge_model).string());
+  EXPECT_EQ(big.exit_code, 2) << big.output;
+  EXPECT_THAT(big.output, HasSubstr("big.yaml:5:15: error: the model has 10,000,000 beam elements, which would need "
+                                    "about 300 GB of memory"));
+  EXPECT_THAT(big.output, HasSubstr("--allow-large runs it anyway"));
+
+  const std::string dynamic = std::string(kGood) + R"(analysis:
+  type: dynamic
+  duration: 1.0e9
+  step: 0.01
+)";
+  std::string with_mass = dynamic;
+  with_mass.replace(with_mass.find("EI3: 1.0}"), 9,
+                    "EI3: 1.0, mass_per_length: 1, rotary_inertia: [1e-3, 1e-3, 1e-3]}");
+  const fs::path long_run = write(d, "long.yaml", with_mass);
+  const ProcessResult frames = run("solve " + long_run.string() + " -o " + (d / "out").string());
+  EXPECT_EQ(frames.exit_code, 2) << frames.output;
+  EXPECT_THAT(frames.output, HasSubstr("long.yaml:12:3: error: the analysis stores 100,000,000,001 frames (about "));
+  EXPECT_THAT(frames.output, HasSubstr("raise output_interval or shorten the duration"));
+  EXPECT_FALSE(fs::exists(d / "out")) << "nothing is written for a refused run";
+  EXPECT_EQ(run("validate --allow-large " + long_run.string()).exit_code, 0);
+
+  std::string report = with_mass;
+  report.replace(report.find("duration: 1.0e9"), 15, "duration: 12");
+  const ProcessResult reported =
+      run("solve " + write(d, "reported.yaml", report).string() + " -o " + (d / "reported").string());
+  EXPECT_EQ(reported.exit_code, 0) << reported.output;
+  EXPECT_THAT(reported.output, HasSubstr("rodforge: this run stores 1201 frames, about "));
+}
+
+// A model or project file larger than 16 MB is refused before yaml-cpp spends minutes and gigabytes on it.
+TEST(Cli, AnInputFileLargerThanTheLimitIsRefusedUnread) {
+  const fs::path d = temp_dir("huge_input");
+  const fs::path f = d / "huge.yaml";
+  {
+    std::ofstream out(f);
+    out << kGood;
+    const std::string comment = "# " + std::string(98, 'x') + "\n";
+    for (int k = 0; k < 170000; ++k) out << comment;
+  }
+  for (const std::string& command : {"validate ", "solve ", "run "}) {
+    const ProcessResult r = run(command + f.string() + (command == "validate " ? "" : " -o " + (d / "o").string()));
+    EXPECT_EQ(r.exit_code, 2) << command << r.output;
+    EXPECT_THAT(r.output, HasSubstr(f.string() + ": error: the file is 17 MB; a model or project file is at most "
+                                                 "16 MB"));
+  }
+  EXPECT_EQ(run("validate --allow-large " + f.string()).exit_code, 0);
+}
+
+// A symbolic link that leads back to itself is named as such by every command, not as a missing file.
+TEST(Cli, ALoopOfSymbolicLinksIsNamed) {
+  const fs::path d = temp_dir("link_loop");
+  fs::create_symlink(d / "loop.yaml", d / "loop.yaml");
+  const std::string loop = (d / "loop.yaml").string();
+  for (const std::string& args : {"validate " + loop, "solve " + loop + " -o " + (d / "o").string(),
+                                  "run " + loop + " -o " + (d / "o").string(), "inspect " + loop}) {
+    const ProcessResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << r.output;
+    EXPECT_THAT(r.output, HasSubstr("a symbolic link that leads back to itself (a loop of links)")) << args;
+  }
+}

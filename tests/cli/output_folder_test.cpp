@@ -73,17 +73,22 @@ class Background {
     }
   }
   pid_t pid() const { return pid_; }
+  // Whether it still runs (a run refused at its start ends at once: the test then stops waiting for it).
+  bool running() {
+    if (!reaped_ && ::waitpid(pid_, &status_, WNOHANG) == pid_) reaped_ = true;
+    return !reaped_;
+  }
   // The exit code, or 128 + the signal that ended it.
   int wait() {
-    int status = 0;
-    ::waitpid(pid_, &status, 0);
+    if (!reaped_) ::waitpid(pid_, &status_, 0);
     reaped_ = true;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
   }
 
  private:
   pid_t pid_ = -1;
   bool reaped_ = false;
+  int status_ = 0;
 };
 
 // Whether another process holds the folder's lock (as the kernel says, not the file's contents).
@@ -124,14 +129,17 @@ TEST_P(Interrupted, RunStopsAtAStepWithItsFilesFinishedAndTheFolderLockedUntilTh
   const fs::path dir = rf::test::fresh_temp_dir("rodforge_output_folder_test", sig == SIGINT ? "int" : "term");
   std::ofstream(dir / "endless.yaml") << kEndless;
   const fs::path out = dir / "out";
-  Background first({"solve", (dir / "endless.yaml").string(), "-o", out.string(), "-q"}, dir / "first.log");
+  // (5,000,001 frames: past the frame limit of docs/limits.md, which --allow-large lifts)
+  Background first({"solve", (dir / "endless.yaml").string(), "-o", out.string(), "-q", "--allow-large"},
+                   dir / "first.log");
   ASSERT_GT(first.pid(), 0);
-  ASSERT_TRUE(eventually([&] { return fs::exists(out / "vtk" / "beams_000002.vtu"); }));
+  ASSERT_TRUE(eventually([&] { return fs::exists(out / "vtk" / "beams_000002.vtu") || !first.running(); }));
+  ASSERT_TRUE(first.running()) << rf::test::read_text(dir / "first.log");
   ASSERT_TRUE(locked_by_another(out));
 
   // A second run into the same folder is refused, naming the first; it writes nothing there.
   const rf::test::ProcessResult second =
-      rf::test::run_rodforge("solve " + (dir / "endless.yaml").string() + " -o " + out.string());
+      rf::test::run_rodforge("solve " + (dir / "endless.yaml").string() + " -o " + out.string() + " --allow-large");
   EXPECT_EQ(second.exit_code, 3) << second.output;
   EXPECT_THAT(second.output, HasSubstr("the output folder '" + out.string() +
                                        "' is being written by another rodforge (process " +

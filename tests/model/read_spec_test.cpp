@@ -528,7 +528,7 @@ TEST(LoadSpec, ReportsDirectoryAsUnreadable) {
   const std::string dir = std::filesystem::temp_directory_path().string();
   read_spec(dir, sink);
   ASSERT_EQ(sink.error_count(), 1);
-  EXPECT_THAT(sink.errors()[0].format(), HasSubstr("not a regular file"));
+  EXPECT_THAT(sink.errors()[0].format(), HasSubstr("': a folder, not a file"));
 }
 
 // A profile table that is a FIFO, a device or a folder is refused at its entry without being read (a FIFO
@@ -585,6 +585,12 @@ TEST(LoadSpec, RejectsANameTooLongForAFileName) {
   EXPECT_EQ(single_error(yaml), "inline.yaml:3:11: error: beams[0] '" + start + "': name '" + start +
                                     "' is 5000 characters long; names are at most 128 (they become parts of "
                                     "file names)");
+}
+
+// yaml-cpp reports nesting past its depth guard as "bad file": the message says what it is.
+TEST(LoadSpec, NestingTooDeepIsNamedAsSuch) {
+  const std::string deep = "title: " + std::string(5000, '[') + std::string(5000, ']') + "\n";
+  EXPECT_THAT(single_error(deep), HasSubstr("error: the YAML is nested too deeply here (yaml-cpp stops at depth "));
 }
 
 TEST(LoadSpec, RejectsEmptyFile) {
