@@ -1,9 +1,11 @@
 // cli/main.cpp — the rodforge command line (CLI11); wiring only.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <csignal>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -63,6 +65,9 @@ constexpr const char* kAllowLarge =
     "more output than the disk has free; docs/limits.md)";
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) would kill the process with SIGXFSZ in the middle of a write; ignored, the
+  // write fails with EFBIG and is reported as any full disk is (exit 3, the files finished so far kept).
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"rodforge: CAD assemblies of robots with deformable bodies and flexible joints to geometrically "
                "exact simulation models and results"};
   app.set_version_flag("--version", std::string("rodforge ") + RODFORGE_VERSION);
@@ -178,6 +183,9 @@ int main(int argc, char** argv) {
     if (*cmd_inspect) return rf::cli::run_inspect(inspect);
     if (*cmd_run) return rf::cli::run_project(project);
     if (*cmd_build) return rf::cli::run_build(build);
+  } catch (const std::bad_alloc&) {  // past the estimate of docs/limits.md, or with --allow-large
+    std::cerr << "rodforge: out of memory: the model is too large for this machine (docs/limits.md)\n";
+    return rf::cli::kInputError;
   } catch (const std::exception& e) {
     std::cerr << "rodforge: internal error: " << e.what() << "\n";
     return rf::cli::kInternalError;

@@ -18,6 +18,7 @@
 #include "cli/run_solve.hpp"
 #include "cli/write_part_surface.hpp"
 #include "common/item_names.hpp"
+#include "common/regular_file.hpp"
 #include "exporter/atomic_file.hpp"
 #include "exporter/part_reports.hpp"
 #include "model/compile_model.hpp"
@@ -105,6 +106,7 @@ void write_surfaces(tagging::ResolvedProject& project, const fs::path& out) {
 }  // namespace
 
 bool is_project_file(const std::string& path) {
+  if (!regular_file_problem(path).empty()) return false;  // a FIFO would block here; the reader names it
   try {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && (root["parameters"] || root["geometry"] || root["parts"]);

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/item_names.hpp"
+#include "common/regular_file.hpp"
 #include "model/model_keys.hpp"
 #include "model/read_items.hpp"
 
@@ -31,12 +32,11 @@ SurfaceSpec read_surface(Reader& r, const YAML::Node& n, const SourceLoc& at, co
     sur.mesh_src = m.value_loc("mesh");
     std::filesystem::path file(*mesh);
     if (file.is_relative() && !r.file.empty()) file = std::filesystem::path(r.file).parent_path() / file;
-    std::error_code ec;
     if (mesh->empty())
       r.error(sur.mesh_src, m.label("mesh") + " must name a mesh file");
-    else if (!std::filesystem::is_regular_file(file, ec))
-      r.error(sur.mesh_src, m.label("mesh") + ": no such file '" + file.string() + "' (relative paths are taken from "
-                                "the model file's folder)");
+    else if (const std::string problem = regular_file_problem(file); !problem.empty())
+      r.error(sur.mesh_src, m.label("mesh") + ": cannot read '" + file.string() + "': " + problem +
+                                " (relative paths are taken from the model file's folder)");
   }
   const int n_targets = m.has("beam") + m.has("beams") + m.has("body");
   if (n_targets > 1) {

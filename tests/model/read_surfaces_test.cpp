@@ -87,7 +87,7 @@ TEST(LoadSpecSurfaces, ReportsEachProblemAtItsPlace) {
   {
     const Loaded l = load_in_dir(std::string(kTwoItems) + "  - {name: s, mesh: parts/nothere.stl, beam: arm}\n");
     ASSERT_EQ(l.sink.error_count(), 1) << l.sink.format_all();
-    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":11:21: error: surfaces[0] 's': mesh: no such file '"));
+    EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr(":11:21: error: surfaces[0] 's': mesh: cannot read '"));
     EXPECT_THAT(l.sink.errors()[0].format(), HasSubstr("parts/nothere.stl'"));
   }
   {
