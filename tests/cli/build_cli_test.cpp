@@ -11,10 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include "importer/primitive_meshes.hpp"
+#include "model/section_shapes.hpp"
+#include "model/spec.hpp"
+#include "tests/test_utils/obj_text.hpp"
 #include "tests/test_utils/process.hpp"
 #include "tests/topology/implicit_mesh.hpp"
-#include "model/spec.hpp"
-#include "model/section_shapes.hpp"
 #include "topology/swept_mesh.hpp"
 
 namespace fs = std::filesystem;
@@ -27,20 +28,7 @@ rf::test::ProcessResult run_build(const std::string& args) {
   return rf::test::run_rodforge(args);
 }
 
-// OBJ with one named object per mesh (each becomes a part).
-std::string obj(const std::vector<std::pair<std::string, rf::importer::TriMesh>>& meshes) {
-  std::ostringstream s;
-  s.precision(17);
-  int base = 1;
-  for (const auto& [name, m] : meshes) {
-    s << "o " << name << "\n";
-    for (int i = 0; i < m.n_vertices(); ++i) s << "v " << m.V(i, 0) << " " << m.V(i, 1) << " " << m.V(i, 2) << "\n";
-    for (int f = 0; f < m.n_faces(); ++f)
-      s << "f " << m.F(f, 0) + base << " " << m.F(f, 1) + base << " " << m.F(f, 2) + base << "\n";
-    base += m.n_vertices();
-  }
-  return s.str();
-}
+using rf::test::obj_text;
 
 constexpr double kR = 0.005, kL = 0.2, kE = 1.0e6, kNu = 0.45;
 constexpr int kAround = 128;
@@ -55,7 +43,7 @@ rf::importer::TriMesh rod() {
 // term is 0.2 % of the total).
 TEST(BuildCli, RodBecomesACantileverThatBendsAsBeamTheorySays) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "rod");
-  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  std::ofstream(d / "rod.obj") << obj_text({{"rod", rod()}});
   const auto b = run_build("build " + (d / "rod.obj").string() + " --material E=1e6,nu=0.45,rho=1100 --stations 21 -o " +
                      (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
@@ -82,7 +70,7 @@ TEST(BuildCli, StockyPartIsNamedAndTheSlenderOneStillWritten) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "mixed");
   rf::importer::TriMesh block = rf::importer::make_box(rf::Vec3(0.05, 0.04, 0.06));
   block.V.col(0).array() += 0.5;
-  std::ofstream(d / "two.obj") << obj({{"rod", rod()}, {"block", block}});
+  std::ofstream(d / "two.obj") << obj_text({{"rod", rod()}, {"block", block}});
   const auto b = run_build("build " + (d / "two.obj").string() + " -o " + (d / "out").string());
   EXPECT_EQ(b.exit_code, 2) << b.output;
   EXPECT_THAT(b.output, ContainsRegex("part 'block' is not slender enough for a beam.*suggest making it a rigid body"));
@@ -96,7 +84,7 @@ TEST(BuildCli, StockyPartIsNamedAndTheSlenderOneStillWritten) {
 // x = 0.02 and 0.18 m.
 TEST(BuildCli, GivenCenterlineIsUsed) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "centerline");
-  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  std::ofstream(d / "rod.obj") << obj_text({{"rod", rod()}});
   const auto b = run_build("build " + (d / "rod.obj").string() + " --stations 5 --centerline '0.02,0,0;0.18,0,0' -o " +
                      (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
@@ -121,7 +109,7 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
   const auto y = t::mesh_implicit(t::unite({t::capsule(rf::Vec3::Zero(), tips[0], r), t::capsule(rf::Vec3::Zero(), tips[1], r),
                                             t::capsule(rf::Vec3::Zero(), tips[2], r)}),
                                   rf::Vec3(-0.04, -0.06, -0.01), rf::Vec3(0.06, 0.06, 0.01), 0.0015);
-  std::ofstream(d / "y.obj") << obj({{"y", y}});
+  std::ofstream(d / "y.obj") << obj_text({{"y", y}});
   const auto b = run_build("build " + (d / "y.obj").string() + " --stations 12 -o " + (d / "out").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
   for (const std::string beam : {"y_1", "y_2", "y_3"}) {
@@ -186,7 +174,7 @@ TEST(BuildCli, BranchedPartBecomesWeldedBeamsThatSolve) {
 // The mesh build's project clamps each part's start by default, its end with --clamp end, nothing with none.
 TEST(BuildCli, ClampOptionPlacesTheSupport) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "clamp");
-  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  std::ofstream(d / "rod.obj") << obj_text({{"rod", rod()}});
   for (const std::string clamp : {"start", "end", "none"}) {
     const fs::path out = d / clamp;
     const auto b = run_build("build " + (d / "rod.obj").string() + " --stations 5 --clamp " + clamp + " -q -o " + out.string());
@@ -209,7 +197,7 @@ TEST(BuildCli, BadOptionsAreNamed) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "options");
   rf::importer::TriMesh rod2 = rod();
   rod2.V.col(1).array() += 0.1;
-  std::ofstream(d / "two.obj") << obj({{"rod", rod()}, {"other_rod", rod2}});
+  std::ofstream(d / "two.obj") << obj_text({{"rod", rod()}, {"other_rod", rod2}});
   const std::string file = (d / "two.obj").string();
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--part rood", "--part: no part named 'rood' in " + file + " (did you mean 'rod'?)"},
@@ -230,7 +218,7 @@ TEST(BuildCli, BadOptionsAreNamed) {
 
 TEST(BuildCli, BadMaterialIsAnInputError) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "material");
-  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  std::ofstream(d / "rod.obj") << obj_text({{"rod", rod()}});
   const auto b = run_build("build " + (d / "rod.obj").string() + " --material E=1e6,rho=1100 -o " + (d / "out").string());
   EXPECT_EQ(b.exit_code, 2);
   EXPECT_THAT(b.output, HasSubstr("--material E=1e6,rho=1100: needs E, rho and one of nu or G"));
@@ -243,7 +231,7 @@ TEST(BuildCli, BadMaterialIsAnInputError) {
 // inside the parts/ folder the build writes, and a model.yaml there that is a link to the project.
 TEST(BuildCli, RefusesToWriteOverItsInputs) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "inputs");
-  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  std::ofstream(d / "rod.obj") << obj_text({{"rod", rod()}});
   const std::string project = "geometry: [{file: rod.obj}]\nmaterials: {soft: {E: 1.0e6, nu: 0.45, density: 1100}}\n"
                               "parts:\n  - {select: rod, role: soft, material: soft}\n";
   std::ofstream(d / "model.yaml") << project;
@@ -256,7 +244,7 @@ TEST(BuildCli, RefusesToWriteOverItsInputs) {
   EXPECT_FALSE(fs::exists(d / "choices.txt"));
 
   fs::create_directories(d / "out" / "parts" / "rod");
-  std::ofstream(d / "out" / "parts" / "rod" / "rod.obj") << obj({{"rod", rod()}});
+  std::ofstream(d / "out" / "parts" / "rod" / "rod.obj") << obj_text({{"rod", rod()}});
   const auto mesh = run_build("build " + (d / "out" / "parts" / "rod" / "rod.obj").string() +
                               " --material E=1e6,nu=0.45,rho=1100 -o " + (d / "out").string());
   EXPECT_EQ(mesh.exit_code, 2) << mesh.output;
@@ -274,7 +262,7 @@ TEST(BuildCli, RefusesToWriteOverItsInputs) {
 // Each station slices the whole mesh: ten million of them would run for days, so the count is bounded.
 TEST(BuildCli, StationsPastTheLimitAreRefused) {
   const fs::path d = rf::test::fresh_temp_dir("rodforge_build_cli_test", "stations_limit");
-  std::ofstream(d / "rod.obj") << obj({{"rod", rod()}});
+  std::ofstream(d / "rod.obj") << obj_text({{"rod", rod()}});
   const auto b = run_build("build " + (d / "rod.obj").string() + " --stations 10000000 -o " + (d / "out").string());
   EXPECT_EQ(b.exit_code, 2) << b.output;
   EXPECT_THAT(b.output, HasSubstr("--stations is at most 10000 (each slices the whole mesh)"));
