@@ -149,6 +149,7 @@ int run_inspect(const InspectOptions& o) {
     return kInputError;
   }
   io.density = o.density;
+  io.open_part_advice = "choose a fallback: --open-part thin-shell with --thickness, or --open-part given with --mass";
   if (o.open_part == "none") io.open_part = importer::OpenPartFallback::None;
   else if (o.open_part == "thin-shell") io.open_part = importer::OpenPartFallback::ThinShell;
   else if (o.open_part == "given") io.open_part = importer::OpenPartFallback::Given;

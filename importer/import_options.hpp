@@ -49,6 +49,9 @@ struct ImportOptions {
   OpenPartFallback open_part = OpenPartFallback::None;
   double shell_thickness = 1e-3;      // m, for OpenPartFallback::ThinShell
   double given_mass = 0.0;            // kg, for OpenPartFallback::Given
+  /// What the calling command offers when an open part has no mass properties, for its warning: `inspect`
+  /// names its --open-part fallbacks; "" (build, run) when the command has none to offer.
+  std::string open_part_advice;
   /// Closed shells that overlap: integrate their union instead of summing their volumes (exact for up to
   /// `union_max_slabs` + 1 slab levels; above, slabs are merged and the result is said to be approximate;
   /// importer/union_mass_properties.cpp). URDF links with an <inertial> use that instead (with a warning).

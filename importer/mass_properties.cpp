@@ -171,9 +171,8 @@ std::optional<MassProperties> compute_part_mass_properties(const Part& part, con
   if (link_inertial && options.prefer_urdf_inertials) return from_inertial(why.str());
   switch (options.open_part) {
     case OpenPartFallback::None:
-      sink.warning(loc, who + why.str() +
-                            ", so it has no volume; no mass properties (choose a fallback: --open-part thin-shell "
-                            "with --thickness, or --open-part given with --mass)");
+      sink.warning(loc, who + why.str() + ", so it has no volume; no mass properties" +
+                            (options.open_part_advice.empty() ? "" : " (" + options.open_part_advice + ")"));
       return std::nullopt;
     case OpenPartFallback::ThinShell: {
       MassProperties mp = compute_thin_shell_mass_properties(W, options.shell_thickness, options.density);

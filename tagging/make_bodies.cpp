@@ -27,8 +27,11 @@ std::optional<BodyMass> body_mass(const YAML::Node& sel, const std::string& ctx,
   auto m = surfaces_mass(members, mat ? std::optional<double>(mat->density) : std::nullopt, failed);
   if (!m) {
     const importer::Part* p = *std::find_if(members.begin(), members.end(), [&](auto* q) { return q->name == failed; });
-    y.error(sel, ctx + ": rigid part '" + p->name + "' has no mass properties (its surface is not closed: " +
-                     std::to_string(p->repair.n_boundary_edges) + " boundary edges)");
+    y.error(sel, ctx + ": rigid part '" + p->name + "' has no mass properties: its surface is not closed (" +
+                     std::to_string(p->repair.n_boundary_loops) + " hole(s), " +
+                     std::to_string(p->repair.n_non_manifold_edges) +
+                     " non-manifold edge(s)), so it encloses no volume; close the mesh in the CAD tool or export it "
+                     "again as a closed solid");
   }
   return m;
 }

@@ -162,9 +162,15 @@ std::optional<Centerline> find_centerline(const importer::Part& part, const impo
   std::ostringstream open;
   open << "part '" << name << "': the surface is not closed (" << part.repair.n_boundary_loops << " hole(s), "
        << part.repair.n_non_manifold_edges << " non-manifold edge(s))";
+  // Filling mends holes, not edges shared by more than two triangles: then no option of ours helps.
+  const bool non_manifold = part.repair.n_non_manifold_edges > 0;
+  const std::string repair_it =
+      "; sections need a closed manifold solid, and a non-manifold edge (one shared by "
+      "more than two triangles: solids touching along an edge, or a broken export) is "
+      "not mended by any centerline option: repair the mesh or export it again";
   if (opt.centerline) {
     if (!part.repair.closed()) {
-      sink.error(at, open.str() + "; sections need a closed solid");
+      sink.error(at, open.str() + (non_manifold ? repair_it : "; sections need a closed solid"));
       return std::nullopt;
     }
     if (opt.centerline->branches.empty() || opt.centerline->branches[0].points.size() < 2) {
@@ -178,6 +184,10 @@ std::optional<Centerline> find_centerline(const importer::Part& part, const impo
   }
   bool skeleton = opt.method == CenterlineMethod::Skeleton;
   if (!part.repair.closed()) {
+    if (non_manifold) {
+      sink.error(at, open.str() + repair_it);
+      return std::nullopt;
+    }
     // Only when asked for: the skeleton fills a vessel's open ends, and cuts away from them still close.
     if (!skeleton) {
       sink.error(at, open.str() + "; sections need a closed solid (the skeleton centerline fills small holes such "
@@ -221,7 +231,8 @@ std::optional<ExtractedPart> extract_part(const importer::Part& part, const Beam
   importer::TriMesh mesh = importer::world_mesh(part);
   // An open surface goes on only to the skeleton (find_centerline says so); its holes are filled first so
   // that cuts near them close.
-  const bool filled = !part.repair.closed() && opt.method == CenterlineMethod::Skeleton && !opt.centerline;
+  const bool filled = !part.repair.closed() && part.repair.n_non_manifold_edges == 0 &&
+                      opt.method == CenterlineMethod::Skeleton && !opt.centerline;
   if (filled) {
     auto closed = fill_holes(mesh, opt.skeleton.max_hole_perimeter, sink, name);
     if (!closed) return std::nullopt;

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "importer/primitive_meshes.hpp"
 #include "tests/test_utils/obj_text.hpp"
 #include "tests/test_utils/process.hpp"
 #include "topology/swept_mesh.hpp"
@@ -94,11 +95,27 @@ std::string profile_model(const std::string& table) {
 }
 
 // A soft rod of 0.2 m, the project's geometry.
-std::string rod_obj() {
-  const auto tube = rf::topology::make_swept_tube(
+rf::importer::TriMesh rod_mesh() {
+  return rf::topology::make_swept_tube(
       rf::topology::straight_path(rf::Vec3::Zero(), rf::Vec3(0.2, 0, 0)), [](double) { return 0.01; },
       [](double) { return 0.0; }, 24, 10);
-  return rf::test::obj_text({{"rod", tube}});
+}
+
+std::string rod_obj() { return rf::test::obj_text({{"rod", rod_mesh()}}); }
+
+// Two boxes that share one edge, as one part: that edge has four triangles (non-manifold), and there is no hole.
+rf::importer::TriMesh edge_sharing_boxes() {
+  rf::importer::TriMesh a = rf::importer::make_box(rf::Vec3(0.02, 0.02, 0.2)), b = a;
+  b.V.col(0).array() += 0.02;
+  b.V.col(1).array() += 0.02;
+  b.V.col(2).array() += 0.3;  // away from the rod
+  a.V.col(2).array() += 0.3;
+  rf::importer::TriMesh both;
+  both.V.resize(a.n_vertices() + b.n_vertices(), 3);
+  both.V << a.V, b.V;
+  both.F.resize(a.n_faces() + b.n_faces(), 3);
+  both.F << a.F, (b.F.array() + a.n_vertices()).matrix();
+  return both;
 }
 
 const std::string kProject = R"(title: catalogue rod
@@ -664,6 +681,30 @@ std::vector<Case> catalogue() {
        2,
        "rodforge build: --clamp must be start, end or none, not 'middle'",
        Left::kNoFolder},
+      {"mesh/non-manifold",
+       "a soft part whose surface has a non-manifold edge",
+       {{"b.obj", rf::test::obj_text({{"bracket", edge_sharing_boxes()}})}},
+       "build {D}/b.obj -o {D}/out",
+       2,
+       "part 'bracket': the surface is not closed (0 hole(s), 1 non-manifold edge(s)); sections need a closed "
+       "manifold solid",
+       Left::kNoFolder},
+      {"mesh/non-manifold-skeleton",
+       "the same part with the skeleton centerline, which fills holes only",
+       {{"b.obj", rf::test::obj_text({{"bracket", edge_sharing_boxes()}})}},
+       "build {D}/b.obj --centerline skeleton -o {D}/out",
+       2,
+       "is not mended by any centerline option: repair the mesh or export it again",
+       Left::kNoFolder},
+      {"project/open-rigid",
+       "a rigid part whose surface is open (non-manifold)",
+       {{"project.yaml", project_with("select: rod, role: soft, material: silicone, stations: 11",
+                                      "select: rod, role: soft, material: silicone, stations: 11}\n"
+                                      "  - {select: bracket, role: rigid, material: silicone")},
+        {"rod.obj", rf::test::obj_text({{"rod", rod_mesh()}, {"bracket", edge_sharing_boxes()}})}},
+       "validate {D}/project.yaml",
+       2,
+       "rigid part 'bracket' has no mass properties: its surface is not closed (0 hole(s), 1 non-manifold edge(s))"},
       // ---------------------------------------------------------------- STEP
       {"step/garbage",
        "a STEP header followed by garbage",
