@@ -504,17 +504,14 @@ struct Compiler {
     std::vector<int> keep;
     std::set<int> reported_joint;
     // Whether row r (being dropped) and every other row of its joint add nothing: none of the joint's rows
-    // before r was kept, and none after r would be (tested against the rows kept so far plus the other joints').
+    // before r was kept, and none after r would be. Only the rows before the joint count (the kept ones span
+    // them): of two identical joints the first does the work and the later one is the duplicate, never both.
     auto whole_joint_redundant = [&](int r, const std::vector<int>& kept) {
       const int joint = m.constraints[r].joint;
       for (int k : kept)
         if (m.constraints[k].joint == joint) return false;
-      Eigen::MatrixXd others(n_free, 0);
-      for (int q = 0; q < nc; ++q)
-        if (m.constraints[q].joint != joint) {
-          others.conservativeResize(Eigen::NoChange, others.cols() + 1);
-          others.col(others.cols() - 1) = Bt.col(q);
-        }
+      Eigen::MatrixXd others(n_free, static_cast<Eigen::Index>(kept.size()));
+      for (size_t q = 0; q < kept.size(); ++q) others.col(static_cast<Eigen::Index>(q)) = Bt.col(kept[q]);
       Eigen::MatrixXd rows(n_free, 0);
       for (int q = 0; q < nc; ++q)
         if (m.constraints[q].joint == joint) {

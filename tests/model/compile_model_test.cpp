@@ -1,6 +1,8 @@
 // tests/model/compile_model_test.cpp — model files compiled and solved: the geometry forms, shared
 // nodes, rigid bodies, load kinds and full section matrices give the results they must; and every
 // cross-reference error points at the YAML.
+#include "model/compile_model.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -8,11 +10,12 @@
 
 #include "solver/lie/se3.hpp"
 #include "solver/static_solver.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
 #include "tests/test_utils/solve_sample.hpp"
-#include "model/compile_model.hpp"
 
 using namespace rf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -293,3 +296,28 @@ beams:
 
 }  // namespace
 }  // namespace rf::model
+
+// Two identical fixed joints closing a loop (a four-bar whose last revolute joint became two welds): the first
+// weld does real work, with the loop's repeated out-of-plane rows left out; only the second is the duplicate.
+// Removing the one reported leaves a model that compiles with the same number of constraints.
+TEST(CompileModel, OfTwoIdenticalJointsInALoopOnlyTheLaterIsTheDuplicate) {
+  // In the y-z plane, so that the first row of a weld (along x) is one of the loop's repeated rows.
+  const std::string loop = R"(rigid_bodies:
+  - {name: crank, mass: 0.2, inertia: [7.0e-4, 7.0e-4, 1.0e-4], position: [0, 0.1, 0]}
+  - {name: coupler, mass: 0.6, inertia: [1.8e-2, 1.8e-2, 1.0e-4], position: [0, 0.2, 0.3]}
+  - {name: rocker, mass: 0.5, inertia: [1.0e-2, 1.0e-2, 1.0e-4], position: [0, 0.1, 0.6]}
+joints:
+  - {name: j0, type: revolute, a: ground, b: crank, position: [0, 0, 0], axis: [1, 0, 0]}
+  - {name: j1, type: revolute, a: crank, b: coupler, position: [0, 0.2, 0], axis: [1, 0, 0]}
+  - {name: j2, type: revolute, a: coupler, b: rocker, position: [0, 0.2, 0.6], axis: [1, 0, 0]}
+  - {name: weld_1, type: fixed, a: ground, b: rocker, position: [0, 0, 0.6]}
+)";
+  const auto both =
+      test::compile_yaml(loop + "  - {name: weld_2, type: fixed, a: ground, b: rocker, position: [0, 0, 0.6]}\n",
+                         "inline.yaml", test::Expect::errors_allowed);
+  EXPECT_THAT(both.diagnostics, HasSubstr("joint 'weld_2' adds no constraint"));
+  EXPECT_THAT(both.diagnostics, Not(HasSubstr("joint 'weld_1' adds no constraint")));
+  const auto one = test::compile_yaml(loop);
+  ASSERT_TRUE(one.ok) << one.diagnostics;
+  EXPECT_EQ(one.model.constraints.size(), 18u);  // the three bodies held: 3 x 6 independent rows
+}
