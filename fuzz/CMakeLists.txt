@@ -2,10 +2,26 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "RODFORGE_FUZZ=ON needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
 endif()
-# Coverage feedback and ASan for our own code; assimp is the Debian binary (not instrumented).
-target_compile_options(rf_importer PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
-target_compile_options(rf_common PRIVATE -fsanitize=fuzzer-no-link,address)
-add_executable(fuzz_mesh_import fuzz_mesh_import.cpp)
-target_compile_options(fuzz_mesh_import PRIVATE -fsanitize=fuzzer,address)
-target_link_options(fuzz_mesh_import PRIVATE -fsanitize=fuzzer,address)
-target_link_libraries(fuzz_mesh_import PRIVATE rf_importer)
+# Coverage feedback and ASan for our own code; assimp, yaml-cpp, urdfdom and muParser are the Debian binaries
+# (not instrumented). The solver is left out to keep the build short: the ASan test tree checks it, and the
+# model loader only fills its structures.
+foreach(lib rf_common rf_importer rf_model)
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+endforeach()
+
+# rodforge_fuzzer(NAME SOURCES... LIBS libraries...)
+function(rodforge_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address)
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+endfunction()
+
+rodforge_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS rf_importer)
+rodforge_fuzzer(fuzz_urdf SOURCES fuzz_urdf.cpp LIBS rf_importer)
+rodforge_fuzzer(fuzz_model_file SOURCES fuzz_model_file.cpp LIBS rf_model)
+rodforge_fuzzer(fuzz_profile_csv SOURCES fuzz_profile_csv.cpp LIBS rf_model)
+# The project file's parameters and expressions, without the stages that need CGAL (the rest of rf_tagging).
+rodforge_fuzzer(fuzz_project_file SOURCES fuzz_project_file.cpp ${PROJECT_SOURCE_DIR}/tagging/parameters.cpp
+                LIBS rf_model muparser::muparser yaml-cpp)

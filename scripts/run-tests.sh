@@ -5,8 +5,9 @@
 #   2. builds Release in build/ (tests + benchmarks; a unity build, as the sanitizer tree) and runs ctest there
 #   3. builds RelWithDebInfo (-O2, line tables) with ASan+UBSan in build-asan/ and runs ctest there; the CGAL
 #      skeleton unit and the STEP module are linked from build/ when it built (docs/benchmarks.md, CI time)
-#   4. builds the mesh-import fuzzer with clang in build-fuzz/ and runs it for FUZZ_SECONDS
-#      (fuzz/run-fuzz.sh; a crash, a hang or an out-of-memory fails the run)
+#   4. builds the libFuzzer targets with clang in build-fuzz/ and runs the mesh import for FUZZ_SECONDS and the
+#      model, project, URDF and profile-table readers for a fifth of it each (fuzz/run-fuzz.sh; a crash, a hang or
+#      an out-of-memory fails the run)
 # Every phase runs even if an earlier test phase failed (a failed build skips
 # only its own tests); the script exits nonzero if anything failed.
 #
@@ -121,9 +122,10 @@ else
 fi
 
 if ((FUZZ_SECONDS > 0)); then
-  run_phase "fuzz: mesh import, ${FUZZ_SECONDS}s (build-fuzz/)" env JOBS="${JOBS}" bash "${ROOT}/fuzz/run-fuzz.sh" "${FUZZ_SECONDS}"
+  run_phase "fuzz: mesh import ${FUZZ_SECONDS}s, text readers (build-fuzz/)" \
+    env JOBS="${JOBS}" bash "${ROOT}/fuzz/run-fuzz.sh" "${FUZZ_SECONDS}"
 else
-  banner "fuzz: mesh import (skipped: FUZZ_SECONDS=0)"
+  banner "fuzz (skipped: FUZZ_SECONDS=0)"
   RESULTS+=("fuzz: SKIPPED (FUZZ_SECONDS=0)")
 fi
 
