@@ -120,20 +120,35 @@ void substitute_scalar(YAML::Node n, const std::string& file, Evaluator& ev, Dia
   }
 }
 
-void substitute_tree(YAML::Node n, const std::string& file, Evaluator& ev, DiagnosticSink& sink) {
+// A project file is a few levels deep; past this the tree loops (an alias inside its own anchor, such as
+// `section: &s {..., section: *s}`, makes yaml-cpp's tree cyclic) and the walk would overflow the stack.
+constexpr int kMaxDepth = 64;
+
+// False after reporting a loop; the walk then stops.
+bool substitute_tree(YAML::Node n, const std::string& file, Evaluator& ev, DiagnosticSink& sink, int depth = 0) {
+  if (depth > kMaxDepth) {
+    sink.error(loc_of(file, n),
+               "the YAML here contains itself (an alias '*name' inside the anchor '&name' it "
+               "names) or nests more than " +
+                   std::to_string(kMaxDepth) + " levels deep");
+    return false;
+  }
   switch (n.Type()) {
     case YAML::NodeType::Scalar:
       substitute_scalar(n, file, ev, sink);
       break;
     case YAML::NodeType::Sequence:
-      for (size_t i = 0; i < n.size(); ++i) substitute_tree(n[i], file, ev, sink);
+      for (size_t i = 0; i < n.size(); ++i)
+        if (!substitute_tree(n[i], file, ev, sink, depth + 1)) return false;
       break;
     case YAML::NodeType::Map:
-      for (auto it = n.begin(); it != n.end(); ++it) substitute_tree(it->second, file, ev, sink);
+      for (auto it = n.begin(); it != n.end(); ++it)
+        if (!substitute_tree(it->second, file, ev, sink, depth + 1)) return false;
       break;
     default:
       break;
   }
+  return true;
 }
 
 bool is_parameter_name(const std::string& s) {

@@ -88,6 +88,17 @@ TEST(Parameters, UnknownNamesAndBadExpressionsAreReportedAtTheirPlace) {
   EXPECT_THAT(all, HasSubstr("--set widht: the file has no parameter 'widht'"));
 }
 
+// An alias inside the anchor it names makes yaml-cpp's tree cyclic: the walk reports it instead of overflowing the
+// stack (found by fuzz/fuzz_project_file.cpp).
+TEST(Parameters, AnAliasInsideItsOwnAnchorIsReportedNotFollowedForever) {
+  YAML::Node root =
+      YAML::Load("parameters:\n  x: 1\nbeams:\n  - section: &soft\n      {EA: \"${x}\", section: *soft}\n");
+  DiagnosticSink sink;
+  rf::tagging::substitute_parameters(root, "p.yaml", {}, sink);
+  EXPECT_THAT(sink.format_all(), HasSubstr("error: the YAML here contains itself (an alias '*name' inside the anchor "
+                                           "'&name' it names) or nests more than 64 levels deep"));
+}
+
 // Parameters are evaluated in order: a reference to itself, to one further down, to one whose definition failed,
 // and a '${' nested in an expression each say which it is.
 TEST(Parameters, SelfForwardAndNestedReferencesSayWhatTheyAre) {
