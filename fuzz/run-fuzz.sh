@@ -67,9 +67,20 @@ run_target fuzz_urdf "${text_seconds}" "${build}/corpus-urdf"
 run_target fuzz_profile_csv "${text_seconds}" "${build}/corpus-profile"
 
 # A sanitizer report in a reader child (importer/read_in_child) writes an artifact without stopping this process.
+# An out-of-memory inside assimp there (an OFF header that claims 10^19 vertices makes it ask for 29 GB) is
+# assimp's, not ours, and the program reports such a child's end as a failed read: those are listed, not failed
+# on, as assimp's leaks are not. Any other report fails the run.
 if (($(ls "${build}/fuzz-artifacts" | wc -l) > artifacts_before)); then
-  grep -hE 'ERROR: |SUMMARY: ' "${build}"/*.log | head -n 20
-  echo "fuzz: FAILED: new inputs in ${build}/fuzz-artifacts/ (a report in a child process);" \
-    "the logs are ${build}/*.log" >&2
-  exit 1
+  reports=$(grep -hcE '^==[0-9]+==ERROR: ' "${build}"/*.log | awk '{ n += $1 } END { print n + 0 }')
+  assimp_oom=$(grep -hA3 'ERROR: AddressSanitizer: allocator is out of memory' "${build}"/*.log |
+    grep -c 'in Assimp::BaseImporter::ReadFile' || true)
+  if ((reports > 0 && reports == assimp_oom)); then
+    echo "fuzz: note: ${reports} out-of-memory report(s) inside assimp in a reader child (not ours; the program" \
+      "reports a failed read); inputs in ${build}/fuzz-artifacts/"
+  else
+    grep -hE 'ERROR: |SUMMARY: ' "${build}"/*.log | head -n 20
+    echo "fuzz: FAILED: new inputs in ${build}/fuzz-artifacts/ (a report in a child process);" \
+      "the logs are ${build}/*.log" >&2
+    exit 1
+  fi
 fi
