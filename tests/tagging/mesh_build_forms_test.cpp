@@ -11,6 +11,7 @@
 
 #include "importer/primitive_meshes.hpp"
 #include "tagging/resolve_project.hpp"
+#include "tests/test_utils/obj_text.hpp"
 #include "tests/topology/implicit_mesh.hpp"
 #include "topology/swept_mesh.hpp"
 
@@ -31,16 +32,7 @@ fs::path forms_temp_dir(const std::string& name) {
 
 // OBJ with one named object per mesh (each becomes a part).
 void write_forms_obj(const fs::path& path, const std::vector<std::pair<std::string, rf::importer::TriMesh>>& meshes) {
-  std::ofstream s(path);
-  s.precision(17);
-  int base = 1;
-  for (const auto& [name, m] : meshes) {
-    s << "o " << name << "\n";
-    for (int i = 0; i < m.n_vertices(); ++i) s << "v " << m.V(i, 0) << " " << m.V(i, 1) << " " << m.V(i, 2) << "\n";
-    for (int f = 0; f < m.n_faces(); ++f)
-      s << "f " << m.F(f, 0) + base << " " << m.F(f, 1) + base << " " << m.F(f, 2) + base << "\n";
-    base += m.n_vertices();
-  }
+  std::ofstream(path) << rf::test::obj_text(meshes);
 }
 
 rf::importer::TriMesh rod() {

@@ -21,6 +21,7 @@
 #include "model/compile_model.hpp"
 #include "model/write_spec.hpp"
 #include "topology/swept_mesh.hpp"
+#include "tests/test_utils/obj_text.hpp"
 #include "tests/test_utils/process.hpp"
 
 namespace {
@@ -39,16 +40,7 @@ rf::importer::TriMesh moved(rf::importer::TriMesh m, const Vec3& offset) {
 
 // OBJ with one named object per mesh (each becomes a part).
 void write_obj(const fs::path& path, const std::vector<std::pair<std::string, rf::importer::TriMesh>>& meshes) {
-  std::ofstream s(path);
-  s.precision(17);
-  int base = 1;
-  for (const auto& [name, m] : meshes) {
-    s << "o " << name << "\n";
-    for (int i = 0; i < m.n_vertices(); ++i) s << "v " << m.V(i, 0) << " " << m.V(i, 1) << " " << m.V(i, 2) << "\n";
-    for (int f = 0; f < m.n_faces(); ++f)
-      s << "f " << m.F(f, 0) + base << " " << m.F(f, 1) + base << " " << m.F(f, 2) + base << "\n";
-    base += m.n_vertices();
-  }
+  std::ofstream(path) << rf::test::obj_text(meshes);
 }
 
 rf::tagging::ResolvedProject resolve(const fs::path& dir, const std::string& yaml, DiagnosticSink& sink,
