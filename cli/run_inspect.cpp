@@ -13,6 +13,7 @@
 #include "common/diagnostics.hpp"
 #include "common/format_number.hpp"
 #include "importer/import_assembly.hpp"
+#include "topology/separate_bodies.hpp"
 
 namespace rf::cli {
 namespace {
@@ -53,6 +54,7 @@ nlohmann::json to_json(const importer::Assembly& a, const DiagnosticSink& sink, 
                     {"boundary_loops", r.n_boundary_loops}, {"non_manifold_edges", r.n_non_manifold_edges},
                     {"non_orientable_shells", r.n_non_orientable_shells},
                     {"overlapping_shells", r.n_overlapping_shells}, {"closed", r.closed()}, {"shells", shells}};
+    jp["repair"]["separate_bodies"] = r.shells.size() > 1 ? topology::separate_bodies(p).size() : r.shells.size();
     if (p.mass)
       jp["mass_properties"] = {{"method", p.mass->method}, {"mass", p.mass->mass},   {"volume", p.mass->volume},
                                {"area", p.mass->area},     {"com_W", jvec(p.mass->com_W)},
@@ -103,6 +105,9 @@ void print_text(const importer::Assembly& a, const std::string& path, std::ostre
     for (const auto& s : r.shells) voids += s.signed_volume < 0 && s.parent >= 0;
     if (voids) os << ", " << voids << " voids";
     if (r.n_overlapping_shells) os << ", " << r.n_overlapping_shells << " overlapping shells";
+    if (r.shells.size() > 1)
+      if (const size_t n = topology::separate_bodies(p).size(); n > 1)
+        os << "; " << n << " separate bodies (shells that do not touch: as a soft part, " << n << " beams)";
     os << "\n";
     if (p.mass) {
       const auto& m = *p.mass;

@@ -6,6 +6,7 @@
 
 #include "common/format_number.hpp"
 #include "common/item_names.hpp"
+#include "topology/separate_bodies.hpp"
 
 namespace rf::tagging {
 namespace {
@@ -86,16 +87,17 @@ std::string beam_choice(const importer::Part& p, const std::string& name, const 
               : "");
 }
 
-// The beams of one extracted part: named, registered, with the part's surface and the welds of its branches.
+// The beams of one extracted part (or one body of a part): named, registered, with the part's surface and the
+// welds of its branches. `whole` is the part a body was separated from (nullptr for a whole part); its name
+// then stands for the body's beams too.
 void add_part_beams(const YAML::Node& sel, const importer::Part& p, topology::ExtractedPart& extracted,
-                    const std::string& given_name, ProjectYaml& y, ProjectItems& found) {
+                    const std::string& base, bool given, const importer::Part* whole, ProjectYaml& y,
+                    ProjectItems& found) {
   auto& beams = extracted.beams;
-  // Named as the user says, else after its URDF link, else after the part; branches get _1, _2, ...
-  const std::string base = !given_name.empty() ? given_name : !p.urdf_link.empty() ? p.urdf_link : p.name;
   std::vector<std::string> names;
   for (size_t k = 0; k < beams.size(); ++k) {
     const std::string n = beams.size() == 1 ? base : base + "_" + std::to_string(k + 1);
-    names.push_back(!given_name.empty() ? claim_name(found, n, sel["name"], y) : unique_item_name(n, found.used_names));
+    names.push_back(given ? claim_name(found, n, sel["name"], y) : unique_item_name(n, found.used_names));
   }
   const SourceLoc at = y.loc(sel);
   for (size_t k = 0; k < beams.size(); ++k) {
@@ -108,7 +110,7 @@ void add_part_beams(const YAML::Node& sel, const importer::Part& p, topology::Ex
     found.choices.push_back(beam_choice(p, it.name, extracted, beams[k]));
     found.beam_specs.push_back(beam_spec(it.name, beams[k], at));
     found.beams.emplace_back(it.name, std::move(beams[k]));
-    register_item(found, std::move(it));
+    register_item(found, std::move(it), whole ? whole->name : "");
   }
   // The surface follows its beam, or all the branches of a branched part (bound across their welds).
   found.surfaces.push_back({p.name, names[0], true, world_mesh(p), beams.size() > 1 ? names : std::vector<std::string>{}});
@@ -166,15 +168,41 @@ void make_beams(const YAML::Node& sel, const std::string& ctx, const std::vector
     start_near = y.vec3(sel["start_near"], ctx + ": start_near");
     if (!start_near) return;
   }
-  for (const importer::Part* p : parts) {
-    auto extracted = extract_soft(*p, *ex, given_name, y, found);
-    if (!extracted) continue;  // extract_part said why, naming the part and the station
-    auto& beams = extracted->beams;
-    // The first beam starts at the part's root; start_near may turn a single beam around.
-    if (start_near && beams.size() == 1 &&
-        (beams[0].stations.back().X_WS.p - *start_near).norm() < (beams[0].stations.front().X_WS.p - *start_near).norm())
-      reverse_beam(beams[0]);
-    add_part_beams(sel, *p, *extracted, given_name, y, found);
+  for (const importer::Part* whole : parts) {
+    // Named as the user says, else after its URDF link, else after the part; branches get _1, _2, ...
+    const std::string base = !given_name.empty()         ? given_name
+                             : !whole->urdf_link.empty() ? whole->urdf_link
+                                                         : whole->name;
+    // Bodies that do not touch, cut as one beam, would be welded into one section: each is a beam of its own.
+    std::vector<importer::Part> bodies = topology::separate_bodies(*whole);
+    const bool several = bodies.size() > 1;
+    if (several) {
+      std::string names;
+      for (size_t b = 0; b < bodies.size(); ++b) names += (b ? ", " : "") + base + "_" + std::to_string(b + 1);
+      y.sink().warning(y.loc(sel), ctx + ": part '" + whole->name + "' holds " + std::to_string(bodies.size()) +
+                                       " separate bodies (shells that do not touch): each becomes a soft part of " +
+                                       "its own (beams " + names + ", largest first), not one section welding " +
+                                       "them together");
+    }
+    for (size_t b = 0; b < bodies.size(); ++b) {
+      const importer::Part* p = whole;
+      if (several) {
+        found.body_parts.push_back(std::move(bodies[b]));
+        p = &found.body_parts.back();
+        for (const std::string& name : {whole->name, whole->urdf_link})
+          if (!name.empty()) found.separate_bodies[name].push_back(p->name);
+      }
+      auto extracted = extract_soft(*p, *ex, given_name, y, found);
+      if (!extracted) continue;  // extract_part said why, naming the part (or body) and the station
+      auto& beams = extracted->beams;
+      // The first beam starts at the part's root; start_near may turn a single beam around.
+      if (start_near && beams.size() == 1 &&
+          (beams[0].stations.back().X_WS.p - *start_near).norm() <
+              (beams[0].stations.front().X_WS.p - *start_near).norm())
+        reverse_beam(beams[0]);
+      add_part_beams(sel, *p, *extracted, several ? base + "_" + std::to_string(b + 1) : base, !given_name.empty(),
+                     several ? whole : nullptr, y, found);
+    }
   }
 }
 

@@ -46,6 +46,7 @@ bool frame_from_urdf(const YAML::Node& j, const YAML::Node& u, const std::string
 // needs one). False after an error.
 bool frame_from_contact(const YAML::Node& j, const YAML::Node& c, const std::string& ctx, JointPlacement& out,
                         std::string& from, ProjectYaml& y, const ProjectItems& found) {
+  if (refuse_separate_bodies(found, j["a"], ctx, y) || refuse_separate_bodies(found, j["b"], ctx, y)) return false;
   const PartItem* a = find_item(found, j["a"]);
   const PartItem* b = find_item(found, j["b"]);
   if (!a || !b) {

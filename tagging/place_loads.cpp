@@ -21,6 +21,7 @@ LoadPlacement place_actuation(const YAML::Node& l, const std::string& ctx, Proje
     report_unknown_part(found, l["part"], ctx, y);
     return failed();
   }
+  if (refuse_separate_bodies(found, l["part"], ctx, y)) return failed();
   if (it->kind != PartItem::Kind::Beam) {
     y.error(l["part"], ctx + ": bending_actuation acts on a soft part; '" + l["part"].Scalar() + "' is not one");
     return failed();
@@ -37,6 +38,7 @@ LoadPlacement place_load(const YAML::Node& l, const std::string& ctx, const std:
     report_unknown_part(found, l["part"], ctx, y);
     return failed();
   }
+  if (refuse_separate_bodies(found, l["part"], ctx, y)) return failed();
   if (it->kind == PartItem::Kind::Ground) {
     y.error(l["part"], ctx + ": part '" + l["part"].Scalar() + "' is ground: a load on it does nothing");
     return failed();

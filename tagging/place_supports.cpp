@@ -152,7 +152,34 @@ SupportPlacement place_support(const YAML::Node& s, const std::string& ctx, size
   Region inside;
   std::string where;
   if (!read_region(s, ctx, inside, where, y)) return failed;
-  std::vector<std::string> points = held_points(s, ctx, *it, inside, where, y, found);
+  std::vector<std::string> points;
+  // A soft part of separate bodies: an end of each, or the stations of any in the region.
+  if (const auto bodies = separate_body_items(found, s["part"].Scalar()); !bodies.empty() && !s["motion"]) {
+    for (const PartItem* body : bodies) {
+      if (s["end"]) {
+        const auto p = held_points(s, ctx, *body, inside, where, y, found);
+        if (p.empty()) return failed;
+        points.insert(points.end(), p.begin(), p.end());
+      } else if (inside) {
+        const auto& S = beam_of(found, *body).stations;
+        for (size_t k = 0; k < S.size(); ++k)
+          if (inside(S[k].X_WS.p)) points.push_back(body->name + "." + std::to_string(k));
+      }
+    }
+    if (!points.empty() && !s["end"])
+      found.choices.push_back(ctx + ": " + std::to_string(points.size()) + " station(s) of the bodies of '" +
+                              s["part"].Scalar() + "' " + where);
+    if (points.empty() && !s["end"]) {
+      if (!inside)
+        held_points(s, ctx, *it, inside, where, y, found);  // says where to hold it
+      else
+        y.error(s, ctx + ": no station of the bodies of soft part '" + s["part"].Scalar() + "' lies " + where);
+      return failed;
+    }
+  } else {
+    if (s["motion"] && refuse_separate_bodies(found, s["part"], ctx, y)) return failed;
+    points = held_points(s, ctx, *it, inside, where, y, found);
+  }
   if (points.empty()) return failed;
   if (s["motion"]) return moved(s, ctx, index, std::move(points), y, found);
   if (s["axis"] || s["along"]) {

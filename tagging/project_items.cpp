@@ -15,7 +15,7 @@ std::string project_path(const ProjectItems& found, const std::string& p) {
       .string();
 }
 
-void register_item(ProjectItems& found, PartItem item) {
+void register_item(ProjectItems& found, PartItem item, const std::string& also_named) {
   found.items.push_back(std::move(item));
   const int k = static_cast<int>(found.items.size()) - 1;
   const PartItem& x = found.items.back();
@@ -23,7 +23,7 @@ void register_item(ProjectItems& found, PartItem item) {
   // A part or URDF link that became several items (branches, a tube between housings) names the first;
   // a joint naming it takes the one nearest its origin (find_item).
   for (const importer::Part* p : x.parts)
-    for (const std::string& name : {p->name, p->urdf_link}) {
+    for (const std::string& name : {p->name, p->urdf_link, also_named}) {
       if (name.empty()) continue;
       auto& items = found.link_items[name];
       if (std::find(items.begin(), items.end(), k) == items.end()) items.push_back(k);
@@ -61,6 +61,27 @@ std::pair<std::vector<Vec3>, std::vector<std::array<int, 3>>> surface_of(const P
       F.push_back({p->mesh.F(i, 0) + base, p->mesh.F(i, 1) + base, p->mesh.F(i, 2) + base});
   }
   return {V, F};
+}
+
+std::vector<const PartItem*> separate_body_items(const ProjectItems& found, const std::string& name) {
+  std::vector<const PartItem*> out;
+  const auto b = found.separate_bodies.find(name);
+  if (b == found.separate_bodies.end()) return out;
+  for (const std::string& body : b->second)
+    if (const auto l = found.link_items.find(body); l != found.link_items.end() && !l->second.empty())
+      out.push_back(&found.items[static_cast<size_t>(l->second[0])]);
+  return out;
+}
+
+bool refuse_separate_bodies(const ProjectItems& found, const YAML::Node& ref, const std::string& ctx, ProjectYaml& y) {
+  if (!ref || !ref.IsScalar()) return false;
+  const std::vector<const PartItem*> bodies = separate_body_items(found, ref.Scalar());
+  if (bodies.empty()) return false;
+  std::string names;
+  for (const PartItem* it : bodies) names += (names.empty() ? "" : ", ") + it->name;
+  y.error(ref, ctx + ": part '" + ref.Scalar() + "' is " + std::to_string(bodies.size()) +
+                   " separate bodies, each a soft part of its own: name the one meant (" + names + ")");
+  return true;
 }
 
 const topology::ExtractedBeam& beam_of(const ProjectItems& found, const PartItem& item) {

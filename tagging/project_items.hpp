@@ -4,6 +4,7 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <deque>
 #include <map>
 #include <optional>
 #include <set>
@@ -52,6 +53,9 @@ struct ProjectItems {
   std::vector<model::JointSpec> welds;                     // fixed joints between branches of one part
   std::vector<model::JointSpec> urdf_joints;               // URDF joints no project joint stands for
   std::vector<ProjectSurface> surfaces;
+  std::deque<importer::Part> body_parts;  // separate bodies of soft parts (topology::separate_bodies)
+  std::map<std::string, std::vector<std::string>> separate_bodies;  // such a part's name (or URDF link) -> its
+                                                                    // bodies' part names, largest first
   std::vector<std::string> choices;                        // what was decided, one line each
   // ResolveOptions::leave_out_failed_parts: a soft part that becomes no beam is left out with its problems, and
   // the entries that name it are dropped (a line in choices each).
@@ -64,8 +68,9 @@ struct ProjectItems {
 /// `path` from the project's folder (unless absolute), normalised.
 std::string project_path(const ProjectItems& found, const std::string& path);
 
-/// Adds an item and makes it findable by its name and by the names of its parts and URDF links.
-void register_item(ProjectItems& found, PartItem item);
+/// Adds an item and makes it findable by its name and by the names of its parts and URDF links, and by
+/// `also_named` when given (the part that a separate body of a soft part was cut from).
+void register_item(ProjectItems& found, PartItem item, const std::string& also_named = "");
 /// `name` as the item name the project gives (reported at `at` when another item has it already).
 std::string claim_name(ProjectItems& found, const std::string& name, const YAML::Node& at, ProjectYaml& y);
 
@@ -78,6 +83,12 @@ void report_unknown_part(ProjectItems& found, const YAML::Node& ref, const std::
 /// The geometry's marker frame named by `name`, or an error with the nearest name and the list.
 const importer::Frame* marker_frame(const ProjectItems& found, const YAML::Node& name, const std::string& ctx,
                                     ProjectYaml& y);
+
+/// The first beam of each body when `name` names a soft part of separate bodies (ProjectItems::separate_bodies),
+/// else empty.
+std::vector<const PartItem*> separate_body_items(const ProjectItems& found, const std::string& name);
+/// Reports at `ref`, and returns true, when `ref` names a soft part of separate bodies, where one is needed.
+bool refuse_separate_bodies(const ProjectItems& found, const YAML::Node& ref, const std::string& ctx, ProjectYaml& y);
 
 const topology::ExtractedBeam& beam_of(const ProjectItems& found, const PartItem& item);
 /// The model point of an item for a joint at `x`: the body, the ground, or the beam's end nearest `x`

@@ -47,6 +47,7 @@ rodforge_tests(importer_tests importer
 # section extraction, and skeleton centerlines of the real parts in ../shared/data/real
 rodforge_tests(topology_tests topology
   FILES slice_section section_properties shear_coefficients section_stiffness extract_beam skeleton_centerline
+        separate_bodies
   LIBS rf_topology rf_skeleton rf_importer)
 
 # project files, and each tagging pass from hand-made items (tests/tagging/pass_fixtures.hpp)

@@ -9,6 +9,7 @@ add_library(rf_topology
   section_stiffness.cpp
   fast_path_centerline.cpp
   extract_beam.cpp
+  separate_bodies.cpp
 )
 target_link_libraries(rf_topology PUBLIC rf_common rf_model rf_importer PRIVATE CGAL::CGAL)
 rodforge_warnings(rf_topology)

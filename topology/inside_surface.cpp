@@ -54,4 +54,8 @@ double InsideSurface::distance(const Vec3& p) const {
   return std::sqrt(impl_->tree->squared_distance(Point(p.x(), p.y(), p.z())));
 }
 
+bool InsideSurface::crossed_by(const Vec3& p, const Vec3& q) const {
+  return impl_->tree->do_intersect(Kernel::Segment_3(Point(p.x(), p.y(), p.z()), Point(q.x(), q.y(), q.z())));
+}
+
 }  // namespace rf::topology

@@ -20,6 +20,8 @@ class InsideSurface {
   bool contains(const Vec3& p, double tolerance = 0.0) const;
   /// Distance from `p` to the nearest point of the surface.
   double distance(const Vec3& p) const;
+  /// True when the segment from `p` to `q` meets the surface.
+  bool crossed_by(const Vec3& p, const Vec3& q) const;
 
  private:
   struct Impl;

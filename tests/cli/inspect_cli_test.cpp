@@ -4,7 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "importer/primitive_meshes.hpp"
 #include "tests/importer/importer_test_utils.hpp"
+#include "tests/test_utils/obj_text.hpp"
 #include "tests/test_utils/process.hpp"
 
 namespace {
@@ -71,6 +73,26 @@ TEST(InspectCli, BadInputExitsWithTwoAndNamesTheFile) {
   const Result u = run_inspect("inspect --unit furlong " + f.string());
   EXPECT_EQ(u.exit_code, 2);
   EXPECT_THAT(u.out, HasSubstr("--unit 'furlong'"));
+}
+
+// Two bars apart in one part: counted as separate bodies, which a soft part turns into beams of their own.
+TEST(InspectCli, SeparateBodiesOfAPartAreCounted) {
+  const auto dir = rf::importer::test::temp_dir("cli_bodies");
+  rf::importer::TriMesh bars = rf::importer::make_box(rf::Vec3(0.2, 0.01, 0.01));
+  bars.V.conservativeResize(16, 3);
+  bars.F.conservativeResize(24, 3);
+  bars.V.bottomRows(8) = bars.V.topRows(8).rowwise() + rf::Vec3(0, 0.03, 0).transpose();
+  bars.F.bottomRows(12) = bars.F.topRows(12).array() + 8;
+  const auto f = rf::importer::test::write_file(dir, "bars.obj", rf::test::obj_text({{"bars", bars}}));
+  const Result r = run_inspect("inspect " + f.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("2 shells (closed), 0 holes, 0 non-manifold edges; 2 separate bodies (shells that do "
+                               "not touch: as a soft part, 2 beams)"));
+  const auto j = nlohmann::json::parse(run_inspect("inspect --json " + f.string(), false).out);
+  EXPECT_EQ(j["parts"][0]["repair"]["separate_bodies"].get<int>(), 2);
+  // The gripper's parts are one body each.
+  const auto g = nlohmann::json::parse(run_inspect("inspect --json " + kImportSamples + "gripper.glb", false).out);
+  for (const auto& p : g["parts"]) EXPECT_EQ(p["repair"]["separate_bodies"].get<int>(), 1) << p["name"];
 }
 
 }  // namespace

@@ -201,6 +201,87 @@ TEST(Project, PartsBecomeBodiesAndBeamsJoinedWhereTheyTouch) {
   EXPECT_EQ(*spec2.joints[0].position, *j.position);  // numbers written to round trip exactly
 }
 
+// Two bars apart in one mesh part (as an STL export of two fingers makes them): two beams, each with its own
+// section, not one section welding them, whose bending stiffness in the bars' plane would be
+// 1 + 3 (d / b)^2 = 28 times theirs (d = 30 mm between centres, b = 10 mm wide).
+TEST(Project, SeparateBodiesInOnePartBecomeBeamsOfTheirOwn) {
+  const fs::path dir = temp_dir("two_bodies");
+  const double L = 0.2, b = 0.01, h = 0.006, d = 0.03;
+  const auto bar = rf::importer::make_box(Vec3(L, b, h));
+  rf::importer::TriMesh both;
+  const auto a = moved(bar, Vec3(L / 2, -d / 2, 0)), c = moved(bar, Vec3(L / 2, d / 2, 0));
+  both.V.resize(16, 3);
+  both.V << a.V, c.V;
+  both.F.resize(24, 3);
+  both.F << a.F, (c.F.array() + 8).matrix();
+  write_obj(dir / "fingers.obj", {{"fingers", both}});
+  DiagnosticSink sink;
+  const auto p = resolve(dir,
+                         std::string("geometry: fingers.obj\n") + kMaterials +
+                             "parts:\n  - {select: fingers, role: soft, material: rubber, stations: 11, "
+                             "start_near: [0, 0, 0]}\n"
+                             "supports:\n  - {part: fingers, end: start, type: clamp}\n"
+                             "loads:\n  - {type: force, part: fingers_1, end: end, value: [0, 0, -1e-4]}\n",
+                         sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  EXPECT_THAT(sink.format_all(), HasSubstr("part 'fingers' holds 2 separate bodies (shells that do not touch): each "
+                                           "becomes a soft part of its own (beams fingers_1, fingers_2"));
+  ASSERT_EQ(p.spec.beams.size(), 2u);
+  EXPECT_EQ(p.spec.beams[0].name, "fingers_1");
+  // A support on the part holds each body; a load on it must say which.
+  ASSERT_EQ(p.spec.supports.size(), 2u);
+  EXPECT_EQ(p.spec.supports[0].point, "fingers_1.start");
+  EXPECT_EQ(p.spec.supports[1].point, "fingers_2.start");
+  EXPECT_EQ(p.spec.beams[1].name, "fingers_2");
+  // Each station has one bar's section: EA, and E b h^3 / 12, E h b^3 / 12 about its principal axes (a
+  // rectangle is sliced exactly; assimp keeps single precision: relative 1e-6).
+  const double E = 2.0e6;
+  for (const auto& beam : p.spec.beams)
+    for (const auto& st : beam.stations) {
+      const rf::Mat6& C = *st.section.stiffness;
+      EXPECT_NEAR(C(0, 0), E * b * h, 1e-6 * E * b * h);
+      const double lo = std::min(C(4, 4), C(5, 5)), hi = std::max(C(4, 4), C(5, 5));
+      EXPECT_NEAR(lo, E * b * h * h * h / 12, 1e-6 * lo);
+      EXPECT_NEAR(hi, E * h * b * b * b / 12, 1e-6 * hi);
+    }
+  // The surface follows each beam; the part's name stands for them both.
+  ASSERT_EQ(p.surfaces.size(), 2u);
+  EXPECT_EQ(p.surfaces[0].name, "fingers/body_1");
+  EXPECT_EQ(p.surfaces[0].item, "fingers_1");
+  EXPECT_EQ(p.surfaces[1].item, "fingers_2");
+  EXPECT_EQ(p.surfaces[1].mesh_W.n_faces(), 12);
+  // Loaded, the first bar bends and the second, not welded to it, stays where it is.
+  rf::solver::Model m = rf::model::compile_model(p.spec, sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  const auto r = rf::solver::solve_static(m, {});
+  ASSERT_TRUE(r.converged) << r.message;
+  double dz_loaded = 0.0, dz_other = 0.0;
+  for (int i = 0; i < m.n_nodes; ++i) {
+    const double dz = std::abs(r.X_WN[i].p.z() - m.node_X0[i].p.z());
+    (m.node_X0[i].p.y() < 0 ? dz_loaded : dz_other) = std::max(dz, m.node_X0[i].p.y() < 0 ? dz_loaded : dz_other);
+  }
+  // Timoshenko tip deflection of one bar, F l^3 / (3 E I) + F l / (k G A), over the stations' length l, as
+  // n = 10 two-node elements with one-point quadrature give it: the bending part short by 1 / (4 n^2)
+  // (the midpoint rule on the linear moment), the shear part exact. k G A as the sliced section has it.
+  const auto& stations = p.spec.beams[0].stations;
+  const double l = (stations.back().position - stations.front().position).norm();
+  const rf::Mat6& C0 = *stations[0].section.stiffness;
+  const double kGA = C0(4, 4) < C0(5, 5) ? C0(2, 2) : C0(1, 1);  // shear along the deflection
+  const double n = 10, I = b * h * h * h / 12;
+  const double expected = 1e-4 * l * l * l / (3 * E * I) * (1 - 1 / (4 * n * n)) + 1e-4 * l / kGA;
+  EXPECT_NEAR(dz_loaded, expected, 1e-4 * expected);
+  EXPECT_LT(dz_other, 1e-9 * expected);
+
+  DiagnosticSink which;
+  resolve(dir,
+          std::string("geometry: fingers.obj\n") + kMaterials +
+              "parts:\n  - {select: fingers, role: soft, material: rubber}\n"
+              "loads:\n  - {type: force, part: fingers, end: end, value: [0, 0, -1e-4]}\n",
+          which);
+  EXPECT_THAT(which.format_all(), HasSubstr("project.yaml:8:25: error: loads[0]: part 'fingers' is 2 separate bodies, "
+                                            "each a soft part of its own: name the one meant (fingers_1, fingers_2)"));
+}
+
 TEST(Project, SupportsInABoxOrNearAPlaneHoldTheStationsThere) {
   const fs::path dir = temp_dir("regions");
   write_block_and_rod(dir);
