@@ -164,7 +164,9 @@ void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool 
       out.g = T.transpose() * out.g;
       if (tangent) out.K = T.transpose() * out.K * T;
     }
-    ws.elem_strain[e] = out.strain;
+    // The element's strain is measured from its rest strain (actuation included); outputs want the deformation
+    // from the reference shape, which for an actuated beam is the actuation's curvature, not about zero.
+    ws.elem_strain[e] = rest == &m.elem_strain0 ? out.strain : Vec6(out.strain + (*rest)[e] - m.elem_strain0[e]);
     ws.elem_stress[e] = out.stress;
     ws.max_relative_angle = std::max(ws.max_relative_angle, out.relative_angle);
     // Stiff axial/shear terms make the strain a difference of nearly equal numbers (d/L - eps0): the

@@ -324,7 +324,13 @@ void size_next_step(StepControl& c, const DynamicOptions& opt, double h_try, boo
 
 double elastic_energy(const Model& m, const Workspace& ws) {
   double W = 0.0;
-  for (int e = 0; e < m.n_elements; ++e) W += 0.5 * m.elem_length[e] * ws.elem_strain[e].dot(ws.elem_stress[e]);
+  // (L/2) (eps - eps_rest)^T C (eps - eps_rest): measured from the rest strain, actuation shifts included.
+  const bool actuated = !ws.elem_rest_strain.empty();
+  for (int e = 0; e < m.n_elements; ++e) {
+    const Vec6 elastic =
+        actuated ? Vec6(ws.elem_strain[e] - (ws.elem_rest_strain[e] - m.elem_strain0[e])) : ws.elem_strain[e];
+    W += 0.5 * m.elem_length[e] * elastic.dot(ws.elem_stress[e]);
+  }
   return W;
 }
 

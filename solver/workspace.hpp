@@ -28,7 +28,8 @@ struct Workspace {
 
   // ---- written by compute_internal_forces
   Eigen::VectorXd g;                   // (n_dof) internal forces, node body frames
-  std::vector<Vec6> elem_strain;       // (n_elements) strain minus reference strain, section frame
+  std::vector<Vec6> elem_strain;       // (n_elements) strain minus reference strain (eps - eps0: the deformation,
+                                       // actuation included), section frame
   std::vector<Vec6> elem_stress;       // (n_elements) section forces and moments
   std::vector<Vec6> elem_rest_strain;  // (n_elements when the model has actuations) eps0 + actuation shifts
   double max_relative_angle = 0.0;     // largest element end-to-end rotation [rad]

@@ -76,9 +76,21 @@ TEST(ActiveStressValidation, UniformMomentAndTensionGiveTheExactStretchedArc) {
 TEST(ActiveStressValidation, ActuatedStretchBendsAndTheRestStaysStraight) {
   const double M = 0.4 * kEI / kL;
   const rf::solver::Model m = compile(bar_model(0.0, M, ", stations: [2, 6]"));
-  const rf::solver::StaticResult r = rf::solver::solve_static(m, {});
+  std::vector<rf::Vec6> strain, stress;
+  const rf::solver::StaticResult r = rf::solver::solve_static(m, {}, [&](const rf::solver::StaticStep& s) {
+    strain = s.ws->elem_strain;
+    stress = s.ws->elem_stress;
+  });
   ASSERT_TRUE(r.converged) << r.message;
   const double kappa = M / kEI, h = kL / 8, theta = kappa * 4 * h;
+  // The strains are the deformation from the reference shape (what tables and plots show): the actuated
+  // elements curve by kappa, the others not at all; the section forces of this free bar vanish.
+  ASSERT_EQ(strain.size(), 8u);
+  for (int e = 0; e < 8; ++e) {
+    EXPECT_NEAR(strain[e][5], e >= 2 && e < 6 ? kappa : 0.0, 1e-12 * kappa) << "element " << e;
+    EXPECT_NEAR(strain[e].head<5>().norm(), 0.0, 1e-12 * kappa) << "element " << e;
+    EXPECT_LT(stress[e].tail<3>().norm(), 1e-10 * M) << "element " << e;
+  }
   const rf::SE3 X = tip_pose(m, r.X_WN);
   // Straight to x = 2h, an arc of 4h, then straight 2h along the turned tangent.
   const double x = 2 * h + std::sin(theta) / kappa + 2 * h * std::cos(theta);
