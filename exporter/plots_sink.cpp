@@ -1,9 +1,12 @@
 // exporter/plots_sink.cpp — the SVG (and PNG) plots of a run, drawn at finish from the history kept per frame.
 #include "exporter/plots_sink.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdio>
 
+#include "common/format_number.hpp"
 #include "exporter/report.hpp"
 #include "exporter/svg_to_png.hpp"
 
@@ -35,7 +38,7 @@ void PlotsSink::on_frame(const Frame& frame) {
   times_.push_back(f.time);
   point_u_.push_back(std::move(u));
   last_X_ = *f.X_WN;
-  if (f.elem_strain && f.elem_stress) last_stress_ = *f.elem_stress;
+  if (f.elem_strain && f.elem_stress) last_stress_ = *f.elem_stress, last_strain_ = *f.elem_strain;
   last_step_ = f.step;
   last_time_ = f.time;
 }
@@ -109,30 +112,94 @@ void PlotsSink::add_displacement_plots(const std::string& x_label) {
   }
 }
 
-// Section forces and moments along each beam at the last frame (constant per element).
+namespace {
+
+// Largest |v| of components [c0, c0 + 3) over the elements [adr, adr + n).
+double largest(const std::vector<Vec6>& v, int adr, int n, int c0) {
+  double x = 0.0;
+  for (int e = adr; e < adr + n; ++e) x = std::max(x, v[e].segment<3>(c0).cwiseAbs().maxCoeff());
+  return x;
+}
+
+// Below this fraction of the forces at play, a section force is round-off and the solver's tolerance
+// (residuals of 1e-10 relative, summed over the nodes beyond a section), not a force.
+constexpr double kRoundoffFraction = 1e-7;
+
+}  // namespace
+
+// Along each beam at the last frame (constant per element): section forces and moments, twist and
+// curvatures, and for an actuated beam the active stress C (eps - eps0) - sigma that its elastic stress balances.
 void PlotsSink::add_section_plots() {
   const solver::Model& m = run_->model;
-  if (last_stress_.size() != static_cast<std::size_t>(m.n_elements)) return;
+  if (last_stress_.size() != static_cast<std::size_t>(m.n_elements) || last_strain_.size() != last_stress_.size())
+    return;
+  std::vector<Vec6> elastic(m.n_elements), active(m.n_elements);  // C (eps - eps0), and that minus sigma
+  for (int e = 0; e < m.n_elements; ++e) {
+    elastic[e] = m.elem_stiffness[e] * last_strain_[e];
+    active[e] = elastic[e] - last_stress_[e];
+  }
+  std::vector<char> actuated(m.n_elements, 0);
+  for (const solver::BeamActuation& act : m.actuations)
+    for (int e : act.elements) actuated[e] = 1;
   for (int b = 0; b < static_cast<int>(m.beam_name.size()); ++b) {
-    std::vector<PlotSeries> F = {{"N", {}, {}}, {"V_y", {}, {}}, {"V_z", {}, {}}},
-                            M = {{"T", {}, {}}, {"M_y", {}, {}}, {"M_z", {}, {}}};
-    double arc = 0.0;
-    for (int k = 0; k < m.beam_elem_num[b]; ++k) {
-      const int e = m.beam_elem_adr[b] + k;
-      for (double s : {arc, arc + m.elem_length[e]})
-        for (int c = 0; c < 3; ++c) {
-          F[c].x.push_back(s), F[c].y.push_back(last_stress_[e][c]);
-          M[c].x.push_back(s), M[c].y.push_back(last_stress_[e][3 + c]);
-        }
-      arc += m.elem_length[e];
-    }
+    const int adr = m.beam_elem_adr[b], n = m.beam_elem_num[b];
+    if (n == 0) continue;
+    bool has_actuation = false;
+    for (int e = adr; e < adr + n; ++e) has_actuation = has_actuation || actuated[e];
+    // Series of components [c0, c0 + 3) of v, stepwise along the arc length.
+    auto series = [&](const std::vector<Vec6>& v, int c0, const std::array<const char*, 3>& labels) {
+      std::vector<PlotSeries> out = {{labels[0], {}, {}}, {labels[1], {}, {}}, {labels[2], {}, {}}};
+      double arc = 0.0;
+      for (int e = adr; e < adr + n; ++e) {
+        for (double s : {arc, arc + m.elem_length[e]})
+          for (int c = 0; c < 3; ++c) out[c].x.push_back(s), out[c].y.push_back(v[e][c0 + c]);
+        arc += m.elem_length[e];
+      }
+      return out;
+    };
+    double length = 0.0;
+    for (int e = adr; e < adr + n; ++e) length += m.elem_length[e];
+    // The forces at play: what the deformation alone would carry elastically, and the active stress, with
+    // moments over the beam's length counted as forces (and forces times it as moments).
+    const double play_F = std::max({largest(elastic, adr, n, 0), largest(active, adr, n, 0),
+                                    std::max(largest(elastic, adr, n, 3), largest(active, adr, n, 3)) / length});
+    const double play_M = std::max({largest(elastic, adr, n, 3), largest(active, adr, n, 3), play_F * length});
     const std::string& bn = m.beam_name[b];
-    add_figure("forces_" + safe(bn) + ".svg",
-               svg_line_plot("section forces along " + bn + " (last frame, section axes)", "arc length s [m]",
-                             "force [N]", F));
-    add_figure("moments_" + safe(bn) + ".svg",
-               svg_line_plot("section moments along " + bn + " (last frame, section axes)", "arc length s [m]",
-                             "moment [N m]", M));
+    const struct {
+      int c0;
+      const char* file;
+      const char* what;
+      const char* unit;
+      const char* y_label;
+      std::array<const char*, 3> labels;
+      double play;
+    } groups[] = {{0, "forces_", "section forces", "N", "force [N]", {"N", "V_y", "V_z"}, play_F},
+                  {3, "moments_", "section moments", "N m", "moment [N m]", {"T", "M_y", "M_z"}, play_M}};
+    for (const auto& g : groups) {
+      const double net = largest(last_stress_, adr, n, g.c0);
+      std::string title = std::string(g.what) + " along " + bn + " (last frame, section axes)";
+      std::vector<PlotSeries> s = series(last_stress_, g.c0, g.labels);
+      double half_range = 0.0;
+      if (net <= kRoundoffFraction * g.play) {
+        // Drawn as zero on the scale of the forces at play, not stretched round-off.
+        title = std::string(g.what) + " along " + bn + ": zero to within round-off (largest " +
+                format_significant(net, 3) + " " + g.unit + ")";
+        for (auto& x : s) std::fill(x.y.begin(), x.y.end(), 0.0);
+        half_range = g.play > 0 ? g.play : 1.0;
+      }
+      add_figure(g.file + safe(bn) + ".svg",
+                 svg_line_plot(title, "arc length s [m]", g.y_label, s, 640, 400, half_range));
+    }
+    add_figure("curvatures_" + safe(bn) + ".svg",
+               svg_line_plot("twist and curvatures along " + bn + " (last frame, section axes)", "arc length s [m]",
+                             "curvature [1/m]", series(last_strain_, 3, {"twist", "curvature_y", "curvature_z"})));
+    if (!has_actuation) continue;
+    add_figure("active_forces_" + safe(bn) + ".svg",
+               svg_line_plot("active section forces along " + bn + " (the actuation's stress, last frame)",
+                             "arc length s [m]", "force [N]", series(active, 0, {"N_a", "V_y,a", "V_z,a"})));
+    add_figure("active_moments_" + safe(bn) + ".svg",
+               svg_line_plot("active section moments along " + bn + " (the actuation's stress, last frame)",
+                             "arc length s [m]", "moment [N m]", series(active, 3, {"T_a", "M_y,a", "M_z,a"})));
   }
 }
 

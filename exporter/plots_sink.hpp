@@ -1,6 +1,8 @@
 // exporter/plots_sink.hpp — plots/*.svg of a run (and their PNG copies with WriterOptions::png_plots): a still
 // of the deformed geometry at the last stored frame, the displacement of every output point against the load
-// factor or time, and the section forces and moments along every beam at the last frame.
+// factor or time, and along every beam at the last frame: the section forces and moments (said to be zero
+// where they are within round-off of the stresses at play, as in a beam curled by its actuation alone), the
+// twist and curvatures, and an actuated beam's active stress.
 #pragma once
 #include <string>
 #include <vector>
@@ -35,6 +37,7 @@ class PlotsSink : public Sink {
   std::vector<std::vector<Vec3>> point_u_;  // (frames) x (points) displacement
   std::vector<SE3> last_X_;
   std::vector<Vec6> last_stress_;         // of the last frame that had element data
+  std::vector<Vec6> last_strain_;         // eps - eps0 of that frame
   int last_step_ = 0;
   double last_time_ = 0.0;
   bool statics_ = true;

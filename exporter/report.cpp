@@ -84,7 +84,7 @@ std::string html_escape(const std::string& s) {
 }
 
 std::string svg_line_plot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                          const std::vector<PlotSeries>& series, int W, int H) {
+                          const std::vector<PlotSeries>& series, int W, int H, double y_half_range) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -93,6 +93,7 @@ std::string svg_line_plot(const std::string& title, const std::string& x_label, 
       y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
     }
   if (x0 > x1) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  if (y_half_range > 0) y0 = std::min(y0, -y_half_range), y1 = std::max(y1, y_half_range);
   const std::vector<double> tx = ticks(x0, x1), ty = ticks(y0, y1);
   const double L = 80, R = 150, T = 40, B = 55;
   const double pw = W - L - R, ph = H - T - B;

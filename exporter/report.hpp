@@ -14,9 +14,12 @@ struct PlotSeries {
   std::vector<double> x, y;
 };
 
-/// A line plot with axes, ticks, labels (with units) and a legend, as a standalone SVG document.
+/// A line plot with axes, ticks, labels (with units) and a legend, as a standalone SVG document. The y axis
+/// spans at least [-y_half_range, y_half_range] (values that are zero next to a known scale stay flat
+/// instead of being stretched to fill the plot).
 std::string svg_line_plot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                          const std::vector<PlotSeries>& series, int width = 640, int height = 400);
+                          const std::vector<PlotSeries>& series, int width = 640, int height = 400,
+                          double y_half_range = 0.0);
 
 /// A triangle soup (world coordinates) and polylines drawn as a still: orthographic view along the
 /// axis in which the geometry is thinnest, triangles shaded and depth sorted, the polylines on top

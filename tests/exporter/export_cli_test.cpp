@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 
 #include "tests/test_utils/process.hpp"
 
@@ -91,6 +93,67 @@ TEST(ExportCli, ReExportsStoredResultsWithoutSolving) {
   expect_no_temporaries(other);
 }
 
+namespace {
+
+// The largest |y tick| of a plot (the y axis's labels are right-aligned).
+double largest_y_tick(const std::string& svg) {
+  static const std::regex tick("text-anchor=\"end\">([^<]+)</text>");
+  double x = 0.0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tick); it != std::sregex_iterator(); ++it)
+    x = std::max(x, std::abs(std::stod((*it)[1].str())));
+  return x;
+}
+
+std::string plot_title(const std::string& svg) {
+  const auto a = svg.find("font-size=\"15\">") + 15;
+  return svg.substr(a, svg.find('<', a) - a);
+}
+
+}  // namespace
+
+// A bar curled by its active stress alone carries no section force: the force and moment plots say they are
+// zero within round-off and keep the scale of the active stress; the curvature and the active stress are
+// plotted. A loaded cantilever's shear force is a force, plotted as one.
+TEST(ExportCli, SectionForcesOfRoundOffAreSaidToBeZeroAndTheActiveStressIsPlotted) {
+  const fs::path dir = export_temp_dir("active");
+  const double M = 0.64;  // N m; EI = 0.8 N m^2: curvature 0.8 1/m
+  std::ofstream(dir / "bar.yaml")
+      << "beams:\n  - name: bar\n    start: [0, 0, 0]\n    end: [0.5, 0, 0]\n    elements: 8\n"
+         "    section: {EA: 2.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 0.6, EI2: 0.8, EI3: 0.8, mass_per_length: 0.2, "
+         "rotary_inertia: [1e-4, 5e-5, 5e-5]}\n"
+         "supports:\n  - {point: bar.start, type: clamp}\n"
+         "loads:\n  - {type: active_stress, beam: bar, stress: [0, 0, 0, 0, 0, 0.64]}\n";
+  const ProcessResult r = run("solve " + (dir / "bar.yaml").string() + " -o " + (dir / "out").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path plots = dir / "out" / "plots";
+  for (const char* f : {"forces_bar.svg", "moments_bar.svg"}) {
+    const std::string svg = read(plots / f);
+    EXPECT_THAT(plot_title(svg), HasSubstr("along bar: zero to within round-off (largest ")) << f;
+    EXPECT_GE(largest_y_tick(svg), 0.5 * (f[0] == 'f' ? M / 0.5 : M)) << f;  // not stretched round-off
+  }
+  const std::string active = read(plots / "active_moments_bar.svg");
+  EXPECT_THAT(plot_title(active), HasSubstr("active section moments along bar"));
+  EXPECT_NEAR(largest_y_tick(active), M, 0.3 * M);
+  EXPECT_TRUE(fs::exists(plots / "active_forces_bar.svg"));
+  EXPECT_GE(largest_y_tick(read(plots / "curvatures_bar.svg")), 0.8);
+  // The elements table holds the deformation: curvature M / EI where the actuation acts.
+  const std::string elements = read(dir / "out" / "tables" / "elements.csv");
+  const auto row = elements.find("\n2,1,bar,3,");
+  ASSERT_NE(row, std::string::npos) << elements;
+  std::istringstream cells(elements.substr(row + 1, elements.find('\n', row + 1) - row - 1));
+  std::vector<double> v;
+  for (std::string c; std::getline(cells, c, ',');) v.push_back(c == "bar" ? 0.0 : std::stod(c));
+  ASSERT_EQ(v.size(), 16u);
+  EXPECT_NEAR(v[9], M / 0.8, 1e-12);   // curvature_z
+  EXPECT_NEAR(v[15], 0.0, 1e-12 * M);  // M_z
+
+  const Solved s = solve("loaded");
+  const std::string forces = read(s.out / "plots/forces_arm.svg");
+  EXPECT_EQ(plot_title(forces).find("round-off"), std::string::npos) << plot_title(forces);
+  EXPECT_TRUE(fs::exists(s.out / "plots/curvatures_arm.svg"));
+  EXPECT_FALSE(fs::exists(s.out / "plots/active_moments_arm.svg"));
+}
+
 // Every plots/NAME.svg gets a plots/NAME.png (decoded and checked in svg_to_png_test) when asked: by the model
 // file's outputs.png_plots, or by `rodforge export --format png`. Not by default.
 TEST(ExportCli, PngPlotsNextToEverySvgWhenAsked) {
@@ -103,7 +166,7 @@ TEST(ExportCli, PngPlotsNextToEverySvgWhenAsked) {
       ASSERT_TRUE(fs::exists(png)) << png;
       EXPECT_EQ(read(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
     }
-    EXPECT_EQ(n_svg, 5);  // deformed, displacement of arm.start and arm.end, forces and moments of arm
+    EXPECT_EQ(n_svg, 6);  // deformed, displacement of arm.start and arm.end, forces, moments and curvatures of arm
   };
   const Solved s = solve("png");
   EXPECT_FALSE(fs::exists(s.out / "plots/deformed.png"));
