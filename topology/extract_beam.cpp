@@ -27,10 +27,13 @@ Mat3 frame(const Vec3& x, const Vec3& y) {
 // Rotates a section's 2D data by -angle (so an axis at `angle` becomes the new y axis).
 Vec2 to_station(const Vec2& q, double angle) { return Eigen::Rotation2Dd(-angle) * q; }
 
-void forward(const DiagnosticSink& from, DiagnosticSink& to, const SourceLoc& fallback) {
+/// Copies `from`'s diagnostics into `to`, each error followed by `error_suffix`.
+void forward(const DiagnosticSink& from, DiagnosticSink& to, const SourceLoc& fallback,
+             const std::string& error_suffix = "") {
   for (const auto& d : from.diagnostics()) {
     const SourceLoc& loc = d.loc.file.empty() ? fallback : d.loc;
-    if (d.severity == Severity::Error) to.error(loc, d.message);
+    if (d.severity == Severity::Error)
+      to.error(loc, d.message + error_suffix);
     else to.warning(loc, d.message);
   }
 }
@@ -209,7 +212,14 @@ std::optional<Centerline> find_centerline(const importer::Part& part, const impo
     // Y 0.89) and its length is the skeleton's to judge.
     const bool compact = fp && fp->slenderness < opt.fast_path.min_slenderness && fp->max_bend <= opt.fast_path.max_bend;
     if (opt.method == CenterlineMethod::FastPath || compact) {
-      forward(fp_sink, sink, at);
+      // Auto does not try the skeleton on a compact part (its medial axis need not run from base to tip: on a
+      // hairpin-shaped finger it is a U), but the user may want it.
+      forward(fp_sink, sink, at,
+              compact && opt.method == CenterlineMethod::Auto
+                  ? ", or choose the skeleton centerline (centerline: skeleton; build --centerline skeleton), "
+                    "which follows the part's medial axis wherever it runs (on a stocky part not necessarily from "
+                    "base to tip: check it in the outputs)"
+                  : "");
       return std::nullopt;
     }
     sink.warning(at, "part '" + name + "' is not a straight or gently curved prismatic part (" +

@@ -256,6 +256,10 @@ TEST(ExtractBeam, StockyPartIsNotABeamAndOthersStillGo) {
   const std::string all = sink.format_all();
   EXPECT_THAT(all, ContainsRegex("part 'block' is not slender enough for a beam.*suggest making it a rigid body"));
   EXPECT_THAT(all, HasSubstr("part 'leaky': the surface is not closed"));
+  // Both say what the skeleton would do for them: take the stocky part, fill the open ends.
+  EXPECT_THAT(all, HasSubstr("or choose the skeleton centerline (centerline: skeleton; build --centerline skeleton)"));
+  EXPECT_THAT(all, HasSubstr("the skeleton centerline fills small holes such as a vessel's open ends: choose it to "
+                             "go on"));
   EXPECT_THAT(all, Not(HasSubstr("'rod'")));
 }
 
@@ -331,7 +335,8 @@ INSTANTIATE_TEST_SUITE_P(
                                1e-3}));
 
 // The stocky real fingers (SoftFingerDesign's, about 40 x 60 x 20 mm; SOFTmatics', 35 x 53 x 97 mm) are not
-// beams: the message names the part and suggests a rigid body.
+// beams for `auto`: the message names the part and suggests a rigid body, or the skeleton, which takes the
+// SoftFingerDesign finger (SoftFingerDesignSkeletonIsTheHairpinOfItsTwoLegs).
 TEST(ExtractBeamReal, StockyFingersAreRejectedWithARigidSuggestion) {
   for (const char* file : {"SoftRobots/examples/tutorials/SoftFingerDesign/details/Data/finger.stl",
                            "softmatics/softmatics_description/meshes/visual/finger.stl"}) {
@@ -343,6 +348,8 @@ TEST(ExtractBeamReal, StockyFingersAreRejectedWithARigidSuggestion) {
     EXPECT_FALSE(extract_beam(a.parts[0], options(20), sink));
     EXPECT_THAT(sink.format_all(),
                 ContainsRegex("part '" + a.parts[0].name + "' is not slender enough for a beam.*suggest making it a rigid body"));
+    EXPECT_THAT(sink.format_all(), HasSubstr(", or choose the skeleton centerline (centerline: skeleton; build "
+                                             "--centerline skeleton)"));
   }
 }
 
