@@ -60,6 +60,9 @@ const CLI::Validator kInputFile(
     },
     "FILE");
 
+constexpr const char* kOutputsHelp =
+    "what the run writes besides summary.json, comma separated: csv, vtk, animation, report, png, stl, obj, ply, "
+    "3mf, gltf, glb (default: the model's outputs.formats, else csv,vtk,animation,report)";
 constexpr const char* kAllowLarge =
     "run past the size limits (input files over 16 MB, memory beyond this machine's, more than 10,000 frames or "
     "more output than the disk has free; docs/limits.md)";
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
   cmd_solve->add_option("-o,--out", solve.out_dir, "output folder (created if missing)")->required();
   cmd_solve->add_flag("-q,--quiet", solve.quiet, "no progress or summary on stderr");
   cmd_solve->add_flag("--allow-large", solve.allow_large, kAllowLarge);
+  cmd_solve->add_option("--outputs", solve.outputs, kOutputsHelp)->delimiter(',');
 
   std::string validate_path;
   auto* cmd_validate = app.add_subcommand("validate", "check a model file and report every problem in it");
@@ -155,6 +159,7 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--set", project.set, "NAME=VALUE overrides a parameter of the project (repeatable)");
   cmd_run->add_flag("-q,--quiet", project.quiet, "no progress or summary on stderr");
   cmd_run->add_flag("--allow-large", project.allow_large, kAllowLarge);
+  cmd_run->add_option("--outputs", project.outputs, kOutputsHelp)->delimiter(',');
 
   if (argc > 1 && !is_known_command(app, argv[1])) return rf::cli::kInputError;
   try {

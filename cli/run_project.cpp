@@ -202,6 +202,7 @@ int run_project(const ProjectOptions& o) {
   solve.output_locked = true;
   solve.output_used_before = lock->used_before();
   solve.allow_large = o.allow_large;
+  solve.outputs = o.outputs;
   return run_solve(solve);
 }
 

@@ -17,6 +17,7 @@ struct ProjectOptions {
   std::vector<std::string> set;   // NAME=VALUE parameter overrides
   bool quiet = false;
   bool allow_large = false;  // past the size limits of cli/run_size_check.hpp
+  std::vector<std::string> outputs;  // run: --outputs, as for solve
 };
 
 /// Writes OUT/model.yaml, OUT/choices.txt (what was decided) and OUT/parts/<beam>/{stations.csv,outline.svg}.

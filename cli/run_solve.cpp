@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -131,7 +132,8 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     return r.interrupted ? interrupted_exit(interrupt) : kSolveFailed;
   }
   if (!opt.quiet) std::cerr << "rodforge: " << r.message << "\n";
-  std::cout << "results: " << opt.out_dir << "/summary.json, " << opt.out_dir << "/tables/\n";
+  std::cout << "results: " << opt.out_dir << "/summary.json"
+            << (writer.options().tables ? ", " + opt.out_dir + "/tables/" : "") << "\n";
   return kOk;
 }
 
@@ -148,8 +150,31 @@ int run_validate(const std::string& path, bool allow_large) {
   return kOk;
 }
 
+void apply_output_formats(const std::vector<std::string>& formats, bool png_plots, exporter::WriterOptions& w) {
+  const std::vector<std::string>& f = formats.empty() ? model::kDefaultOutputFormats : formats;
+  auto has = [&](const char* name) { return std::find(f.begin(), f.end(), name) != f.end(); };
+  w.contract_tables = w.step_tables = w.tables = has("csv");
+  w.vtk = has("vtk");
+  w.animation = has("animation") || has("glb");
+  w.report = has("report") || has("png");
+  w.png_plots = w.report && (has("png") || png_plots);
+  w.mesh_formats.clear();
+  for (const char* m : {"stl", "obj", "ply", "3mf", "gltf", "glb"})
+    if (has(m)) w.mesh_formats.push_back(m);
+}
+
 int run_solve(const SolveOptions& opt) {
   const auto t0 = Clock::now();
+  for (const std::string& f : opt.outputs) {
+    const auto& known = model::output_formats();
+    if (std::find(known.begin(), known.end(), f) != known.end()) continue;
+    const std::string guess = closest_match(f, known);
+    std::cerr << "rodforge: error: --outputs: unknown output format '" << f << "'"
+              << (guess.empty() ? "" : " (did you mean '" + guess + "'?)") << "; formats:";
+    for (size_t i = 0; i < known.size(); ++i) std::cerr << (i ? ", " : " ") << known[i];
+    std::cerr << "\n";
+    return kInputError;
+  }
   model::Spec spec;
   solver::Model model;
   model::RunSizeEstimate size;
@@ -171,7 +196,7 @@ int run_solve(const SolveOptions& opt) {
   try {
     exporter::WriterOptions wopt;
     wopt.all_steps = spec.outputs.all_steps;
-    wopt.png_plots = spec.outputs.png_plots;
+    apply_output_formats(opt.outputs.empty() ? spec.outputs.formats : opt.outputs, spec.outputs.png_plots, wopt);
     wopt.points = spec.outputs.points;  // points.csv and the plots follow the model's outputs section
     wopt.dynamics = spec.analysis.type == "dynamic";
     {  // CAD surfaces of the model file, bound once and stored with the results (geometry/skin.rfskin)
@@ -235,7 +260,7 @@ int run_solve(const SolveOptions& opt) {
       return r.interrupted ? interrupted_exit(interrupt) : kSolveFailed;
     }
     if (!opt.quiet) std::cerr << "rodforge: " << r.message << "\n";
-    std::cout << "results: " << out << "/summary.json, " << out << "/tables/\n";
+    std::cout << "results: " << out << "/summary.json" << (wopt.tables ? ", " + out + "/tables/" : "") << "\n";
     return kOk;
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge: " << e.what() << "\n";

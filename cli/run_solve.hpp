@@ -2,6 +2,9 @@
 // solve_static -> exporter, and map every failure to a message and an exit code.
 #pragma once
 #include <string>
+#include <vector>
+
+#include "exporter/sink.hpp"
 
 namespace rf::cli {
 
@@ -22,7 +25,12 @@ struct SolveOptions {
   bool output_locked = false;  // the caller holds out_dir's lock already (`run`: for the build and the solve)
   bool output_used_before = false;  // with output_locked: the caller's OutputLock::used_before()
   bool allow_large = false;         // past the size limits of cli/run_size_check.hpp
+  std::vector<std::string> outputs;  // --outputs: model::output_formats() names; empty: the model's outputs.formats
 };
+
+/// The output families `formats` (model::output_formats() names; empty: model::kDefaultOutputFormats) switch
+/// on in `w`; `png_plots` adds PNG copies to a report.
+void apply_output_formats(const std::vector<std::string>& formats, bool png_plots, exporter::WriterOptions& w);
 
 int run_solve(const SolveOptions& options);
 int run_validate(const std::string& path, bool allow_large = false);

@@ -72,6 +72,10 @@ ResultWriter::ResultWriter(const solver::Model& model, const std::filesystem::pa
     }
     surfaces_.positions.resize(surfaces_.skin->parts.size());
     context_.surfaces = &surfaces_;
+  } else if (options_.surfaces && options_.skin && options_.save_skin && contains(families, OutputFamily::tables)) {
+    // Tables alone (a lean run): the CAD skin is still stored, so that `rodforge export` draws the CAD parts.
+    ensure_directory(context_.out / "geometry");
+    save_skin(context_.out / "geometry" / "skin.rfskin", *options_.skin);
   }
   const PlotsSink* plots = nullptr;
   for (OutputFamily f : {OutputFamily::tables, OutputFamily::vtk, OutputFamily::animation, OutputFamily::meshes,

@@ -32,7 +32,8 @@ class ResultWriter {
   ResultWriter(const solver::Model& model, const std::filesystem::path& out_dir, const WriterOptions& options);
   /// Writes `families` (any order; each fed in OutputFamily order). Creates OUT and OUT/tables (throws
   /// OutputError naming the folder when it cannot), binds the skin when a family draws surfaces (saved as
-  /// geometry/skin.rfskin with options.save_skin) and begins every sink. Throws std::invalid_argument for an
+  /// geometry/skin.rfskin with options.save_skin; a given CAD skin is saved with the tables alone too, for a
+  /// later `rodforge export`) and begins every sink. Throws std::invalid_argument for an
   /// unknown mesh format.
   ResultWriter(const solver::Model& model, const std::filesystem::path& out_dir, const WriterOptions& options,
                const std::vector<OutputFamily>& families);
@@ -48,6 +49,7 @@ class ResultWriter {
   void finish(const RunSummary& run);
   /// The skin in use (empty when no family draws surfaces or options.surfaces is false).
   const Skin& skin() const;
+  const WriterOptions& options() const { return options_; }
 
  private:
   const solver::Model& model_;

@@ -236,6 +236,7 @@ std::string first_difference(const Spec& a, const Spec& b) {
   d.texts("outputs.points", a.outputs.points, b.outputs.points);
   d.flag("outputs.all_steps", a.outputs.all_steps, b.outputs.all_steps);
   d.flag("outputs.png_plots", a.outputs.png_plots, b.outputs.png_plots);
+  d.texts("outputs.formats", a.outputs.formats, b.outputs.formats);
   compare_list(d, "surfaces", a.surfaces, b.surfaces);
   return d.first();
 }

@@ -170,6 +170,7 @@ const KeyTable kOutputKeys{"#/$defs/outputs", {
     list_key("points"),
     boolean_key("all_steps").or_default(true),
     boolean_key("png_plots").or_default(false),
+    list_key("formats"),
 }};
 
 const KeyTable kSurfaceKeys{"#/$defs/surface", {

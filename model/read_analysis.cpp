@@ -60,6 +60,14 @@ void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, Analysis
     read_statics(m, an.statics);
 }
 
+namespace {
+std::string comma_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+}  // namespace
+
 void read_outputs(Reader& r, const YAML::Node& n, const SourceLoc& at, OutputSpec& out) {
   out.src = at;
   MapReader m(r, n, at, "outputs", kOutputKeys);
@@ -80,6 +88,39 @@ void read_outputs(Reader& r, const YAML::Node& n, const SourceLoc& at, OutputSpe
   }
   out.all_steps = m.boolean_or_default("all_steps");
   out.png_plots = m.boolean_or_default("png_plots");
+  if (m.has("formats")) {
+    out.formats_src = m.value_loc("formats");
+    const YAML::Node f = m.value("formats");
+    if (!f.IsSequence() || f.size() == 0) {
+      r.error(out.formats_src, m.label("formats") + ": expected a list of output formats (" +
+                                   comma_list(output_formats()) + "), got " + describe(f));
+      return;
+    }
+    for (size_t i = 0; i < f.size(); ++i) {
+      const SourceLoc at = r.value_loc(f[i], out.formats_src);
+      const std::string name = f[i].IsScalar() ? f[i].Scalar() : "";
+      const auto& known = output_formats();
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        const std::string guess = closest_match(name, known);
+        r.error(at, m.label("formats") + "[" + std::to_string(i) + "]: unknown output format '" + name + "'" +
+                        (guess.empty() ? "" : " (did you mean '" + guess + "'?)") + "; formats: " + comma_list(known));
+      } else if (std::find(out.formats.begin(), out.formats.end(), name) != out.formats.end()) {
+        r.error(at, m.label("formats") + "[" + std::to_string(i) + "]: '" + name + "' is listed twice");
+      } else {
+        out.formats.push_back(name);
+      }
+    }
+  }
 }
 
 }  // namespace rf::model::detail
+
+namespace rf::model {
+
+const std::vector<std::string>& output_formats() {
+  static const std::vector<std::string> f = {"csv", "vtk", "animation", "report", "png", "stl",
+                                             "obj", "ply", "3mf",       "gltf",   "glb"};
+  return f;
+}
+
+}  // namespace rf::model

@@ -190,7 +190,16 @@ struct OutputSpec {
   SourceLoc points_src;
   bool all_steps = true;             // write every converged increment to nodes.csv (else only the last)
   bool png_plots = false;            // plots/*.png next to every plots/*.svg
+  std::vector<std::string> formats;  // what a run writes (output_formats()); empty: kDefaultOutputFormats
+  SourceLoc formats_src;
 };
+
+/// The names `outputs.formats` and `rodforge solve --outputs` take: csv (tables/), vtk (ParaView series),
+/// animation (animation.glb), report (plots/*.svg and report.html), png (the report and PNG copies of its
+/// plots), and stl, obj, ply, 3mf, gltf, glb (deformed meshes per stored frame in meshes/FORMAT/; glb also
+/// animation.glb, as for `rodforge export`). summary.json is always written.
+const std::vector<std::string>& output_formats();
+inline const std::vector<std::string> kDefaultOutputFormats = {"csv", "vtk", "animation", "report"};
 
 /// A CAD surface carried by the model (`surfaces:`), to be deformed with it in the outputs: a triangle mesh
 /// in world coordinates at the reference state, bound to a beam (a soft part), to the beams a branched soft

@@ -392,7 +392,7 @@ void write_analysis(Writer& w, const AnalysisSpec& a) {
 
 void write_outputs(Writer& w, const OutputSpec& o) {
   const OutputSpec def;
-  if (o.points.empty() && o.all_steps == def.all_steps && o.png_plots == def.png_plots) return;
+  if (o.points.empty() && o.all_steps == def.all_steps && o.png_plots == def.png_plots && o.formats.empty()) return;
   w.section_head("outputs");
   if (!o.points.empty()) {
     std::string list = "[";
@@ -401,6 +401,11 @@ void write_outputs(Writer& w, const OutputSpec& o) {
   }
   if (o.all_steps != def.all_steps) w.out << "  all_steps: " << (o.all_steps ? "true" : "false") << "\n";
   if (o.png_plots != def.png_plots) w.out << "  png_plots: " << (o.png_plots ? "true" : "false") << "\n";
+  if (!o.formats.empty()) {
+    std::string list = "[";
+    for (size_t i = 0; i < o.formats.size(); ++i) list += (i ? ", " : "") + o.formats[i];
+    w.out << "  formats: " << list << "]\n";
+  }
 }
 
 // A top-level list of flow maps, one per line.

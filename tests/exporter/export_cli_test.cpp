@@ -16,6 +16,7 @@
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -152,6 +153,53 @@ TEST(ExportCli, SectionForcesOfRoundOffAreSaidToBeZeroAndTheActiveStressIsPlotte
   EXPECT_EQ(plot_title(forces).find("round-off"), std::string::npos) << plot_title(forces);
   EXPECT_TRUE(fs::exists(s.out / "plots/curvatures_arm.svg"));
   EXPECT_FALSE(fs::exists(s.out / "plots/active_moments_arm.svg"));
+}
+
+// What a run writes is chosen by outputs.formats in the model file, or by --outputs on solve and run, which wins.
+TEST(ExportCli, OutputFormatsChooseWhatARunWrites) {
+  const fs::path dir = export_temp_dir("formats");
+  const fs::path model = dir / "model.yaml";
+  fs::copy_file(rf::test::source_path("samples/benchmarks/cantilever_tip_load.yaml"), model);
+  auto present = [](const fs::path& out) {
+    std::vector<std::string> found;
+    for (const char* f : {"summary.json", "tables/nodes.csv", "tables/reactions.csv", "beams.pvd", "animation.glb",
+                          "report.html", "plots", "meshes/stl"})
+      if (fs::exists(out / f)) found.push_back(f);
+    return found;
+  };
+  ProcessResult r = run("solve " + model.string() + " -o " + (dir / "csv").string() + " -q --outputs csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(present(dir / "csv"), ::testing::ElementsAre("summary.json", "tables/nodes.csv", "tables/reactions.csv"));
+  EXPECT_THAT(r.output, HasSubstr("/csv/tables/"));
+
+  std::ofstream(model, std::ios::app) << "  formats: [vtk, stl]\n";  // the sample ends with its outputs section
+  r = run("solve " + model.string() + " -o " + (dir / "vtk").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(present(dir / "vtk"), ::testing::ElementsAre("summary.json", "beams.pvd", "meshes/stl"));
+  EXPECT_THAT(r.output, Not(HasSubstr("tables/")));
+  r = run("solve " + model.string() + " -o " + (dir / "report").string() + " -q --outputs report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(present(dir / "report"), ::testing::ElementsAre("summary.json", "report.html", "plots"));
+
+  r = run("solve " + model.string() + " -o " + (dir / "bad").string() + " --outputs csv,vtx");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("--outputs: unknown output format 'vtx' (did you mean 'vtk'?)"));
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+
+  // A project: the model it builds is written in OUT/model/ whatever the formats.
+  r = run("run " + rf::test::source_path("samples/soft_finger/project.yaml").string() + " -o " +
+          (dir / "project").string() + " -q --outputs csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(present(dir / "project"),
+              ::testing::ElementsAre("summary.json", "tables/nodes.csv", "tables/reactions.csv"));
+  EXPECT_TRUE(fs::exists(dir / "project" / "model" / "model.yaml"));
+  // The CAD skin is stored with the tables: a later export draws the finger's own surface.
+  ASSERT_TRUE(fs::exists(dir / "project" / "geometry" / "skin.rfskin"));
+  r = run("export " + (dir / "project").string() + " --format stl --frames last -o " + (dir / "exported").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path stl = dir / "exported" / "meshes" / "stl";
+  ASSERT_TRUE(fs::exists(stl)) << r.output;
+  EXPECT_EQ(std::distance(fs::directory_iterator(stl), fs::directory_iterator{}), 1);
 }
 
 // Every plots/NAME.svg gets a plots/NAME.png (decoded and checked in svg_to_png_test) when asked: by the model

@@ -227,6 +227,26 @@ outputs:
                           "inline.yaml:13:11: error: outputs: points[1]: expected a string, got null"));
 }
 
+// outputs.formats: known names once each, in a list that is not empty; misspelt ones get the nearest.
+TEST(LoadSpec, OutputFormatsAreKnownNamesOnce) {
+  const std::string beam = R"(
+beams:
+  - {name: arm, start: [0, 0, 0], end: [1, 0, 0], elements: 1, section: {EA: 1, GA2: 1, GA3: 1, GJ: 1, EI2: 1, EI3: 1}}
+outputs:
+)";
+  const Loaded good = load(beam + "  formats: [csv, stl]\n");
+  EXPECT_THAT(errors(good.sink), ElementsAre());
+  EXPECT_THAT(good.spec.outputs.formats, ElementsAre("csv", "stl"));
+  EXPECT_EQ(good.spec.outputs.formats_src.line, 5);
+  EXPECT_THAT(load(beam).spec.outputs.formats, ElementsAre());  // the default: model::kDefaultOutputFormats
+  EXPECT_THAT(errors(load(beam + "  formats: [csv, vtx, csv]\n").sink),
+              ElementsAre("inline.yaml:5:18: error: outputs: formats[1]: unknown output format 'vtx' (did you mean "
+                          "'vtk'?); formats: csv, vtk, animation, report, png, stl, obj, ply, 3mf, gltf, glb",
+                          "inline.yaml:5:23: error: outputs: formats[2]: 'csv' is listed twice"));
+  EXPECT_THAT(errors(load(beam + "  formats: []\n").sink),
+              ElementsAre(HasSubstr("inline.yaml:5:12: error: outputs: formats: expected a list of output formats")));
+}
+
 TEST(LoadSpec, RejectsNonFiniteNumbers) {
   constexpr char kYaml[] = R"(
 beams:

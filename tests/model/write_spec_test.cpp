@@ -448,6 +448,7 @@ model::Spec every_field_spec(const fs::path& dir) {
   d.tolerance = 1e-9, d.adaptive = true, d.min_step = 1e-8, d.error_tolerance = 1e-4, d.initial_state = "static";
   s.outputs.points = {"arm.end", "hub"};
   s.outputs.all_steps = false, s.outputs.png_plots = true;
+  s.outputs.formats = {"csv", "report", "3mf"};
   s.surfaces = {surface("arm skin", "arm", {}, ""), surface("branched \"part\"", "", {"poly", "arc"}, ""),
                 surface("hub shell", "", {}, "hub"), surface("base", "", {}, "ground")};
   return s;
