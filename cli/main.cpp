@@ -16,8 +16,10 @@
 #include "cli/run_project.hpp"
 #include "cli/run_size_check.hpp"
 #include "cli/run_solve.hpp"
+#include "cli/run_study.hpp"
 #include "common/diagnostics.hpp"
 #include "common/regular_file.hpp"
+#include "study/study_spec.hpp"
 
 #ifndef RODFORGE_VERSION
 #define RODFORGE_VERSION "unknown"
@@ -160,6 +162,19 @@ int main(int argc, char** argv) {
   cmd_run->add_flag("-q,--quiet", project.quiet, "no progress or summary on stderr");
   cmd_run->add_flag("--allow-large", project.allow_large, kAllowLarge);
   cmd_run->add_option("--outputs", project.outputs, kOutputsHelp)->delimiter(',');
+  cmd_run->add_flag("--reuse", project.reuse,
+                    "keep the results in OUT when they are of the same model (the hash of "
+                    "the built model.yaml) instead of solving again");
+
+  rf::cli::StudyOptions study;
+  auto* cmd_study = app.add_subcommand("study",
+                                       "run every design of a study file (variants of one project), check "
+                                       "each against the study's criteria, tabulate them (docs/studies.md)");
+  cmd_study->add_option("study", study.study_path, "study file (YAML)")->required()->check(kInputFile);
+  cmd_study->add_option("-o,--out", study.out_dir, "output folder: results.csv, junit.xml, designs/ID/")->required();
+  cmd_study->add_option("-j,--jobs", study.jobs, "designs run at a time (default: the machine's cores)")
+      ->check(CLI::PositiveNumber);
+  cmd_study->add_flag("-q,--quiet", study.quiet, "no progress or summary on stderr");
 
   if (argc > 1 && !is_known_command(app, argv[1])) return rf::cli::kInputError;
   try {
@@ -176,9 +191,11 @@ int main(int argc, char** argv) {
     if ((*cmd_solve && !rf::cli::input_file_fits(solve.model_path, solve.allow_large)) ||
         (*cmd_validate && !rf::cli::input_file_fits(validate_path, validate_allow_large)) ||
         (*cmd_run && !rf::cli::input_file_fits(project.project_path, project.allow_large)) ||
+        (*cmd_study && !rf::cli::input_file_fits(study.study_path, false)) ||
         (*cmd_build && !yaml_fits(build.file, build.allow_large)))
       return rf::cli::kInputError;
     if (*cmd_solve) return solve_model_file(solve);
+    if (*cmd_validate && rf::study::is_study_file(validate_path)) return rf::cli::run_validate_study(validate_path);
     if (*cmd_validate)
       return rf::cli::is_project_file(validate_path)
                  ? rf::cli::run_validate_project(validate_path, validate_allow_large)
@@ -188,6 +205,7 @@ int main(int argc, char** argv) {
     if (*cmd_inspect) return rf::cli::run_inspect(inspect);
     if (*cmd_run) return rf::cli::run_project(project);
     if (*cmd_build) return rf::cli::run_build(build);
+    if (*cmd_study) return rf::cli::run_study(study);
   } catch (const std::bad_alloc&) {  // past the estimate of docs/limits.md, or with --allow-large
     std::cerr << "rodforge: out of memory: the model is too large for this machine (docs/limits.md)\n";
     return rf::cli::kInputError;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include "common/regular_file.hpp"
 #include "exporter/atomic_file.hpp"
 #include "exporter/part_reports.hpp"
+#include "exporter/write_results.hpp"
 #include "model/compile_model.hpp"
 #include "model/write_spec.hpp"
 #include "tagging/resolve_project.hpp"
@@ -101,6 +103,25 @@ void write_surfaces(tagging::ResolvedProject& project, const fs::path& out) {
     }
     project.spec.surfaces.push_back(s);
   }
+}
+
+/// The exit code of the finished run in `out_dir` when it solved a model of the same content as `model_file`
+/// (summary.json's model.hash); nullopt when there is none, it was interrupted, or its model differs.
+std::optional<int> reuse_earlier_run(const std::string& out_dir, const fs::path& model_file, bool quiet) {
+  std::ifstream in(fs::path(out_dir) / "summary.json");
+  if (!in) return std::nullopt;
+  nlohmann::json summary;
+  try {
+    in >> summary;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  const std::string status = summary.value("status", "");
+  if (status != "converged" && status != "failed") return std::nullopt;
+  if (!summary.contains("model") || summary["model"].value("hash", "") != exporter::file_content_hash(model_file))
+    return std::nullopt;
+  if (!quiet) std::cerr << "rodforge: results of the same model kept (" << status << "): " << out_dir << "\n";
+  return status == "converged" ? kOk : kSolveFailed;
 }
 
 }  // namespace
@@ -195,6 +216,10 @@ int run_project(const ProjectOptions& o) {
   }
   const std::string model_dir = (fs::path(o.out_dir) / "model").string();
   if (const int rc = write_built_project(project, model_dir, o.quiet, true); rc != kOk) return rc;
+  if (o.reuse) {
+    if (const std::optional<int> rc = reuse_earlier_run(o.out_dir, fs::path(model_dir) / "model.yaml", o.quiet))
+      return *rc;
+  }
   SolveOptions solve;
   solve.model_path = (fs::path(model_dir) / "model.yaml").string();
   solve.out_dir = o.out_dir;

@@ -18,6 +18,7 @@ struct ProjectOptions {
   bool quiet = false;
   bool allow_large = false;  // past the size limits of cli/run_size_check.hpp
   std::vector<std::string> outputs;  // run: --outputs, as for solve
+  bool reuse = false;  // run: keep OUT's results when they are of the same model (its hash) instead of solving
 };
 
 /// Writes OUT/model.yaml, OUT/choices.txt (what was decided) and OUT/parts/<beam>/{stations.csv,outline.svg}.
@@ -31,7 +32,9 @@ int run_build_project(const ProjectOptions& options);
 int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet,
                         bool output_locked = false);
 
-/// Builds into OUT/model/, then solves OUT/model/model.yaml into OUT (tables, VTK, GLB, plots, report).
+/// Builds into OUT/model/, then solves OUT/model/model.yaml into OUT (tables, VTK, GLB, plots, report). With
+/// `reuse`, a finished run in OUT (summary.json converged or failed, not interrupted) of a model.yaml with the
+/// same content hash is kept as it is: nothing is solved, and the exit code is that run's (kOk, kSolveFailed).
 int run_project(const ProjectOptions& options);
 
 /// `validate` of a project file: resolves and compiles it, prints every problem; writes nothing.

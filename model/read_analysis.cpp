@@ -97,15 +97,16 @@ void read_outputs(Reader& r, const YAML::Node& n, const SourceLoc& at, OutputSpe
       return;
     }
     for (size_t i = 0; i < f.size(); ++i) {
-      const SourceLoc at = r.value_loc(f[i], out.formats_src);
+      const SourceLoc item_at = r.value_loc(f[i], out.formats_src);
       const std::string name = f[i].IsScalar() ? f[i].Scalar() : "";
       const auto& known = output_formats();
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         const std::string guess = closest_match(name, known);
-        r.error(at, m.label("formats") + "[" + std::to_string(i) + "]: unknown output format '" + name + "'" +
-                        (guess.empty() ? "" : " (did you mean '" + guess + "'?)") + "; formats: " + comma_list(known));
+        r.error(item_at, m.label("formats") + "[" + std::to_string(i) + "]: unknown output format '" + name + "'" +
+                             (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                             "; formats: " + comma_list(known));
       } else if (std::find(out.formats.begin(), out.formats.end(), name) != out.formats.end()) {
-        r.error(at, m.label("formats") + "[" + std::to_string(i) + "]: '" + name + "' is listed twice");
+        r.error(item_at, m.label("formats") + "[" + std::to_string(i) + "]: '" + name + "' is listed twice");
       } else {
         out.formats.push_back(name);
       }

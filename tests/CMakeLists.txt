@@ -76,3 +76,9 @@ rodforge_tests(cli_tests cli
         bad_input_catalogue               # one bad input or fault per case, as docs/errors.md lists them
   LIBS rf_importer rf_topology assimp::assimp nlohmann_json::nlohmann_json
   NEEDS rodforge)
+
+# study files, criteria from a run's files, and `rodforge study` with real worker processes
+rodforge_tests(study_tests study
+  FILES read_study evaluate_criteria study_cli
+  LIBS rf_study nlohmann_json::nlohmann_json Eigen3::Eigen
+  NEEDS rodforge)

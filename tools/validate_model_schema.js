@@ -1,6 +1,7 @@
-// tools/validate_model_schema.js — validates model and project files against schemas/model.schema.json or
-// schemas/project.schema.json with an independent validator (ajv, JSON Schema draft 2020-12), so the schemas
-// and the C++ reader cannot drift apart. Usage: node validate_model_schema.js SCHEMA.json FILE.yaml...
+// tools/validate_model_schema.js — validates model, project and study files against schemas/model.schema.json,
+// schemas/project.schema.json or schemas/study.schema.json (any schema, by its path) with an independent
+// validator (ajv, JSON Schema draft 2020-12), so the schemas and the C++ reader cannot drift apart.
+// Usage: node validate_model_schema.js SCHEMA.json FILE.yaml...
 // Every *.schema.json beside SCHEMA.json is loaded too (the project schema refers to the model schema).
 // A project's "${...}" expressions are evaluated first (as rodforge does, with its parameters and Math's
 // functions) so that the schema sees the numbers they stand for.

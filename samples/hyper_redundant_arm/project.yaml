@@ -8,11 +8,12 @@ parameters:
   k_joint: 400        # N m/rad, each elastic joint
   c_joint: 2          # N m s/rad
   lift: 0.3           # rad, commanded at the first joint
+  hose_density: 1100  # kg/m^3, the payload's: its mass
 geometry:
   - file: arm.obj     # made by make_geometry.py
 materials:
   aluminium: {E: 70e9, nu: 0.33, density: 2700}
-  rubber: {E: 5e6, nu: 0.45, density: 1100}
+  rubber: {E: 5e6, nu: 0.45, density: "${hose_density}"}
 parts:
   - {select: base, role: ground}
   - {select: "link*", role: rigid, material: aluminium}

@@ -2,9 +2,9 @@
 // with real rodforge processes: a second run into a folder in use is refused and names the first; SIGINT
 // and SIGTERM stop a run at the end of a step with its files finished and summary.json saying so; a new run
 // clears an earlier one's results and the temporaries that ended processes left.
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <fcntl.h>
 #include <spawn.h>
 #include <sys/file.h>
 #include <sys/wait.h>
@@ -19,14 +19,15 @@
 #include <thread>
 #include <vector>
 
+#include "tests/test_utils/background.hpp"
 #include "tests/test_utils/paths.hpp"
 #include "tests/test_utils/process.hpp"
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
+using rf::test::Background;
+using rf::test::eventually;
 using ::testing::HasSubstr;
 
 // A soft cantilever swinging under gravity for far longer than any test waits: only a signal ends it.
@@ -50,47 +51,6 @@ analysis:
   adaptive: false
 )";
 
-// A rodforge started in the background, killed and reaped at the end of the test whatever happened.
-class Background {
- public:
-  Background(const std::vector<std::string>& args, const fs::path& log) {
-    std::vector<std::string> argv_s = {rf::test::rodforge_exe()};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : argv_s) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
-  }
-  ~Background() {
-    if (pid_ > 0 && !reaped_) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  pid_t pid() const { return pid_; }
-  // Whether it still runs (a run refused at its start ends at once: the test then stops waiting for it).
-  bool running() {
-    if (!reaped_ && ::waitpid(pid_, &status_, WNOHANG) == pid_) reaped_ = true;
-    return !reaped_;
-  }
-  // The exit code, or 128 + the signal that ended it.
-  int wait() {
-    if (!reaped_) ::waitpid(pid_, &status_, 0);
-    reaped_ = true;
-    return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool reaped_ = false;
-  int status_ = 0;
-};
-
 // Whether another process holds the folder's lock (as the kernel says, not the file's contents).
 bool locked_by_another(const fs::path& out) {
   const int fd = ::open((out / ".rodforge.lock").c_str(), O_RDWR | O_CLOEXEC);
@@ -98,16 +58,6 @@ bool locked_by_another(const fs::path& out) {
   const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
   ::close(fd);  // releases it again when it was free
   return !free;
-}
-
-// Polls `ready` for up to 10 minutes (sanitized builds on a loaded machine are slow to start a run).
-template <class Ready>
-bool eventually(Ready ready) {
-  for (int i = 0; i < 6000; ++i) {
-    if (ready()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  return false;
 }
 
 std::vector<fs::path> temporaries(const fs::path& dir) {

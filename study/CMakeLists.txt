@@ -1,0 +1,11 @@
+# rf_study: study files (designs of one project and criteria on their results, docs/studies.md), the
+# criteria evaluated from a run's files, and the study's tables. Runs nothing itself: cli/run_study.cpp
+# runs the designs.
+add_library(rf_study
+  read_study.cpp
+  make_designs.cpp
+  evaluate_criteria.cpp
+  study_results.cpp
+)
+target_link_libraries(rf_study PUBLIC rf_model rf_common yaml-cpp PRIVATE rf_tagging muparser::muparser nlohmann_json::nlohmann_json)
+rodforge_warnings(rf_study)
