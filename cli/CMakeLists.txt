@@ -27,5 +27,5 @@ target_sources(rf_cli PRIVATE output_folder.cpp interrupt.cpp)
 # size limits checked before a run starts
 target_sources(rf_cli PRIVATE run_size_check.cpp)
 # `study` subcommand: designs run by a pool of worker processes, criteria evaluated (study)
-target_sources(rf_cli PRIVATE run_study.cpp)
+target_sources(rf_cli PRIVATE run_study.cpp design_pool.cpp design_outcome.cpp slurm_executor.cpp)
 target_link_libraries(rf_cli PUBLIC rf_study)

@@ -170,11 +170,24 @@ int main(int argc, char** argv) {
   auto* cmd_study = app.add_subcommand("study",
                                        "run every design of a study file (variants of one project), check "
                                        "each against the study's criteria, tabulate them (docs/studies.md)");
-  cmd_study->add_option("study", study.study_path, "study file (YAML)")->required()->check(kInputFile);
-  cmd_study->add_option("-o,--out", study.out_dir, "output folder: results.csv, junit.xml, designs/ID/")->required();
-  cmd_study->add_option("-j,--jobs", study.jobs, "designs run at a time (default: the machine's cores)")
+  cmd_study->add_option("study", study.study_path, "study file (YAML)")->check(kInputFile);
+  cmd_study->add_option("-o,--out", study.out_dir, "output folder: results.csv, junit.xml, designs/ID/");
+  cmd_study->add_option("-j,--jobs", study.jobs, "local: designs run at a time (default: the machine's cores)")
       ->check(CLI::PositiveNumber);
   cmd_study->add_flag("-q,--quiet", study.quiet, "no progress or summary on stderr");
+  cmd_study->add_option("--executor", study.executor, "local (worker processes here) or slurm (one job array)")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->capture_default_str();
+  cmd_study->add_option("--partition", study.slurm.partition, "slurm: the partition (sbatch --partition)");
+  cmd_study->add_option("--time", study.slurm.time, "slurm: time limit of each task (sbatch --time)");
+  cmd_study->add_option("--array-throttle", study.slurm.array_throttle, "slurm: at most K tasks at once")
+      ->check(CLI::PositiveNumber);
+  cmd_study->add_flag("--no-wait", study.no_wait, "slurm: submit and return; --collect DIR tabulates later");
+  cmd_study->add_option("--collect", study.collect_dir, "tabulate what the designs in DIR have (after --no-wait)");
+  cmd_study->add_flag("--retry-failed", study.retry_failed,
+                      "run only the designs without a result or whose status is error or timeout");
+  cmd_study->add_option("--task-list", study.task_list, "")->group("");  // a Slurm task (slurm_executor.hpp)
+  cmd_study->add_option("--task-index", study.task_index, "")->group("");
 
   if (argc > 1 && !is_known_command(app, argv[1])) return rf::cli::kInputError;
   try {
@@ -191,7 +204,7 @@ int main(int argc, char** argv) {
     if ((*cmd_solve && !rf::cli::input_file_fits(solve.model_path, solve.allow_large)) ||
         (*cmd_validate && !rf::cli::input_file_fits(validate_path, validate_allow_large)) ||
         (*cmd_run && !rf::cli::input_file_fits(project.project_path, project.allow_large)) ||
-        (*cmd_study && !rf::cli::input_file_fits(study.study_path, false)) ||
+        (*cmd_study && !study.study_path.empty() && !rf::cli::input_file_fits(study.study_path, false)) ||
         (*cmd_build && !yaml_fits(build.file, build.allow_large)))
       return rf::cli::kInputError;
     if (*cmd_solve) return solve_model_file(solve);
@@ -205,7 +218,22 @@ int main(int argc, char** argv) {
     if (*cmd_inspect) return rf::cli::run_inspect(inspect);
     if (*cmd_run) return rf::cli::run_project(project);
     if (*cmd_build) return rf::cli::run_build(build);
-    if (*cmd_study) return rf::cli::run_study(study);
+    if (*cmd_study) {
+      if (study.collect_dir.empty() && (study.study_path.empty() || study.out_dir.empty())) {
+        std::cerr << "rodforge study: give a study file and -o DIR (or --collect DIR)\n";
+        return rf::cli::kInputError;
+      }
+      if (!study.collect_dir.empty() && !study.study_path.empty()) {
+        std::cerr << "rodforge study: --collect DIR takes the study recorded in DIR; give no study file with it\n";
+        return rf::cli::kInputError;
+      }
+      if (study.executor != "slurm" && (study.no_wait || !study.slurm.partition.empty() || !study.slurm.time.empty() ||
+                                        study.slurm.array_throttle > 0)) {
+        std::cerr << "rodforge study: --no-wait, --partition, --time and --array-throttle are for --executor slurm\n";
+        return rf::cli::kInputError;
+      }
+      return rf::cli::run_study(study);
+    }
   } catch (const std::bad_alloc&) {  // past the estimate of docs/limits.md, or with --allow-large
     std::cerr << "rodforge: out of memory: the model is too large for this machine (docs/limits.md)\n";
     return rf::cli::kInputError;

@@ -105,23 +105,67 @@ void write_surfaces(tagging::ResolvedProject& project, const fs::path& out) {
   }
 }
 
-/// The exit code of the finished run in `out_dir` when it solved a model of the same content as `model_file`
-/// (summary.json's model.hash); nullopt when there is none, it was interrupted, or its model differs.
-std::optional<int> reuse_earlier_run(const std::string& out_dir, const fs::path& model_file, bool quiet) {
-  std::ifstream in(fs::path(out_dir) / "summary.json");
-  if (!in) return std::nullopt;
-  nlohmann::json summary;
+/// What a run's results were made from, for `run --reuse` (OUT/model/inputs.json): this program (its size and
+/// modification time), the project file, the overrides and outputs asked for, the content hash of every file
+/// the project read, and of the model built from them.
+nlohmann::json run_inputs(const ProjectOptions& o, const std::vector<std::string>& files,
+                          const std::string& model_hash) {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const auto stamp = fs::last_write_time(exe, ec).time_since_epoch().count();
+  std::vector<std::string> set = o.set;
+  std::sort(set.begin(), set.end());
+  nlohmann::json j = {
+      {"rodforge", exe.string() + ":" + std::to_string(fs::file_size(exe, ec)) + ":" + std::to_string(stamp)},
+      {"project", fs::absolute(o.project_path).lexically_normal().string()},
+      {"set", set},
+      {"outputs", o.outputs},
+      {"model_hash", model_hash},
+      {"files", nlohmann::json::object()}};
+  for (const std::string& f : files)
+    j["files"][fs::absolute(f).lexically_normal().string()] = exporter::file_content_hash(f);
+  return j;
+}
+
+nlohmann::json read_json_file(const fs::path& file) {
+  std::ifstream in(file);
+  nlohmann::json j;
   try {
-    in >> summary;
+    if (in) in >> j;
   } catch (const std::exception&) {
-    return std::nullopt;
+    j = nlohmann::json();
   }
+  return j;
+}
+
+/// The exit code of the finished run in `out_dir` (summary.json converged or failed, not interrupted) when it
+/// solved the model `model_file` holds now and was asked for the same outputs; nullopt otherwise.
+std::optional<int> finished_run_of(const std::string& out_dir, const fs::path& model_file,
+                                   const std::vector<std::string>& outputs) {
+  const nlohmann::json summary = read_json_file(fs::path(out_dir) / "summary.json");
+  const nlohmann::json inputs = read_json_file(fs::path(out_dir) / "model" / "inputs.json");
+  if (!summary.is_object() || !inputs.is_object()) return std::nullopt;
   const std::string status = summary.value("status", "");
   if (status != "converged" && status != "failed") return std::nullopt;
-  if (!summary.contains("model") || summary["model"].value("hash", "") != exporter::file_content_hash(model_file))
+  if (!summary.contains("model") || !summary["model"].is_object() ||
+      summary["model"].value("hash", "") != exporter::file_content_hash(model_file))
     return std::nullopt;
-  if (!quiet) std::cerr << "rodforge: results of the same model kept (" << status << "): " << out_dir << "\n";
+  if (!inputs.contains("outputs") || inputs["outputs"] != nlohmann::json(outputs)) return std::nullopt;
   return status == "converged" ? kOk : kSolveFailed;
+}
+
+/// `run --reuse` before building: the results in OUT are kept when every input of their run is unchanged
+/// (inputs.json: the program, the project, the overrides, the outputs, the files' contents). Hashing the
+/// files costs far less than importing them.
+std::optional<int> reuse_unchanged_inputs(const ProjectOptions& o) {
+  const fs::path record = fs::path(o.out_dir) / "model" / "inputs.json";
+  const nlohmann::json before = read_json_file(record);
+  if (!before.is_object() || !before.contains("files") || !before["files"].is_object()) return std::nullopt;
+  std::vector<std::string> files;
+  for (const auto& f : before["files"].items()) files.push_back(f.key());
+  const nlohmann::json now = run_inputs(o, files, before.value("model_hash", ""));
+  if (now != before) return std::nullopt;
+  return finished_run_of(o.out_dir, fs::path(o.out_dir) / "model" / "model.yaml", o.outputs);
 }
 
 }  // namespace
@@ -204,24 +248,48 @@ int write_built_project(tagging::ResolvedProject& project, const std::string& ou
 }
 
 int run_project(const ProjectOptions& o) {
+  std::string error;
+  std::optional<OutputLock> lock;
+  if (o.reuse && fs::exists(fs::path(o.out_dir) / "model" / "inputs.json")) {
+    lock = lock_output_folder(o.out_dir, error);
+    if (!lock) {
+      std::cerr << "rodforge run: " << error << "\n";
+      return kOutputError;
+    }
+    if (const std::optional<int> rc = reuse_unchanged_inputs(o)) {
+      if (!o.quiet)
+        std::cerr << "rodforge: results of the same model kept (its inputs unchanged): " << o.out_dir << "\n";
+      return *rc;
+    }
+  }
   tagging::ResolvedProject project;
   if (!resolve(o, project)) return kInputError;
   // OUT is locked once, for the build into OUT/model/ and the solve into OUT: the results always belong to
   // the model beside them.
-  std::string error;
-  const std::optional<OutputLock> lock = lock_output_folder(o.out_dir, error);
+  if (!lock) lock = lock_output_folder(o.out_dir, error);
   if (!lock) {
     std::cerr << "rodforge run: " << error << "\n";
     return kOutputError;
   }
-  const std::string model_dir = (fs::path(o.out_dir) / "model").string();
-  if (const int rc = write_built_project(project, model_dir, o.quiet, true); rc != kOk) return rc;
+  const fs::path model_dir = fs::path(o.out_dir) / "model";
+  const fs::path model_file = model_dir / "model.yaml";
+  if (const int rc = write_built_project(project, model_dir.string(), o.quiet, true); rc != kOk) return rc;
   if (o.reuse) {
-    if (const std::optional<int> rc = reuse_earlier_run(o.out_dir, fs::path(model_dir) / "model.yaml", o.quiet))
+    if (const std::optional<int> rc = finished_run_of(o.out_dir, model_file, o.outputs)) {
+      if (!o.quiet) std::cerr << "rodforge: results of the same model kept: " << o.out_dir << "\n";
       return *rc;
+    }
+  }
+  try {
+    exporter::write_file_atomically(
+        model_dir / "inputs.json",
+        run_inputs(o, project.input_files, exporter::file_content_hash(model_file)).dump(2) + "\n");
+  } catch (const exporter::OutputError& e) {
+    std::cerr << "rodforge run: " << e.what() << "\n";
+    return kOutputError;
   }
   SolveOptions solve;
-  solve.model_path = (fs::path(model_dir) / "model.yaml").string();
+  solve.model_path = model_file.string();
   solve.out_dir = o.out_dir;
   solve.quiet = o.quiet;
   solve.output_locked = true;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # shellcheck disable=SC2317  # helpers are invoked indirectly via run_phase "$@"
 # One command from a fresh Debian 12 machine to every test run:
-#   1. installs missing Debian packages (scripts/setup.sh)
+#   1. installs missing Debian packages (scripts/setup.sh --tests: with what the tests start, such as Slurm)
 #   2. builds Release in build/ (tests + benchmarks; a unity build, as the sanitizer tree) and runs ctest there
 #   3. builds RelWithDebInfo (-O2, line tables) with ASan+UBSan in build-asan/ and runs ctest there; the CGAL
 #      skeleton unit and the STEP module are linked from build/ when it built (docs/benchmarks.md, CI time)
@@ -93,7 +93,7 @@ run_ctest() {
   return "${rc}"
 }
 
-run_phase "setup: Debian packages" bash "${ROOT}/scripts/setup.sh" || {
+run_phase "setup: Debian packages" bash "${ROOT}/scripts/setup.sh" --tests || {
   printf '\nrun-tests: FAILED (setup could not install the dependencies)\n' >&2
   exit 1
 }

@@ -5,7 +5,8 @@
 # only when something is missing. Runs as root directly, or as a normal user
 # through sudo.
 #
-# Usage: bash scripts/setup.sh
+# Usage: bash scripts/setup.sh           what building and running rodforge needs
+#        bash scripts/setup.sh --tests   and what the tests start besides (scripts/run-tests.sh)
 set -euo pipefail
 
 # The one list of build/test dependencies. Add new ones here.
@@ -44,6 +45,23 @@ PACKAGES=(
   libpng-dev
   zlib1g-dev
 )
+
+# What only the tests need: a real Slurm cluster that tests/study/slurm_cluster.sh starts on this machine
+# (slurmctld, slurmd, the clients, munge; ss from iproute2 finds free ports, pkill from procps).
+TEST_PACKAGES=(
+  slurmctld
+  slurmd
+  slurm-client
+  munge
+  iproute2
+  procps
+)
+if [[ "${1:-}" == "--tests" ]]; then
+  PACKAGES+=("${TEST_PACKAGES[@]}")
+elif [[ -n "${1:-}" ]]; then
+  printf '[setup] ERROR: unknown option %s (usage: bash scripts/setup.sh [--tests])\n' "$1" >&2
+  exit 2
+fi
 
 log() { printf '[setup] %s\n' "$*"; }
 die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }

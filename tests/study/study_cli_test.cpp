@@ -22,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using Rows = std::vector<std::map<std::string, std::string>>;
 
 /// results.csv as Python's csv module reads it (quoted cells and all): the reader a user's script has.
@@ -203,6 +204,35 @@ TEST(StudyCli, AnInterruptedStudyKeepsWhatRanAndTheNextRunTakesUpFromThere) {
   EXPECT_THAT(resumed.output, HasSubstr("1 kept from an earlier run"));
   rows = read_results(out / "results.csv");
   EXPECT_EQ(rows[1].at("status"), "passed");
+}
+
+TEST(StudyCli, AChangedGeometryFileIsSolvedAgainAndAnUntouchedOneKept) {
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_study_cli_test", "changed_geometry");
+  std::string project = rf::test::read_text(rf::test::source_path("samples/studies/soft_finger_wall.yaml"));
+  const std::string file = "file: finger_wall_${wall}.stl";
+  project.replace(project.find(file), file.size(), "file: part.stl");
+  std::ofstream(dir / "finger.yaml") << project;
+  fs::copy_file(rf::test::source_path("samples/studies/finger_wall_2.stl"), dir / "part.stl");
+  std::ofstream(dir / "study.yaml") << "base: finger.yaml\ndesigns: {grid: {pressure: [40e3, 60e3]}}\ncriteria:\n"
+                                       "  - {name: tip, point: finger.end, quantity: rotation_angle, of: final}\n";
+  const std::string command = "study " + (dir / "study.yaml").string() + " -o " + (dir / "out").string();
+  ASSERT_EQ(rf::test::run_rodforge(command).exit_code, 0);
+  const Rows first = read_results(dir / "out" / "results.csv");
+  fs::last_write_time(dir / "part.stl", fs::file_time_type::clock::now());  // touched, not changed
+  const auto touched = rf::test::run_rodforge(command);
+  EXPECT_THAT(touched.output, HasSubstr("2 kept from an earlier run"));
+  EXPECT_THAT(rf::test::read_text(dir / "out" / "designs" / "d001" / "log.txt"), HasSubstr("its inputs unchanged"));
+  // Thicker walls in the same file: both designs are built and solved again, and bend less.
+  fs::copy_file(rf::test::source_path("samples/studies/finger_wall_2.5.stl"), dir / "part.stl",
+                fs::copy_options::overwrite_existing);
+  const auto changed = rf::test::run_rodforge(command);
+  EXPECT_EQ(changed.exit_code, 0) << changed.output;
+  EXPECT_THAT(changed.output, Not(HasSubstr("kept from an earlier run")));
+  const Rows second = read_results(dir / "out" / "results.csv");
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_LT(num(second[i], "tip"), num(first[i], "tip"));
+    EXPECT_NE(second[i].at("model_hash"), first[i].at("model_hash"));
+  }
 }
 
 TEST(StudyCli, ACriterionOnAnOutputTheRunsDoNotHaveIsAnErrorNamingWhatTheyHave) {
