@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/json_file.hpp"
 #include "cli/run_solve.hpp"
 #include "common/format_number.hpp"
 #include "exporter/atomic_file.hpp"
@@ -15,17 +16,6 @@ namespace rf::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  nlohmann::json j;
-  try {
-    if (in) in >> j;
-  } catch (const std::exception&) {
-    j = nlohmann::json();
-  }
-  return j;
-}
 
 std::string read_text(const fs::path& file) {
   std::ifstream in(file);
@@ -58,7 +48,7 @@ void write_design_run(const fs::path& dir, const DesignRun& run) {
 }
 
 std::optional<DesignRun> read_design_run(const fs::path& dir) {
-  const nlohmann::json j = read_json(dir / "run.json");
+  const nlohmann::json j = read_json_file(dir / "run.json");
   if (!j.is_object()) return std::nullopt;
   try {
     DesignRun run;
@@ -77,7 +67,7 @@ study::DesignOutcome design_outcome(const study::StudySpec& s, size_t index, con
                                     const DesignRun& run) {
   study::DesignOutcome out;
   out.wall_seconds = run.wall_seconds;
-  const nlohmann::json summary = read_json(dir / "summary.json");
+  const nlohmann::json summary = read_json_file(dir / "summary.json");
   if (summary.is_object() && summary.contains("model") && summary["model"].is_object())
     out.model_hash = summary["model"].value("hash", "");
   const std::string summary_message = summary.is_object() ? summary.value("message", "") : std::string();

@@ -19,6 +19,10 @@ std::filesystem::path design_folder(const std::filesystem::path& out, const stud
 /// This program's own path (/proc/self/exe), which the designs' processes and Slurm's tasks run.
 std::string rodforge_executable();
 
+/// Runs `args` (args[0] a path) with its output appended to `log`, and waits: its exit code, or 128 + the signal
+/// that ended it.
+int run_and_wait(const std::vector<std::string>& args, const std::filesystem::path& log);
+
 /// Runs the designs `indices` of `s`, `jobs` at a time, into design_folder(out, ...). As each ends, its
 /// DesignRun is written to its folder's run.json and `on_end(index, run)` is called. A design past the study's
 /// timeout gets SIGTERM (it stops at its step and keeps its frames), then SIGKILL 5 s later. Once `interrupt`

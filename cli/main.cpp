@@ -186,6 +186,16 @@ int main(int argc, char** argv) {
   cmd_study->add_option("--collect", study.collect_dir, "tabulate what the designs in DIR have (after --no-wait)");
   cmd_study->add_flag("--retry-failed", study.retry_failed,
                       "run only the designs without a result or whose status is error or timeout");
+  cmd_study->add_option("--keep", study.keep, "full outputs (VTK, GLB, report) for worst:K, failed or all designs")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            if (v == "failed" || v == "all") return std::string();
+            if (v.rfind("worst:", 0) == 0 && v.size() > 6 && v.size() < 12 &&
+                v.find_first_not_of("0123456789", 6) == std::string::npos && std::stoul(v.substr(6)) > 0)
+              return std::string();
+            return "expected worst:K (K >= 1), failed or all, got '" + v + "'";
+          },
+          "worst:K|failed|all"));
   cmd_study->add_option("--task-list", study.task_list, "")->group("");  // a Slurm task (slurm_executor.hpp)
   cmd_study->add_option("--task-index", study.task_index, "")->group("");
 

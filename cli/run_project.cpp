@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "cli/json_file.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/run_build.hpp"
 #include "cli/run_size_check.hpp"
@@ -124,17 +125,6 @@ nlohmann::json run_inputs(const ProjectOptions& o, const std::vector<std::string
       {"files", nlohmann::json::object()}};
   for (const std::string& f : files)
     j["files"][fs::absolute(f).lexically_normal().string()] = exporter::file_content_hash(f);
-  return j;
-}
-
-nlohmann::json read_json_file(const fs::path& file) {
-  std::ifstream in(file);
-  nlohmann::json j;
-  try {
-    if (in) in >> j;
-  } catch (const std::exception&) {
-    j = nlohmann::json();
-  }
   return j;
 }
 
@@ -274,12 +264,9 @@ int run_project(const ProjectOptions& o) {
   const fs::path model_dir = fs::path(o.out_dir) / "model";
   const fs::path model_file = model_dir / "model.yaml";
   if (const int rc = write_built_project(project, model_dir.string(), o.quiet, true); rc != kOk) return rc;
-  if (o.reuse) {
-    if (const std::optional<int> rc = finished_run_of(o.out_dir, model_file, o.outputs)) {
-      if (!o.quiet) std::cerr << "rodforge: results of the same model kept: " << o.out_dir << "\n";
-      return *rc;
-    }
-  }
+  const std::optional<int> kept = o.reuse ? finished_run_of(o.out_dir, model_file, o.outputs) : std::nullopt;
+  // Recorded before the solve, and again when the results are kept, so that the next --reuse of unchanged
+  // inputs needs no build.
   try {
     exporter::write_file_atomically(
         model_dir / "inputs.json",
@@ -287,6 +274,10 @@ int run_project(const ProjectOptions& o) {
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge run: " << e.what() << "\n";
     return kOutputError;
+  }
+  if (kept) {
+    if (!o.quiet) std::cerr << "rodforge: results of the same model kept: " << o.out_dir << "\n";
+    return *kept;
   }
   SolveOptions solve;
   solve.model_path = model_file.string();

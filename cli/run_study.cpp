@@ -20,6 +20,7 @@
 #include "cli/run_solve.hpp"
 #include "common/format_number.hpp"
 #include "exporter/atomic_file.hpp"
+#include "study/study_report.hpp"
 #include "study/study_results.hpp"
 #include "study/study_spec.hpp"
 
@@ -45,6 +46,45 @@ std::string duration_text(double seconds) {
 void write_tables(const study::StudySpec& s, const std::vector<study::DesignOutcome>& outcomes, const fs::path& out) {
   exporter::write_file_atomically(out / "results.csv", study::results_csv(s, outcomes));
   exporter::write_file_atomically(out / "junit.xml", study::junit_xml(s, outcomes));
+}
+
+/// The designs `keep` names (worst:K, failed, all) among those whose run left results to export.
+std::vector<size_t> designs_to_keep(const study::StudySpec& s, const std::vector<study::DesignOutcome>& outcomes,
+                                    const fs::path& out, const std::string& keep) {
+  std::vector<size_t> chosen;
+  const bool all = keep == "all", failed_only = keep == "failed";
+  const size_t worst = keep.rfind("worst:", 0) == 0 ? std::stoul(keep.substr(6)) : 0;
+  for (size_t i : study::worst_first(s, outcomes)) {
+    const study::DesignOutcome& o = outcomes[i];
+    if (o.status.empty() || !fs::exists(design_folder(out, s.designs[i]) / "tables")) continue;
+    if (failed_only && o.status == "passed") continue;
+    if (!all && !failed_only && chosen.size() >= worst) break;
+    chosen.push_back(i);
+  }
+  return chosen;
+}
+
+/// The full outputs (VTK series, animated GLB, plots and report) of the designs `keep` names, by `rodforge
+/// export` of their tables into their folders. False when one could not be written (its log names why).
+bool export_kept_designs(const StudyOptions& o, const study::StudySpec& s,
+                         const std::vector<study::DesignOutcome>& outcomes) {
+  if (o.keep.empty()) return true;
+  const fs::path out(o.out_dir);
+  bool ok = true;
+  for (size_t i : designs_to_keep(s, outcomes, out, o.keep)) {
+    const fs::path dir = design_folder(out, s.designs[i]);
+    const int rc = run_and_wait({rodforge_executable(), "export", dir.string(), "--format", "vtk,glb,report", "-q"},
+                                dir / "log.txt");
+    if (rc != kOk) {
+      std::cerr << "rodforge study: " << s.designs[i].id << ": its full outputs could not be written (exit code " << rc
+                << "; " << (dir / "log.txt").string() << ")\n";
+      ok = false;
+    } else if (!o.quiet) {
+      std::cerr << "rodforge study: " << s.designs[i].id << " (" << outcomes[i].status << "): full outputs in "
+                << dir.string() << "\n";
+    }
+  }
+  return ok;
 }
 
 /// A design's outcome from what is in its folder: its recorded run, else nothing (not run).
@@ -270,17 +310,20 @@ int run_study(const StudyOptions& given) {
       if (rc != kOk) return rc;
     }
     write_tables(s, outcomes, out);
+    exporter::write_file_atomically(out / "report.html", study::study_report_html(s, outcomes, out));
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge study: " << e.what() << "\n";
     return kOutputError;
   }
+  const bool exported = interrupt.signal_received() || export_kept_designs(o, s, outcomes);
   if (!o.quiet) print_summary(s, outcomes, out, seconds_since(start));
   if (const int sig = interrupt.signal_received()) {
     std::cerr << "rodforge study: interrupted by " << signal_name(sig) << "; the next run of the study takes up "
               << "from here\n";
     return 128 + sig;
   }
-  return Counts(outcomes).exit_code();
+  const int rc = Counts(outcomes).exit_code();
+  return rc == kOk && !exported ? kOutputError : rc;
 }
 
 int run_validate_study(const std::string& path) {

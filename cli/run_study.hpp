@@ -18,6 +18,7 @@ struct StudyOptions {
   bool no_wait = false;       // slurm: submit and return; `--collect DIR` later
   std::string collect_dir;    // --collect DIR: tabulate what the designs in DIR have, run nothing
   bool retry_failed = false;  // run only the designs without a result, or with status error or timeout
+  std::string keep;           // full outputs for: worst:K, failed or all designs (empty: none)
   std::string task_list;      // a Slurm task: the array's list of designs (DIR/slurm/array_N.txt)
   int task_index = -1;        // and this task's index in it
 };

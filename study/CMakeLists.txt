@@ -6,6 +6,7 @@ add_library(rf_study
   make_designs.cpp
   evaluate_criteria.cpp
   study_results.cpp
+  study_report.cpp
 )
-target_link_libraries(rf_study PUBLIC rf_model rf_common yaml-cpp PRIVATE rf_tagging muparser::muparser nlohmann_json::nlohmann_json)
+target_link_libraries(rf_study PUBLIC rf_model rf_common yaml-cpp PRIVATE rf_tagging rf_exporter muparser::muparser nlohmann_json::nlohmann_json)
 rodforge_warnings(rf_study)

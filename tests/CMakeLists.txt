@@ -79,7 +79,7 @@ rodforge_tests(cli_tests cli
 
 # study files, criteria from a run's files, and `rodforge study` with real worker processes and a real Slurm
 rodforge_tests(study_tests study
-  FILES read_study evaluate_criteria study_cli
+  FILES read_study evaluate_criteria study_report study_cli
         slurm_study                       # --executor slurm on a real cluster (tests/study/slurm_cluster.sh)
   LIBS rf_study nlohmann_json::nlohmann_json Eigen3::Eigen
   NEEDS rodforge)

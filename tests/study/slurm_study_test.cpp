@@ -10,6 +10,7 @@
 #include <fstream>
 #include <regex>
 
+#include "tests/study/swinging_finger.hpp"
 #include "tests/test_utils/background.hpp"
 #include "tests/test_utils/process.hpp"
 #include "tests/test_utils/tools.hpp"
@@ -90,20 +91,9 @@ TEST(SlurmStudy, TheSampleStudiesGiveTheLocalTablesOnARealCluster) {
   }
 }
 
-// The sample finger (its STL from the source tree) swinging under gravity for `duration` seconds.
+// The swinging finger with three designs, the second lasting `second_duration` seconds.
 void write_study(const fs::path& dir, const std::string& second_duration) {
-  std::ofstream(dir / "swing.yaml") << "title: swinging finger\nparameters:\n  duration: 0.01\ngeometry:\n"
-                                       "  - {file: "
-                                    << rf::test::source_path("samples/soft_finger/finger.stl").string()
-                                    << ", unit: mm}\n"
-                                       "materials:\n  silicone: {E: 0.6e6, nu: 0.49, density: 1070}\n"
-                                       "parts:\n  - {select: \"*\", name: finger, role: soft, material: silicone, "
-                                       "stations: 11, start_near: [0, 0, 0]}\n"
-                                       "supports:\n  - {part: finger, end: start, type: clamp}\n"
-                                       "loads:\n  - {type: gravity, value: [0, 0, -9.81]}\n"
-                                       "analysis:\n  type: dynamic\n  duration: ${duration}\n  step: 1.0e-3\n"
-                                       "  output_interval: ${duration}\n  adaptive: false\n"
-                                       "outputs:\n  points: [finger.end]\n";
+  rf::test::write_swinging_finger(dir);
   std::ofstream(dir / "study.yaml") << "base: swing.yaml\ndesigns:\n  table: [{duration: 0.01}, {duration: "
                                     << second_duration << "}, {duration: 0.02}]\ncriteria:\n"
                                     << "  - {name: tip, point: finger.end, quantity: uz, of: min}\n";

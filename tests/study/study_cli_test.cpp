@@ -14,6 +14,7 @@
 #include <map>
 #include <regex>
 
+#include "tests/study/swinging_finger.hpp"
 #include "tests/test_utils/background.hpp"
 #include "tests/test_utils/process.hpp"
 #include "tests/test_utils/tools.hpp"
@@ -131,26 +132,9 @@ TEST(StudyCli, SoftFingerStudyEvaluatesEveryDesignFromItsOwnResults) {
   EXPECT_TRUE(fs::exists(out / "designs" / "d003" / "summary.json"));
 }
 
-// A project of the sample finger (its STL, read from the source tree) swinging under gravity for `duration`
-// seconds: short, or longer than any test waits.
-void write_swinging_finger(const fs::path& dir) {
-  std::ofstream(dir / "swing.yaml") << "title: swinging finger\nparameters:\n  duration: 0.01\ngeometry:\n"
-                                       "  - {file: "
-                                    << rf::test::source_path("samples/soft_finger/finger.stl").string()
-                                    << ", unit: mm}\n"
-                                       "materials:\n  silicone: {E: 0.6e6, nu: 0.49, density: 1070}\n"
-                                       "parts:\n  - {select: \"*\", name: finger, role: soft, material: silicone, "
-                                       "stations: 11, start_near: [0, 0, 0]}\n"
-                                       "supports:\n  - {part: finger, end: start, type: clamp}\n"
-                                       "loads:\n  - {type: gravity, value: [0, 0, -9.81]}\n"
-                                       "analysis:\n  type: dynamic\n  duration: ${duration}\n  step: 1.0e-3\n"
-                                       "  output_interval: ${duration}\n  adaptive: false\n"
-                                       "outputs:\n  points: [finger.end]\n";
-}
-
 TEST(StudyCli, ADesignThatHangsIsStoppedAtItsTimeoutAndTheOthersRun) {
   const fs::path dir = rf::test::fresh_temp_dir("rodforge_study_cli_test", "timeout");
-  write_swinging_finger(dir);
+  rf::test::write_swinging_finger(dir);
   std::ofstream(dir / "study.yaml") << "base: swing.yaml\ndesigns:\n  table: [{duration: 0.01}, {duration: 1.0e5}, "
                                        "{duration: 0.02}]\ncriteria:\n  - {name: ok, quantity: converged, of: final, "
                                        "min: 1}\ntimeout: 10\n";
@@ -170,7 +154,7 @@ TEST(StudyCli, ADesignThatHangsIsStoppedAtItsTimeoutAndTheOthersRun) {
 
 TEST(StudyCli, AnInterruptedStudyKeepsWhatRanAndTheNextRunTakesUpFromThere) {
   const fs::path dir = rf::test::fresh_temp_dir("rodforge_study_cli_test", "interrupt");
-  write_swinging_finger(dir);
+  rf::test::write_swinging_finger(dir);
   const auto write_study = [&](const std::string& long_duration) {
     std::ofstream(dir / "study.yaml") << "base: swing.yaml\ndesigns:\n  table: [{duration: 0.01}, {duration: "
                                       << long_duration << "}]\n";
@@ -237,7 +221,7 @@ TEST(StudyCli, AChangedGeometryFileIsSolvedAgainAndAnUntouchedOneKept) {
 
 TEST(StudyCli, ACriterionOnAnOutputTheRunsDoNotHaveIsAnErrorNamingWhatTheyHave) {
   const fs::path dir = rf::test::fresh_temp_dir("rodforge_study_cli_test", "no_output");
-  write_swinging_finger(dir);
+  rf::test::write_swinging_finger(dir);
   std::ofstream(dir / "study.yaml") << "base: swing.yaml\ndesigns: {grid: {duration: [0.01]}}\ncriteria:\n"
                                        "  - {name: tip, point: finger.tip, quantity: uz, of: min}\n";
   const auto r = rf::test::run_rodforge("study " + (dir / "study.yaml").string() + " -o " + (dir / "out").string());
@@ -250,7 +234,7 @@ TEST(StudyCli, ACriterionOnAnOutputTheRunsDoNotHaveIsAnErrorNamingWhatTheyHave) 
 
 TEST(StudyCli, ABadStudyFileRunsNothingAndAnUnwritableFolderIsNamed) {
   const fs::path dir = rf::test::fresh_temp_dir("rodforge_study_cli_test", "bad");
-  write_swinging_finger(dir);
+  rf::test::write_swinging_finger(dir);
   std::ofstream(dir / "study.yaml") << "base: swing.yaml\ndesigns: {grid: {duratoin: [1, 2]}}\n";
   const auto bad = rf::test::run_rodforge("study " + (dir / "study.yaml").string() + " -o " + (dir / "out").string());
   EXPECT_EQ(bad.exit_code, 2);
