@@ -123,8 +123,9 @@ TEST(SlurmStudy, ATaskThatVanishesIsReportedAndRetriedAlone) {
   EXPECT_THAT(rf::test::read_text(out / "results.csv"), HasSubstr("d002,1e+05,,,,not_run,"));
   // The node dies under d002's task: SIGKILL to its processes (the task's rodforge and the design's), which
   // then record nothing; Slurm sees the task fail.
-  rf::test::run_command("pkill -KILL -f -- '--task-index 1$'; pkill -KILL -f -- '-o " +
-                        (out / "designs" / "d002").string() + " '");
+  // Only this test's processes: another study (another test) may run on another cluster beside it.
+  rf::test::run_command("pkill -KILL -f -- '--task-list " + (out / "slurm" / "array_1.txt").string() +
+                        " --task-index 1$'; pkill -KILL -f -- '-o " + (out / "designs" / "d002").string() + " '");
   ASSERT_TRUE(rf::test::eventually([&] {
     return rf::test::run_command("squeue -h -j " + job).output.find_first_not_of(" \n") == std::string::npos;
   }));
