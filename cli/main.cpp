@@ -156,9 +156,13 @@ int main(int argc, char** argv) {
   rf::cli::ProjectOptions project;
   auto* cmd_run = app.add_subcommand("run", "a project file from CAD to results in one go: import, extract beams and "
                                              "bodies, place joints, supports and loads, solve, export");
-  cmd_run->add_option("project", project.project_path, "project file (YAML)")->required()->check(kInputFile);
+  cmd_run->add_option("project", project.project_path, "project file, or model file (YAML)")
+      ->required()
+      ->check(kInputFile);
   cmd_run->add_option("-o,--out", project.out_dir, "output folder: results, and the built model in OUT/model/")->required();
-  cmd_run->add_option("--set", project.set, "NAME=VALUE overrides a parameter of the project (repeatable)");
+  cmd_run->add_option("--set", project.set,
+                      "NAME=VALUE overrides a parameter of the project; PATH=VALUE a number of a model file, "
+                      "such as joints.shoulder.stiffness=0.8 (repeatable)");
   cmd_run->add_flag("-q,--quiet", project.quiet, "no progress or summary on stderr");
   cmd_run->add_flag("--allow-large", project.allow_large, kAllowLarge);
   cmd_run->add_option("--outputs", project.outputs, kOutputsHelp)->delimiter(',');

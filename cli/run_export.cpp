@@ -16,6 +16,7 @@
 #include "common/regular_file.hpp"
 #include "exporter/result_writer.hpp"
 #include "model/compile_model.hpp"
+#include "model/referenced_files.hpp"
 #include "model/spec.hpp"
 
 namespace rf::cli {
@@ -233,7 +234,13 @@ bool load_stored_run(const fs::path& in, StoredRun& r) {
               << "\n";
     return false;
   }
-  const std::string now = exporter::file_content_hash(r.model_file);
+  // The hash covers the files the model refers to (exporter::model_content_hash): read the model for them. A
+  // model that no longer reads has changed, which the message below says before its errors.
+  DiagnosticSink sink;
+  r.spec = model::read_spec(r.model_file, sink);
+  const std::string now = sink.has_errors()
+                              ? exporter::file_content_hash(r.model_file)
+                              : exporter::model_content_hash(r.model_file, model::referenced_files(r.spec));
   if (r.recorded_hash.empty() || r.recorded_hash != now) {
     std::cerr << "rodforge: the results in '" << in.string() << "' are from an older or changed model: '"
               << r.model_file << "' has changed since it was solved (hash "
@@ -241,8 +248,6 @@ bool load_stored_run(const fs::path& in, StoredRun& r) {
               << "); solve it again\n";
     return false;
   }
-  DiagnosticSink sink;
-  r.spec = model::read_spec(r.model_file, sink);
   if (!sink.has_errors()) r.model = model::compile_model(r.spec, sink);
   if (sink.has_errors()) {
     std::cerr << sink.format_all() << "rodforge: the model '" << r.model_file << "' does not compile any more\n";

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,9 @@
 #include "exporter/part_reports.hpp"
 #include "exporter/write_results.hpp"
 #include "model/compile_model.hpp"
+#include "model/number_at_path.hpp"
+#include "model/read_spec_yaml.hpp"
+#include "model/referenced_files.hpp"
 #include "model/write_spec.hpp"
 #include "tagging/resolve_project.hpp"
 
@@ -56,12 +60,45 @@ bool parse_overrides(const std::vector<std::string>& set, std::map<std::string, 
   return true;
 }
 
+/// Whether `path` is a model file (beams or rigid bodies, no project sections) rather than a project file.
+bool is_model_file(const std::string& path) {
+  if (!regular_file_problem(path).empty() || is_project_file(path)) return false;
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && (root["beams"] || root["rigid_bodies"]);
+  } catch (...) {
+    return false;  // the project reader reports what is wrong with it
+  }
+}
+
+/// A model file run as a project: `--set PATH=VALUE` changes its values by path (model/number_at_path.hpp)
+/// before it is read, and its relative file references keep starting from its own folder.
+tagging::ResolvedProject read_model_with_values(const std::string& path, const std::map<std::string, double>& values,
+                                                DiagnosticSink& sink) {
+  tagging::ResolvedProject project;
+  project.file = path;
+  project.spec.file = path;
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::optional<YAML::Node> root = model::parse_yaml_document(text.str(), path, sink, "model file");
+  if (!root) return project;
+  for (const auto& [name, value] : values)
+    if (const std::string problem = model::set_number_at_path(*root, name, value); !problem.empty())
+      sink.error(SourceLoc{path}, "--set " + name + ": " + problem);
+  if (sink.has_errors()) return project;
+  project.spec = model::read_spec_from_node(*root, path, sink);
+  project.input_files.push_back(path);  // and the files it refers to, which run_project adds for every spec
+  return project;
+}
+
 // Resolves and compiles the project (so that every error shows before anything is written).
 bool resolve(const ProjectOptions& o, tagging::ResolvedProject& project) {
   tagging::ResolveOptions ro;
   if (!parse_overrides(o.set, ro.parameter_overrides)) return false;
   DiagnosticSink sink;
-  project = tagging::resolve_project(o.project_path, ro, sink);
+  project = is_model_file(o.project_path) ? read_model_with_values(o.project_path, ro.parameter_overrides, sink)
+                                          : tagging::resolve_project(o.project_path, ro, sink);
   if (!sink.has_errors()) check_run_fits(project.spec, {o.allow_large, o.out_dir}, sink);  // before compiling
   if (!sink.has_errors()) model::compile_model(project.spec, sink);
   for (const auto& d : sink.diagnostics()) std::cerr << d.format() << "\n";
@@ -129,16 +166,16 @@ nlohmann::json run_inputs(const ProjectOptions& o, const std::vector<std::string
 }
 
 /// The exit code of the finished run in `out_dir` (summary.json converged or failed, not interrupted) when it
-/// solved the model `model_file` holds now and was asked for the same outputs; nullopt otherwise.
-std::optional<int> finished_run_of(const std::string& out_dir, const fs::path& model_file,
+/// solved the model whose hash (exporter::model_content_hash) is `model_hash` and was asked for the same
+/// outputs; nullopt otherwise.
+std::optional<int> finished_run_of(const std::string& out_dir, const std::string& model_hash,
                                    const std::vector<std::string>& outputs) {
   const nlohmann::json summary = read_json_file(fs::path(out_dir) / "summary.json");
   const nlohmann::json inputs = read_json_file(fs::path(out_dir) / "model" / "inputs.json");
   if (!summary.is_object() || !inputs.is_object()) return std::nullopt;
   const std::string status = summary.value("status", "");
   if (status != "converged" && status != "failed") return std::nullopt;
-  if (!summary.contains("model") || !summary["model"].is_object() ||
-      summary["model"].value("hash", "") != exporter::file_content_hash(model_file))
+  if (!summary.contains("model") || !summary["model"].is_object() || summary["model"].value("hash", "") != model_hash)
     return std::nullopt;
   if (!inputs.contains("outputs") || inputs["outputs"] != nlohmann::json(outputs)) return std::nullopt;
   return status == "converged" ? kOk : kSolveFailed;
@@ -155,7 +192,7 @@ std::optional<int> reuse_unchanged_inputs(const ProjectOptions& o) {
   for (const auto& f : before["files"].items()) files.push_back(f.key());
   const nlohmann::json now = run_inputs(o, files, before.value("model_hash", ""));
   if (now != before) return std::nullopt;
-  return finished_run_of(o.out_dir, fs::path(o.out_dir) / "model" / "model.yaml", o.outputs);
+  return finished_run_of(o.out_dir, before.value("model_hash", ""), o.outputs);
 }
 
 }  // namespace
@@ -223,8 +260,11 @@ int write_built_project(tagging::ResolvedProject& project, const std::string& ou
     exporter::write_file_atomically(out / "choices.txt", choices.str());
     model::WriteSpecOptions wo;
     wo.base_dir = out.string();
-    wo.header = {"Written by `rodforge build " + fs::path(project.file).filename().string() +
-                 "`: the project resolved into an explicit model (rodforge solve runs it; edit freely)"};
+    wo.header = {project.beams.empty() && project.surfaces.empty() && !is_project_file(project.file)
+                     ? "Written by `rodforge run " + fs::path(project.file).filename().string() +
+                           "` with its --set values (rodforge solve runs it; edit freely)"
+                     : "Written by `rodforge build " + fs::path(project.file).filename().string() +
+                           "`: the project resolved into an explicit model (rodforge solve runs it; edit freely)"};
     exporter::write_file_atomically(out / "model.yaml", model::write_spec(project.spec, wo));
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge build: " << e.what() << "\n";
@@ -264,13 +304,17 @@ int run_project(const ProjectOptions& o) {
   const fs::path model_dir = fs::path(o.out_dir) / "model";
   const fs::path model_file = model_dir / "model.yaml";
   if (const int rc = write_built_project(project, model_dir.string(), o.quiet, true); rc != kOk) return rc;
-  const std::optional<int> kept = o.reuse ? finished_run_of(o.out_dir, model_file, o.outputs) : std::nullopt;
+  // The model's hash covers the files it refers to (profile tables, surface meshes), and so do the inputs.
+  const std::vector<std::string> referenced = model::referenced_files(project.spec);
+  const std::string model_hash = exporter::model_content_hash(model_file, referenced);
+  std::vector<std::string> inputs = project.input_files;
+  for (const std::string& f : referenced)
+    if (std::find(inputs.begin(), inputs.end(), f) == inputs.end()) inputs.push_back(f);
+  const std::optional<int> kept = o.reuse ? finished_run_of(o.out_dir, model_hash, o.outputs) : std::nullopt;
   // Recorded before the solve, and again when the results are kept, so that the next --reuse of unchanged
   // inputs needs no build.
   try {
-    exporter::write_file_atomically(
-        model_dir / "inputs.json",
-        run_inputs(o, project.input_files, exporter::file_content_hash(model_file)).dump(2) + "\n");
+    exporter::write_file_atomically(model_dir / "inputs.json", run_inputs(o, inputs, model_hash).dump(2) + "\n");
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge run: " << e.what() << "\n";
     return kOutputError;

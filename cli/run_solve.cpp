@@ -16,6 +16,7 @@
 #include "exporter/result_writer.hpp"
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
+#include "model/referenced_files.hpp"
 #include "model/spec.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/initial_state.hpp"
@@ -100,6 +101,7 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
                                    : "the initial static equilibrium (initial_state: static) did not converge: " +
                                          eq.message;
       run.model_file = opt.model_path;
+      run.model_hash = exporter::model_content_hash(opt.model_path, model::referenced_files(spec));
       run.X_WN = model.node_X0;
       writer.finish(run);
       std::cerr << "rodforge: " << opt.model_path << ": " << run.message << "\n";
@@ -117,6 +119,7 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
   run.analysis = "dynamic";
   run.message = r.message;
   run.model_file = opt.model_path;
+  run.model_hash = exporter::model_content_hash(opt.model_path, model::referenced_files(spec));
   run.steps = r.steps;
   run.rejected_steps = r.rejected_steps;
   run.newton_iterations = r.newton_iterations;
@@ -241,6 +244,7 @@ int run_solve(const SolveOptions& opt) {
     run.analysis = spec.analysis.type;
     run.message = r.message;
     run.model_file = opt.model_path;
+    run.model_hash = exporter::model_content_hash(opt.model_path, model::referenced_files(spec));
     run.steps = r.steps;
     run.rejected_steps = r.rejected_steps;
     run.newton_iterations = r.newton_iterations;

@@ -31,6 +31,24 @@ std::string file_content_hash(const std::filesystem::path& path) {
   return std::string("fnv1a64:") + hex;
 }
 
+std::string model_content_hash(const std::filesystem::path& model_file, const std::vector<std::string>& referenced) {
+  std::string text = file_content_hash(model_file);
+  if (referenced.empty()) return text;
+  // The hash of the list "model hash, then each file's path (from the model's folder, so that the same model
+  // elsewhere hashes the same) and hash", one per line. A file that cannot be read hashes as "".
+  const std::filesystem::path folder = std::filesystem::absolute(model_file).parent_path();
+  for (const std::string& f : referenced)
+    text += "\n" + std::filesystem::path(f).lexically_relative(folder).string() + " " + file_content_hash(f);
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bit, as file_content_hash
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return std::string("fnv1a64:") + hex;
+}
+
 PointMotion point_motion(const SE3& X, const Vec6& v, const Vec6& vdot, const Vec3& r) {
   const Vec3 lin = v.head<3>(), w = v.tail<3>();
   const Vec3 vel_body = lin + w.cross(r);

@@ -63,11 +63,17 @@ struct RunSummary {
   std::vector<SE3> X_WN;                   // final node poses
   Eigen::VectorXd reactions;               // (6 n_nodes) node body frames
   std::vector<std::string> warnings;
-  std::string model_hash;                  // content hash of model_file; empty: ResultWriter::finish computes it
+  std::string model_hash;  // model_content_hash of model_file; empty: ResultWriter::finish takes
+                           // file_content_hash (a model without referenced files)
 };
 
 /// Content hash of a file, "fnv1a64:" + 16 hex digits (change detection, not security); "" if unreadable.
 std::string file_content_hash(const std::filesystem::path& path);
+
+/// The hash recorded for a model (summary.json, `run --reuse`): of the model file's content and of every file
+/// it refers to (model::referenced_files), in order, so that a changed profile table or mesh is a changed
+/// model. With no referenced files it is file_content_hash(model_file).
+std::string model_content_hash(const std::filesystem::path& model_file, const std::vector<std::string>& referenced);
 
 /// Writes summary.json (status, analysis, message, steps, newton_iterations, wall_seconds, points, ...).
 void write_summary(const std::filesystem::path& path, const solver::Model& model, const RunSummary& run);

@@ -3,6 +3,8 @@
 # only reads and solves model files links this and rf_solver.
 add_library(rf_model
   key_table.cpp
+  number_at_path.cpp
+  referenced_files.cpp
   model_keys.cpp
   yaml_reader.cpp
   read_spec.cpp

@@ -267,8 +267,10 @@ DesignEvaluation evaluate_criteria(const StudySpec& s, const Design& design, con
       mu::Parser p;
       try {
         if (!parameter_error.empty()) throw std::runtime_error("the parameters: " + parameter_error);
+        p.DefineNameChars(kExpressionNameChars);
         for (auto& v : vars)
-          if (std::find(untaken.begin(), untaken.end(), v.first) == untaken.end()) p.DefineVar(v.first, &v.second);
+          if (is_expression_name(v.first) && std::find(untaken.begin(), untaken.end(), v.first) == untaken.end())
+            p.DefineVar(v.first, &v.second);
         p.SetExpr(c.expression);
         const double v = p.Eval();
         if (std::isfinite(v))

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/regular_file.hpp"
+#include "model/number_at_path.hpp"
 #include "model/read_spec_yaml.hpp"
 #include "model/yaml_reader.hpp"
 #include "study/make_designs.hpp"
@@ -92,10 +93,15 @@ bool is_identifier(const std::string& s) {
                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
-/// The names of the base project's `parameters:` (the section kept in `node`); nullopt (reported) when the base
-/// cannot be read as a project.
-std::optional<std::vector<std::string>> project_parameters(Reader& r, const std::string& base, const SourceLoc& at,
-                                                           YAML::Node& node) {
+/// What the designs may vary: a project's `parameters:` by name, or any number of a model file by its path.
+struct BaseValues {
+  std::vector<std::string> names;   // a project's parameters
+  std::optional<YAML::Node> model;  // a model file, as parsed
+};
+
+/// Reads the base: a project (its `parameters:` kept in `node`) or a model file (a map with `beams` or
+/// `rigid_bodies` and none of a project's sections). nullopt (reported) when it is neither.
+std::optional<BaseValues> base_values(Reader& r, const std::string& base, const SourceLoc& at, YAML::Node& node) {
   if (const std::string problem = regular_file_problem(base); !problem.empty()) {
     r.error(at, "base: cannot read '" + base + "': " + problem);
     return std::nullopt;
@@ -103,29 +109,38 @@ std::optional<std::vector<std::string>> project_parameters(Reader& r, const std:
   std::ifstream in(base, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  DiagnosticSink project_sink;
-  const std::optional<YAML::Node> root = model::parse_yaml_document(text.str(), base, project_sink, "project file");
+  DiagnosticSink base_sink;
+  const std::optional<YAML::Node> root = model::parse_yaml_document(text.str(), base, base_sink, "base file");
   if (!root || !root->IsMap()) {
-    r.error(at, "base: '" + base + "' is not a readable project file" +
-                    (project_sink.has_errors() ? ": " + project_sink.errors().front().message : std::string()));
+    r.error(at, "base: '" + base + "' is not a readable project or model file" +
+                    (base_sink.has_errors() ? ": " + base_sink.errors().front().message : std::string()));
     return std::nullopt;
   }
+  const bool project = (*root)["parameters"] || (*root)["geometry"] || (*root)["parts"];
+  if (!project && ((*root)["beams"] || (*root)["rigid_bodies"])) return BaseValues{{}, *root};
   const YAML::Node params = (*root)["parameters"];
   if (!params || !params.IsMap() || params.size() == 0) {
     r.error(at, "base: '" + base +
                     "' has no parameters section, so no design can differ from another; a study "
-                    "varies a project's `parameters:` (docs/studies.md)");
+                    "varies a project's `parameters:`, or a model file's values by path (docs/studies.md)");
     return std::nullopt;
   }
-  std::vector<std::string> names;
-  for (const auto& kv : params) names.push_back(kv.first.as<std::string>());
+  BaseValues values;
+  for (const auto& kv : params) values.names.push_back(kv.first.as<std::string>());
   node = YAML::Clone(params);
-  return names;
+  return values;
 }
 
-/// Reports `name` when the base project does not define it, with the closest name.
+/// Reports `name` when the base does not have it: a project's parameter (the closest name suggested), or a
+/// number of a model file by path (model/number_at_path.hpp).
 bool check_parameter(Reader& r, const SourceLoc& at, const std::string& ctx, const std::string& name,
-                     const std::vector<std::string>& known) {
+                     const BaseValues& base) {
+  if (base.model) {
+    const std::string problem = model::number_path_problem(*base.model, name);
+    if (!problem.empty()) r.error(at, ctx + ": '" + name + "' is not a number of the base model: " + problem);
+    return problem.empty();
+  }
+  const std::vector<std::string>& known = base.names;
   if (std::find(known.begin(), known.end(), name) != known.end()) return true;
   const std::string guess = closest_match(name, known);
   r.error(at, ctx + ": '" + name + "' is not a parameter of the base project" +
@@ -182,8 +197,7 @@ std::optional<std::vector<double>> read_axis(Reader& r, const YAML::Node& n, con
   return evenly_spaced(*from, *to, *count, log);
 }
 
-void read_grid(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::vector<std::string>& known,
-               StudySpec& s) {
+void read_grid(Reader& r, const YAML::Node& n, const SourceLoc& at, const BaseValues& known, StudySpec& s) {
   MapReader m(r, n, at, "designs: grid", std::vector<const KeyTable*>{});
   if (!m.valid()) return;
   std::vector<std::vector<double>> axes;
@@ -215,8 +229,7 @@ void read_grid(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::v
 }
 
 /// `table:` given inline: a list of maps naming the same parameters.
-void read_inline_table(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::vector<std::string>& known,
-                       StudySpec& s) {
+void read_inline_table(Reader& r, const YAML::Node& n, const SourceLoc& at, const BaseValues& known, StudySpec& s) {
   if (n.size() == 0) {
     r.error(at, "designs: table: an empty list: no designs");
     return;
@@ -258,8 +271,7 @@ void read_inline_table(Reader& r, const YAML::Node& n, const SourceLoc& at, cons
 }
 
 /// `table: FILE.csv`: a header of parameter names (and optionally `design`), one design per row.
-void read_csv_table(Reader& r, const std::string& path, const SourceLoc& at, const std::vector<std::string>& known,
-                    StudySpec& s) {
+void read_csv_table(Reader& r, const std::string& path, const SourceLoc& at, const BaseValues& known, StudySpec& s) {
   if (const std::string problem = regular_file_problem(path); !problem.empty()) {
     r.error(at, "designs: table: cannot read '" + path + "': " + problem);
     return;
@@ -327,8 +339,7 @@ void read_csv_table(Reader& r, const std::string& path, const SourceLoc& at, con
   if (!ok) s.designs.clear();
 }
 
-void read_sample(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::vector<std::string>& known,
-                 StudySpec& s) {
+void read_sample(Reader& r, const YAML::Node& n, const SourceLoc& at, const BaseValues& known, StudySpec& s) {
   MapReader m(r, n, at, "designs: sample", kSampleKeys);
   if (!m.valid()) return;
   const auto method = m.choice("method");
@@ -380,8 +391,8 @@ void read_sample(Reader& r, const YAML::Node& n, const SourceLoc& at, const std:
   for (const auto& v : values) s.designs.push_back({"", v, at});
 }
 
-void read_designs(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::vector<std::string>& known,
-                  const fs::path& folder, StudySpec& s) {
+void read_designs(Reader& r, const YAML::Node& n, const SourceLoc& at, const BaseValues& known, const fs::path& folder,
+                  StudySpec& s) {
   MapReader m(r, n, at, "designs", kDesignsKeys);
   if (!m.valid()) return;
   const std::vector<std::string> forms = m.keys();
@@ -451,8 +462,9 @@ bool check_expression(Reader& r, const SourceLoc& at, const std::string& label, 
   mu::Parser p;
   std::vector<double> values(names.size(), 1.0);
   try {
+    p.DefineNameChars(kExpressionNameChars);
     for (size_t i = 0; i < names.size(); ++i)
-      if (is_identifier(names[i])) p.DefineVar(names[i], &values[i]);
+      if (is_expression_name(names[i])) p.DefineVar(names[i], &values[i]);
     p.SetExpr(expression);
     p.Eval();
   } catch (const mu::Parser::exception_type& e) {
@@ -558,13 +570,14 @@ StudySpec read_root(Reader& r, const YAML::Node& root, const std::string& name) 
   s.title = m.string("title").value_or("");
   if (const auto t = m.number("timeout")) s.timeout_seconds = *t;
   const fs::path folder = fs::absolute(fs::path(name)).parent_path();
-  std::optional<std::vector<std::string>> known;
+  std::optional<BaseValues> known;
   if (const auto base = m.string("base")) {
     s.base = (folder / *base).lexically_normal().string();
-    known = project_parameters(r, s.base, m.value_loc("base"), s.base_parameters_node);
+    known = base_values(r, s.base, m.value_loc("base"), s.base_parameters_node);
   }
-  if (!known) return s;  // nothing else can be checked against the project
-  s.base_parameters = *known;
+  if (!known) return s;  // nothing else can be checked against the base
+  s.base_is_model = known->model.has_value();
+  s.base_parameters = known->names;
   if (m.has("set")) {
     MapReader set(r, m.value("set"), m.value_loc("set"), "set", std::vector<const KeyTable*>{});
     if (set.valid())
@@ -578,6 +591,10 @@ StudySpec read_root(Reader& r, const YAML::Node& root, const std::string& name) 
     if (std::find(s.parameters.begin(), s.parameters.end(), f.first) != s.parameters.end())
       r.error(m.value_loc("set"), "set: '" + f.first + "' is also varied by the designs; give it in one place");
   name_designs(r, s);
+  if (s.base_is_model) {  // what a model file's designs give: the values set and varied by path
+    for (const auto& f : s.fixed) s.base_parameters.push_back(f.first);
+    s.base_parameters.insert(s.base_parameters.end(), s.parameters.begin(), s.parameters.end());
+  }
   if (m.has("criteria")) read_criteria(r, m.value("criteria"), m.value_loc("criteria"), s);
   return s;
 }
@@ -610,6 +627,7 @@ StudySpec read_study(const std::string& path, DiagnosticSink& sink) {
 std::map<std::string, double> design_parameters(const StudySpec& s, const Design& design, std::string& error) {
   std::map<std::string, double> overrides(s.fixed.begin(), s.fixed.end());
   for (size_t k = 0; k < s.parameters.size(); ++k) overrides[s.parameters[k]] = design.values.at(k);
+  if (s.base_is_model) return overrides;  // values by path: nothing follows from them
   YAML::Node root;
   root["parameters"] = YAML::Clone(s.base_parameters_node);
   DiagnosticSink sink;
@@ -619,6 +637,11 @@ std::map<std::string, double> design_parameters(const StudySpec& s, const Design
     return {};
   }
   return values;
+}
+
+bool is_expression_name(const std::string& name) {
+  return !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+         name.find_first_not_of(kExpressionNameChars) == std::string::npos;
 }
 
 bool is_study_file(const std::string& path) {

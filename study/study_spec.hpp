@@ -43,9 +43,11 @@ struct Criterion {
 struct StudySpec {
   std::string file;  // the study file
   std::string title;
-  std::string base;                                   // the base project file, as absolute path
-  std::vector<std::string> base_parameters;           // the names of its `parameters:`
-  YAML::Node base_parameters_node;                    // that section, as read (for design_parameters)
+  std::string base;                                   // the base project or model file, as absolute path
+  bool base_is_model = false;                         // a model file: designs set its numbers by path
+  std::vector<std::string> base_parameters;           // the names of a project's `parameters:`; of a model
+                                                      // file, the paths set and varied
+  YAML::Node base_parameters_node;                    // a project's `parameters:`, as read (design_parameters)
   std::vector<std::pair<std::string, double>> fixed;  // `set:`, in file order
   std::vector<std::string> parameters;                // the varied parameters, in file order
   std::string designs_kind;                           // grid, table or sample
@@ -63,7 +65,14 @@ StudySpec read_study_text(const std::string& yaml, const std::string& name, Diag
 
 /// Every parameter of the base project for `design`: its values, `set:` and the project's own for the rest
 /// (expressions of them evaluated as the project's reader does). Empty with `error` set when one fails.
+/// A model file's: the paths of `set:` and the design's, with their values.
 std::map<std::string, double> design_parameters(const StudySpec& s, const Design& design, std::string& error);
+
+/// The characters of the names in criteria expressions (muParser's DefineNameChars): criteria, a project's
+/// parameters and a model file's paths (joints.shoulder.stiffness).
+inline constexpr const char* kExpressionNameChars = "0123456789_.abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
+/// Whether `name` can be a variable of an expression: of those characters, starting with a letter or '_'.
+bool is_expression_name(const std::string& name);
 
 /// Whether a YAML file is a study file (its top level has `designs` and `base`).
 bool is_study_file(const std::string& path);

@@ -32,9 +32,9 @@ rodforge_tests(solver_tests solver
   LIBS rf_solver rf_model)
 
 rodforge_tests(model_tests model
-  FILES read_spec read_spec_values read_surfaces compile_model write_spec run_size
+  FILES read_spec read_spec_values read_surfaces compile_model write_spec run_size number_at_path
         write_spec_project                # the models the sample projects resolve into, through tagging
-  LIBS rf_tagging rf_model)
+  LIBS rf_tagging rf_model yaml-cpp)
 
 # the reader's key tables against schemas/model.schema.json, and the schema against the reader through ajv
 rodforge_tests(schema_tests schemas FILES model_keys schema LIBS rf_model nlohmann_json::nlohmann_json NEEDS rodforge)

@@ -437,3 +437,40 @@ TEST(Cli, ALoopOfSymbolicLinksIsNamed) {
     EXPECT_THAT(r.output, HasSubstr("a symbolic link that leads back to itself (a loop of links)")) << args;
   }
 }
+
+// `run` of a model file: --set changes its numbers by path, the built model keeps naming the files the model
+// refers to (relative paths rebased from OUT/model/), and --reuse hashes those files too.
+TEST(Cli, RunOfAModelFileSetsValuesByPathAndKeepsItsFileReferences) {
+  const fs::path d = temp_dir("run_model");
+  fs::create_directories(d / "in");
+  write(d / "in", "push.csv", "t,value\n0,0\n0.1,1\n");
+  std::string text = kGood;
+  text.replace(text.find("value: [0, 0, -0.1]"), 19, "value: [0, 0, -0.1], profile: {type: table, file: push.csv}");
+  write(d / "in", "model.yaml",
+        text + "analysis: {type: dynamic, duration: 0.1, step: 0.01}\noutputs: {points: [arm.end]}\n");
+  const std::string cmd = "run " + (d / "in" / "model.yaml").string() + " -o " + (d / "out").string() +
+                          " --outputs csv --reuse --set loads.0.value.2=-0.25 --set beams.arm.section.EI2=2";
+  const ProcessResult first = run(cmd);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string built = read(d / "out" / "model" / "model.yaml");
+  EXPECT_THAT(built, HasSubstr("value: [0, 0, -0.25]"));
+  EXPECT_THAT(built, HasSubstr("EI2: 2,"));
+  EXPECT_THAT(built, HasSubstr("file: \"../../in/push.csv\""));
+  const nlohmann::json inputs = nlohmann::json::parse(read(d / "out" / "model" / "inputs.json"));
+  EXPECT_TRUE(inputs["files"].contains(fs::weakly_canonical(d / "in" / "push.csv").string())) << inputs.dump(1);
+
+  const ProcessResult again = run(cmd);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("its inputs unchanged"));
+  write(d / "in", "push.csv", "t,value\n0,0\n0.1,2\n");
+  const ProcessResult changed = run(cmd);
+  EXPECT_EQ(changed.exit_code, 0) << changed.output;
+  EXPECT_THAT(changed.output, Not(HasSubstr("kept")));
+
+  const ProcessResult bad = run("run " + (d / "in" / "model.yaml").string() + " -o " + (d / "bad").string() +
+                                " --set beams.arm.section.EI=2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--set beams.arm.section.EI: 'beams.arm.section' has no 'EI' (did you mean "
+                                    "'EI2'?)"));
+  EXPECT_FALSE(fs::exists(d / "bad" / "model"));
+}

@@ -263,4 +263,42 @@ TEST(ReadStudy, ABaseWithoutParametersCannotBeVaried) {
   EXPECT_THAT(sink.format_all(), HasSubstr("has no parameters section, so no design can differ from another"));
 }
 
+TEST(ReadStudy, AModelFileBaseIsVariedByPathAndItsPathsAreChecked) {
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_read_study_test", "model_base");
+  std::ofstream(dir / "model.yaml")
+      << "beams:\n  - {name: rod, start: [0, 0, 0], end: [1, 0, 0], elements: 4,\n"
+         "     section: {EA: 1.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 1, EI2: 1, EI3: 1}}\n"
+         "supports:\n  - {point: rod.start, type: clamp}\n"
+         "loads:\n  - {type: moment, point: rod.end, value: [0, -1, 0]}\nanalysis: {type: static}\n";
+  rf::DiagnosticSink sink;
+  const StudySpec s = rf::study::read_study_text(
+      "base: model.yaml\nset: {beams.rod.section.EI3: 2}\n"
+      "designs: {grid: {beams.rod.section.EI2: [1, 2], loads.0.value.1: [-1, -2]}}\n"
+      "criteria:\n  - {name: expected, expression: \"-loads.0.value.1 / beams.rod.section.EI2\"}\n"
+      "  - {name: ratio, expression: \"beams.rod.section.EI3 / beams.rod.section.EI2\", max: 2}\n",
+      (dir / "s.yaml").string(), sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  EXPECT_TRUE(s.base_is_model);
+  EXPECT_THAT(s.parameters, ::testing::ElementsAre("beams.rod.section.EI2", "loads.0.value.1"));
+  EXPECT_EQ(s.designs.size(), 4u);
+  std::string error;
+  const auto values = rf::study::design_parameters(s, s.designs.at(3), error);
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(values, (std::map<std::string, double>{
+                        {"beams.rod.section.EI2", 2}, {"beams.rod.section.EI3", 2}, {"loads.0.value.1", -2}}));
+
+  rf::DiagnosticSink bad;
+  rf::study::read_study_text(
+      "base: model.yaml\nset: {beams.rod.sectio.EI3: 2}\ndesigns: {grid: {beams.rdo.section.EI2: [1, 2]}}\n"
+      "criteria:\n  - {name: e, expression: \"beams.rod.section.EI3 * 2\"}\n",
+      (dir / "bad.yaml").string(), bad);
+  const std::string m = bad.format_all();
+  EXPECT_THAT(m, HasSubstr("bad.yaml:2:7: error: set: 'beams.rod.sectio.EI3' is not a number of the base model: "
+                           "'beams.rod' has no 'sectio' (did you mean 'section'?)"));
+  EXPECT_THAT(m, HasSubstr("bad.yaml:3:18: error: designs: grid: 'beams.rdo.section.EI2' is not a number of the base "
+                           "model: 'beams' has no item 'rdo' (did you mean 'rod'?)"));
+  // What a design of a model file gives is what it sets: EI3 is not set here, so no expression may use it.
+  EXPECT_THAT(m, HasSubstr("unknown name 'beams.rod.section.EI3'"));
+}
+
 }  // namespace

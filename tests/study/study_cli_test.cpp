@@ -219,6 +219,49 @@ TEST(StudyCli, AChangedGeometryFileIsSolvedAgainAndAnUntouchedOneKept) {
   }
 }
 
+// A model file as the base: the designs set its numbers by path. A cantilever under a tip moment M bends into an
+// arc whose end turns by M L / EI exactly (the helicoidal element holds constant curvature exactly; Simo &
+// Vu-Quoc 1986), so each design's criterion is known in closed form.
+TEST(StudyCli, AModelFileBaseIsVariedByPathAndEachDesignSolvesItsOwnValues) {
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_study_cli_test", "model_base");
+  const std::string base = rf::test::source_path("samples/benchmarks/cantilever_rollup.yaml").string();
+  std::ofstream(dir / "study.yaml")
+      << "base: " << base << "\ndesigns:\n  grid:\n    beams.strip.section.EI2: [1, 2]\n"
+      << "    loads.0.value.1: [-1, -2, -3]\ncriteria:\n"
+      << "  - {name: tip_angle, point: strip.end, quantity: rotation_angle, of: final}\n"
+      << "  - {name: arc_error, expression: \"abs(tip_angle - (-loads.0.value.1) * 1.0 / beams.strip.section.EI2)\", "
+      << "max: 1e-9}\n";
+  const auto r = rf::test::run_rodforge("study " + (dir / "study.yaml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const Rows rows = read_results(dir / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  for (const auto& row : rows) {
+    const double EI = num(row, "beams.strip.section.EI2"), M = -num(row, "loads.0.value.1");
+    EXPECT_NEAR(num(row, "tip_angle"), M * 1.0 / EI, 1e-9) << row.at("design");
+    EXPECT_EQ(row.at("status"), "passed");
+    // The design's own model holds its values, written where the run reads them.
+    const std::string model = rf::test::read_text(dir / "out" / "designs" / row.at("design") / "model" / "model.yaml");
+    EXPECT_THAT(model, HasSubstr("EI2: " + row.at("beams.strip.section.EI2") + ","));
+    EXPECT_THAT(model, HasSubstr("value: [0, " + row.at("loads.0.value.1") + ", 0]"));
+  }
+}
+
+// The sample study of a model file: the soft springs let the rod swing past the requirement.
+TEST(StudyCli, ThePendulumSampleStudyFailsTheSoftSpringsOnTheirSwing) {
+  const fs::path out = rf::test::fresh_temp_dir("rodforge_study_cli_test", "pendulum");
+  const std::string study = rf::test::source_path("samples/studies/pendulum_joint_study.yaml").string();
+  const auto r = rf::test::run_rodforge("study " + study + " -o " + out.string() + " -j 2");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const Rows rows = read_results(out / "results.csv");
+  ASSERT_EQ(rows.size(), 9u);
+  for (const auto& row : rows) {
+    const bool soft = num(row, "joints.shoulder.stiffness") == 0.25;
+    EXPECT_EQ(row.at("passed"), soft ? "0" : "1") << row.at("design") << ": " << row.at("message");
+    EXPECT_GT(num(row, "swing"), soft ? 1.5 : 0.1);
+    EXPECT_EQ(num(row, "spring_to_rod"), num(row, "joints.shoulder.stiffness") / num(row, "beams.rod.section.EI2"));
+  }
+}
+
 TEST(StudyCli, ACriterionOnAnOutputTheRunsDoNotHaveIsAnErrorNamingWhatTheyHave) {
   const fs::path dir = rf::test::fresh_temp_dir("rodforge_study_cli_test", "no_output");
   rf::test::write_swinging_finger(dir);
