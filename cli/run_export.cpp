@@ -59,6 +59,8 @@ class TableReader {
     if (elements_) {
       std::getline(elements_, header);
       elements_line_ = 1;
+      // Tables with the fibre columns have 20 fields (their four may be empty); older ones, 16.
+      element_columns_ = header.find(",fibre_strain_max") != std::string::npos ? 20 : 16;
     }
     X_.resize(m.n_nodes);
     strain_.resize(m.n_elements);
@@ -107,9 +109,11 @@ class TableReader {
           ++elements_line_;
           const auto f = split(line);
           const Place at{elements_path_, elements_line_};
-          if (f.size() != 16)
-            throw std::runtime_error(at.str() + ": expected 16 fields, got " + std::to_string(f.size()) +
-                                     " (truncated or edited?)");
+          // (split does not count a row's last field when it is empty: four empty fibre fields make 19)
+          const size_t fields = f.size() + (element_columns_ == 20 && f.size() == 19 ? 1 : 0);
+          if (fields != static_cast<size_t>(element_columns_))
+            throw std::runtime_error(at.str() + ": expected " + std::to_string(element_columns_) + " fields, got " +
+                                     std::to_string(f.size()) + " (truncated or edited?)");
           for (int k = 0; k < 6; ++k) {
             strain_[e][k] = number(f[4 + k], at, "strain");
             stress_[e][k] = number(f[10 + k], at, "stress");
@@ -150,6 +154,7 @@ class TableReader {
   const solver::Model& m_;
   std::string nodes_path_, elements_path_;
   int columns_ = 10;
+  int element_columns_ = 16;
   int nodes_line_ = 0, elements_line_ = 0;
   std::ifstream nodes_, elements_;
 };

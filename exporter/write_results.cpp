@@ -1,6 +1,8 @@
 // exporter/write_results.cpp — nodes.csv, elements.csv and summary.json.
 #include "exporter/write_results.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -90,7 +92,33 @@ void NodeTableWriter::close() { file_.commit(); }
 
 ElementTableWriter::ElementTableWriter(const std::filesystem::path& path) : file_(path) {
   file_.stream() << "step,time,beam,element,axial_strain,shear_strain_y,shear_strain_z,twist,curvature_y,"
-                    "curvature_z,N,V_y,V_z,T,M_y,M_z\n";
+                    "curvature_z,N,V_y,V_z,T,M_y,M_z,fibre_strain_max,fibre_strain_min,fibre_stress_max,"
+                    "fibre_stress_min\n";
+}
+
+FibreExtremes fibre_extremes(const solver::Model& m, int e, const Vec6& strain) {
+  FibreExtremes x;
+  const size_t k = static_cast<size_t>(e);
+  if (k >= m.elem_fibre_num.size()) return x;  // a model compiled without fibres
+  const double eps = strain[0], kappa_y = strain[4], kappa_z = strain[5];
+  bool known = false;
+  if (m.elem_fibre_radius[k] > 0.0) {  // round: the fibre on the bending plane's normal
+    const double bend = m.elem_fibre_radius[k] * std::hypot(kappa_y, kappa_z);
+    x.strain_max = eps + bend;
+    x.strain_min = eps - bend;
+    known = true;
+  }
+  for (int i = m.elem_fibre_adr[k]; i < m.elem_fibre_adr[k] + m.elem_fibre_num[k]; ++i) {
+    const double f = eps + m.fibre_yz[i].y() * kappa_y - m.fibre_yz[i].x() * kappa_z;  // eps + z kappa_y - y kappa_z
+    x.strain_max = known ? std::max(*x.strain_max, f) : f;
+    x.strain_min = known ? std::min(*x.strain_min, f) : f;
+    known = true;
+  }
+  if (known && std::isfinite(m.elem_modulus[k])) {
+    x.stress_max = m.elem_modulus[k] * *x.strain_max;
+    x.stress_min = m.elem_modulus[k] * *x.strain_min;
+  }
+  return x;
 }
 
 void ElementTableWriter::write_step(int step, double time, const solver::Model& m, const std::vector<Vec6>& strain,
@@ -101,6 +129,11 @@ void ElementTableWriter::write_step(int step, double time, const solver::Model& 
     os << step << ',' << time << ',' << m.beam_name[b] << ',' << (e - m.beam_elem_adr[b]);
     for (int k = 0; k < 6; ++k) os << ',' << strain[e][k];
     for (int k = 0; k < 6; ++k) os << ',' << stress[e][k];
+    const FibreExtremes f = fibre_extremes(m, e, strain[e]);
+    for (const std::optional<double>* v : {&f.strain_max, &f.strain_min, &f.stress_max, &f.stress_min}) {
+      os << ',';
+      if (*v) os << **v;
+    }
     os << '\n';
   }
 }

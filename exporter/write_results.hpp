@@ -3,6 +3,7 @@
 #pragma once
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,17 @@ class NodeTableWriter {
   bool with_rates_;
 };
 
-/// Streams tables/elements.csv: per element and step, strains and section forces in the section frame.
+/// The largest and smallest axial strain over an element's section, eps + z kappa_y - y kappa_z at its extreme
+/// fibres (Model::fibre_yz, or a round section's rim), and the stresses E times them: the material's elastic
+/// stress (an active stress, such as a chamber's pressure, is not in it). nullopt where the section's shape,
+/// or its modulus, is not known.
+struct FibreExtremes {
+  std::optional<double> strain_max, strain_min, stress_max, stress_min;
+};
+FibreExtremes fibre_extremes(const solver::Model& m, int element, const Vec6& strain);
+
+/// Streams tables/elements.csv: per element and step, strains and section forces in the section frame, and the
+/// extreme fibre strains and stresses (empty cells where the section's shape is not known).
 class ElementTableWriter {
  public:
   explicit ElementTableWriter(const std::filesystem::path& path);

@@ -82,6 +82,10 @@ void compare(Diff& d, const std::string& p, const SectionSpec& a, const SectionS
     d.number(p + ".mass_per_length", *a.mass_per_length, *b.mass_per_length);
   if (d.both(p + ".rotary_inertia", a.rotary_inertia, b.rotary_inertia))
     d.numbers(p + ".rotary_inertia", *a.rotary_inertia, *b.rotary_inertia);
+  if (d.same_size(p + ".fibres", a.fibres.size(), b.fibres.size()))
+    for (size_t i = 0; i < a.fibres.size(); ++i)
+      d.numbers(p + ".fibres[" + std::to_string(i) + "]", a.fibres[i], b.fibres[i]);
+  if (d.both(p + ".modulus", a.modulus, b.modulus)) d.number(p + ".modulus", *a.modulus, *b.modulus);
   d.text(p + ".material", a.material, b.material);
   d.integer(p + ".shape.kind", static_cast<long>(a.shape.kind), static_cast<long>(b.shape.kind));
   d.number(p + ".shape.radius", a.shape.radius, b.shape.radius);

@@ -4,12 +4,13 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
+#include "model/section_shapes.hpp"
 #include "solver/inertia.hpp"
 #include "solver/lie/se3.hpp"
-#include "model/section_shapes.hpp"
 
 namespace rf::model {
 namespace {
@@ -206,6 +207,48 @@ struct Compiler {
     return true;
   }
 
+  /// Where a section's extreme fibres are and its modulus, for the outputs; none known: no corners, radius 0, NaN.
+  struct Fibres {
+    std::vector<Vec2> corners;
+    double radius = 0.0;
+    double modulus = std::numeric_limits<double>::quiet_NaN();
+  };
+  Fibres fibres_of(const SectionSpec& s) const {
+    Fibres f;
+    if (s.material.empty()) {
+      f.corners = s.fibres;
+      f.modulus = s.modulus.value_or(f.modulus);
+      return f;
+    }
+    const auto it = spec.materials.find(s.material);
+    if (it != spec.materials.end()) f.modulus = it->second.E;
+    if (s.shape.kind == ShapeSpec::Kind::Circle) f.radius = s.shape.radius;
+    if (s.shape.kind == ShapeSpec::Kind::Tube) f.radius = s.shape.outer_radius;
+    if (s.shape.kind == ShapeSpec::Kind::Rectangle) {
+      const double y = 0.5 * s.shape.width, z = 0.5 * s.shape.height;
+      f.corners = {Vec2(-y, -z), Vec2(y, -z), Vec2(y, z), Vec2(-y, z)};
+    }
+    return f;
+  }
+  /// An element between two stations: the corners of both (its section is their mean; a strain peaks at the
+  /// outermost of them), the larger radius, the mean modulus.
+  static Fibres between(const Fibres& a, const Fibres& b) {
+    Fibres f;
+    if ((a.corners.empty() && a.radius == 0.0) || (b.corners.empty() && b.radius == 0.0)) return f;
+    f.corners = a.corners;
+    f.corners.insert(f.corners.end(), b.corners.begin(), b.corners.end());
+    f.radius = std::max(a.radius, b.radius);
+    f.modulus = 0.5 * (a.modulus + b.modulus);
+    return f;
+  }
+  void add_fibres(const Fibres& f) {
+    m.elem_fibre_adr.push_back(static_cast<int>(m.fibre_yz.size()));
+    m.elem_fibre_num.push_back(static_cast<int>(f.corners.size()));
+    m.fibre_yz.insert(m.fibre_yz.end(), f.corners.begin(), f.corners.end());
+    m.elem_fibre_radius.push_back(f.radius);
+    m.elem_modulus.push_back(f.modulus);
+  }
+
   // A beam whose references are resolved: nodes, elements, points.
   void build_beam(const BeamSpec& b, int beam_id) {
     const NamedPoint* start_ref = b.start.ref.empty() ? nullptr : find_point(b.start.ref);
@@ -231,7 +274,10 @@ struct Compiler {
     // Sections: one for the beam, or each element the average of its two stations'.
     std::vector<Mat6> C_elem(b.elements);
     std::vector<Vec6> M_elem(b.elements);
+    std::vector<Fibres> fibres_elem(b.elements);
     if (by_station) {
+      for (int e = 0; e < b.elements; ++e)
+        fibres_elem[e] = between(fibres_of(b.stations[e].section), fibres_of(b.stations[e + 1].section));
       std::vector<Mat6> C_st(b.stations.size());
       std::vector<Vec6> M_st(b.stations.size());
       for (size_t i = 0; i < b.stations.size(); ++i)
@@ -246,6 +292,7 @@ struct Compiler {
       if (!section_of(b, C, M)) return;
       std::fill(C_elem.begin(), C_elem.end(), C);
       std::fill(M_elem.begin(), M_elem.end(), M);
+      std::fill(fibres_elem.begin(), fibres_elem.end(), fibres_of(b.section));
     }
     // Frames: the first from the z-axis hint, the others by parallel transport (rotation-minimising); a
     // station's own z axis, when given, sets its frame.
@@ -291,6 +338,7 @@ struct Compiler {
       m.elem_stiffness.push_back(C_elem[i]);
       m.elem_mass.push_back(M_elem[i]);
       m.elem_beam.push_back(beam_id);
+      add_fibres(fibres_elem[i]);
       ++m.n_elements;
     }
     for (int i = 0; i <= N; ++i) add_point(b.name + "." + std::to_string(i), node[i], X_NS[i]);

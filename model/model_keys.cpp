@@ -9,6 +9,8 @@ namespace {
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 }  // namespace
 
+// One key per line, as the schema lists them.
+// clang-format off
 const KeyTable kModelKeys{"#", {
     string_key("title"),
     map_key("materials"),
@@ -48,6 +50,8 @@ const KeyTable kSectionKeys{"#/$defs/section", {
     list_key("stiffness"),
     number_key("mass_per_length", kNonNegative),
     list_key("rotary_inertia", kNonNegative),
+    list_key("fibres"),
+    number_key("modulus", kPositive),
     string_key("material"),
     map_key("shape"),
 }};
@@ -180,6 +184,7 @@ const KeyTable kSurfaceKeys{"#/$defs/surface", {
     list_key("beams"),
     string_key("body"),
 }};
+// clang-format on
 
 const std::vector<const KeyTable*>& model_key_tables() {
   static const std::vector<const KeyTable*> all = {

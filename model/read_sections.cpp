@@ -113,12 +113,32 @@ SectionSpec read_section(Reader& r, const YAML::Node& n, const SourceLoc& at, co
   }
   sec.mass_per_length = m.number("mass_per_length");
   sec.rotary_inertia = m.vec3("rotary_inertia");
+  sec.modulus = m.number("modulus");
+  if (m.has("fibres")) {
+    const YAML::Node list = m.value("fibres");
+    if (!list.IsSequence() || list.size() < 3) {
+      r.error(m.value_loc("fibres"),
+              m.label("fibres") +
+                  ": expected a list of at least 3 points [y, z] (the corners "
+                  "of the section's convex outline), got " +
+                  (list.IsSequence() ? std::to_string(list.size()) + " points" : describe(list)));
+    } else {
+      for (size_t i = 0; i < list.size(); ++i) {
+        const auto p = read_numbers(r, list[i], r.value_loc(list[i], m.value_loc("fibres")),
+                                    m.label("fibres") + "[" + std::to_string(i) + "]", 2);
+        if (p) sec.fibres.push_back(Vec2((*p)[0], (*p)[1]));
+      }
+    }
+  }
 
   // Material form: the mass follows from the density, so explicit mass terms would contradict it.
   if (material_form) {
     for (const char* key : {"mass_per_length", "rotary_inertia"})
       if (m.has(key) && !explicit_form)
         m.not_allowed(key, "with 'material' (the mass comes from the material's density)");
+    for (const char* key : {"fibres", "modulus"})
+      if (m.has(key) && !explicit_form)
+        m.not_allowed(key, "with 'material' (the shape gives the fibres and the material the modulus)");
     if (const auto mat = m.ref("material", "a material name", !explicit_form)) {
       sec.material = *mat;
       sec.material_src = m.value_loc("material");

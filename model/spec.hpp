@@ -44,6 +44,9 @@ struct SectionSpec {
                                               // (from EA, GA2, GA3, GJ, EI2, EI3 keys)
   std::optional<double> mass_per_length;      // rho A [kg/m]
   std::optional<Vec3> rotary_inertia;         // [rho J, rho I2, rho I3] per unit length [kg m]
+  std::vector<Vec2> fibres;                   // the outermost points (y, z) of the section from the beam's axis [m],
+                                              // for the outputs' fibre strains; empty: not known
+  std::optional<double> modulus;              // Young's modulus [Pa], for the outputs' fibre stresses
   // material form
   std::string material;                       // name in `materials`, or "" when explicit
   SourceLoc material_src;

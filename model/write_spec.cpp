@@ -214,6 +214,12 @@ std::string shape(const ShapeSpec& s) {
   return f.str();
 }
 
+std::string fibres(const std::vector<Vec2>& points) {
+  std::string s = "[";
+  for (size_t i = 0; i < points.size(); ++i) s += (i ? ", " : "") + vec(points[i]);
+  return s + "]";
+}
+
 // `section:` at `indent` (the key's own indentation): a flow map for the diagonal and material forms, a block
 // with the matrix on one line for a full stiffness matrix.
 void write_section(Writer& w, const SectionSpec& s, const std::string& indent) {
@@ -222,6 +228,8 @@ void write_section(Writer& w, const SectionSpec& s, const std::string& indent) {
     w.out << indent << "section:\n" << indent << "  stiffness: " << matrix(*s.stiffness) << "\n";
     if (s.mass_per_length) w.out << indent << "  mass_per_length: " << num(*s.mass_per_length) << "\n";
     if (s.rotary_inertia) w.out << indent << "  rotary_inertia: " << vec(*s.rotary_inertia) << "\n";
+    if (!s.fibres.empty()) w.out << indent << "  fibres: " << fibres(s.fibres) << "\n";
+    if (s.modulus) w.out << indent << "  modulus: " << num(*s.modulus) << "\n";
     if (!s.material.empty()) w.out << indent << "  material: " << name(s.material) << "\n";
     if (s.shape.kind != ShapeSpec::Kind::None) w.out << indent << "  shape: " << shape(s.shape) << "\n";
     return;
@@ -231,6 +239,8 @@ void write_section(Writer& w, const SectionSpec& s, const std::string& indent) {
     for (int i = 0; i < 6; ++i) f.add(kDiagonalKeys[i], num((*s.stiffness)(i, i)));
   if (s.mass_per_length) f.add("mass_per_length", num(*s.mass_per_length));
   if (s.rotary_inertia) f.add("rotary_inertia", vec(*s.rotary_inertia));
+  if (!s.fibres.empty()) f.add("fibres", fibres(s.fibres));
+  if (s.modulus) f.add("modulus", num(*s.modulus));
   if (!s.material.empty()) f.add("material", name(s.material));
   if (s.shape.kind != ShapeSpec::Kind::None) f.add("shape", shape(s.shape));
   w.out << indent << "section: " << f.str() << "\n";

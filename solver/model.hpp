@@ -58,6 +58,12 @@ struct Model {
   std::vector<Mat6> elem_stiffness;            // section stiffness C [axial, shear y, shear z, torsion, bend y, bend z]
   std::vector<Vec6> elem_mass;                 // section mass per length diag [rA, rA, rA, rJ, rI2, rI3]
   std::vector<int> elem_beam;                  // owning beam
+  // For the outputs only (elements.csv's fibre strains and stresses), where the section's shape is known: its
+  // outermost points (y, z) in the element's section frame, a round section's outer radius, and the modulus.
+  std::vector<int> elem_fibre_adr, elem_fibre_num;  // (n_elements) into fibre_yz; num 0: no corners
+  std::vector<Vec2> fibre_yz;
+  std::vector<double> elem_fibre_radius;  // (n_elements) round section (circle, tube): outer radius [m], else 0
+  std::vector<double> elem_modulus;       // (n_elements) Young's modulus [Pa]; NaN: not known
 
   // ---- beams (n_beams), for messages and outputs
   std::vector<std::string> beam_name;

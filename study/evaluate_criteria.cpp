@@ -167,8 +167,12 @@ std::optional<double> measure_table(const Measure& m, const fs::path& table, con
   }
   if (!red.any) {
     if (red.any_nan) {
-      error =
-          what + " '" + m.name + "': " + m.quantity + " is not a number in every row of " + table.filename().string();
+      error = what + " '" + m.name + "': " + m.quantity + " is not a number in every row of " +
+              table.filename().string() +
+              (m.quantity.rfind("fibre_", 0) == 0
+                   ? " (fibre strains need the section's shape: a material and shape, a beam from CAD, or "
+                     "`fibres:`, and fibre stresses its modulus; docs/outputs.md)"
+                   : "");
       return std::nullopt;
     }
     std::string list;

@@ -448,7 +448,7 @@ const std::map<std::string, std::vector<std::string>>& quantities_by_item() {
         "acceleration"}},
       {"beam",
        {"axial_strain", "shear_strain_y", "shear_strain_z", "twist", "curvature_y", "curvature_z", "N", "V_y", "V_z",
-        "T", "M_y", "M_z"}},
+        "T", "M_y", "M_z", "fibre_strain_max", "fibre_strain_min", "fibre_stress_max", "fibre_stress_min"}},
       {"reaction", {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "force", "moment"}},
       {"joint", {"q", "q_dot", "q_ddot", "drive_force", "fx", "fy", "fz", "mx", "my", "mz", "force", "moment"}},
       {"", {"converged", "load_factor", "steps", "newton_iterations", "rejected_steps", "energy_error"}},

@@ -221,6 +221,10 @@ model::BeamSpec beam_spec(const std::string& name, const topology::ExtractedBeam
     s.section.stiffness = C;
     s.section.mass_per_length = st.stiffness.M(0);
     s.section.rotary_inertia = Vec3(st.stiffness.M.tail<3>());
+    // For the fibre strains and stresses of the outputs: the outline's corners in the station frame, and the
+    // modulus the stiffness was made of (EA / A: the axial term does not change with the centroid's offset).
+    for (const topology::Vec2& v : topology::convex_outline(st.shape)) s.section.fibres.push_back(v);
+    if (st.properties.area > 0.0) s.section.modulus = st.stiffness.C(0, 0) / st.properties.area;
     spec.stations.push_back(s);
   }
   spec.elements = static_cast<int>(spec.stations.size()) - 1;

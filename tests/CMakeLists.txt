@@ -59,8 +59,8 @@ rodforge_tests(tagging_tests tagging
 # the solver against analytic and published solutions
 rodforge_tests(validation_tests validation
   FILES statics_validation dynamics_validation joints_validation driven_joints_validation grm_validation
-        actuation_validation
-  LIBS rf_topology rf_solver)
+        actuation_validation fibre_stress_validation
+  LIBS rf_exporter rf_topology rf_model rf_solver)
 
 # outputs read back by VTK (python3-vtk9), the Khronos glTF validator, assimp and libpng (libpng-dev)
 find_package(PNG REQUIRED)

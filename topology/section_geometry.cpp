@@ -27,6 +27,32 @@ bool contains(const Polygon2& p, const Vec2& q) {
   return inside;
 }
 
+Polygon2 convex_outline(const SectionShape& shape) {
+  // Andrew's monotone chain, written here: CGAL's convex_hull_2 would bring CGAL into this light unit (CGAL is
+  // confined to the skeleton and slicing units), for twenty lines.
+  std::vector<Vec2> pts;
+  for (const SectionRegion& r : shape.regions) pts.insert(pts.end(), r.outer.begin(), r.outer.end());
+  std::sort(pts.begin(), pts.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  const auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  Polygon2 hull(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {  // lower hull
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, lower = k + 1; i > 0; --i) {  // upper hull
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0.0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);  // the last point is the first
+  return hull;
+}
+
 SectionShape classify_loops(std::vector<Polygon2> loops) {
   loops.erase(std::remove_if(loops.begin(), loops.end(),
                              [](const Polygon2& p) { return p.size() < 3 || signed_area(p) == 0.0; }),

@@ -26,6 +26,10 @@ double signed_area(const Polygon2& p);
 /// Even-odd point-in-polygon test (points on the boundary may go either way).
 bool contains(const Polygon2& p, const Vec2& q);
 
+/// The convex hull of a section's outer boundaries, counter-clockwise, collinear points left out: where its
+/// extreme fibres are (a strain linear over the section peaks at one of these corners). Empty when the shape is.
+Polygon2 convex_outline(const SectionShape& shape);
+
 /// Sorts closed loops into regions by nesting: a loop inside an even number of others is an outer
 /// boundary, inside an odd number a hole of the smallest loop around it (an island in a hole is a new
 /// region). Orients outers counter-clockwise and holes clockwise. Loops with fewer than 3 vertices or

@@ -22,6 +22,11 @@ criteria:
     quantity: axial_strain
     of: max_abs
     max: 0.04
+  - name: wall_strain        # the largest tensile strain in the silicone: its outermost fibre, at any load step
+    beam: finger
+    quantity: fibre_strain_max
+    of: max
+    max: 0.12
   - name: peak_curvature     # 1/m
     beam: finger
     quantity: curvature_z

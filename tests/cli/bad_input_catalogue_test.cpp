@@ -426,6 +426,22 @@ std::vector<Case> catalogue() {
        2,
        "{D}/m.yaml:12:11: error: the analysis stores 100,000,000,001 frames",
        Left::kNoFolder},
+      {"model/fibres-short",
+       "a section's fibres with two points",
+       {{"m.yaml", model_with("EI3: 1.0}", "EI3: 1.0, fibres: [[0, 0], [0.01, 0]]}")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:7:87: error: beams[0] 'arm': section: fibres: expected a list of at least 3 points [y, z] (the "
+       "corners of the section's convex outline), got 2 points"},
+      {"model/fibres-with-material",
+       "fibres given with a material and shape",
+       {{"m.yaml", model_with("section: {EA: 1.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 1.0, EI2: 1.0, EI3: 1.0}",
+                              "section: {material: steel, shape: {type: circle, radius: 0.01}, modulus: 2.0e11}") +
+                       "materials:\n  steel: {E: 2.0e11, nu: 0.3, density: 7850}\n"}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:7:69: error: beams[0] 'arm': section: 'modulus' is not allowed with 'material' (the shape gives "
+       "the fibres and the material the modulus)"},
       {"model/set-path",
        "run of a model file with --set of a path it does not have",
        {{"m.yaml", kModel}},

@@ -143,8 +143,8 @@ TEST(ExportCli, SectionForcesOfRoundOffAreSaidToBeZeroAndTheActiveStressIsPlotte
   ASSERT_NE(row, std::string::npos) << elements;
   std::istringstream cells(elements.substr(row + 1, elements.find('\n', row + 1) - row - 1));
   std::vector<double> v;
-  for (std::string c; std::getline(cells, c, ',');) v.push_back(c == "bar" ? 0.0 : std::stod(c));
-  ASSERT_EQ(v.size(), 16u);
+  for (std::string c; std::getline(cells, c, ',');) v.push_back(c == "bar" ? 0.0 : c.empty() ? NAN : std::stod(c));
+  ASSERT_EQ(v.size(), 19u);            // the fibre columns are empty: the section has no shape (the last not counted)
   EXPECT_NEAR(v[9], M / 0.8, 1e-12);   // curvature_z
   EXPECT_NEAR(v[15], 0.0, 1e-12 * M);  // M_z
 

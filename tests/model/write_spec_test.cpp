@@ -227,10 +227,12 @@ model::SectionSpec diagonal_section(double ea, double ei) {
   s.stiffness = Mat6(d.asDiagonal());
   s.mass_per_length = 0.5;
   s.rotary_inertia = Vec3(1e-3, 5e-4, 5e-4);
+  s.fibres = {Vec2(-0.01, -0.005), Vec2(0.01, -0.005), Vec2(0.1 / 3, 0.005)};
   return s;
 }
 model::SectionSpec full_section() {
   model::SectionSpec s = diagonal_section(1e4, 1.0);
+  s.modulus = 2.1e11 / 3;
   (*s.stiffness)(4, 4) = 2.0, (*s.stiffness)(5, 5) = 3.0;
   (*s.stiffness)(0, 4) = (*s.stiffness)(4, 0) = 10.0;
   (*s.stiffness)(1, 5) = (*s.stiffness)(5, 1) = -5.0;

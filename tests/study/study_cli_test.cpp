@@ -64,6 +64,12 @@ double peak_axial_strain(const fs::path& elements) {
   return peak;
 }
 
+double largest(const fs::path& table, const std::string& column) {
+  double peak = -INFINITY;
+  for (const auto& r : rf::test::read_csv(table)) peak = std::max(peak, std::stod(r.at(column)));
+  return peak;
+}
+
 TEST(StudyCli, SoftFingerStudyEvaluatesEveryDesignFromItsOwnResults) {
   const fs::path out = rf::test::fresh_temp_dir("rodforge_study_cli_test", "finger");
   const std::string study = rf::test::source_path("samples/studies/soft_finger_study.yaml").string();
@@ -80,11 +86,15 @@ TEST(StudyCli, SoftFingerStudyEvaluatesEveryDesignFromItsOwnResults) {
     EXPECT_NEAR(num(row, "tip_angle"), tip_turn(run / "tables" / "points.csv"), 1e-14) << row.at("design");
     EXPECT_EQ(num(row, "peak_strain"), peak_axial_strain(run / "tables" / "elements.csv")) << row.at("design");
     EXPECT_NEAR(num(row, "bending_per_strain"), num(row, "tip_angle") / num(row, "peak_strain"), 1e-12);
+    // The wall's outermost fibre strains more than the axis: by its distance from it times the curvature.
+    EXPECT_EQ(num(row, "wall_strain"), largest(run / "tables" / "elements.csv", "fibre_strain_max"));
+    EXPECT_GT(num(row, "wall_strain"), num(row, "peak_strain"));
     EXPECT_EQ(num(row, "tip_angle_margin"), num(row, "tip_angle") - 0.4);
     EXPECT_EQ(num(row, "peak_strain_margin"), 0.04 - num(row, "peak_strain"));
     EXPECT_EQ(row.at("tip_drop_margin"), "");  // no requirement
     const bool passes = num(row, "tip_angle_margin") >= 0 && num(row, "peak_strain_margin") >= 0 &&
-                        num(row, "bending_per_strain_margin") >= 0 && num(row, "converged") == 1;
+                        num(row, "wall_strain_margin") >= 0 && num(row, "bending_per_strain_margin") >= 0 &&
+                        num(row, "converged") == 1;
     EXPECT_EQ(row.at("status"), passes ? "passed" : "failed") << row.at("design") << ": " << row.at("message");
     EXPECT_EQ(row.at("passed"), passes ? "1" : "0");
     failed += passes ? 0 : 1;
@@ -111,9 +121,9 @@ TEST(StudyCli, SoftFingerStudyEvaluatesEveryDesignFromItsOwnResults) {
                                          (out / "junit.xml").string());
   int missed = 0;
   for (const auto& row : rows)
-    for (const char* c : {"tip_angle", "peak_strain", "converged", "bending_per_strain"})
+    for (const char* c : {"tip_angle", "peak_strain", "wall_strain", "converged", "bending_per_strain"})
       missed += num(row, std::string(c) + "_margin") < 0 ? 1 : 0;
-  EXPECT_EQ(xml.output, "72 12 " + std::to_string(missed) + "\n");  // 12 designs x 6 criteria
+  EXPECT_EQ(xml.output, "84 12 " + std::to_string(missed) + "\n");  // 12 designs x 7 criteria
 
   // Again: every design's results are of the same model, so none is solved again and the table is the same.
   const std::string first_table = rf::test::read_text(out / "results.csv");

@@ -39,4 +39,24 @@ TEST(BeamSpec, AReversedBeamStartsWhereItEnded) {
   EXPECT_EQ((*spec.stations[0].section.stiffness)(0, 5), -0.25);  // the axial-bending coupling turns with y
 }
 
+// The fibres of a CAD beam: the corners of each station's convex outline (a notch and a hole do not make a
+// fibre), and the modulus its stiffness was made of.
+TEST(BeamSpec, StationsCarryTheCornersOfTheirOutlineAndTheModulus) {
+  rf::topology::ExtractedBeam b = rf::test::straight_beam(2, 0.5);
+  for (auto& st : b.stations) {
+    rf::topology::SectionRegion l;  // an L, 0.02 x 0.01 with a 0.01 x 0.005 notch, and a small hole
+    l.outer = {{-0.01, -0.005}, {0.01, -0.005}, {0.01, 0.0}, {0.0, 0.0}, {0.0, 0.005}, {-0.01, 0.005}};
+    l.holes = {{{-0.008, -0.003}, {-0.008, -0.002}, {-0.007, -0.002}}};
+    st.shape.regions = {l};
+    st.properties.area = 1.5e-4;
+    st.stiffness.C(0, 0) = 150.0;  // EA [N]
+  }
+  const rf::model::BeamSpec spec = rf::tagging::beam_spec("arm", b, {});
+  const std::vector<rf::Vec2> hull = {{-0.01, -0.005}, {0.01, -0.005}, {0.01, 0.0}, {0.0, 0.005}, {-0.01, 0.005}};
+  for (const auto& st : spec.stations) {
+    EXPECT_EQ(st.section.fibres, hull);
+    EXPECT_EQ(*st.section.modulus, 150.0 / 1.5e-4);
+  }
+}
+
 }  // namespace
