@@ -49,6 +49,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(KLU REQUIRED)
+find_package(spectra 1.0 REQUIRED CONFIG)   # solver: sparse eigenvalues of modal analysis (libspectra-dev, header-only)
 find_package(muparser REQUIRED)               # tagging: project parameters (libmuparser-dev)
 find_package(urdfdom REQUIRED)               # importer: URDF (liburdfdom-dev)
 find_package(OpenCASCADE QUIET)              # importer: STEP (libocct-data-exchange-dev); optional

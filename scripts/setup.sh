@@ -27,6 +27,7 @@ PACKAGES=(
   libassimp-dev
   libcgal-dev
   libsuitesparse-dev
+  libspectra-dev
   libfmt-dev
   libspdlog-dev
   time
