@@ -1,4 +1,5 @@
-# rf_solver: the geometrically exact multibody solver; builds with Eigen alone (plus rf_common).
+# rf_solver: the geometrically exact multibody solver; builds with Eigen alone (plus rf_common, KLU and the
+# header-only Spectra).
 add_library(rf_solver
   lie/so3.cpp
   lie/se3.cpp
@@ -12,6 +13,7 @@ add_library(rf_solver
   initial_state.cpp
   state.cpp
   sparse_lu.cpp
+  modal_analysis.cpp
 )
-target_link_libraries(rf_solver PUBLIC rf_common PRIVATE SuiteSparse::KLU)
+target_link_libraries(rf_solver PUBLIC rf_common PRIVATE SuiteSparse::KLU Spectra::Spectra)
 rodforge_warnings(rf_solver)

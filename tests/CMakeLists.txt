@@ -29,6 +29,7 @@ rodforge_tests(common_tests common FILES utf8 LIBS rf_common)
 rodforge_tests(solver_tests solver
   FILES lie beam_element joints time_profile
         static_solver dynamic_solver      # the solvers' steps, state and argument checks
+        modal_analysis                    # modes about a state against closed forms
   LIBS rf_solver rf_model)
 
 rodforge_tests(model_tests model

@@ -1,0 +1,397 @@
+// solver/modal_analysis.cpp — the tangent and mass at the state, the exact elimination of the joint constraints,
+// and the generalized symmetric eigenproblem (dense, or shift-invert Lanczos on a sparse factorisation).
+#include "solver/modal_analysis.hpp"
+
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "solver/assembly.hpp"
+#include "solver/check_argument.hpp"
+#include "solver/inertia.hpp"
+#include "solver/workspace.hpp"
+
+namespace rf::solver {
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+// A pivot of B's rank-revealing QR below this fraction of the largest one marks a redundant constraint row. The
+// rows' gradients are of order 1 (unit axes, lever arms of the model's size), and a redundant row of a closed loop
+// is dependent to rounding (1e-16).
+constexpr double kRankThreshold = 1e-10;
+
+// The automatic shift as a fraction of the largest diagonal ratio K_r(i,i) / M_r(i,i) (of the order of the largest
+// eigenvalue): K_r - shift M_r stays regular with rigid modes, while the lowest modes remain the nearest.
+constexpr double kShiftFraction = 1e-12;
+
+const char* const kDofNames[6] = {"translation x", "translation y", "translation z",
+                                  "rotation x",    "rotation y",    "rotation z"};
+
+// The static solver's tangent at the state (pre-stress, dead loads, joint springs, constraint-force stiffness of
+// the multipliers), restricted to the free dofs, and the constraint Jacobian B (n_constraints x n_free).
+void assemble_tangent(const Model& m, const State& s, Workspace& ws, SpMat& K, SpMat& B) {
+  const DriveTime statics{NAN, s.load_factor};
+  compute_internal_forces(m, s.X_WN, true, ws, statics);
+  compute_constraints(m, s.X_WN, s.lambda, true, ws, statics);
+  compute_joint_springs(m, s.X_WN, s.joint_q, nullptr, true, 0.0, ws, statics);
+  compute_external_forces(m, s.X_WN, s.load_factor, true, ws);
+  K = ws.K.block(0, 0, ws.n_free, ws.n_free);
+  B = ws.K.block(ws.n_free, 0, ws.n_constraints, ws.n_free);
+}
+
+// ||g - f|| / max(||f||, ||g||) on the free dofs, moments over the characteristic length (0 when nothing is loaded).
+// ws.g holds the constraint and joint-spring forces too.
+double relative_residual(const Model& m, const Workspace& ws) {
+  const double inv_l = 1.0 / m.characteristic_length;
+  double r2 = 0.0, f2 = 0.0, g2 = 0.0;
+  for (int i = 0; i < ws.n_dof; ++i) {
+    if (ws.free_index[i] < 0) continue;
+    const double w = (i % 6) < 3 ? 1.0 : inv_l;
+    r2 += std::pow((ws.g[i] - ws.f[i]) * w, 2);
+    f2 += std::pow(ws.f[i] * w, 2);
+    g2 += std::pow(ws.g[i] * w, 2);
+  }
+  const double reference = std::sqrt(std::max(f2, g2));
+  return reference > 0.0 ? std::sqrt(r2) / reference : 0.0;
+}
+
+// The lumped node masses on the free dofs; throws naming the first free dof without inertia.
+SpMat free_mass(const Model& m, const std::vector<Mat6>& M, const Workspace& ws) {
+  Triplets t;
+  t.reserve(36 * m.n_nodes);
+  for (int n = 0; n < m.n_nodes; ++n)
+    for (int i = 0; i < 6; ++i) {
+      const int r = ws.free_index[6 * n + i];
+      if (r < 0) continue;
+      if (!(M[n](i, i) > 0.0))
+        throw std::invalid_argument("modal_analysis: node '" + m.node_name[n] + "' has no inertia in its " +
+                                    kDofNames[i] +
+                                    " (a free dof without mass: give its beams mass_per_length and "
+                                    "rotary_inertia, its bodies mass and inertia)");
+      for (int j = 0; j < 6; ++j) {
+        const int c = ws.free_index[6 * n + j];
+        if (c >= 0 && M[n](i, j) != 0.0) t.emplace_back(r, c, M[n](i, j));
+      }
+    }
+  SpMat Mf(ws.n_free, ws.n_free);
+  Mf.setFromTriplets(t.begin(), t.end());
+  return Mf;
+}
+
+// A basis N (n_free x n_dof, orthonormal columns) of the null space of B: identity columns for the dofs that no
+// constraint row touches and, for each group of joints linked through shared nodes, the null space of the group's
+// rows from a rank-revealing QR of its dense block. A joint touches 12 dofs at most, so the cost is linear in the
+// model size unless the joints form one large group (O(dofs rows^2) for that group). A sparse QR of all of B
+// (SPQR) would give the same basis with fill-in across groups, and its Q is awkward to extract.
+SpMat constraint_null_space(const Model& m, const Workspace& ws, const SpMat& B, int& rank) {
+  const int nf = ws.n_free, nc = ws.n_constraints;
+  rank = 0;
+  std::vector<int> root(m.n_nodes);
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](int x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  for (const ConstraintRow& row : m.constraints) {
+    const Joint& j = m.joints[row.joint];
+    if (j.node_a >= 0) root[find(j.node_a)] = find(j.node_b);
+  }
+  std::vector<int> group_of_root(m.n_nodes, -1);
+  std::vector<std::vector<int>> group_rows;
+  for (int r = 0; r < nc; ++r) {
+    const int g0 = find(m.joints[m.constraints[r].joint].node_b);
+    if (group_of_root[g0] < 0) group_of_root[g0] = static_cast<int>(group_rows.size()), group_rows.emplace_back();
+    group_rows[group_of_root[g0]].push_back(r);
+  }
+  const int n_groups = static_cast<int>(group_rows.size());
+  std::vector<std::vector<int>> group_dofs(n_groups);
+  std::vector<int> group_of_dof(nf, -1);
+  for (int n = 0; n < m.n_nodes; ++n) {
+    const int g = group_of_root[find(n)];
+    if (g < 0) continue;
+    for (int k = 0; k < 6; ++k)
+      if (const int fi = ws.free_index[6 * n + k]; fi >= 0) group_dofs[g].push_back(fi), group_of_dof[fi] = g;
+  }
+  // Null-space columns of each group, in its dofs' order.
+  std::vector<Eigen::MatrixXd> group_null(n_groups);
+  std::vector<int> local_row(nc, -1);
+  for (int g = 0; g < n_groups; ++g) {
+    const std::vector<int>& rows = group_rows[g];
+    const std::vector<int>& dofs = group_dofs[g];
+    for (size_t i = 0; i < rows.size(); ++i) local_row[rows[i]] = static_cast<int>(i);
+    Eigen::MatrixXd Bt =
+        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(dofs.size()), static_cast<Eigen::Index>(rows.size()));
+    for (size_t c = 0; c < dofs.size(); ++c)
+      for (SpMat::InnerIterator it(B, dofs[c]); it; ++it)
+        Bt(static_cast<Eigen::Index>(c), local_row[it.row()]) = it.value();
+    if (dofs.empty()) continue;
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Bt);
+    qr.setThreshold(kRankThreshold);
+    const int r = static_cast<int>(qr.rank());
+    rank += r;
+    const Eigen::MatrixXd Q = qr.householderQ();
+    group_null[g] = Q.rightCols(Q.cols() - r);
+  }
+  Triplets t;
+  t.reserve(nf);
+  int col = 0;
+  std::vector<char> emitted(n_groups, 0);
+  for (int i = 0; i < nf; ++i) {
+    const int g = group_of_dof[i];
+    if (g < 0) {
+      t.emplace_back(i, col++, 1.0);
+      continue;
+    }
+    if (emitted[g]) continue;
+    emitted[g] = 1;
+    const Eigen::MatrixXd& Z = group_null[g];
+    for (Eigen::Index k = 0; k < Z.cols(); ++k, ++col)
+      for (Eigen::Index l = 0; l < Z.rows(); ++l)
+        if (Z(l, k) != 0.0) t.emplace_back(group_dofs[g][l], col, Z(l, k));
+  }
+  SpMat N(nf, col);
+  N.setFromTriplets(t.begin(), t.end());
+  return N;
+}
+
+// (K - sigma M)^-1 x for Spectra's shift-invert mode. Spectra's own SymShiftInvert factorises a sparse matrix with
+// a general LU (SparseLU); K - sigma M is symmetric, so an LDL^T does it in half the work and memory.
+class ShiftInvertOperator {
+ public:
+  using Scalar = double;
+  ShiftInvertOperator(const SpMat& K, const SpMat& M) : K_(K), M_(M) {}
+  Eigen::Index rows() const { return K_.rows(); }
+  Eigen::Index cols() const { return K_.cols(); }
+  void set_shift(double sigma) {
+    ldlt_.compute(SpMat(K_ - sigma * M_));
+    if (ldlt_.info() != Eigen::Success) {
+      std::ostringstream os;
+      os << "modal_analysis: K - shift M is singular at the shift " << sigma << " rad^2/s^2 (choose another shift)";
+      throw std::runtime_error(os.str());
+    }
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
+    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
+    y = ldlt_.solve(x);
+  }
+
+ private:
+  const SpMat& K_;
+  const SpMat& M_;
+  Eigen::SimplicialLDLT<SpMat> ldlt_;
+};
+
+// Rigid unit motions r_d (n_free x 6) in node body increments: translations along the world axes, rotations about
+// the world axes through c (the node moves by e x (p - c) and turns by e).
+Eigen::MatrixXd rigid_motions(const Model& m, const State& s, const Workspace& ws, const Vec3& c) {
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(ws.n_free, 6);
+  for (int n = 0; n < m.n_nodes; ++n) {
+    const Mat3 Rt = s.X_WN[n].R.transpose();
+    for (int d = 0; d < 3; ++d) {
+      const Vec3 e = Vec3::Unit(d);
+      Vec6 translation, rotation;
+      translation << Rt * e, Vec3::Zero();
+      rotation << Rt * e.cross(s.X_WN[n].p - c), Rt * e;
+      for (int k = 0; k < 6; ++k)
+        if (const int fi = ws.free_index[6 * n + k]; fi >= 0) r(fi, d) = translation[k], r(fi, 3 + d) = rotation[k];
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+const char* mode_kind_name(ModeKind kind) {
+  switch (kind) {
+    case ModeKind::Regular:
+      return "regular";
+    case ModeKind::Rigid:
+      return "rigid";
+    case ModeKind::Unstable:
+      return "unstable";
+  }
+  return "?";
+}
+
+void check_modal_options(const ModalOptions& o) {
+  check_argument(o.n_modes >= 1, "options.n_modes", ">= 1", o.n_modes);
+  check_argument(o.dense_max_dofs >= 0, "options.dense_max_dofs", ">= 0", o.dense_max_dofs);
+  check_argument(o.zero_tolerance >= 0.0 && std::isfinite(o.zero_tolerance), "options.zero_tolerance",
+                 "finite and >= 0", o.zero_tolerance);
+  check_argument(o.equilibrium_tolerance > 0.0 && std::isfinite(o.equilibrium_tolerance),
+                 "options.equilibrium_tolerance", "finite and > 0", o.equilibrium_tolerance);
+  check_argument(o.symmetry_tolerance > 0.0 && std::isfinite(o.symmetry_tolerance), "options.symmetry_tolerance",
+                 "finite and > 0", o.symmetry_tolerance);
+  check_argument(std::isnan(o.shift) || std::isfinite(o.shift), "options.shift", "NaN (automatic) or finite", o.shift);
+  check_argument(o.max_iterations >= 1, "options.max_iterations", ">= 1", o.max_iterations);
+  check_argument(o.eigen_tolerance > 0.0 && std::isfinite(o.eigen_tolerance), "options.eigen_tolerance",
+                 "finite and > 0", o.eigen_tolerance);
+  if (!o.reference_point.allFinite()) throw std::invalid_argument("options.reference_point is not finite");
+}
+
+ModalResult modal_analysis(const Model& m, const State& about, const ModalOptions& options) {
+  check_modal_options(options);
+  check_state(m, about);
+  // A follower load's work depends on the path: its stiffness is not symmetric and the modes would be complex.
+  if (about.load_factor != 0.0)
+    for (const NodalLoad& load : m.loads)
+      if (load.follower && (load.force.squaredNorm() > 0.0 || load.moment.squaredNorm() > 0.0))
+        throw std::invalid_argument("modal_analysis: a follower load (at node '" + m.node_name[load.node] +
+                                    "') is not conservative: its stiffness is not symmetric and the modes would be "
+                                    "complex; modal analysis supports dead loads only");
+
+  Workspace ws = make_workspace(m);
+  SpMat K, B;
+  assemble_tangent(m, about, ws, K, B);
+  const SpMat M =
+      free_mass(m, m.node_mass.size() == static_cast<size_t>(m.n_nodes) ? m.node_mass : compute_node_masses(m), ws);
+
+  ModalResult res;
+  res.n_free = ws.n_free;
+  res.residual = relative_residual(m, ws);
+  if (!(res.residual <= options.equilibrium_tolerance)) {
+    std::ostringstream os;
+    os << "modal_analysis: the state is not an equilibrium at its load factor " << about.load_factor
+       << " (relative residual " << res.residual << " > options.equilibrium_tolerance " << options.equilibrium_tolerance
+       << "); take it from solve_static";
+    throw std::invalid_argument(os.str());
+  }
+  int rank = 0;
+  const bool constrained = ws.n_constraints > 0;
+  const SpMat N = constrained ? constraint_null_space(m, ws, B, rank) : SpMat();
+  res.redundant_constraints = ws.n_constraints - rank;
+  res.n_dof = constrained ? static_cast<int>(N.cols()) : ws.n_free;
+  if (options.n_modes > res.n_dof) {
+    std::ostringstream os;
+    os << "modal_analysis: options.n_modes = " << options.n_modes << " is more than the " << res.n_dof
+       << " degrees of freedom the model has once its supports (" << ws.n_dof - ws.n_free << " held dofs) and joint "
+       << "constraints (" << rank << " independent rows) are removed";
+    throw std::invalid_argument(os.str());
+  }
+  SpMat Kr, Mr;
+  if (constrained) {
+    const SpMat Nt = N.transpose();
+    Kr = Nt * (K * N);
+    Mr = Nt * (M * N);
+  } else {
+    Kr = K;
+    Mr = M;
+  }
+  // The tangent is symmetric at an equilibrium (the Hessian of the potential plus the constraints' curvature
+  // times their multipliers); what is left is rounding and the residual's tolerance, removed here.
+  {
+    const SpMat Kt = Kr.transpose();
+    const double norm = Kr.norm();
+    res.asymmetry = norm > 0.0 ? SpMat(Kr - Kt).norm() / norm : 0.0;
+    if (!(res.asymmetry <= options.symmetry_tolerance)) {
+      std::ostringstream os;
+      os << "modal_analysis: the tangent stiffness is not symmetric (relative asymmetry " << res.asymmetry
+         << " > options.symmetry_tolerance " << options.symmetry_tolerance
+         << "): the state is not an equilibrium at its load factor " << about.load_factor
+         << " (take it from solve_static)";
+      throw std::invalid_argument(os.str());
+    }
+    Kr = 0.5 * (Kr + Kt);
+  }
+  const SpMat Mr_t = Mr.transpose();
+  Mr = 0.5 * (Mr + Mr_t);
+  const int n = res.n_dof, nev = options.n_modes;
+  res.dense = options.method == ModalOptions::Method::Dense ||
+              (options.method == ModalOptions::Method::Automatic && (n <= options.dense_max_dofs || 2 * nev > n));
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  const char* const no_mass =
+      "modal_analysis: the mass matrix is not positive definite on the constrained dofs "
+      "(a motion the joints allow carries no inertia)";
+  if (res.dense) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(Kr), Eigen::MatrixXd(Mr),
+                                                                 Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
+    if (es.info() != Eigen::Success) throw std::invalid_argument(no_mass);
+    values = es.eigenvalues().head(nev);
+    vectors = es.eigenvectors().leftCols(nev);
+  } else {
+    if (nev >= n)
+      throw std::invalid_argument("modal_analysis: the shift-invert method needs options.n_modes below the " +
+                                  std::to_string(n) + " constrained dofs (use Method::Dense)");
+    if (Eigen::SimplicialLLT<SpMat>(Mr).info() != Eigen::Success) throw std::invalid_argument(no_mass);
+    double diagonal_ratio = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) diagonal_ratio = std::max(diagonal_ratio, Kr.coeff(i, i) / Mr.coeff(i, i));
+    const double shift =
+        std::isnan(options.shift) ? -kShiftFraction * (diagonal_ratio > 0.0 ? diagonal_ratio : 1.0) : options.shift;
+    res.shift = shift;
+    ShiftInvertOperator op(Kr, Mr);
+    Spectra::SparseSymMatProd<double> mass_op(Mr);
+    const int ncv = std::min(n, std::max(2 * nev + 1, 20));
+    Spectra::SymGEigsShiftSolver<ShiftInvertOperator, Spectra::SparseSymMatProd<double>,
+                                 Spectra::GEigsMode::ShiftInvert>
+        eigs(op, mass_op, nev, ncv, shift);
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.eigen_tolerance,
+                 Spectra::SortRule::SmallestAlge);
+    if (eigs.info() != Spectra::CompInfo::Successful) {
+      std::ostringstream os;
+      os << "modal_analysis: the shift-invert iterations did not converge to " << nev << " modes in "
+         << options.max_iterations << " restarts (raise options.max_iterations or options.eigen_tolerance)";
+      throw std::runtime_error(os.str());
+    }
+    res.iterations = static_cast<int>(eigs.num_iterations());
+    values = eigs.eigenvalues();
+    vectors = eigs.eigenvectors();
+  }
+  std::vector<int> order(nev);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return values[a] < values[b]; });
+
+  const Eigen::MatrixXd r = rigid_motions(m, about, ws, options.reference_point);
+  const Eigen::MatrixXd Mr_d = M * r;
+  res.rigid_mass = (r.transpose() * Mr_d).diagonal();
+  const SpMat Kr_abs = Kr.cwiseAbs();
+  const double lc = m.characteristic_length;
+  for (int k : order) {
+    Mode mode;
+    mode.eigenvalue = values[k];
+    const Eigen::VectorXd phi_r = vectors.col(k);
+    mode.stiffness_scale = phi_r.dot(Kr_abs * phi_r) / phi_r.dot(Mr * phi_r);
+    if (std::abs(mode.eigenvalue) <= options.zero_tolerance * mode.stiffness_scale) {
+      mode.kind = ModeKind::Rigid;
+    } else if (mode.eigenvalue < 0.0) {
+      mode.kind = ModeKind::Unstable;
+      mode.growth_rate = std::sqrt(-mode.eigenvalue);
+    } else {
+      mode.angular_frequency = std::sqrt(mode.eigenvalue);
+      mode.frequency = mode.angular_frequency / (2.0 * M_PI);
+    }
+    Eigen::VectorXd phi = constrained ? Eigen::VectorXd(N * phi_r) : phi_r;
+    phi /= std::sqrt(phi.dot(M * phi));
+    Eigen::Index imax;
+    phi.cwiseAbs().maxCoeff(&imax);
+    if (phi[imax] < 0.0) phi = -phi;
+    mode.shape.assign(m.n_nodes, Vec6::Zero());
+    double u_max = 0.0, w_max = 0.0;
+    for (int nd = 0; nd < m.n_nodes; ++nd) {
+      for (int c = 0; c < 6; ++c)
+        if (const int fi = ws.free_index[6 * nd + c]; fi >= 0) mode.shape[nd][c] = phi[fi];
+      u_max = std::max(u_max, mode.shape[nd].head<3>().norm());
+      w_max = std::max(w_max, mode.shape[nd].tail<3>().norm());
+    }
+    // A part of the shape below 1e-9 of the other (rotations times the model size) is rounding, not motion.
+    if (u_max > 1e-9 * w_max * lc) mode.modal_mass = 1.0 / (u_max * u_max);
+    if (w_max * lc > 1e-9 * u_max) mode.modal_inertia = 1.0 / (w_max * w_max);
+    mode.participation = (phi.transpose() * Mr_d).transpose();
+    mode.effective_mass = mode.participation.cwiseAbs2();
+    res.modes.push_back(std::move(mode));
+  }
+  return res;
+}
+
+}  // namespace rf::solver

@@ -1,0 +1,445 @@
+// tests/solver/modal_analysis_test.cpp — modes about the reference state and about static equilibria against closed
+// forms (Euler-Bernoulli cantilever and free-free beam, axial and torsional rods, the pre-stressed pinned beam, a body
+// on a sprung hinge), the tangent against finite differences, and the argument checks.
+#include "solver/modal_analysis.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solver/assembly.hpp"
+#include "solver/lie/se3.hpp"
+#include "solver/static_solver.hpp"
+#include "tests/test_utils/compile_yaml.hpp"
+
+using namespace rf;
+using solver::ModalOptions;
+using solver::ModalResult;
+using solver::Mode;
+using solver::ModeKind;
+using ::testing::HasSubstr;
+
+namespace {
+
+using rf::test::compile;
+
+// A straight beam 'rod' from the origin to (1, 0, 0) m (section y and z along world y and z), `elements` elements.
+std::string rod(int elements, const std::string& section, const std::string& rest = "") {
+  return "beams:\n  - {name: rod, start: [0, 0, 0], end: [1, 0, 0], elements: " + std::to_string(elements) +
+         ",\n     section: " + section + "}\n" + rest;
+}
+
+// Slender and shear-stiff (Euler-Bernoulli): EI3 = 1 N m^2 (deflection along y), EI2 = 2 (along z), mu = 1 kg/m;
+// shear (EI/GA = 1e-6 m^2) and rotary inertia (rho I / mu = 1e-7 m^2) shift the third frequency by about 1e-5.
+constexpr char kSlender[] =
+    "{EA: 1.0e6, GA2: 1.0e6, GA3: 1.0e6, GJ: 1.0, EI2: 2.0, EI3: 1.0, mass_per_length: 1.0, "
+    "rotary_inertia: [2.0e-7, 1.0e-7, 1.0e-7]}";
+
+int node_of(const solver::Model& m, const std::string& point) {
+  for (const solver::NamedPoint& p : m.points)
+    if (p.name == point) return p.node;
+  ADD_FAILURE() << "no point " << point;
+  return 0;
+}
+
+// Share of the mode's kinetic energy (1 for a mass-normalised shape) in body component c of the nodes.
+double energy_share(const solver::Model& m, const Mode& mode, int c) {
+  double e = 0.0;
+  for (int n = 0; n < m.n_nodes; ++n) e += mode.shape[n][c] * m.node_mass[n](c, c) * mode.shape[n][c];
+  return e;
+}
+
+// Angular frequencies of the regular modes whose energy is mostly in component c, in increasing order.
+std::vector<double> family(const solver::Model& m, const ModalResult& r, int c) {
+  std::vector<double> w;
+  for (const Mode& mode : r.modes)
+    if (mode.kind == ModeKind::Regular && energy_share(m, mode, c) > 0.5) w.push_back(mode.angular_frequency);
+  return w;
+}
+
+ModalOptions shift_invert(int n_modes) {
+  ModalOptions o;
+  o.n_modes = n_modes;
+  o.method = ModalOptions::Method::ShiftInvert;
+  return o;
+}
+
+// The state of solve_static at load factor 1.
+solver::State equilibrium(const solver::Model& m) {
+  solver::State s;
+  const solver::StaticResult r = solver::solve_static(m, {}, [&](const solver::StaticStep& step) { s = *step.state; });
+  EXPECT_TRUE(r.converged) << r.message;
+  EXPECT_EQ(s.load_factor, 1.0);
+  return s;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no std::invalid_argument";
+}
+
+constexpr int kY = 1, kX = 0, kRotX = 3;
+
+// Cantilever roots beta_n L of cos(bL) cosh(bL) = -1 and free-free roots of cos(bL) cosh(bL) = 1 (Blevins,
+// Formulas for Natural Frequency and Mode Shape, 1979, table 8-1).
+constexpr double kClampedFree[3] = {1.8751040687, 4.6940911330, 7.8547574382};
+constexpr double kFreeFree[3] = {4.7300407449, 7.8532046241, 10.9956078380};
+
+TEST(ModalAnalysis, CantileverBendingConvergesAtSecondOrderToEulerBernoulli) {
+  // omega_n = (beta_n L)^2 sqrt(EI / (mu L^4)) (Euler-Bernoulli clamped-free beam). The lumped mass leaves out the
+  // rotary inertia of the translational mass about the nodes and the elements' strain is constant: O(h^2), so
+  // successive differences shrink 4 times per halving and their Richardson limit is the beam's frequency, up to
+  // the shear and rotary inertia of the section (Timoshenko: about -(beta_n L)^2 (rho I / mu + EI / GA) / (2
+  // L^2), 3.4e-5 for the third mode; measured 2.6e-6, 1.8e-5, 4.4e-5).
+  std::vector<std::vector<double>> w;  // [mesh][mode] / closed form
+  for (int n : {10, 20, 40, 80}) {
+    const solver::Model m = compile(rod(n, kSlender, "supports: [{point: rod.start, type: clamp}]\n"));
+    const ModalResult r = solver::modal_analysis(m, solver::make_state(m), shift_invert(8));
+    const std::vector<double> y = family(m, r, kY);
+    ASSERT_GE(y.size(), 3u);
+    w.emplace_back();
+    for (int k = 0; k < 3; ++k) w.back().push_back(y[k] / (kClampedFree[k] * kClampedFree[k]));
+  }
+  const double raw_error[3] = {1.7e-4, 1.7e-4, 3.4e-4};  // at 40 elements
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(w[2][k], 1.0, raw_error[k]) << "mode " << k + 1;
+    EXPECT_NEAR((w[1][k] - w[2][k]) / (w[2][k] - w[3][k]), 4.0, 0.2) << "mode " << k + 1;
+    const double richardson = w[3][k] + (w[3][k] - w[2][k]) / 3.0;
+    EXPECT_NEAR(richardson, 1.0, 5e-5) << "mode " << k + 1;
+  }
+}
+
+TEST(ModalAnalysis, CantileverAxialAndTorsionalModesMatchTheRodFormulas) {
+  // Clamped-free rods: omega_n = (2n - 1) pi / (2L) sqrt(EA / mu) and (2n - 1) pi / (2L) sqrt(GJ / (rho Ip))
+  // (Rao, Vibration of Continuous Systems, 2007, 9.3 and 10.3); bending is stiff enough to come after them.
+  const std::string section =
+      "{EA: 100.0, GA2: 1.0e4, GA3: 1.0e4, GJ: 2.0, EI2: 2.0e4, EI3: 1.0e4, mass_per_length: 1.0, "
+      "rotary_inertia: [0.01, 0.01, 0.01]}";
+  std::vector<std::vector<double>> err;
+  for (int n : {20, 40, 80}) {
+    const solver::Model m = compile(rod(n, section, "supports: [{point: rod.start, type: clamp}]\n"));
+    const ModalResult r = solver::modal_analysis(m, solver::make_state(m), shift_invert(8));
+    const std::vector<double> axial = family(m, r, kX), torsion = family(m, r, kRotX);
+    ASSERT_GE(axial.size(), 3u);
+    ASSERT_GE(torsion.size(), 3u);
+    err.emplace_back();
+    for (int k = 0; k < 3; ++k) {
+      err.back().push_back(axial[k] / ((2 * k + 1) * M_PI / 2 * 10.0) - 1.0);
+      err.back().push_back(torsion[k] / ((2 * k + 1) * M_PI / 2 * std::sqrt(200.0)) - 1.0);
+    }
+  }
+  // Measured at 80 elements: 1.6e-5, 1.45e-4, 4.0e-4 (the same for both rods: the same discrete chain).
+  const double bound[3] = {1.7e-5, 1.5e-4, 4.1e-4};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(err[0][k] / err[1][k], 4.0, 0.02) << "mode " << k;
+    EXPECT_NEAR(err[1][k] / err[2][k], 4.0, 0.02) << "mode " << k;
+    EXPECT_LT(std::abs(err[2][k]), bound[k / 2]) << "mode " << k;
+  }
+}
+
+TEST(ModalAnalysis, FreeFreeBeamHasExactlySixRigidModesThenBending) {
+  // Free-free Euler-Bernoulli beam: six rigid-body modes at omega = 0, then omega_n = (beta_n L)^2 sqrt(EI / (mu L^4))
+  // with beta_n L = 4.7300, 7.8532, 10.9956 (Blevins 1979, table 8-1). The rigid modes carry all of the mass
+  // (mu L = 1 kg) in every world translation: the sum of their effective masses (Gamma_d^2) is r_d^T M r_d.
+  const solver::Model m = compile(rod(40, kSlender));
+  std::vector<double> err[3];  // 40 elements dense and shift-invert, 80 elements
+  for (const auto method : {ModalOptions::Method::Dense, ModalOptions::Method::ShiftInvert}) {
+    ModalOptions o;
+    o.n_modes = 14;
+    o.method = method;
+    const ModalResult r = solver::modal_analysis(m, solver::make_state(m), o);
+    ASSERT_EQ(r.modes.size(), 14u);
+    EXPECT_EQ(r.dense, method == ModalOptions::Method::Dense);
+    Vec6 rigid_effective = Vec6::Zero();
+    for (int k = 0; k < 6; ++k) {
+      const Mode& mode = r.modes[k];
+      EXPECT_EQ(mode.kind, ModeKind::Rigid) << "mode " << k + 1 << " omega^2 " << mode.eigenvalue;
+      EXPECT_EQ(mode.frequency, 0.0);
+      EXPECT_EQ(mode.angular_frequency, 0.0);
+      EXPECT_LT(std::abs(mode.eigenvalue), o.zero_tolerance * mode.stiffness_scale);
+      rigid_effective += mode.effective_mass;
+    }
+    EXPECT_EQ(r.modes[6].kind, ModeKind::Regular);
+    EXPECT_GT(r.modes[6].eigenvalue, 1e-8 * r.modes[6].stiffness_scale);  // far above the rigid modes' noise
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_NEAR(r.rigid_mass[d], 1.0, 1e-14);
+      EXPECT_NEAR(rigid_effective[d], 1.0, 1e-10) << "direction " << d;
+      EXPECT_NEAR(rigid_effective[3 + d], r.rigid_mass[3 + d], 1e-10) << "rotation " << d;
+    }
+    const std::vector<double> y = family(m, r, kY);
+    ASSERT_GE(y.size(), 3u);
+    for (int k = 0; k < 3; ++k) {
+      err[r.dense ? 0 : 1].push_back(y[k] / (kFreeFree[k] * kFreeFree[k]) - 1.0);
+    }
+    // Bending modes are orthogonal in M to the rigid translations: no effective mass along x.
+    EXPECT_LT(r.modes[6].effective_mass[0], 1e-12);
+  }
+  // O(h^2): successive differences from 20 to 40 to 80 elements shrink 4 times, and their Richardson limit is the
+  // closed form up to the section's shear and rotary inertia (about -(beta_n L)^2 (rho I / mu + EI / GA) / 2,
+  // 7e-5 for the third mode; measured 9.4e-6, 3.0e-5, 6.3e-5).
+  std::vector<double> w[3];  // 20, 40, 80 elements
+  for (int i : {0, 2}) {
+    const solver::Model other = compile(rod(i == 0 ? 20 : 80, kSlender));
+    const std::vector<double> y =
+        family(other, solver::modal_analysis(other, solver::make_state(other), shift_invert(14)), kY);
+    ASSERT_GE(y.size(), 3u);
+    for (int k = 0; k < 3; ++k) w[i].push_back(y[k] / (kFreeFree[k] * kFreeFree[k]));
+  }
+  // Measured at 40 elements: -1.62e-3, -2.10e-3, -2.05e-3.
+  const double bound[3] = {1.63e-3, 2.11e-3, 2.06e-3};
+  for (int k = 0; k < 3; ++k) {
+    w[1].push_back(1.0 + err[1][k]);
+    // The dense solver is exact to rounding times the largest eigenvalue (rotations of small inertia): 2.3e-7 here.
+    EXPECT_NEAR(err[0][k], err[1][k], 3e-7) << "mode " << k + 1;
+    EXPECT_LT(std::abs(err[1][k]), bound[k]) << "mode " << k + 1;
+    const double ratio = (w[0][k] - w[1][k]) / (w[1][k] - w[2][k]), richardson = w[2][k] + (w[2][k] - w[1][k]) / 3.0;
+    EXPECT_NEAR(ratio, 4.0, 0.15) << "mode " << k + 1;  // measured 3.97, 3.94, 3.86
+    EXPECT_NEAR(richardson, 1.0, 1e-4) << "mode " << k + 1;
+  }
+}
+
+TEST(ModalAnalysis, DenseAndShiftInvertAgree) {
+  // A stocky section (L/r = 100, GA = EA / 2.5): the dense solver's absolute accuracy, rounding times the largest
+  // eigenvalue, is then a small part of the lowest ones.
+  const solver::Model m = compile(rod(30,
+                                      "{EA: 1.0e4, GA2: 4.0e3, GA3: 4.0e3, GJ: 1.0, EI2: 2.0, EI3: 1.0, "
+                                      "mass_per_length: 1.0, rotary_inertia: [2.0e-4, 1.0e-4, 1.0e-4]}",
+                                      "supports: [{point: rod.start, type: clamp}]\n"));
+  ModalOptions dense;
+  dense.n_modes = 8;
+  dense.method = ModalOptions::Method::Dense;
+  const ModalResult a = solver::modal_analysis(m, solver::make_state(m), dense);
+  const ModalResult b = solver::modal_analysis(m, solver::make_state(m), shift_invert(8));
+  EXPECT_TRUE(a.dense);
+  EXPECT_FALSE(b.dense);
+  EXPECT_GT(b.iterations, 0);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_NEAR(a.modes[k].eigenvalue / b.modes[k].eigenvalue, 1.0, 1e-9) << "mode " << k + 1;
+    EXPECT_NEAR(a.modes[k].modal_mass, b.modes[k].modal_mass, 1e-6 * b.modes[k].modal_mass) << "mode " << k + 1;
+  }
+}
+
+// A pinned-pinned beam (EI3 = 1, mu = 1, L = 1) under an axial dead force P at its end (tension > 0): translations
+// and the rotation about x held at the start, the end free to slide along x.
+solver::Model pinned_beam(int elements, double P) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "supports: [{point: rod.start, type: pin}]\nloads: [{type: force, point: rod.end, value: [" << P
+     << ", 0, 0]}]\n";
+  solver::Model m =
+      compile(rod(elements,
+                  "{EA: 1.0e8, GA2: 1.0e6, GA3: 1.0e6, GJ: 1.0, EI2: 2.0, EI3: 1.0, mass_per_length: 1.0, "
+                  "rotary_inertia: [2.0e-7, 1.0e-7, 1.0e-7]}",
+                  os.str()));
+  m.node_fixed[node_of(m, "rod.start")] |= 1u << 3;
+  m.node_fixed[node_of(m, "rod.end")] |= (1u << 1) | (1u << 2);
+  return m;
+}
+
+TEST(ModalAnalysis, PinnedBeamUnderTensionStiffensAsTheStringBeamFormula) {
+  // omega_n^2 = ((n pi / L)^4 EI + (n pi / L)^2 T) / mu (Euler-Bernoulli beam under axial tension T, simply
+  // supported; Rao 2007, 11.7), about the static equilibrium under T = 10 N: the element's geometric stiffness and the
+  // dead load's. Measured at 80 elements: 5.8e-5, 3.75e-4, 9.5e-4 (relative in omega^2).
+  const double T = 10.0;
+  const solver::Model m = pinned_beam(80, T);
+  const ModalResult r = solver::modal_analysis(m, equilibrium(m), shift_invert(6));
+  EXPECT_LT(r.asymmetry, 1e-12);
+  const std::vector<double> y = family(m, r, kY);
+  ASSERT_GE(y.size(), 3u);
+  const double bound[3] = {6e-5, 3.8e-4, 9.6e-4};
+  for (int k = 0; k < 3; ++k) {
+    const double kn = (k + 1) * M_PI;
+    const double e = y[k] * y[k] / (std::pow(kn, 4) + kn * kn * T) - 1.0;
+    EXPECT_LT(std::abs(e), bound[k]) << "mode " << k + 1;
+  }
+}
+
+TEST(ModalAnalysis, CompressedPinnedBeamSoftensToZeroAtTheEulerLoadAndIsUnstableBeyond) {
+  // omega_1^2 = (pi / L)^2 (P_E - P) / mu with P_E = pi^2 EI / L^2 (the same formula with T = -P): it falls to zero at
+  // the Euler load. The discrete frequency and Euler load are both above the closed forms by O(h^2), 1.2e-4 at 80
+  // elements, so that the error of omega_1^2 is 1.2e-4 P_E / (P_E - P). Beyond P_E the straight beam (compressed by
+  // hand, an exact equilibrium) has an unstable mode with growth rate sqrt((pi / L)^2 (P - P_E) / mu).
+  const double PE = M_PI * M_PI;
+  double last = INFINITY;
+  for (const double fraction : {0.0, 0.5, 0.9, 0.99}) {
+    const solver::Model m = pinned_beam(80, -fraction * PE);
+    const ModalResult r = solver::modal_analysis(m, equilibrium(m), shift_invert(4));
+    ASSERT_EQ(r.modes[0].kind, ModeKind::Regular);
+    ASSERT_GT(energy_share(m, r.modes[0], kY), 0.99);
+    const double w2 = r.modes[0].eigenvalue, exact = PE * (PE - fraction * PE);
+    EXPECT_NEAR(w2 / exact, 1.0, 1.2e-4 / (1.0 - fraction)) << fraction;
+    EXPECT_LT(w2, last);
+    last = w2;
+  }
+  const double P = 1.2 * PE;
+  const solver::Model m = pinned_beam(80, -P);
+  solver::State s = solver::make_state(m);
+  s.load_factor = 1.0;
+  for (SE3& X : s.X_WN) X.p.x() *= 1.0 - P / 1.0e8;  // axial strain -P / EA: equilibrium of the straight beam
+  const ModalResult r = solver::modal_analysis(m, s, shift_invert(4));
+  const Mode& mode = r.modes[0];
+  EXPECT_EQ(mode.kind, ModeKind::Unstable);
+  EXPECT_EQ(mode.frequency, 0.0);
+  EXPECT_EQ(mode.angular_frequency, 0.0);
+  EXPECT_NEAR(mode.growth_rate * mode.growth_rate / (PE * (P - PE)), 1.0, 2e-3);
+  EXPECT_EQ(r.modes[1].kind, ModeKind::Regular);  // the stiffer plane (EI2 = 2 EI3) is still stable
+}
+
+// A rigid body (2 kg, J_c = [0.01, 0.02, 0.03] kg m^2) 0.5 m below (or above) a revolute joint to the ground about y
+// with a torsion spring k [N m/rad].
+std::string body_on_hinge(double z, const std::string& gravity, double stiffness = 3.0) {
+  return "rigid_bodies:\n  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [0, 0, " +
+         std::to_string(z) +
+         "]}\njoints: [{name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0], "
+         "stiffness: " +
+         std::to_string(stiffness) + "}]\n" + gravity;
+}
+
+TEST(ModalAnalysis, BodyOnAFlexibleHingeOscillatesAtSqrtKOverJ) {
+  // omega^2 = k / J with J = J_c + m d^2 about the hinge (a one-dof torsion pendulum); the five constraint rows of
+  // the joint are eliminated through the null space. Under gravity g, about the hanging (standing) equilibrium:
+  // omega^2 = (k +- m g d) / J, the multipliers' constraint-force stiffness and the dead load's tangent.
+  const double m = 2.0, d = 0.5, g = 9.81, J = 0.02 + m * d * d;
+  ModalOptions o;
+  o.n_modes = 1;
+  struct Case {
+    double z, k, expected;
+    std::string gravity;
+  };
+  const std::string gravity = "loads: [{type: gravity, value: [0, 0, -9.81]}]\n";
+  // Standing: k = 15 > m g d keeps the upright equilibrium stable.
+  for (const Case& c : {Case{-d, 3.0, 3.0 / J, ""}, Case{-d, 3.0, (3.0 + m * g * d) / J, gravity},
+                        Case{d, 15.0, (15.0 - m * g * d) / J, gravity}}) {
+    const solver::Model model = compile(body_on_hinge(c.z, c.gravity, c.k));
+    const solver::State s = c.gravity.empty() ? solver::make_state(model) : equilibrium(model);
+    const ModalResult r = solver::modal_analysis(model, s, o);
+    EXPECT_EQ(r.n_free, 6);
+    EXPECT_EQ(r.n_dof, 1);
+    EXPECT_EQ(r.redundant_constraints, 0);
+    ASSERT_EQ(r.modes.size(), 1u);
+    EXPECT_EQ(r.modes[0].kind, ModeKind::Regular);
+    EXPECT_NEAR(r.modes[0].eigenvalue / c.expected, 1.0, 1e-12) << c.gravity << " z " << c.z;
+    // The mode is the rotation about the hinge: all of J is effective about y through the hinge, and the centre
+    // of gravity's swing m d along x.
+    EXPECT_NEAR(r.modes[0].effective_mass[4] / J, 1.0, 1e-12);
+    EXPECT_NEAR(r.modes[0].effective_mass[0] / (m * m * d * d / J), 1.0, 1e-12);
+    EXPECT_NEAR(r.modes[0].modal_inertia / J, 1.0, 1e-12);
+  }
+}
+
+TEST(ModalAnalysis, TangentIsTheDerivativeOfTheResidualWithJointsAndPreStress) {
+  // The tangent modal_analysis assembles (elements, dead loads, joint springs, constraint-force stiffness of the
+  // multipliers) against central differences of the residual g + B^T lambda - f, at a deformed state away from
+  // equilibrium with arbitrary multipliers; and B against differences of the constraint values.
+  const solver::Model m = compile(
+      rod(3, "{EA: 50.0, GA2: 40.0, GA3: 30.0, GJ: 2.0, EI2: 3.0, EI3: 1.5, mass_per_length: 1.0}",
+          "rigid_bodies:\n  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [1.2, 0.1, 0]}\n"
+          "supports: [{point: rod.start, type: clamp}]\n"
+          "joints: [{name: hinge, type: revolute, a: rod.end, b: bob, position: [1, 0, 0], axis: [0, 1, 0], "
+          "stiffness: 3.0}]\nloads: [{type: gravity, value: [0, 0, -9.81]}, {type: force, point: rod.end, value: "
+          "[1, 2, 3]}]\n"));
+  solver::State s = solver::make_state(m);
+  s.load_factor = 0.7;
+  for (int n = 0; n < m.n_nodes; ++n) {
+    Vec6 xi;
+    xi << 0.01 * n, -0.02 * n, 0.03, 0.1 * n, -0.05, 0.07 * n;
+    s.X_WN[n] = s.X_WN[n] * lie::exp_se3(xi);
+  }
+  for (int r = 0; r < s.lambda.size(); ++r) s.lambda[r] = 0.3 * r - 0.5;
+  solver::Workspace ws = solver::make_workspace(m);
+  auto residual = [&](const std::vector<SE3>& X, bool tangent) {
+    const solver::DriveTime when{NAN, s.load_factor};
+    solver::compute_internal_forces(m, X, tangent, ws, when);
+    solver::compute_constraints(m, X, s.lambda, tangent, ws, when);
+    solver::compute_joint_springs(m, X, s.joint_q, nullptr, tangent, 0.0, ws, when);
+    solver::compute_external_forces(m, X, s.load_factor, tangent, ws);
+    Eigen::VectorXd r(ws.n_free + ws.n_constraints);
+    for (int i = 0; i < ws.n_dof; ++i)
+      if (ws.free_index[i] >= 0) r[ws.free_index[i]] = ws.g[i] - ws.f[i];
+    r.tail(ws.n_constraints) = ws.phi;
+    return r;
+  };
+  residual(s.X_WN, true);
+  const Eigen::MatrixXd K = Eigen::MatrixXd(ws.K).leftCols(ws.n_free);
+  Eigen::MatrixXd K_fd(K.rows(), ws.n_free);
+  const double h = 1e-6;
+  for (int i = 0; i < ws.n_dof; ++i) {
+    const int fi = ws.free_index[i];
+    if (fi < 0) continue;
+    Vec6 dh = Vec6::Zero();
+    dh[i % 6] = h;
+    std::vector<SE3> Xp = s.X_WN, Xm = s.X_WN;
+    Xp[i / 6] = Xp[i / 6] * lie::exp_se3(dh);
+    Xm[i / 6] = Xm[i / 6] * lie::exp_se3(-dh);
+    K_fd.col(fi) = (residual(Xp, false) - residual(Xm, false)) / (2 * h);
+  }
+  EXPECT_LT((K - K_fd).cwiseAbs().maxCoeff() / K.cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(ModalAnalysis, RejectsTooManyModesBadStatesFollowerLoadsAndStatesOffEquilibrium) {
+  const solver::Model hinge = compile(body_on_hinge(-0.5, ""));
+  ModalOptions o;
+  o.n_modes = 2;
+  EXPECT_THAT(error_of([&] { solver::modal_analysis(hinge, solver::make_state(hinge), o); }),
+              HasSubstr("options.n_modes = 2 is more than the 1 degrees of freedom the model has once its supports (0 "
+                        "held dofs) and joint constraints (5 independent rows) are removed"));
+  o.n_modes = 0;
+  EXPECT_THAT(error_of([&] { solver::modal_analysis(hinge, solver::make_state(hinge), o); }),
+              HasSubstr("options.n_modes must be >= 1, got 0"));
+  solver::State bad = solver::make_state(hinge);
+  bad.X_WN[0].p.x() = NAN;
+  EXPECT_THAT(error_of([&] { solver::modal_analysis(hinge, bad, {}); }), HasSubstr("state.X_WN[0] is not finite"));
+
+  const std::string clamp = "supports: [{point: rod.start, type: clamp}]\n";
+  const solver::Model follower =
+      compile(rod(4, kSlender, clamp + "loads: [{type: force, point: rod.end, value: [0, 1, 0], follower: true}]\n"));
+  solver::State loaded = solver::make_state(follower);
+  loaded.load_factor = 1.0;
+  EXPECT_THAT(error_of([&] { solver::modal_analysis(follower, loaded, {}); }),
+              HasSubstr("a follower load (at node 'rod.4') is not conservative"));
+  EXPECT_NO_THROW(solver::modal_analysis(follower, solver::make_state(follower), {}));  // at load factor 0
+
+  // A dead tip load at the reference state (not solved for): the tangent's asymmetry says it is no equilibrium.
+  const solver::Model dead =
+      compile(rod(4, kSlender, clamp + "loads: [{type: force, point: rod.end, value: [0, 0.1, 0]}]\n"));
+  solver::State unsolved = solver::make_state(dead);
+  unsolved.load_factor = 1.0;
+  EXPECT_THAT(error_of([&] { solver::modal_analysis(dead, unsolved, {}); }),
+              HasSubstr("the state is not an equilibrium at its load factor 1 (relative residual 1 > "
+                        "options.equilibrium_tolerance 1e-06)"));
+  EXPECT_NO_THROW(solver::modal_analysis(dead, equilibrium(dead), {}));
+
+  // A free dof without inertia.
+  const solver::Model massless = compile(rod(4, "{EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 1.0, EI3: 1.0}", clamp));
+  EXPECT_THAT(error_of([&] { solver::modal_analysis(massless, solver::make_state(massless), {}); }),
+              HasSubstr("has no inertia in its translation x"));
+}
+
+TEST(ModalAnalysis, ShapesAreMassNormalisedAndHeldDofsDoNotMove) {
+  const solver::Model m = compile(rod(10, kSlender, "supports: [{point: rod.start, type: clamp}]\n"));
+  const ModalResult r = solver::modal_analysis(m, solver::make_state(m), {});
+  ASSERT_EQ(r.modes.size(), 10u);
+  EXPECT_EQ(r.n_dof, 60);
+  for (const Mode& mode : r.modes) {
+    double mass = 0.0;
+    for (int n = 0; n < m.n_nodes; ++n) mass += mode.shape[n].dot(m.node_mass[n] * mode.shape[n]);
+    EXPECT_NEAR(mass, 1.0, 1e-12);
+    EXPECT_EQ(mode.shape[node_of(m, "rod.start")], Vec6::Zero());
+    EXPECT_GT(mode.modal_mass, 0.0);
+  }
+  // The first mode's generalized mass for a unit tip deflection: 1/4 of the beam's (Euler-Bernoulli cantilever,
+  // integral of the shape squared; Blevins 1979, table 8-1), to O(h^2).
+  EXPECT_NEAR(r.modes[0].modal_mass, 0.25, 2e-3);
+}
+
+}  // namespace
