@@ -337,6 +337,41 @@ TEST(ModalAnalysis, BodyOnAFlexibleHingeOscillatesAtSqrtKOverJ) {
   }
 }
 
+TEST(ModalAnalysis, ClosedLoopMechanismHasOneRigidModeAndASpringMakesItOscillate) {
+  // A parallelogram four-bar of rigid bodies (crank and rocker 0.2 m, coupler 0.6 m) on revolute joints about z:
+  // 18 dofs, 17 independent rows (the compiler drops 3 redundant ones), mobility 1. Without a spring the mechanism
+  // moves freely (a rigid mode, omega = 0); a torsion spring k on the crank's joint gives omega^2 = k / J with J the
+  // loop's inertia about the crank angle: both links turn at the crank's rate and the coupler translates at
+  // 0.2 m times it, so J = (J_crank + m_crank 0.1^2) + (J_rocker + m_rocker 0.1^2) + m_coupler 0.2^2.
+  const std::string bodies = R"(rigid_bodies:
+  - {name: crank, mass: 0.2, inertia: [1.0e-4, 7.0e-4, 7.0e-4], position: [0.0, 0.1, 0]}
+  - {name: coupler, mass: 0.6, inertia: [1.0e-4, 1.8e-2, 1.8e-2], position: [0.3, 0.2, 0]}
+  - {name: rocker, mass: 0.5, inertia: [1.0e-4, 1.0e-2, 1.0e-2], position: [0.6, 0.1, 0]}
+joints:
+)";
+  const std::string others = R"(  - {name: j1, type: revolute, a: crank, b: coupler, position: [0, 0.2, 0]}
+  - {name: j2, type: revolute, a: coupler, b: rocker, position: [0.6, 0.2, 0]}
+  - {name: j3, type: revolute, a: ground, b: rocker, position: [0.6, 0, 0]}
+)";
+  const double J = (7.0e-4 + 0.2 * 0.01) + (1.0e-2 + 0.5 * 0.01) + 0.6 * 0.04, k = 0.5;
+  ModalOptions o;
+  o.n_modes = 1;
+  const solver::Model free =
+      compile(bodies + "  - {name: j0, type: revolute, a: ground, b: crank, position: [0, 0, 0]}\n" + others);
+  const ModalResult r = solver::modal_analysis(free, solver::make_state(free), o);
+  EXPECT_EQ(r.n_free, 18);
+  EXPECT_EQ(r.n_dof, 1);
+  EXPECT_EQ(r.redundant_constraints, 0);
+  EXPECT_EQ(r.modes[0].kind, ModeKind::Rigid);
+  EXPECT_EQ(r.modes[0].frequency, 0.0);
+  const solver::Model sprung = compile(
+      bodies + "  - {name: j0, type: revolute, a: ground, b: crank, position: [0, 0, 0], stiffness: 0.5}\n" + others);
+  const ModalResult s = solver::modal_analysis(sprung, solver::make_state(sprung), o);
+  EXPECT_EQ(s.n_dof, 1);
+  EXPECT_EQ(s.modes[0].kind, ModeKind::Regular);
+  EXPECT_NEAR(s.modes[0].eigenvalue / (k / J), 1.0, 1e-12);
+}
+
 TEST(ModalAnalysis, TangentIsTheDerivativeOfTheResidualWithJointsAndPreStress) {
   // The tangent modal_analysis assembles (elements, dead loads, joint springs, constraint-force stiffness of the
   // multipliers) against central differences of the residual g + B^T lambda - f, at a deformed state away from
