@@ -13,3 +13,5 @@ target_link_libraries(bench_topology PRIVATE rf_topology rf_importer benchmark::
 add_executable(bench_skeleton bench_skeleton.cpp)
 target_link_libraries(bench_skeleton PRIVATE rf_topology rf_importer benchmark::benchmark)
 target_compile_definitions(bench_skeleton PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_modal bench_modal.cpp)
+target_link_libraries(bench_modal PRIVATE rf_model rf_solver benchmark::benchmark)

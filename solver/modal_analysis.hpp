@@ -29,9 +29,11 @@ struct ModalOptions {
   int n_modes = 10;  // the lowest modes wanted, >= 1 and at most the constrained model's degrees of freedom
   // Dense: the full generalized eigenproblem (Eigen), every mode at O(n^3). ShiftInvert: the n_modes eigenvalues
   // nearest the shift, by Lanczos iterations (Spectra) on a sparse LDL^T factorisation of K_r - shift M_r.
-  // Automatic: dense up to dense_max_dofs constrained dofs (or when more than half of the modes are asked for).
+  // Automatic: dense up to dense_max_dofs constrained dofs, or when more than half of the modes are asked for.
+  // For 10 modes of a beam shift-invert is already faster at 60 dofs (0.31 ms against 0.49 ms; 1.6 ms against
+  // 56 ms at 360 dofs, docs/benchmarks.md).
   enum class Method { Automatic, Dense, ShiftInvert } method = Method::Automatic;
-  int dense_max_dofs = 400;
+  int dense_max_dofs = 30;
   // A mode is rigid when |omega^2| <= zero_tolerance * its stiffness scale phi^T |K| phi / phi^T M phi (|K|: the
   // entries' magnitudes), the size of the terms whose cancellation gives omega^2: a rigid mode's omega^2 is their
   // rounding error (1e-16 to 1e-13 of it, the dense solver's the larger), while the lowest bending mode of a beam of n
