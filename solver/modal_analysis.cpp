@@ -64,27 +64,44 @@ double relative_residual(const Model& m, const Workspace& ws) {
   return reference > 0.0 ? std::sqrt(r2) / reference : 0.0;
 }
 
-// The lumped node masses on the free dofs; throws naming the first free dof without inertia.
+// The lumped node masses on the free dofs.
 SpMat free_mass(const Model& m, const std::vector<Mat6>& M, const Workspace& ws) {
   Triplets t;
   t.reserve(36 * m.n_nodes);
   for (int n = 0; n < m.n_nodes; ++n)
-    for (int i = 0; i < 6; ++i) {
-      const int r = ws.free_index[6 * n + i];
-      if (r < 0) continue;
-      if (!(M[n](i, i) > 0.0))
-        throw std::invalid_argument("modal_analysis: node '" + m.node_name[n] + "' has no inertia in its " +
-                                    kDofNames[i] +
-                                    " (a free dof without mass: give its beams mass_per_length and "
-                                    "rotary_inertia, its bodies mass and inertia)");
+    for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
-        const int c = ws.free_index[6 * n + j];
-        if (c >= 0 && M[n](i, j) != 0.0) t.emplace_back(r, c, M[n](i, j));
+        const int r = ws.free_index[6 * n + i], c = ws.free_index[6 * n + j];
+        if (r >= 0 && c >= 0 && M[n](i, j) != 0.0) t.emplace_back(r, c, M[n](i, j));
       }
-    }
   SpMat Mf(ws.n_free, ws.n_free);
   Mf.setFromTriplets(t.begin(), t.end());
   return Mf;
+}
+
+// Throws naming the node of the first constrained dof (column of N, or free dof when N is empty) without inertia:
+// massless dofs would have infinite frequencies. Dofs that the joints tie to others with mass are fine.
+void check_inertia(const Model& m, const Workspace& ws, const SpMat& N, const SpMat& Mr) {
+  for (Eigen::Index i = 0; i < Mr.rows(); ++i) {
+    if (Mr.coeff(i, i) > 0.0) continue;
+    Eigen::Index free = i;
+    bool tied = false;
+    if (N.size() > 0) {
+      double largest = -1.0;
+      int entries = 0;
+      for (SpMat::InnerIterator it(N, i); it; ++it, ++entries)
+        if (std::abs(it.value()) > largest) largest = std::abs(it.value()), free = it.row();
+      tied = entries > 1;
+    }
+    const auto dof =
+        std::find(ws.free_index.begin(), ws.free_index.end(), static_cast<int>(free)) - ws.free_index.begin();
+    const std::string node = m.node_name[dof / 6], what = kDofNames[dof % 6];
+    throw std::invalid_argument(
+        "modal_analysis: " +
+        (tied ? "a motion the joints allow at node '" + node + "' (mostly its " + what + ") has no inertia"
+              : "node '" + node + "' has no inertia in its " + what) +
+        " (a free dof without mass: give its beams mass_per_length and rotary_inertia, its bodies mass and inertia)");
+  }
 }
 
 // A basis N (n_free x n_dof, orthonormal columns) of the null space of B: identity columns for the dofs that no
@@ -305,6 +322,7 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
   }
   const SpMat Mr_t = Mr.transpose();
   Mr = 0.5 * (Mr + Mr_t);
+  check_inertia(m, ws, N, Mr);
   const int n = res.n_dof, nev = options.n_modes;
   res.dense = options.method == ModalOptions::Method::Dense ||
               (options.method == ModalOptions::Method::Automatic && (n <= options.dense_max_dofs || 2 * nev > n));

@@ -457,7 +457,15 @@ TEST(ModalAnalysis, RejectsTooManyModesBadStatesFollowerLoadsAndStatesOffEquilib
   // A free dof without inertia.
   const solver::Model massless = compile(rod(4, "{EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 1.0, EI3: 1.0}", clamp));
   EXPECT_THAT(error_of([&] { solver::modal_analysis(massless, solver::make_state(massless), {}); }),
-              HasSubstr("has no inertia in its translation x"));
+              HasSubstr("node 'rod.1' has no inertia in its translation x"));
+  // No inertia in the only motion that a hinge to the ground leaves its massless node (rod.end).
+  const solver::Model hinged = compile(rod(
+      1, "{EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 1.0, EI3: 1.0}",
+      clamp +
+          "joints: [{name: hinge, type: revolute, a: ground, b: rod.end, position: [1, 0, 0], axis: [0, 1, 0]}]\n"));
+  o.n_modes = 1;
+  EXPECT_THAT(error_of([&] { solver::modal_analysis(hinged, solver::make_state(hinged), o); }),
+              HasSubstr("node 'rod.1' has no inertia in its rotation y"));
 }
 
 TEST(ModalAnalysis, ShapesAreMassNormalisedAndHeldDofsDoNotMove) {
