@@ -196,6 +196,9 @@ class ShiftInvertOperator {
       throw std::runtime_error(os.str());
     }
   }
+  // Eigenvalues of (K, M) below the shift: the negative pivots of K - sigma M = L D L^T (Sylvester's law of inertia,
+  // M being positive definite).
+  int negative_pivots() const { return static_cast<int>((ldlt_.vectorD().array() < 0.0).count()); }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
     Eigen::Map<Eigen::VectorXd> y(y_out, rows());
@@ -363,6 +366,7 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
       throw std::runtime_error(os.str());
     }
     res.iterations = static_cast<int>(eigs.num_iterations());
+    res.below_shift = op.negative_pivots();
     values = eigs.eigenvalues();
     vectors = eigs.eigenvectors();
   }

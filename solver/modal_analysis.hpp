@@ -79,11 +79,15 @@ struct Mode {
 };
 
 struct ModalResult {
-  std::vector<Mode> modes;         // n_modes, by increasing eigenvalue
-  int n_free = 0;                  // dofs not held by supports
-  int n_dof = 0;                   // dofs left by the joint constraints too (null-space dimension of B)
-  int redundant_constraints = 0;   // constraint rows dependent on others at the state (rank deficiency of B)
-  double shift = NAN;              // [rad^2/s^2] the shift-invert shift used (NaN when dense)
+  std::vector<Mode> modes;        // n_modes, by increasing eigenvalue
+  int n_free = 0;                 // dofs not held by supports
+  int n_dof = 0;                  // dofs left by the joint constraints too (null-space dimension of B)
+  int redundant_constraints = 0;  // constraint rows dependent on others at the state (rank deficiency of B)
+  double shift = NAN;             // [rad^2/s^2] the shift-invert shift used (NaN when dense)
+  // Shift-invert: how many eigenvalues lie below the shift (negative pivots of the factorisation), all in `modes` when
+  // n_modes is large enough: more than `modes` holds below it means unstable modes farther from the shift than the
+  // ones found. -1 when dense.
+  int below_shift = -1;
   double residual = 0.0;           // the state's relative residual (see ModalOptions::equilibrium_tolerance)
   double asymmetry = 0.0;          // ||K_r - K_r^T||_F / ||K_r||_F before symmetrisation
   bool dense = false;              // the method used
@@ -96,14 +100,14 @@ struct ModalResult {
 /// eigen_tolerance > 0, reference_point finite).
 void check_modal_options(const ModalOptions& options);
 
-/// The options.n_modes lowest modes of the model about `about` (poses, multipliers, joint coordinates and load
-/// factor; twists are ignored: the state is taken at rest). Uses model.node_mass (compute_node_masses() when it is
-/// empty).
-/// Throws std::invalid_argument for bad options, a state that does not fit the model (check_state), more modes than
-/// the constrained model has dofs, active follower loads (not conservative: the tangent is not symmetric and the
-/// modes would be complex), a tangent more asymmetric than options.symmetry_tolerance (the state is not an
-/// equilibrium), or a mass matrix that is not positive definite on the constrained dofs (a dof without inertia).
-/// Throws std::runtime_error when the shift-invert iterations do not converge.
+/// The options.n_modes lowest modes (shift-invert: nearest the shift) of the model about `about` (poses, multipliers,
+/// joint coordinates and load factor; twists are ignored: the state is taken at rest). Uses model.node_mass
+/// (compute_node_masses() when it is empty). Throws std::invalid_argument for bad options, a state that does not fit
+/// the model (check_state), more modes than the constrained model has dofs, active follower loads (not conservative:
+/// the tangent is not symmetric and the modes would be complex), a state off equilibrium (its residual above
+/// options.equilibrium_tolerance, or a tangent more asymmetric than options.symmetry_tolerance), or a mass matrix that
+/// is not positive definite on the constrained dofs (a dof without inertia; the message names its node). Throws
+/// std::runtime_error when the shift-invert iterations do not converge.
 ModalResult modal_analysis(const Model& model, const State& about, const ModalOptions& options = {});
 
 }  // namespace rf::solver

@@ -289,6 +289,7 @@ TEST(ModalAnalysis, CompressedPinnedBeamSoftensToZeroAtTheEulerLoadAndIsUnstable
   const ModalResult r = solver::modal_analysis(m, s, shift_invert(4));
   const Mode& mode = r.modes[0];
   EXPECT_EQ(mode.kind, ModeKind::Unstable);
+  EXPECT_EQ(r.below_shift, 1);
   EXPECT_EQ(mode.frequency, 0.0);
   EXPECT_EQ(mode.angular_frequency, 0.0);
   EXPECT_NEAR(mode.growth_rate * mode.growth_rate / (PE * (P - PE)), 1.0, 2e-3);
