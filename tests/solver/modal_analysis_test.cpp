@@ -36,7 +36,7 @@ std::string rod(int elements, const std::string& section, const std::string& res
 }
 
 // Slender and shear-stiff (Euler-Bernoulli): EI3 = 1 N m^2 (deflection along y), EI2 = 2 (along z), mu = 1 kg/m;
-// shear (EI/GA = 1e-6 m^2) and rotary inertia (rho I / mu = 1e-7 m^2) shift the third frequency by about 1e-5.
+// shear (EI/GA = 1e-6 m^2) and rotary inertia (rho I / mu = 1e-7 m^2) lower the third frequency by about 4e-5.
 constexpr char kSlender[] =
     "{EA: 1.0e6, GA2: 1.0e6, GA3: 1.0e6, GJ: 1.0, EI2: 2.0, EI3: 1.0, mass_per_length: 1.0, "
     "rotary_inertia: [2.0e-7, 1.0e-7, 1.0e-7]}";
@@ -79,7 +79,7 @@ solver::State equilibrium(const solver::Model& m) {
   return s;
 }
 
-std::string error_of(const std::function<void()>& f) {
+std::string modal_error_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const std::invalid_argument& e) {
@@ -152,7 +152,7 @@ TEST(ModalAnalysis, FreeFreeBeamHasExactlySixRigidModesThenBending) {
   // with beta_n L = 4.7300, 7.8532, 10.9956 (Blevins 1979, table 8-1). The rigid modes carry all of the mass
   // (mu L = 1 kg) in every world translation: the sum of their effective masses (Gamma_d^2) is r_d^T M r_d.
   const solver::Model m = compile(rod(40, kSlender));
-  std::vector<double> err[3];  // 40 elements dense and shift-invert, 80 elements
+  std::vector<double> err[2];  // errors at 40 elements, dense and shift-invert
   for (const auto method : {ModalOptions::Method::Dense, ModalOptions::Method::ShiftInvert}) {
     ModalOptions o;
     o.n_modes = 14;
@@ -426,22 +426,23 @@ TEST(ModalAnalysis, RejectsTooManyModesBadStatesFollowerLoadsAndStatesOffEquilib
   const solver::Model hinge = compile(body_on_hinge(-0.5, ""));
   ModalOptions o;
   o.n_modes = 2;
-  EXPECT_THAT(error_of([&] { solver::modal_analysis(hinge, solver::make_state(hinge), o); }),
+  EXPECT_THAT(modal_error_of([&] { solver::modal_analysis(hinge, solver::make_state(hinge), o); }),
               HasSubstr("options.n_modes = 2 is more than the 1 degrees of freedom the model has once its supports (0 "
                         "held dofs) and joint constraints (5 independent rows) are removed"));
   o.n_modes = 0;
-  EXPECT_THAT(error_of([&] { solver::modal_analysis(hinge, solver::make_state(hinge), o); }),
+  EXPECT_THAT(modal_error_of([&] { solver::modal_analysis(hinge, solver::make_state(hinge), o); }),
               HasSubstr("options.n_modes must be >= 1, got 0"));
   solver::State bad = solver::make_state(hinge);
   bad.X_WN[0].p.x() = NAN;
-  EXPECT_THAT(error_of([&] { solver::modal_analysis(hinge, bad, {}); }), HasSubstr("state.X_WN[0] is not finite"));
+  EXPECT_THAT(modal_error_of([&] { solver::modal_analysis(hinge, bad, {}); }),
+              HasSubstr("state.X_WN[0] is not finite"));
 
   const std::string clamp = "supports: [{point: rod.start, type: clamp}]\n";
   const solver::Model follower =
       compile(rod(4, kSlender, clamp + "loads: [{type: force, point: rod.end, value: [0, 1, 0], follower: true}]\n"));
   solver::State loaded = solver::make_state(follower);
   loaded.load_factor = 1.0;
-  EXPECT_THAT(error_of([&] { solver::modal_analysis(follower, loaded, {}); }),
+  EXPECT_THAT(modal_error_of([&] { solver::modal_analysis(follower, loaded, {}); }),
               HasSubstr("a follower load (at node 'rod.4') is not conservative"));
   EXPECT_NO_THROW(solver::modal_analysis(follower, solver::make_state(follower), {}));  // at load factor 0
 
@@ -450,14 +451,14 @@ TEST(ModalAnalysis, RejectsTooManyModesBadStatesFollowerLoadsAndStatesOffEquilib
       compile(rod(4, kSlender, clamp + "loads: [{type: force, point: rod.end, value: [0, 0.1, 0]}]\n"));
   solver::State unsolved = solver::make_state(dead);
   unsolved.load_factor = 1.0;
-  EXPECT_THAT(error_of([&] { solver::modal_analysis(dead, unsolved, {}); }),
+  EXPECT_THAT(modal_error_of([&] { solver::modal_analysis(dead, unsolved, {}); }),
               HasSubstr("the state is not an equilibrium at its load factor 1 (relative residual 1 > "
                         "options.equilibrium_tolerance 1e-06)"));
   EXPECT_NO_THROW(solver::modal_analysis(dead, equilibrium(dead), {}));
 
   // A free dof without inertia.
   const solver::Model massless = compile(rod(4, "{EA: 1.0, GA2: 1.0, GA3: 1.0, GJ: 1.0, EI2: 1.0, EI3: 1.0}", clamp));
-  EXPECT_THAT(error_of([&] { solver::modal_analysis(massless, solver::make_state(massless), {}); }),
+  EXPECT_THAT(modal_error_of([&] { solver::modal_analysis(massless, solver::make_state(massless), {}); }),
               HasSubstr("node 'rod.1' has no inertia in its translation x"));
   // No inertia in the only motion that a hinge to the ground leaves its massless node (rod.end).
   const solver::Model hinged = compile(rod(
@@ -465,7 +466,7 @@ TEST(ModalAnalysis, RejectsTooManyModesBadStatesFollowerLoadsAndStatesOffEquilib
       clamp +
           "joints: [{name: hinge, type: revolute, a: ground, b: rod.end, position: [1, 0, 0], axis: [0, 1, 0]}]\n"));
   o.n_modes = 1;
-  EXPECT_THAT(error_of([&] { solver::modal_analysis(hinged, solver::make_state(hinged), o); }),
+  EXPECT_THAT(modal_error_of([&] { solver::modal_analysis(hinged, solver::make_state(hinged), o); }),
               HasSubstr("node 'rod.1' has no inertia in its rotation y"));
 }
 
