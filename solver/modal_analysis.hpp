@@ -17,9 +17,9 @@
 
 namespace rf::solver {
 
-/// Regular: omega^2 > 0. Rigid: |omega^2| within the zero tolerance (a rigid-body motion or a mechanism, reported
-/// with frequency 0). Unstable: omega^2 below minus the tolerance (the state is not a stable equilibrium: the mode
-/// grows like exp(growth_rate t)).
+/// Regular: omega^2 above the zero tolerance. Rigid: |omega^2| within the zero tolerance (a rigid-body motion or a
+/// mechanism, reported with frequency 0). Unstable: omega^2 below minus the tolerance (the state is not a stable
+/// equilibrium: the mode grows like exp(growth_rate t)).
 enum class ModeKind { Regular, Rigid, Unstable };
 
 /// "regular", "rigid", "unstable".
@@ -30,7 +30,7 @@ struct ModalOptions {
   // Dense: the full generalized eigenproblem (Eigen), every mode at O(n^3). ShiftInvert: the n_modes eigenvalues
   // nearest the shift, by Lanczos iterations (Spectra) on a sparse LDL^T factorisation of K_r - shift M_r.
   // Automatic: dense up to dense_max_dofs constrained dofs, or when more than half of the modes are asked for.
-  // For 10 modes of a beam shift-invert is already faster at 60 dofs (0.31 ms against 0.49 ms; 1.6 ms against
+  // For 10 modes of a beam shift-invert is already faster at 60 dofs (0.36 ms against 0.49 ms; 1.6 ms against
   // 56 ms at 360 dofs, docs/benchmarks.md).
   enum class Method { Automatic, Dense, ShiftInvert } method = Method::Automatic;
   int dense_max_dofs = 30;
