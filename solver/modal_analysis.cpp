@@ -30,7 +30,8 @@ using Triplets = std::vector<Eigen::Triplet<double>>;
 constexpr double kRankThreshold = 1e-10;
 
 // The automatic shift as a fraction of the largest diagonal ratio K_r(i,i) / M_r(i,i) (of the order of the largest
-// eigenvalue): K_r - shift M_r stays regular with rigid modes, while the lowest modes remain the nearest.
+// eigenvalue): K_r - shift M_r stays regular with rigid modes. A stiff dof of small inertia can put it beyond the
+// lowest eigenvalues, which are then still the nearest to it but take more iterations.
 constexpr double kShiftFraction = 1e-12;
 
 const char* const kDofNames[6] = {"translation x", "translation y", "translation z",
@@ -107,8 +108,9 @@ void check_inertia(const Model& m, const Workspace& ws, const SpMat& N, const Sp
 // A basis N (n_free x n_dof, orthonormal columns) of the null space of B: identity columns for the dofs that no
 // constraint row touches and, for each group of joints linked through shared nodes, the null space of the group's
 // rows from a rank-revealing QR of its dense block. A joint touches 12 dofs at most, so the cost is linear in the
-// model size unless the joints form one large group (O(dofs rows^2) for that group). A sparse QR of all of B
-// (SPQR) would give the same basis with fill-in across groups, and its Q is awkward to extract.
+// model size unless the joints form one large group (O(dofs rows^2) for that group: a long chain of bodies). A
+// sparse QR of all of B (SPQR) gives Q only as Householder reflections, whose null-space columns would have to be
+// formed one product at a time; the groups' dense blocks are small and independent.
 SpMat constraint_null_space(const Model& m, const Workspace& ws, const SpMat& B, int& rank) {
   const int nf = ws.n_free, nc = ws.n_constraints;
   rank = 0;
