@@ -49,9 +49,13 @@ void assemble_tangent(const Model& m, const State& s, Workspace& ws, SpMat& K, S
   B = ws.K.block(ws.n_free, 0, ws.n_constraints, ws.n_free);
 }
 
-// ||g - f|| / max(||f||, ||g||) on the free dofs, moments over the characteristic length (0 when nothing is loaded).
-// ws.g holds the constraint and joint-spring forces too.
-double relative_residual(const Model& m, const Workspace& ws) {
+// ||g - f|| and max(||f||, ||g||) on the free dofs, moments over the characteristic length. ws.g holds the
+// constraint and joint-spring forces too.
+struct Residual {
+  double norm = 0.0, reference = 0.0;
+};
+
+Residual residual_of(const Model& m, const Workspace& ws) {
   const double inv_l = 1.0 / m.characteristic_length;
   double r2 = 0.0, f2 = 0.0, g2 = 0.0;
   for (int i = 0; i < ws.n_dof; ++i) {
@@ -61,8 +65,7 @@ double relative_residual(const Model& m, const Workspace& ws) {
     f2 += std::pow(ws.f[i] * w, 2);
     g2 += std::pow(ws.g[i] * w, 2);
   }
-  const double reference = std::sqrt(std::max(f2, g2));
-  return reference > 0.0 ? std::sqrt(r2) / reference : 0.0;
+  return {std::sqrt(r2), std::sqrt(std::max(f2, g2))};
 }
 
 // The lumped node masses on the free dofs.
@@ -280,11 +283,14 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
 
   ModalResult res;
   res.n_free = ws.n_free;
-  res.residual = relative_residual(m, ws);
-  if (!(res.residual <= options.equilibrium_tolerance)) {
+  // Stiff terms leave a rounding floor under the residual even at the reference state, where nothing is loaded.
+  const Residual residual = residual_of(m, ws);
+  res.residual = residual.norm;
+  if (!(residual.norm <= std::max(options.equilibrium_tolerance * residual.reference, 1e2 * ws.force_roundoff))) {
     std::ostringstream os;
-    os << "modal_analysis: the state is not an equilibrium at its load factor " << about.load_factor
-       << " (relative residual " << res.residual << " > options.equilibrium_tolerance " << options.equilibrium_tolerance
+    os << "modal_analysis: the state is not an equilibrium at its load factor " << about.load_factor << " (residual "
+       << residual.norm << " N is " << residual.norm / residual.reference
+       << " of the forces, above options.equilibrium_tolerance " << options.equilibrium_tolerance
        << "); take it from solve_static";
     throw std::invalid_argument(os.str());
   }

@@ -40,8 +40,9 @@ struct ModalOptions {
   // elements is about 9 (r / L)^2 / n^2 of it (2e-10 for 2000 elements and L/r = 100). A scale of the whole model
   // (the largest eigenvalue) would be set by stiff dofs of small inertia.
   double zero_tolerance = 1e-11;
-  // Largest accepted residual of the state, ||g + B^T lambda - f|| / max(||f||, ||g||) on the free dofs (moments
+  // Largest accepted residual of the state, ||g + B^T lambda - f|| on the free dofs over max(||f||, ||g||) (moments
   // over the characteristic length, as the static solver measures it): modes are oscillations about an equilibrium.
+  // A residual within 100 times the rounding floor of the stiff terms (Workspace::force_roundoff) always passes.
   double equilibrium_tolerance = 1e-6;
   // Largest accepted ||K_r - K_r^T||_F / ||K_r||_F. The tangent is symmetric at an equilibrium of a conservative
   // system (its antisymmetric part is half the co-adjoint of the residual); a larger asymmetry means the state is
@@ -88,7 +89,7 @@ struct ModalResult {
   // n_modes is large enough: more than `modes` holds below it means unstable modes farther from the shift than the
   // ones found. -1 when dense.
   int below_shift = -1;
-  double residual = 0.0;           // the state's relative residual (see ModalOptions::equilibrium_tolerance)
+  double residual = 0.0;           // [N] the state's residual ||g + B^T lambda - f||, moments over the model size
   double asymmetry = 0.0;          // ||K_r - K_r^T||_F / ||K_r||_F before symmetrisation
   bool dense = false;              // the method used
   int iterations = 0;              // shift-invert restarts (0 when dense)

@@ -17,6 +17,7 @@
 #include "solver/lie/se3.hpp"
 #include "solver/static_solver.hpp"
 #include "tests/test_utils/compile_yaml.hpp"
+#include "tests/test_utils/paths.hpp"
 
 using namespace rf;
 using solver::ModalOptions;
@@ -451,9 +452,10 @@ TEST(ModalAnalysis, RejectsTooManyModesBadStatesFollowerLoadsAndStatesOffEquilib
       compile(rod(4, kSlender, clamp + "loads: [{type: force, point: rod.end, value: [0, 0.1, 0]}]\n"));
   solver::State unsolved = solver::make_state(dead);
   unsolved.load_factor = 1.0;
-  EXPECT_THAT(modal_error_of([&] { solver::modal_analysis(dead, unsolved, {}); }),
-              HasSubstr("the state is not an equilibrium at its load factor 1 (relative residual 1 > "
-                        "options.equilibrium_tolerance 1e-06)"));
+  EXPECT_THAT(
+      modal_error_of([&] { solver::modal_analysis(dead, unsolved, {}); }),
+      HasSubstr("the state is not an equilibrium at its load factor 1 (residual 0.1 N is 1 of the forces, above "
+                "options.equilibrium_tolerance 1e-06)"));
   EXPECT_NO_THROW(solver::modal_analysis(dead, equilibrium(dead), {}));
 
   // A free dof without inertia.
@@ -485,6 +487,21 @@ TEST(ModalAnalysis, ShapesAreMassNormalisedAndHeldDofsDoNotMove) {
   // The first mode's generalized mass for a unit tip deflection: 1/4 of the beam's (Euler-Bernoulli cantilever,
   // integral of the shape squared; Blevins 1979, table 8-1), to O(h^2).
   EXPECT_NEAR(r.modes[0].modal_mass, 0.25, 2e-3);
+}
+
+TEST(ModalAnalysis, TheGrmAtRestIsAnEquilibriumDespiteRounding) {
+  // samples/grm/grm_flexible_joints.yaml unloaded: the reference state's internal forces are rounding (1e-8 N) in
+  // the stiff terms of its soft tip, with no load to measure them against; they must not read as a residual. Its
+  // 77 dofs (114 free, 37 joint rows) all have stiffness: no rigid mode.
+  DiagnosticSink sink;
+  const model::Spec spec =
+      model::read_spec(rf::test::source_path("samples/grm/grm_flexible_joints.yaml").string(), sink);
+  const solver::Model m = model::compile_model(spec, sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  const ModalResult r = solver::modal_analysis(m, solver::make_state(m), {});
+  EXPECT_GT(r.residual, 0.0);
+  EXPECT_EQ(r.n_dof, 77);
+  EXPECT_EQ(r.modes[0].kind, ModeKind::Regular);
 }
 
 }  // namespace
