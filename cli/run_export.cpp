@@ -13,6 +13,7 @@
 
 #include "cli/output_folder.hpp"
 #include "cli/run_solve.hpp"
+#include "common/csv_row.hpp"
 #include "common/regular_file.hpp"
 #include "exporter/result_writer.hpp"
 #include "model/compile_model.hpp"
@@ -27,14 +28,6 @@ std::string join(const std::vector<std::string>& v) {
   std::string r;
   for (const auto& s : v) r += (r.empty() ? "" : ", ") + s;
   return r;
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  std::istringstream is(line);
-  while (std::getline(is, cur, ',')) f.push_back(cur);
-  return f;
 }
 
 // Streams the steps of nodes.csv and elements.csv (rows grouped by step, nodes and elements in model order).
@@ -77,10 +70,9 @@ class TableReader {
                                  std::to_string(m_.n_nodes) + " node rows (truncated)");
       }
       ++nodes_line_;
-      const auto f = split(line);
+      const auto f = split_csv_row(line);
       const Place at{nodes_path_, nodes_line_};
-      // (a row's trailing empty rate fields are not counted by split)
-      if (f.size() != static_cast<size_t>(columns_) && !(columns_ > 10 && f.size() >= 10))
+      if (f.size() != static_cast<size_t>(columns_))
         throw std::runtime_error(at.str() + ": expected " + std::to_string(columns_) + " fields, got " +
                                  std::to_string(f.size()) + " (truncated or edited?)");
       const int row_step = whole_number(f[0], at, "step");
@@ -101,17 +93,15 @@ class TableReader {
     if (elements_ && m_.n_elements > 0) {
       const auto pos = elements_.tellg();
       const int line_before = elements_line_;
-      if (std::getline(elements_, line) && !line.empty() && split(line)[0] == std::to_string(step)) {
+      if (std::getline(elements_, line) && !line.empty() && split_csv_row(line)[0] == std::to_string(step)) {
         for (int e = 0; e < m_.n_elements; ++e) {
           if (e > 0 && !std::getline(elements_, line))
             throw std::runtime_error(elements_path_ + ":" + std::to_string(elements_line_) +
                                      ": the table ends within step " + std::to_string(step) + " (truncated)");
           ++elements_line_;
-          const auto f = split(line);
+          const auto f = split_csv_row(line);
           const Place at{elements_path_, elements_line_};
-          // (split does not count a row's last field when it is empty: four empty fibre fields make 19)
-          const size_t fields = f.size() + (element_columns_ == 20 && f.size() == 19 ? 1 : 0);
-          if (fields != static_cast<size_t>(element_columns_))
+          if (f.size() != static_cast<size_t>(element_columns_))
             throw std::runtime_error(at.str() + ": expected " + std::to_string(element_columns_) + " fields, got " +
                                      std::to_string(f.size()) + " (truncated or edited?)");
           for (int k = 0; k < 6; ++k) {

@@ -7,21 +7,14 @@
 #include <iostream>
 #include <sstream>
 
-#include "common/regular_file.hpp"
 #include "cli/run_solve.hpp"
+#include "common/csv_row.hpp"
+#include "common/regular_file.hpp"
 #include "exporter/atomic_file.hpp"
 #include "exporter/report.hpp"
 
 namespace rf::cli {
 namespace {
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  for (std::string c; std::getline(ss, c, sep);) cells.push_back(c);
-  if (!line.empty() && line.back() == sep) cells.emplace_back();
-  return cells;
-}
 
 struct InputProblem : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -44,11 +37,11 @@ exporter::PlotSeries read_series(const std::string& label, const std::string& fi
   if (!in) throw InputProblem("cannot read '" + file + "'");
   std::string line;
   if (!std::getline(in, line)) throw InputProblem(file + ": empty table");
-  const auto header = split(line, ',');
+  const auto header = split_csv_row(line);
   const int xc = column_of(header, o.x, file);
   std::vector<int> yc;
   const bool norm = o.y.size() > 2 && o.y.front() == '|' && o.y.back() == '|';
-  for (const auto& name : norm ? split(o.y.substr(1, o.y.size() - 2), ',') : std::vector<std::string>{o.y})
+  for (const auto& name : norm ? split_csv_row(o.y.substr(1, o.y.size() - 2)) : std::vector<std::string>{o.y})
     yc.push_back(column_of(header, name, file));
   int wc = -1;
   std::string wv;
@@ -63,7 +56,7 @@ exporter::PlotSeries read_series(const std::string& label, const std::string& fi
   int non_finite = 0, first_non_finite = 0;
   for (int row = 2; std::getline(in, line); ++row) {
     if (line.empty()) continue;
-    const auto f = split(line, ',');
+    const auto f = split_csv_row(line);
     if (wc >= 0 && (wc >= static_cast<int>(f.size()) || f[wc] != wv)) continue;
     auto number = [&](int c) {
       if (c >= static_cast<int>(f.size()) || f[c].empty())

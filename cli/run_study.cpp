@@ -97,17 +97,13 @@ study::DesignOutcome recorded_outcome(const study::StudySpec& s, size_t i, const
 struct Counts {
   size_t passed = 0, failed = 0, errors = 0, reused = 0, not_run = 0;
   explicit Counts(const std::vector<study::DesignOutcome>& outcomes) {
-    for (const auto& o : outcomes) {
-      if (o.status == "passed")
-        ++passed;
-      else if (o.status == "failed")
-        ++failed;
-      else if (o.status.empty())
-        ++not_run;
-      else
-        ++errors;
-      if (o.reused) ++reused;
-    }
+    for (const auto& o : outcomes) add(o, 1);
+  }
+  /// `o` counted once more (by = 1) or once less (by = -1): a design that ends moves from not run to its status.
+  void add(const study::DesignOutcome& o, int by) {
+    size_t& n = o.status == "passed" ? passed : o.status == "failed" ? failed : o.status.empty() ? not_run : errors;
+    n += static_cast<size_t>(by);  // (unsigned wrap-around undoes an earlier add exactly)
+    if (o.reused) reused += static_cast<size_t>(by);
   }
   int exit_code() const { return errors || not_run ? kOutputError : failed ? 1 : 0; }
 };
@@ -172,16 +168,18 @@ int run_local(const StudyOptions& o, const study::StudySpec& s, const std::vecto
   size_t done = 0;
   double busy_seconds = 0.0;  // wall time of the designs run, for the estimate of what is left
   Clock::time_point last_table = Clock::now();
+  Counts c(outcomes);  // kept up to date as designs end: a recount each time would be quadratic in the designs
   run_design_pool(s, out, indices, jobs, interrupt, [&](size_t i, const DesignRun& run) {
     study::DesignOutcome& oc = outcomes[i];
+    c.add(oc, -1);
     oc = design_outcome(s, i, design_folder(out, s.designs[i]), run);
+    c.add(oc, 1);
     ++done;
     busy_seconds += run.wall_seconds;
     if (!o.quiet && !terminal && !oc.status.empty())
       std::cerr << s.designs[i].id << ": " << oc.status << (oc.reused ? " (results kept)" : "") << ", "
                 << duration_text(run.wall_seconds) << (oc.message.empty() ? "" : ": " + oc.message) << "\n";
     if (terminal) {
-      const Counts c(outcomes);
       const size_t left = indices.size() - done;
       const double eta = busy_seconds / static_cast<double>(done) * static_cast<double>(left) / jobs;
       std::cerr << "\r\033[K" << done << "/" << indices.size() << " designs: " << c.passed << " passed, " << c.failed
@@ -195,6 +193,18 @@ int run_local(const StudyOptions& o, const study::StudySpec& s, const std::vecto
   });
   if (terminal) std::cerr << "\n";
   return kOk;
+}
+
+/// The outcome of a design whose Slurm task ended without its worker recording the end (cancelled, killed, its
+/// node lost): an error with what Slurm says of the task (`state`, from slurm_task_state) and where its log is.
+study::DesignOutcome vanished_task_outcome(const SlurmTask& task, const std::string& state) {
+  study::DesignOutcome oc;
+  const std::string name = task.job + "_" + std::to_string(task.task);
+  oc.status = "error";
+  oc.message = "its Slurm task " + name + " ended without recording a result (" +
+               (state.empty() ? "Slurm no longer knows it" : state) + "; its log: slurm/" + name +
+               ".out); --retry-failed runs it again";
+  return oc;
 }
 
 int run_slurm(const StudyOptions& o, const study::StudySpec& s, const std::vector<size_t>& indices,
@@ -234,12 +244,7 @@ int run_slurm(const StudyOptions& o, const study::StudySpec& s, const std::vecto
     // Sent, and no worker recorded its end: the task vanished (cancelled, killed, its node lost).
     const auto t = sent.find(s.designs[i].id);
     if (t == sent.end() || interrupt.signal_received()) continue;
-    const std::string state = slurm_task_state(t->second);
-    outcomes[i].status = "error";
-    outcomes[i].message = "its Slurm task " + t->second.job + "_" + std::to_string(t->second.task) +
-                          " ended without recording a result (" + (state.empty() ? "Slurm no longer knows it" : state) +
-                          "; its log: slurm/" + t->second.job + "_" + std::to_string(t->second.task) +
-                          ".out); --retry-failed runs it again";
+    outcomes[i] = vanished_task_outcome(t->second, slurm_task_state(t->second));
   }
   return kOk;
 }
@@ -290,11 +295,7 @@ int run_study(const StudyOptions& given) {
         if (outcomes[i].status.empty() && t != sent.end() && !read_design_run(design_folder(out, s.designs[i]))) {
           const std::string state = slurm_task_state(t->second);
           if (state.rfind("PENDING", 0) == 0 || state.rfind("RUNNING", 0) == 0) continue;  // still to come: not run
-          outcomes[i].status = "error";
-          outcomes[i].message = "its Slurm task " + t->second.job + "_" + std::to_string(t->second.task) +
-                                " ended without recording a result (" +
-                                (state.empty() ? "Slurm no longer knows it" : state) +
-                                "); --retry-failed runs it again";
+          outcomes[i] = vanished_task_outcome(t->second, state);
         }
       }
     } else {

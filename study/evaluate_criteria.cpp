@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/csv_row.hpp"
 #include "common/format_number.hpp"
 
 namespace rf::study {
@@ -21,19 +22,6 @@ namespace rf::study {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> split_row(const std::string& line) {
-  std::vector<std::string> cells;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (!cells.empty() && !cells.back().empty() && cells.back().back() == '\r') cells.back().pop_back();
-  return cells;
-}
 
 double cell_number(const std::string& text) {
   if (text.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -107,7 +95,7 @@ std::optional<double> measure_table(const Measure& m, const fs::path& table, con
   }
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> header = split_row(line);
+  const std::vector<std::string> header = split_csv_row(line);
   const auto column = [&](const std::string& c) -> int {
     const auto it = std::find(header.begin(), header.end(), c);
     return it == header.end() ? -1 : static_cast<int>(it - header.begin());
@@ -133,7 +121,7 @@ std::optional<double> measure_table(const Measure& m, const fs::path& table, con
   bool have_q0 = false;
   std::array<double, 4> q0{};
   while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split_row(line);
+    const std::vector<std::string> cells = split_csv_row(line);
     if (cells.size() < header.size()) continue;
     if (cells[static_cast<size_t>(name_col)] != m.name) {
       if (names.size() < 50) names.insert(cells[static_cast<size_t>(name_col)]);
@@ -193,7 +181,7 @@ std::optional<double> measure_summary(const Measure& m, const fs::path& dir, std
     }
     std::string line;
     std::getline(in, line);
-    const std::vector<std::string> header = split_row(line);
+    const std::vector<std::string> header = split_csv_row(line);
     const auto total_it = std::find(header.begin(), header.end(), "total");
     if (total_it == header.end()) {
       error = "energy.csv has no 'total' column";
@@ -203,7 +191,7 @@ std::optional<double> measure_summary(const Measure& m, const fs::path& dir, std
     double total0 = 0.0, drift = 0.0, scale = 0.0;
     bool first = true;
     while (std::getline(in, line)) {
-      const std::vector<std::string> cells = split_row(line);
+      const std::vector<std::string> cells = split_csv_row(line);
       if (cells.size() < header.size()) continue;
       const double total = cell_number(cells[total_col]);
       if (first) total0 = total;

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/csv_row.hpp"
 #include "common/regular_file.hpp"
 #include "model/number_at_path.hpp"
 #include "model/read_spec_yaml.hpp"
@@ -282,16 +283,12 @@ void read_csv_table(Reader& r, const std::string& path, const SourceLoc& at, con
   int id_column = -1;
   int line_no = 0;
   bool ok = true;
-  const auto split = [](const std::string& text) {
-    std::vector<std::string> cells;
-    std::stringstream ss(text);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) {
-      cell.erase(0, cell.find_first_not_of(" \t\r"));
-      cell.erase(cell.find_last_not_of(" \t\r") + 1);
-      cells.push_back(cell);
+  const auto split = [](const std::string& text) {  // a hand-written table: spaces around a cell are not in it
+    std::vector<std::string> cells = split_csv_row(text);
+    for (std::string& cell : cells) {
+      cell.erase(0, cell.find_first_not_of(" \t"));
+      cell.erase(cell.find_last_not_of(" \t") + 1);
     }
-    if (!text.empty() && text.back() == ',') cells.emplace_back();
     return cells;
   };
   while (std::getline(in, line)) {

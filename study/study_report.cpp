@@ -10,6 +10,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "common/csv_row.hpp"
 #include "common/format_number.hpp"
 #include "exporter/report.hpp"
 
@@ -139,9 +140,7 @@ exporter::StillScene deformed_shape(const fs::path& nodes_csv) {
   std::ifstream in(nodes_csv);
   std::string line;
   if (!std::getline(in, line)) return scene;
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+  const std::vector<std::string> header = split_csv_row(line);
   const auto col = [&](const std::string& c) {
     return static_cast<size_t>(std::find(header.begin(), header.end(), c) - header.begin());
   };
@@ -151,9 +150,7 @@ exporter::StillScene deformed_shape(const fs::path& nodes_csv) {
   std::map<std::string, std::map<int, Vec3>> first, last;
   long first_step = -1, last_step = -1;
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    const std::vector<std::string> cells = split_csv_row(line);
     if (cells.size() < header.size()) continue;
     const std::string& node = cells[node_c];
     const size_t dot = node.rfind('.');

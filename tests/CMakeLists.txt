@@ -24,7 +24,7 @@ function(rodforge_tests name folder)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-rodforge_tests(common_tests common FILES utf8 LIBS rf_common)
+rodforge_tests(common_tests common FILES utf8 csv_row LIBS rf_common)
 
 rodforge_tests(solver_tests solver
   FILES lie beam_element joints time_profile
