@@ -90,7 +90,9 @@ std::optional<double> measure_table(const Measure& m, const fs::path& table, con
                                     const std::string& what, std::string& error) {
   std::ifstream in(table);
   if (!in) {
-    error = "the run has no " + table.filename().string() + " (it writes one with the csv output)";
+    error = "the run has no " + table.filename().string() +
+            (m.item == Measure::Item::Mode ? " (a modal analysis writes it: analysis: {type: modal})"
+                                           : " (it writes one with the csv output)");
     return std::nullopt;
   }
   std::string line;
@@ -112,7 +114,7 @@ std::optional<double> measure_table(const Measure& m, const fs::path& table, con
     }
   }
   const int name_col = column(name_column), step_col = column("step"), element_col = column("element");
-  if (name_col < 0 || step_col < 0) {
+  if (name_col < 0 || (step_col < 0 && m.item != Measure::Item::Mode)) {  // modes.csv has one row per mode
     error = table.filename().string() + " has no '" + name_column + "' or 'step' column";
     return std::nullopt;
   }
@@ -128,7 +130,7 @@ std::optional<double> measure_table(const Measure& m, const fs::path& table, con
       continue;
     }
     if (m.element && element_col >= 0 && cell_number(cells[static_cast<size_t>(element_col)]) != *m.element) continue;
-    const long step = static_cast<long>(cell_number(cells[static_cast<size_t>(step_col)]));
+    const long step = step_col < 0 ? 0 : static_cast<long>(cell_number(cells[static_cast<size_t>(step_col)]));
     double v = 0.0;
     if (rq.rotation_angle) {
       std::array<double, 4> q{};
@@ -161,6 +163,11 @@ std::optional<double> measure_table(const Measure& m, const fs::path& table, con
                    ? " (fibre strains need the section's shape: a material and shape, a beam from CAD, or "
                      "`fibres:`, and fibre stresses its modulus; docs/outputs.md)"
                    : "");
+      return std::nullopt;
+    }
+    if (m.item == Measure::Item::Mode) {
+      error = "mode " + m.name + " is not in modes.csv: the analysis found " + std::to_string(names.size()) +
+              " modes (analysis: modes: sets how many)";
       return std::nullopt;
     }
     std::string list;
@@ -236,6 +243,8 @@ std::optional<double> measure_run(const Measure& m, const fs::path& dir, std::st
       return measure_table(m, dir / "tables" / "reactions.csv", "point", "reaction at", error);
     case Measure::Item::Joint:
       return measure_table(m, dir / "tables" / "joints.csv", "joint", "joint", error);
+    case Measure::Item::Mode:
+      return measure_table(m, dir / "tables" / "modes.csv", "mode", "mode", error);
     case Measure::Item::Summary:
       return measure_summary(m, dir, error);
   }

@@ -76,6 +76,7 @@ const KeyTable kCriterionKeys{"#/$defs/criterion", {
     string_key("beam"),
     string_key("reaction"),
     string_key("joint"),
+    integer_key("mode", kAtLeastOne),
     integer_key("element", kNonNegative),
     string_key("quantity"),
     choice_key("of", {"final", "max", "min", "max_abs"}),
@@ -448,6 +449,11 @@ const std::map<std::string, std::vector<std::string>>& quantities_by_item() {
         "T", "M_y", "M_z", "fibre_strain_max", "fibre_strain_min", "fibre_stress_max", "fibre_stress_min"}},
       {"reaction", {"Fx", "Fy", "Fz", "Mx", "My", "Mz", "force", "moment"}},
       {"joint", {"q", "q_dot", "q_ddot", "drive_force", "fx", "fy", "fz", "mx", "my", "mz", "force", "moment"}},
+      {"mode",
+       {"frequency", "angular_frequency", "growth_rate", "eigenvalue", "modal_mass", "modal_inertia", "participation_x",
+        "participation_y", "participation_z", "participation_rx", "participation_ry", "participation_rz",
+        "effective_mass_x", "effective_mass_y", "effective_mass_z", "effective_mass_rx", "effective_mass_ry",
+        "effective_mass_rz"}},
       {"", {"converged", "load_factor", "steps", "newton_iterations", "rejected_steps", "energy_error"}},
   };
   return q;
@@ -513,11 +519,11 @@ void read_criteria(Reader& r, const YAML::Node& n, const SourceLoc& at, StudySpe
       r.error(m.value_loc("min"), ctx + ": min (" + model::detail::fmt(*c.min) + ") is greater than max (" +
                                       model::detail::fmt(*c.max) + "): no value passes");
     std::vector<std::string> items;
-    for (const char* k : {"point", "beam", "reaction", "joint"})
+    for (const char* k : {"point", "beam", "reaction", "joint", "mode"})
       if (m.has(k)) items.push_back(k);
     const bool has_expression = m.has("expression");
     if (has_expression) {
-      for (const char* k : {"point", "beam", "reaction", "joint", "element", "quantity", "of"})
+      for (const char* k : {"point", "beam", "reaction", "joint", "mode", "element", "quantity", "of"})
         if (m.has(k)) m.not_allowed(k, "with an expression (an expression combines the criteria above it)");
       c.expression = m.string("expression").value_or("");
       std::vector<std::string> known = names;
@@ -525,7 +531,7 @@ void read_criteria(Reader& r, const YAML::Node& n, const SourceLoc& at, StudySpe
       if (!c.expression.empty())
         check_expression(r, m.value_loc("expression"), ctx + ": expression", c.expression, known);
     } else if (!m.has("quantity")) {
-      r.error(cat, ctx + ": give a quantity (with point, beam, reaction or joint) or an expression");
+      r.error(cat, ctx + ": give a quantity (with point, beam, reaction, joint or mode) or an expression");
     } else if (items.size() > 1) {
       r.error(m.key_loc(items[1]), ctx + ": " + join(items) + " together; a measure reads one item");
     } else {
@@ -535,7 +541,12 @@ void read_criteria(Reader& r, const YAML::Node& n, const SourceLoc& at, StudySpe
       if (item == "beam") me.item = Measure::Item::Beam;
       if (item == "reaction") me.item = Measure::Item::Reaction;
       if (item == "joint") me.item = Measure::Item::Joint;
-      if (!item.empty()) me.name = m.string(item).value_or("");
+      if (item == "mode") {
+        me.item = Measure::Item::Mode;
+        if (const auto k = m.integer("mode")) me.name = std::to_string(*k);
+      } else if (!item.empty()) {
+        me.name = m.string(item).value_or("");
+      }
       if (m.has("element")) {
         if (item != "beam") m.not_allowed("element", "without a beam");
         me.element = m.integer("element");
@@ -548,8 +559,8 @@ void read_criteria(Reader& r, const YAML::Node& n, const SourceLoc& at, StudySpe
           if (guess.empty() && q.rfind(me.quantity, 0) == 0) guess = q;
         r.error(m.value_loc("quantity"),
                 ctx + ": quantity: unknown " + (item.empty() ? "quantity" : "quantity of a " + item) + " '" +
-                    me.quantity + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                    "; known: " + join(valid) + (item.empty() ? " (a point, beam, reaction or joint has more)" : ""));
+                    me.quantity + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") + "; known: " +
+                    join(valid) + (item.empty() ? " (a point, beam, reaction, joint or mode has more)" : ""));
       }
       if (const auto of = m.choice("of", true)) me.of = *of;
       c.measure = me;

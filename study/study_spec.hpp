@@ -23,9 +23,9 @@ struct Design {
 
 /// Where a criterion's number comes from: one table of a design's results and a reduction over its rows.
 struct Measure {
-  enum class Item { Summary, Point, Beam, Reaction, Joint };
+  enum class Item { Summary, Point, Beam, Reaction, Joint, Mode };
   Item item = Item::Summary;
-  std::string name;            // the point, beam, support point or joint; empty for Summary
+  std::string name;            // the point, beam, support point or joint; the mode's number; empty for Summary
   std::optional<int> element;  // Beam: one element only
   std::string quantity;        // a column, or a derived quantity (docs/studies.md)
   std::string of;              // final, max, min, max_abs

@@ -118,6 +118,26 @@ TEST(EvaluateCriteria, AnOutputTheRunDoesNotHaveIsNamedWithWhatItHas) {
   EXPECT_THAT(error, HasSubstr("points.csv has no column 'vx'"));
 }
 
+// A modal analysis's table: one row per mode, no steps; rigid modes first at 0 Hz.
+TEST(EvaluateCriteria, AModeIsItsRowOfModesCsv) {
+  const fs::path dir = write_run("modes");
+  std::ofstream(dir / "tables" / "modes.csv")
+      << "mode,kind,frequency,angular_frequency,growth_rate,eigenvalue,modal_mass,modal_inertia,participation_x,"
+         "participation_y,participation_z,participation_rx,participation_ry,participation_rz,effective_mass_x,"
+         "effective_mass_y,effective_mass_z,effective_mass_rx,effective_mass_ry,effective_mass_rz\n"
+         "1,rigid,0,0,0,1e-14,1,0,1,0,0,0,0,0,1,0,0,0,0,0\n"
+         "2,regular,3.5,21.99114857512855,0,483.6106,0.25,0,0,0.5,0,0,0,0,0,0.25,0,0,0,0\n";
+  EXPECT_DOUBLE_EQ(measured(dir, {Measure::Item::Mode, "2", {}, "frequency", "final"}), 3.5);
+  EXPECT_DOUBLE_EQ(measured(dir, {Measure::Item::Mode, "2", {}, "effective_mass_y", "max"}), 0.25);
+  EXPECT_DOUBLE_EQ(measured(dir, {Measure::Item::Mode, "1", {}, "frequency", "min"}), 0.0);
+  std::string error;
+  EXPECT_FALSE(rf::study::measure_run({Measure::Item::Mode, "3", {}, "frequency", "final"}, dir, error));
+  EXPECT_THAT(error, HasSubstr("mode 3 is not in modes.csv: the analysis found 2 modes"));
+  fs::remove(dir / "tables" / "modes.csv");
+  EXPECT_FALSE(rf::study::measure_run({Measure::Item::Mode, "1", {}, "frequency", "final"}, dir, error));
+  EXPECT_THAT(error, HasSubstr("the run has no modes.csv (a modal analysis writes it"));
+}
+
 rf::study::StudySpec spec_with_criteria(const fs::path& dir) {
   std::ofstream(dir / "base.yaml") << "parameters: {k: 2, twice_k: \"${2 * k}\"}\n";
   rf::DiagnosticSink sink;

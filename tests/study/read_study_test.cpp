@@ -239,6 +239,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "base: base.yaml\ndesigns: {grid: {wall: [1]}}\ncriteria:\n  - {name: stations, quantity: steps, of: "
                 "final}\n",
                 "name: 'stations' is a parameter or a column of results.csv"},
+        Mistake{"ModeAndJoint",
+                "base: base.yaml\ndesigns: {grid: {wall: [1]}}\ncriteria:\n  - {name: f, mode: 1, joint: j, "
+                "quantity: frequency, of: final}\n",
+                "study.yaml:4:15: error: criteria[0] 'f': joint, mode together; a measure reads one item"},
+        Mistake{"ModeQuantity",
+                "base: base.yaml\ndesigns: {grid: {wall: [1]}}\ncriteria:\n  - {name: f, mode: 1, quantity: "
+                "freqency, of: final}\n",
+                "criteria[0] 'f': quantity: unknown quantity of a mode 'freqency' (did you mean 'frequency'?)"},
+        Mistake{"ModeZero",
+                "base: base.yaml\ndesigns: {grid: {wall: [1]}}\ncriteria:\n  - {name: f, mode: 0, quantity: "
+                "frequency, of: final}\n",
+                "study.yaml:4:21: error: criteria[0]: mode must be >= 1, got 0"},
         Mistake{"ElementWithoutBeam",
                 "base: base.yaml\ndesigns: {grid: {wall: [1]}}\ncriteria:\n  - {name: a, point: p, element: 1, "
                 "quantity: ux, of: max}\n",
