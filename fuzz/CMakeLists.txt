@@ -25,3 +25,9 @@ rodforge_fuzzer(fuzz_profile_csv SOURCES fuzz_profile_csv.cpp LIBS rf_model)
 # The project file's parameters and expressions, without the stages that need CGAL (the rest of rf_tagging).
 rodforge_fuzzer(fuzz_project_file SOURCES fuzz_project_file.cpp ${PROJECT_SOURCE_DIR}/tagging/parameters.cpp
                 LIBS rf_model muparser::muparser yaml-cpp)
+# The study file's reader, with the designs it makes and the project parameters it checks (no CGAL either).
+rodforge_fuzzer(fuzz_study_file SOURCES fuzz_study_file.cpp ${PROJECT_SOURCE_DIR}/study/read_study.cpp
+                ${PROJECT_SOURCE_DIR}/study/make_designs.cpp ${PROJECT_SOURCE_DIR}/study/study_keys.cpp
+                ${PROJECT_SOURCE_DIR}/tagging/parameters.cpp
+                LIBS rf_model muparser::muparser yaml-cpp)
+target_compile_definitions(fuzz_study_file PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (build-fuzz/) and runs each for a bounded time: the mesh import for
-# SECONDS, then the model-file loader, the project file's parameters and expressions, the URDF reader and the
-# profile-table reader for a fifth of it each (at least 10 s). Exits nonzero when one finds a crash, a hang (an
-# input running longer than FUZZ_TIMEOUT seconds) or an out-of-memory.
+# SECONDS, then the model-file loader, the project file's parameters and expressions, the URDF reader, the
+# profile-table reader and the study-file reader for a fifth of it each (at least 10 s). Exits nonzero when one
+# finds a crash, a hang (an input running longer than FUZZ_TIMEOUT seconds) or an out-of-memory.
 # Usage: fuzz/run-fuzz.sh [SECONDS=60]   (JOBS=N: build parallelism, default 2)
 # Seeds: fuzz/corpus/ (committed: a tetrahedron in every format the mesh target hints at, and past finds), the
 # project's samples and the test data; new inputs go to build-fuzz/fuzz-corpus/ and build-fuzz/corpus-*/,
@@ -19,7 +19,7 @@ cmake -S "${here}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCM
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DRODFORGE_FUZZ=ON -DRODFORGE_BUILD_TESTS=OFF -DRODFORGE_BUILD_BENCH=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_OpenCASCADE=ON >/dev/null
-targets=(fuzz_mesh_import fuzz_model_file fuzz_project_file fuzz_urdf fuzz_profile_csv)
+targets=(fuzz_mesh_import fuzz_model_file fuzz_project_file fuzz_urdf fuzz_profile_csv fuzz_study_file)
 ninja -C "${build}" -j"${JOBS:-2}" "${targets[@]}"
 mkdir -p "${build}/fuzz-artifacts"
 artifacts_before=$(ls "${build}/fuzz-artifacts" | wc -l)
@@ -51,13 +51,15 @@ run_target fuzz_mesh_import "${seconds}" "${corpus}" "${here}/fuzz/corpus"
 
 # The text readers, each for a fifth of that time (at least 10 s), seeded from the samples.
 text_seconds=$((seconds / 5 > 10 ? seconds / 5 : 10))
-mkdir -p "${build}/corpus-model" "${build}/corpus-project" "${build}/corpus-urdf" "${build}/corpus-profile"
+mkdir -p "${build}/corpus-model" "${build}/corpus-project" "${build}/corpus-urdf" "${build}/corpus-profile" \
+  "${build}/corpus-study"
 for f in "${here}"/samples/*/*.yaml "${here}"/samples/*/*/*.yaml; do
   [ -f "$f" ] || continue
   seed="seed_$(echo "${f#"${here}"/samples/}" | tr '/' '_')"
   cp "$f" "${build}/corpus-model/${seed}"
   cp "$f" "${build}/corpus-project/${seed}"
 done
+for f in "${here}"/samples/studies/*_study.yaml; do cp "$f" "${build}/corpus-study/seed_$(basename "$f")"; done
 for f in "${here}"/samples/*/*.urdf; do cp "$f" "${build}/corpus-urdf/seed_$(basename "$f")"; done
 printf '\x00time,value\n0,0\n0.5,1\n1,0.25\n' > "${build}/corpus-profile/seed_table"
 printf '\x02# spline knots\n0;0\n0.25;0.5\n0.5;1\n1;1\n' > "${build}/corpus-profile/seed_spline"
@@ -65,6 +67,7 @@ run_target fuzz_model_file "${text_seconds}" "${build}/corpus-model"
 run_target fuzz_project_file "${text_seconds}" "${build}/corpus-project"
 run_target fuzz_urdf "${text_seconds}" "${build}/corpus-urdf"
 run_target fuzz_profile_csv "${text_seconds}" "${build}/corpus-profile"
+run_target fuzz_study_file "${text_seconds}" "${build}/corpus-study"
 
 # A sanitizer report in a reader child (importer/read_in_child) writes an artifact without stopping this process.
 # An out-of-memory inside assimp there (an OFF header that claims 10^19 vertices makes it ask for 29 GB) is

@@ -24,7 +24,9 @@ std::vector<std::string> json_types(ValueType type) {
     case ValueType::Choice: return {"string"};
     case ValueType::List: return {"array"};
     case ValueType::Map: return {"object"};
-    case ValueType::PointOrName: return {"array", "string"};
+    case ValueType::PointOrName:
+    case ValueType::ListOrFile:
+      return {"array", "string"};
   }
   return {};
 }

@@ -36,6 +36,7 @@ enum class ValueType {
   List,         // a list: of numbers (each within `range`), of rows, of points or of items
   Map,          // a map: a nested object, or items keyed by name
   PointOrName,  // coordinates [x, y, z] or a point's name
+  ListOrFile,   // a list of rows, or the name of a file that holds them (a study's design table)
 };
 
 /// The JSON types a value of this type takes ("number", "array"...), as the schema's "type" names them.

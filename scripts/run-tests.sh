@@ -6,8 +6,8 @@
 #   3. builds RelWithDebInfo (-O2, line tables) with ASan+UBSan in build-asan/ and runs ctest there; the CGAL
 #      skeleton unit and the STEP module are linked from build/ when it built (docs/benchmarks.md, CI time)
 #   4. builds the libFuzzer targets with clang in build-fuzz/ and runs the mesh import for FUZZ_SECONDS and the
-#      model, project, URDF and profile-table readers for a fifth of it each (fuzz/run-fuzz.sh; a crash, a hang or
-#      an out-of-memory fails the run)
+#      model, project, URDF, profile-table and study readers for a fifth of it each (fuzz/run-fuzz.sh; a crash, a
+#      hang or an out-of-memory fails the run)
 # Every phase runs even if an earlier test phase failed (a failed build skips
 # only its own tests); the script exits nonzero if anything failed.
 #

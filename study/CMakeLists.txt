@@ -2,6 +2,7 @@
 # criteria evaluated from a run's files, and the study's tables. Runs nothing itself: cli/run_study.cpp
 # runs the designs.
 add_library(rf_study
+  study_keys.cpp
   read_study.cpp
   make_designs.cpp
   evaluate_criteria.cpp

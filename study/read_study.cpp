@@ -17,6 +17,7 @@
 #include "model/read_spec_yaml.hpp"
 #include "model/yaml_reader.hpp"
 #include "study/make_designs.hpp"
+#include "study/study_keys.hpp"
 #include "study/study_spec.hpp"
 #include "tagging/parameters.hpp"
 
@@ -31,60 +32,6 @@ using model::detail::MapReader;
 using model::detail::Reader;
 
 namespace {
-
-using namespace model;  // key constructors
-
-// clang-format off
-const KeyTable kStudyKeys{"#", {
-    string_key("title"),
-    string_key("base").required(),
-    map_key("set"),
-    map_key("designs").required(),
-    list_key("criteria"),
-    number_key("timeout", kPositive),
-}};
-
-const KeyTable kDesignsKeys{"#/$defs/designs", {
-    map_key("grid"),
-    typed_key("table", ValueType::List),
-    map_key("sample"),
-}};
-
-const KeyTable kRangeKeys{"#/$defs/gridValues/anyOf/1", {
-    number_key("from").required(),
-    number_key("to").required(),
-    integer_key("count", kAtLeastOne).required(),
-    boolean_key("log").or_default(false),
-}};
-
-const KeyTable kSampleKeys{"#/$defs/sample", {
-    choice_key("method", {"latin_hypercube", "random"}).required(),
-    integer_key("count", kAtLeastOne).required(),
-    integer_key("seed", kNonNegative).or_default(1),
-    map_key("parameters").required(),
-}};
-
-const KeyTable kBoundsKeys{"#/$defs/sample/properties/parameters/additionalProperties", {
-    number_key("min").required(),
-    number_key("max").required(),
-    boolean_key("log").or_default(false),
-}};
-
-const KeyTable kCriterionKeys{"#/$defs/criterion", {
-    string_key("name").required(),
-    string_key("point"),
-    string_key("beam"),
-    string_key("reaction"),
-    string_key("joint"),
-    integer_key("mode", kAtLeastOne),
-    integer_key("element", kNonNegative),
-    string_key("quantity"),
-    choice_key("of", {"final", "max", "min", "max_abs"}),
-    string_key("expression"),
-    number_key("min"),
-    number_key("max"),
-}};
-// clang-format on
 
 /// More designs than this is a mistake in the file (a grid of too many values), not a study.
 constexpr size_t kMaxDesigns = 100000;

@@ -37,8 +37,9 @@ rodforge_tests(model_tests model
         write_spec_project                # the models the sample projects resolve into, through tagging
   LIBS rf_tagging rf_model yaml-cpp)
 
-# the reader's key tables against schemas/model.schema.json, and the schema against the reader through ajv
-rodforge_tests(schema_tests schemas FILES model_keys schema LIBS rf_model nlohmann_json::nlohmann_json NEEDS rodforge)
+# the readers' key tables against schemas/model.schema.json and study.schema.json, and the schemas against the
+# readers through ajv
+rodforge_tests(schema_tests schemas FILES model_keys schema LIBS rf_study rf_model nlohmann_json::nlohmann_json NEEDS rodforge)
 
 rodforge_tests(importer_tests importer
   FILES mass_properties union_mass_properties read_binary_stl repair_mesh read_formats bad_input real_data

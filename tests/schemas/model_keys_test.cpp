@@ -1,19 +1,22 @@
-// tests/schemas/model_keys_test.cpp — the reader's key tables (model/model_keys.hpp) against
-// schemas/model.schema.json, both ways: every table has its object in the schema and every object of the
-// schema has its table, with the same keys, required keys, JSON types, numeric bounds, enum values and
-// defaults; and the tables' defaults are those of the Spec structs a file without the key gets.
+// tests/schemas/model_keys_test.cpp — the readers' key tables against their schemas, both ways: the model
+// file's (model/model_keys.hpp) against schemas/model.schema.json and the study file's (study/study_keys.hpp)
+// against schemas/study.schema.json. Every table has its object in the schema and every object of the schema
+// has its table, with the same keys, required keys, JSON types, numeric bounds, enum values and defaults; and
+// the model tables' defaults are those of the Spec structs a file without the key gets.
+#include "model/model_keys.hpp"
+
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <climits>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 
-#include "model/model_keys.hpp"
 #include "model/spec.hpp"
+#include "study/study_keys.hpp"
 #include "tests/test_utils/paths.hpp"
 
 namespace rf::model {
@@ -21,13 +24,35 @@ namespace {
 
 using nlohmann::json;
 
-const json& schema() {
-  static const json s = [] {
-    std::ifstream in(rf::test::source_path("schemas/model.schema.json"));
-    return json::parse(in);
-  }();
-  return s;
+/// A reader's key tables and the schema they stand for.
+struct Reader {
+  const char* name;
+  const char* schema_file;
+  const std::vector<const KeyTable*>& (*tables)();
+};
+const Reader kReaders[] = {{"Model", "schemas/model.schema.json", &model_key_tables},
+                           {"Study", "schemas/study.schema.json", &study::study_key_tables}};
+
+// The schema of the reader under test (set by the fixture).
+const json* current_schema = nullptr;
+
+const json& schema() { return *current_schema; }
+
+json load_schema(const char* file) {
+  std::ifstream in(rf::test::source_path(file));
+  return json::parse(in);
 }
+
+class KeyTables : public ::testing::TestWithParam<Reader> {
+ protected:
+  void SetUp() override {
+    schema_ = load_schema(GetParam().schema_file);
+    current_schema = &schema_;
+  }
+  void TearDown() override { current_schema = nullptr; }
+  const std::vector<const KeyTable*>& tables() const { return GetParam().tables(); }
+  json schema_;
+};
 
 // "#/$defs/beam" -> the node.
 const json& at_pointer(const std::string& pointer) {
@@ -61,8 +86,8 @@ std::set<std::string> schema_types(const json& property) {
     types.insert(json_type_of(p["const"]));
   } else if (p.contains("enum")) {
     for (const auto& v : p["enum"]) types.insert(json_type_of(v));
-  } else if (p.contains("oneOf")) {
-    for (const auto& alt : p["oneOf"])
+  } else if (p.contains("oneOf") || p.contains("anyOf")) {
+    for (const auto& alt : p[p.contains("oneOf") ? "oneOf" : "anyOf"])
       for (const auto& t : schema_types(alt)) types.insert(t);
   }
   return types;
@@ -146,8 +171,8 @@ void collect_objects(const json& node, const std::string& pointer, std::vector<s
   }
 }
 
-TEST(ModelKeys, EveryTableHasItsObjectInTheSchema) {
-  for (const KeyTable* t : model_key_tables()) {
+TEST_P(KeyTables, EveryTableHasItsObjectInTheSchema) {
+  for (const KeyTable* t : tables()) {
     SCOPED_TRACE(t->schema_object);
     const json& object = at_pointer(t->schema_object);
     ASSERT_TRUE(object.is_object());
@@ -156,17 +181,17 @@ TEST(ModelKeys, EveryTableHasItsObjectInTheSchema) {
   }
 }
 
-TEST(ModelKeys, EveryObjectOfTheSchemaHasItsTable) {
+TEST_P(KeyTables, EveryObjectOfTheSchemaHasItsTable) {
   std::vector<std::string> objects;
   collect_objects(schema(), "#", objects);
-  ASSERT_GE(objects.size(), 10u);
-  std::set<std::string> tables;
-  for (const KeyTable* t : model_key_tables()) EXPECT_TRUE(tables.insert(t->schema_object).second) << t->schema_object;
-  for (const auto& pointer : objects) EXPECT_TRUE(tables.count(pointer)) << pointer << " has no key table";
+  ASSERT_GE(objects.size(), 5u);
+  std::set<std::string> with_table;
+  for (const KeyTable* t : tables()) EXPECT_TRUE(with_table.insert(t->schema_object).second) << t->schema_object;
+  for (const auto& pointer : objects) EXPECT_TRUE(with_table.count(pointer)) << pointer << " has no key table";
 }
 
-TEST(ModelKeys, TablesAndSchemaHaveTheSameKeys) {
-  for (const KeyTable* t : model_key_tables()) {
+TEST_P(KeyTables, TablesAndSchemaHaveTheSameKeys) {
+  for (const KeyTable* t : tables()) {
     SCOPED_TRACE(t->schema_object);
     std::set<std::string> in_schema;
     for (const auto& item : at_pointer(t->schema_object)["properties"].items()) in_schema.insert(item.key());
@@ -175,8 +200,8 @@ TEST(ModelKeys, TablesAndSchemaHaveTheSameKeys) {
   }
 }
 
-TEST(ModelKeys, TablesAndSchemaRequireTheSameKeys) {
-  for (const KeyTable* t : model_key_tables()) {
+TEST_P(KeyTables, TablesAndSchemaRequireTheSameKeys) {
+  for (const KeyTable* t : tables()) {
     SCOPED_TRACE(t->schema_object);
     std::set<std::string> in_schema, in_table;
     for (const auto& k : at_pointer(t->schema_object).value("required", json::array()))
@@ -187,8 +212,8 @@ TEST(ModelKeys, TablesAndSchemaRequireTheSameKeys) {
   }
 }
 
-TEST(ModelKeys, TablesAndSchemaGiveTheSameTypes) {
-  for (const KeyTable* t : model_key_tables()) {
+TEST_P(KeyTables, TablesAndSchemaGiveTheSameTypes) {
+  for (const KeyTable* t : tables()) {
     const json& properties = at_pointer(t->schema_object)["properties"];
     for (const Key& k : t->keys) {
       if (!properties.contains(k.name)) continue;  // reported by TablesAndSchemaHaveTheSameKeys
@@ -199,8 +224,8 @@ TEST(ModelKeys, TablesAndSchemaGiveTheSameTypes) {
   }
 }
 
-TEST(ModelKeys, TablesAndSchemaGiveTheSameBounds) {
-  for (const KeyTable* t : model_key_tables()) {
+TEST_P(KeyTables, TablesAndSchemaGiveTheSameBounds) {
+  for (const KeyTable* t : tables()) {
     const json& properties = at_pointer(t->schema_object)["properties"];
     for (const Key& k : t->keys) {
       if (!properties.contains(k.name)) continue;
@@ -212,8 +237,8 @@ TEST(ModelKeys, TablesAndSchemaGiveTheSameBounds) {
   }
 }
 
-TEST(ModelKeys, TablesAndSchemaGiveTheSameChoices) {
-  for (const KeyTable* t : model_key_tables()) {
+TEST_P(KeyTables, TablesAndSchemaGiveTheSameChoices) {
+  for (const KeyTable* t : tables()) {
     const json& properties = at_pointer(t->schema_object)["properties"];
     for (const Key& k : t->keys) {
       if (!properties.contains(k.name)) continue;
@@ -223,8 +248,8 @@ TEST(ModelKeys, TablesAndSchemaGiveTheSameChoices) {
   }
 }
 
-TEST(ModelKeys, TablesAndSchemaGiveTheSameDefaults) {
-  for (const KeyTable* t : model_key_tables()) {
+TEST_P(KeyTables, TablesAndSchemaGiveTheSameDefaults) {
+  for (const KeyTable* t : tables()) {
     const json& properties = at_pointer(t->schema_object)["properties"];
     for (const Key& k : t->keys) {
       if (!properties.contains(k.name)) continue;
@@ -235,6 +260,9 @@ TEST(ModelKeys, TablesAndSchemaGiveTheSameDefaults) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Readers, KeyTables, ::testing::ValuesIn(kReaders),
+                         [](const ::testing::TestParamInfo<Reader>& info) { return std::string(info.param.name); });
 
 // A key's default as the table gives it.
 template <class T>
