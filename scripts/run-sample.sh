@@ -32,7 +32,9 @@ bash "${ROOT}/scripts/setup.sh"
 
 banner "configure: ${BUILD}/ (Release)"
 check_generator "${BUILD}"
-cmake -S . -B "${BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRODFORGE_UNITY_BUILD=ON  # a fresh build: batched units
+# A fresh build: batched units; the program only, so without the test and benchmark packages (run-tests.sh adds them).
+cmake -S . -B "${BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRODFORGE_UNITY_BUILD=ON \
+  -DRODFORGE_BUILD_TESTS=OFF -DRODFORGE_BUILD_BENCH=OFF
 
 banner "build: ${BUILD}/ (-j${JOBS})"
 cmake --build "${BUILD}" --target rodforge -j"${JOBS}"   # the program only; run-tests.sh builds the rest

@@ -20,9 +20,6 @@ PACKAGES=(
   libeigen3-dev
   libyaml-cpp-dev
   libcli11-dev
-  libgtest-dev
-  libgmock-dev
-  libbenchmark-dev
   nlohmann-json3-dev
   libassimp-dev
   libcgal-dev
@@ -30,7 +27,6 @@ PACKAGES=(
   libspectra-dev
   libfmt-dev
   libspdlog-dev
-  time
   libocct-data-exchange-dev
   libocct-modeling-algorithms-dev
   libocct-modeling-data-dev
@@ -40,16 +36,22 @@ PACKAGES=(
   libtbb-dev
   liburdfdom-dev
   libmuparser-dev
-  clang
-  python3-vtk9
   librsvg2-dev
-  libpng-dev
   zlib1g-dev
 )
 
-# What only the tests need: a real Slurm cluster that tests/study/slurm_cluster.sh starts on this machine
-# (slurmctld, slurmd, the clients, munge; ss from iproute2 finds free ports, pkill from procps).
+# What only the tests, benchmarks and fuzzing need: GoogleTest, Google Benchmark and /usr/bin/time (peak memory),
+# clang (the libFuzzer targets), VTK's Python module and libpng (outputs read back), and a real Slurm cluster that
+# tests/study/slurm_cluster.sh starts on this machine (slurmctld, slurmd, the clients, munge; ss from iproute2
+# finds free ports, pkill from procps).
 TEST_PACKAGES=(
+  libgtest-dev
+  libgmock-dev
+  libbenchmark-dev
+  time
+  clang
+  python3-vtk9
+  libpng-dev
   slurmctld
   slurmd
   slurm-client
