@@ -190,6 +190,8 @@ void compare(Diff& d, const AnalysisSpec& a, const AnalysisSpec& b) {
   d.number("analysis.dynamics.min_step", x.min_step, y.min_step);
   d.number("analysis.dynamics.error_tolerance", x.error_tolerance, y.error_tolerance);
   d.text("analysis.dynamics.initial_state", x.initial_state, y.initial_state);
+  d.integer("analysis.modal.modes", a.modal.modes, b.modal.modes);
+  d.text("analysis.modal.about", a.modal.about, b.modal.about);
 }
 
 void compare(Diff& d, const std::string& p, const SurfaceSpec& a, const SurfaceSpec& b) {

@@ -712,6 +712,32 @@ struct Compiler {
       if (!find_point(name)) sink.error(spec.outputs.points_src, unknown_point_message("outputs.points", name));
   }
 
+  // A modal analysis: no more modes than degrees of freedom, and no follower load in the equilibrium it is about
+  // (not conservative: its tangent is not symmetric and the modes would be complex). The constraints left after
+  // drop_redundant_constraints are independent at the reference state, so there the dofs are the free ones less
+  // the constraint rows; a deformed equilibrium may make rows dependent, so about it the free dofs bound them.
+  void check_modal() {
+    const ModalAnalysisSpec& modal = spec.analysis.modal;
+    if (spec.analysis.type != "modal") return;
+    int n_free = 0;
+    for (int n = 0; n < m.n_nodes; ++n)
+      for (int k = 0; k < 6; ++k) n_free += (m.node_fixed[n] & (1u << k)) ? 0 : 1;
+    const bool about_reference = modal.about == "reference";
+    const int n_dof = about_reference ? n_free - static_cast<int>(m.constraints.size()) : n_free;
+    if (modal.modes > n_dof)
+      sink.error(modal.modes_src, "analysis: modes: " + std::to_string(modal.modes) + " modes asked, but the model " +
+                                      (about_reference ? "has " : "has at most ") + std::to_string(n_dof) +
+                                      " degrees of freedom left by its supports and joints" +
+                                      (n_dof > 0 ? "; ask for at most " + std::to_string(n_dof) : ""));
+    if (about_reference) return;
+    for (const LoadSpec& l : spec.loads)
+      if (l.follower)
+        sink.error(l.src,
+                   "a follower load is not conservative: the modes about an equilibrium it loads would be "
+                   "complex (its tangent is not symmetric); make the load dead (follower: false) or use "
+                   "'about: reference'");
+  }
+
   void set_characteristic_length() {
     if (m.n_nodes == 0) return;
     Vec3 lo = m.node_X0[0].p, hi = lo;
@@ -737,6 +763,7 @@ solver::Model compile_model(const Spec& spec, DiagnosticSink& sink) {
   c.check_outputs();
   c.m.node_mass = solver::compute_node_masses(c.m);
   c.drop_redundant_constraints();
+  c.check_modal();
   if (!c.m.node_v0.empty()) c.m.node_v0.resize(c.m.n_nodes, Vec6::Zero());
   return std::move(c.m);
 }

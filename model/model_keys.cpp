@@ -170,6 +170,19 @@ const KeyTable kDynamicAnalysisKeys{"#/$defs/analysis/oneOf/1", {
     choice_key("initial_state", {"rest", "static"}).or_default(std::string("rest")),
 }};
 
+// The static keys apply with about: static (the equilibrium solved first), as for a static analysis.
+const KeyTable kModalAnalysisKeys{"#/$defs/analysis/oneOf/2", {
+    choice_key("type", {"modal"}).required(),
+    integer_key("modes", kAtLeastOne).or_default(10),
+    choice_key("about", {"reference", "static"}).or_default(std::string("reference")),
+    integer_key("load_steps", kAtLeastOne).or_default(1),
+    integer_key("max_load_steps", kAtLeastOne).or_default(1000),
+    number_key("min_step", Range{0.0, 1.0, true, false}).or_default(1e-6),
+    integer_key("max_iterations", kAtLeastOne).or_default(25),
+    number_key("residual_tolerance", kPositive).or_default(1e-10),
+    number_key("increment_tolerance", kPositive).or_default(1e-10),
+}};
+
 const KeyTable kOutputKeys{"#/$defs/outputs", {
     list_key("points"),
     boolean_key("all_steps").or_default(true),
@@ -188,10 +201,9 @@ const KeyTable kSurfaceKeys{"#/$defs/surface", {
 
 const std::vector<const KeyTable*>& model_key_tables() {
   static const std::vector<const KeyTable*> all = {
-      &kModelKeys,  &kMaterialKeys,    &kShapeKeys,   &kSectionKeys,        &kArcKeys,
-      &kBeamKeys,   &kBeamStationKeys, &kRigidBodyKeys, &kJointKeys,        &kTimeProfileKeys,
-      &kSupportKeys, &kLoadKeys,       &kStaticAnalysisKeys, &kDynamicAnalysisKeys, &kOutputKeys,
-      &kSurfaceKeys};
+      &kModelKeys,          &kMaterialKeys,        &kShapeKeys,         &kSectionKeys,     &kArcKeys,     &kBeamKeys,
+      &kBeamStationKeys,    &kRigidBodyKeys,       &kJointKeys,         &kTimeProfileKeys, &kSupportKeys, &kLoadKeys,
+      &kStaticAnalysisKeys, &kDynamicAnalysisKeys, &kModalAnalysisKeys, &kOutputKeys,      &kSurfaceKeys};
   return all;
 }
 

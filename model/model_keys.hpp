@@ -22,6 +22,7 @@ extern const KeyTable kSupportKeys;          // supports[i]
 extern const KeyTable kLoadKeys;             // loads[i]
 extern const KeyTable kStaticAnalysisKeys;   // analysis, type: static
 extern const KeyTable kDynamicAnalysisKeys;  // analysis, type: dynamic
+extern const KeyTable kModalAnalysisKeys;    // analysis, type: modal
 extern const KeyTable kOutputKeys;           // outputs
 extern const KeyTable kSurfaceKeys;          // surfaces[i]
 

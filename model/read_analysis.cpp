@@ -1,5 +1,5 @@
-// model/read_analysis.cpp — the analysis (static: incremental loading; dynamic: time integration) and what
-// to write.
+// model/read_analysis.cpp — the analysis (static: incremental loading; dynamic: time integration; modal: modes
+// about the reference state or a static equilibrium) and what to write.
 #include <algorithm>
 
 #include "model/model_keys.hpp"
@@ -42,21 +42,37 @@ void read_statics(MapReader& m, StaticAnalysisSpec& st) {
 void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, AnalysisSpec& an) {
   an.src = at;
   an.statics.src = at;
-  MapReader m(r, n, at, "analysis", {&kStaticAnalysisKeys, &kDynamicAnalysisKeys});
+  an.modal.modes_src = at;
+  const std::vector<const KeyTable*> tables = {&kStaticAnalysisKeys, &kDynamicAnalysisKeys, &kModalAnalysisKeys};
+  MapReader m(r, n, at, "analysis", tables);
   if (!m.valid()) return;
   std::vector<std::string> types;
-  for (const KeyTable* table : {&kStaticAnalysisKeys, &kDynamicAnalysisKeys})
+  for (const KeyTable* table : tables)
     for (const std::string& t : table->find("type")->choices) types.push_back(t);
   if (const auto type = m.choice_among("type", types, false)) an.type = *type;
-  const bool dynamic = an.type == "dynamic";
-  // Keys of the other analysis type are errors, so a setting is never silently ignored.
-  const KeyTable& mine = dynamic ? kDynamicAnalysisKeys : kStaticAnalysisKeys;
-  for (const auto& k : m.keys())
-    if (k != "type" && !mine.find(k))
-      m.not_allowed(k, std::string("for a ") + (dynamic ? "dynamic" : "static") + " analysis");
+  const bool dynamic = an.type == "dynamic", modal = an.type == "modal";
+  if (modal) {
+    m.prefer(kModalAnalysisKeys);
+    an.modal.modes = m.integer_or_default("modes");
+    if (m.has("modes")) an.modal.modes_src = m.value_loc("modes");
+    if (const auto about = m.choice("about")) an.modal.about = *about;
+  }
+  // Keys of the other analysis types are errors, so a setting is never silently ignored: the static keys of a
+  // modal analysis set the equilibrium it is about, so they need about: static.
+  const KeyTable& mine = dynamic ? kDynamicAnalysisKeys : modal ? kModalAnalysisKeys : kStaticAnalysisKeys;
+  const bool about_static = modal && an.modal.about == "static";
+  for (const auto& k : m.keys()) {
+    if (k == "type") continue;
+    if (!mine.find(k))
+      m.not_allowed(k, std::string("for a ") + an.type + " analysis");
+    else if (modal && !about_static && kStaticAnalysisKeys.find(k))
+      m.not_allowed(k,
+                    "for a modal analysis about the reference state (it sets the static equilibrium of "
+                    "'about: static')");
+  }
   if (dynamic)
     read_dynamics(r, m, an.dynamics);
-  else
+  else if (!modal || about_static)
     read_statics(m, an.statics);
 }
 

@@ -180,11 +180,20 @@ struct DynamicAnalysisSpec {
   std::string initial_state = "rest";// rest: the reference state; static: the equilibrium under the loads at t = 0
 };
 
+/// Natural frequencies and mode shapes of the model linearised about a state at rest (solver/modal_analysis.hpp).
+struct ModalAnalysisSpec {
+  int modes = 10;                   // the lowest modes wanted (>= 1, at most the constrained model's dofs)
+  SourceLoc modes_src;              // `modes:` (the file's analysis map when not given)
+  std::string about = "reference";  // reference: the reference state; static: the static equilibrium under the
+                                    // model's loads, drives and actuations (solved with `statics`'s settings)
+};
+
 struct AnalysisSpec {
   SourceLoc src;
-  std::string type = "static";       // static | dynamic
-  StaticAnalysisSpec statics;
+  std::string type = "static";  // static | dynamic | modal
+  StaticAnalysisSpec statics;   // static, and modal about: static
   DynamicAnalysisSpec dynamics;
+  ModalAnalysisSpec modal;
 };
 
 struct OutputSpec {

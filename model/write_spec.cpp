@@ -390,6 +390,12 @@ void write_analysis(Writer& w, const AnalysisSpec& a) {
     if (d.initial_state != def.initial_state) line("initial_state", name(d.initial_state));
     return;
   }
+  if (a.type == "modal") {
+    const ModalAnalysisSpec def;
+    if (a.modal.modes != def.modes) line("modes", std::to_string(a.modal.modes));
+    if (a.modal.about != def.about) line("about", name(a.modal.about));
+    if (a.modal.about != "static") return;  // the static settings belong to about: static alone
+  }
   const StaticAnalysisSpec& s = a.statics;
   const StaticAnalysisSpec def;
   if (s.load_steps != def.load_steps) line("load_steps", std::to_string(s.load_steps));

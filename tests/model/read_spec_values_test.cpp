@@ -565,8 +565,10 @@ TEST(LoadSpec, RejectsBadAnalysisType) {
   const std::string yaml = std::string(kMinimal) + R"(analysis:
   type: dinamic
 )";
-  EXPECT_EQ(single_error(yaml),
-            "inline.yaml:9:9: error: analysis: unknown type 'dinamic' (did you mean 'dynamic'?); valid: static, dynamic");
+  EXPECT_EQ(
+      single_error(yaml),
+      "inline.yaml:9:9: error: analysis: unknown type 'dinamic' (did you mean 'dynamic'?); valid: static, dynamic, "
+      "modal");
 }
 
 TEST(LoadSpec, AnalysisKeysMustMatchItsType) {
@@ -604,6 +606,45 @@ TEST(LoadSpec, ReadsDynamicAnalysisAndProfiles) {
   EXPECT_DOUBLE_EQ(l.spec.analysis.dynamics.output_interval, 0.1);
   EXPECT_DOUBLE_EQ(l.spec.analysis.dynamics.rho_inf, 0.8);
   EXPECT_FALSE(l.spec.analysis.dynamics.adaptive);
+}
+
+TEST(LoadSpec, ReadsModalAnalysis) {
+  Loaded plain = load(std::string(kMinimal) + "analysis: {type: modal}\n");
+  ASSERT_FALSE(plain.sink.has_errors()) << plain.sink.format_all();
+  EXPECT_EQ(plain.spec.analysis.type, "modal");
+  EXPECT_EQ(plain.spec.analysis.modal.modes, 10);
+  EXPECT_EQ(plain.spec.analysis.modal.about, "reference");
+  Loaded l = load(std::string(kMinimal) + R"(analysis:
+  type: modal
+  modes: 4
+  about: static
+  load_steps: 3
+  max_iterations: 40
+)");
+  ASSERT_FALSE(l.sink.has_errors()) << l.sink.format_all();
+  EXPECT_EQ(l.spec.analysis.modal.modes, 4);
+  EXPECT_EQ(l.spec.analysis.modal.modes_src.line, 10);
+  EXPECT_EQ(l.spec.analysis.modal.modes_src.column, 10);
+  EXPECT_EQ(l.spec.analysis.modal.about, "static");
+  EXPECT_EQ(l.spec.analysis.statics.load_steps, 3);
+  EXPECT_EQ(l.spec.analysis.statics.max_iterations, 40);  // the static analysis's key, not the dynamic one's
+}
+
+TEST(LoadSpec, ChecksModalAnalysis) {
+  const std::string head = std::string(kMinimal) + "analysis:\n  type: modal\n";
+  EXPECT_EQ(single_error(head + "  modes: 0\n"), "inline.yaml:10:10: error: analysis: modes must be >= 1, got 0");
+  EXPECT_THAT(single_error(head + "  modes: 2.5\n"), HasSubstr("inline.yaml:10:10: error: analysis: modes"));
+  EXPECT_EQ(single_error(head + "  about: statik\n"),
+            "inline.yaml:10:10: error: analysis: unknown about 'statik' (did you mean 'static'?); valid: reference, "
+            "static");
+  // The static settings set the equilibrium of about: static; about the reference state they would do nothing.
+  EXPECT_EQ(single_error(head + "  load_steps: 4\n"),
+            "inline.yaml:10:3: error: analysis: 'load_steps' is not allowed for a modal analysis about the reference "
+            "state (it sets the static equilibrium of 'about: static')");
+  EXPECT_EQ(single_error(head + "  rho_inf: 0.5\n"),
+            "inline.yaml:10:3: error: analysis: 'rho_inf' is not allowed for a modal analysis");
+  EXPECT_EQ(single_error(std::string(kMinimal) + "analysis:\n  modes: 4\n"),
+            "inline.yaml:9:3: error: analysis: 'modes' is not allowed for a static analysis");
 }
 }  // namespace
 }  // namespace rf::model

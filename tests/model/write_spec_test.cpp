@@ -486,6 +486,28 @@ TEST(WriteSpec, StaticOptionsAndUndrivenDynamicsRoundTrip) {
   expect_round_trip(spec, spec.file);
 }
 
+TEST(WriteSpec, ModalAnalysisRoundTrips) {
+  model::Spec spec = every_field_spec(test_dir("modal"));
+  spec.analysis = {};
+  spec.analysis.type = "modal";
+  expect_round_trip(spec, spec.file);  // the defaults: 10 modes about the reference state
+  spec.analysis.modal.modes = 3;
+  expect_round_trip(spec, spec.file);
+  // About a static equilibrium, with the settings of its static solve.
+  spec.analysis.modal.modes = 24, spec.analysis.modal.about = "static";
+  for (model::LoadSpec& l : spec.loads) l.follower = false;  // refused about a static equilibrium
+  model::StaticAnalysisSpec& st = spec.analysis.statics;
+  st.load_steps = 4, st.max_load_steps = 50, st.min_step = 1e-3, st.max_iterations = 12;
+  st.residual_tolerance = 1e-9, st.increment_tolerance = 1e-11;
+  expect_round_trip(spec, spec.file);
+  model::Spec other = spec;
+  other.analysis.modal.modes = 25;
+  EXPECT_EQ(model::first_difference(spec, other), "analysis.modal.modes: 24 vs 25");
+  other = spec;
+  other.analysis.modal.about = "reference";
+  EXPECT_EQ(model::first_difference(spec, other), "analysis.modal.about: 'static' vs 'reference'");
+}
+
 TEST(WriteSpec, BaseDirRebasesFileReferences) {
   const model::Spec spec = every_field_spec(test_dir("rebase/from"));
   const fs::path to = test_dir("rebase/to");
