@@ -41,7 +41,7 @@ std::optional<OutputLock> lock_output_folder(const std::string& dir, std::string
 int remove_stale_temporaries(const std::filesystem::path& dir);
 
 /// Removes what a solve writes (docs/outputs.md: summary.json first, then tables/, vtk/, beams.pvd,
-/// surfaces.pvd, animation.glb, meshes/, plots/, report.html and geometry/) from `dir`; other files, such as
+/// surfaces.pvd, modes.pvd, animation.glb, meshes/, plots/, report.html and geometry/) from `dir`; other files, such as
 /// the model that `run` builds in DIR/model/, stay. For a folder rodforge used before (OutputLock::used_before:
 /// a folder of the user's own that happens to hold a tables/ is left alone). Returns whether there was
 /// anything to remove; throws exporter::OutputError naming the entry that cannot be removed.

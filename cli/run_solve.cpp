@@ -6,20 +6,24 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
 #include "cli/bind_surfaces.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/run_size_check.hpp"
 #include "exporter/result_writer.hpp"
+#include "exporter/write_modes.hpp"
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
 #include "model/referenced_files.hpp"
 #include "model/spec.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/initial_state.hpp"
+#include "solver/modal_analysis.hpp"
 #include "solver/static_solver.hpp"
 
 namespace rf::cli {
@@ -47,6 +51,34 @@ bool load_model(const std::string& path, const RunSizeCheck& check, model::Spec&
     return false;
   }
   return true;
+}
+
+// "10 modes about the reference state: 1.23 Hz to 456 Hz (dense; 2 rigid)".
+std::string modes_message(const solver::ModalResult& r, bool about_reference) {
+  std::string text = std::to_string(r.modes.size()) + (r.modes.size() == 1 ? " mode" : " modes") + " about the " +
+                     (about_reference ? "reference state" : "static equilibrium");
+  int rigid = 0, unstable = 0;
+  for (const solver::Mode& m : r.modes) {
+    rigid += m.kind == solver::ModeKind::Rigid;
+    unstable += m.kind == solver::ModeKind::Unstable;
+  }
+  if (!r.modes.empty()) {
+    char range[96];
+    std::snprintf(range, sizeof range, ": %.6g Hz to %.6g Hz", r.modes.front().frequency, r.modes.back().frequency);
+    text += range;
+  }
+  text += std::string(" (") + (r.dense ? "dense" : "shift-invert");
+  if (rigid) text += "; " + std::to_string(rigid) + " rigid";
+  if (unstable) text += "; " + std::to_string(unstable) + " unstable: the equilibrium is not stable";
+  return text + ")";
+}
+
+// "modal analysis failed: WHY", without the core's "modal_analysis: " prefix.
+std::string modal_failure(const std::exception& e) {
+  std::string why = e.what();
+  const std::string prefix = "modal_analysis: ";
+  if (why.compare(0, prefix.size(), prefix) == 0) why.erase(0, prefix.size());
+  return "modal analysis failed: " + why;
 }
 
 int interrupted_exit(const InterruptHandler& interrupt) {
@@ -233,15 +265,65 @@ int run_solve(const SolveOptions& opt) {
         progress_shown = true;
       }
     };
-    solver::StaticOptions options = model::static_options(spec.analysis.statics);
-    options.stop = interrupt.stop_flag();
-    const solver::StaticResult r = solver::solve_static(model, options, on_step);
+    // A modal analysis is about the reference state (stored as the one frame, unloaded) or about the static
+    // equilibrium under the model's loads, solved and stored as a static analysis's.
+    const bool modal = spec.analysis.type == "modal";
+    const bool about_reference = modal && spec.analysis.modal.about == "reference";
+    solver::State about;
+    solver::StaticResult r;
+    if (about_reference) {
+      about = solver::make_state(model);
+      const std::vector<Vec6> unstrained(model.n_elements, Vec6::Zero());
+      exporter::FrameData f;
+      f.X_WN = &about.X_WN;
+      f.elem_strain = f.elem_stress = &unstrained;
+      f.constraint_forces = &about.lambda;
+      f.joint_q = &about.joint_q;
+      writer.write_frame(f, true);
+      r.converged = true;
+      r.X_WN = about.X_WN;
+      r.reactions = Eigen::VectorXd::Zero(6 * model.n_nodes);
+    } else {
+      solver::StaticOptions options = model::static_options(spec.analysis.statics);
+      options.stop = interrupt.stop_flag();
+      r = solver::solve_static(model, options, [&](const solver::StaticStep& s) {
+        on_step(s);
+        if (modal) about = *s.state;
+      });
+      if (modal && !r.converged && !r.interrupted)
+        r.message = "the static equilibrium (about: static) did not converge: " + r.message;
+    }
     if (progress_shown) std::fprintf(stderr, "\n");
     for (const auto& w : r.warnings) std::cerr << opt.model_path << ": warning: " << w << "\n";
+    std::optional<solver::ModalResult> modes;
+    bool modes_failed = false;
+    if (modal && r.converged) {
+      solver::ModalOptions mo;
+      mo.n_modes = spec.analysis.modal.modes;
+      try {
+        modes = solver::modal_analysis(model, about, mo);
+        r.message = modes_message(*modes, about_reference);
+      } catch (const std::invalid_argument& e) {  // the state or the model does not allow modes (the message says)
+        modes_failed = true;
+        r.message = modal_failure(e);
+      } catch (const std::runtime_error& e) {  // the eigen solver did not converge
+        modes_failed = true;
+        r.message = modal_failure(e);
+      }
+      if (modes && (wopt.tables || wopt.contract_tables)) {
+        exporter::write_modes_table(std::filesystem::path(opt.out_dir) / "tables" / "modes.csv", *modes);
+        exporter::write_mode_shapes_table(std::filesystem::path(opt.out_dir) / "tables" / "mode_shapes.csv", model,
+                                          about.X_WN, *modes);
+      }
+      if (modes && wopt.vtk) exporter::write_mode_series(opt.out_dir, model, about.X_WN, *modes);
+    }
+    const bool converged = r.converged && !modes_failed;
 
     exporter::RunSummary run;
-    run.status = r.converged ? "converged" : r.interrupted ? "interrupted" : "failed";
+    run.status = converged ? "converged" : r.interrupted ? "interrupted" : "failed";
     run.analysis = spec.analysis.type;
+    if (modes) run.modes = &*modes;
+    if (modal) run.modes_about = spec.analysis.modal.about;
     run.message = r.message;
     run.model_file = opt.model_path;
     run.model_hash = exporter::model_content_hash(opt.model_path, model::referenced_files(spec));
@@ -258,7 +340,7 @@ int run_solve(const SolveOptions& opt) {
     // Converged increments are kept even when the solve fails.
     writer.finish(run);
     const std::string out = opt.out_dir;
-    if (!r.converged) {
+    if (!converged) {
       std::cerr << "rodforge: " << opt.model_path << ": " << r.message << "\n"
                 << "rodforge: results of the converged increments are in " << out << "\n";
       return r.interrupted ? interrupted_exit(interrupt) : kSolveFailed;

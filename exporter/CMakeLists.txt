@@ -5,6 +5,7 @@ add_library(rf_exporter
   write_energy.cpp
   write_joints.cpp
   write_results.cpp
+  write_modes.cpp
   sink.cpp
   result_writer.cpp
   tables_sink.cpp

@@ -189,6 +189,25 @@ void write_summary(const std::filesystem::path& path, const solver::Model& m, co
         }
   }
   j["reactions"] = reactions;
+  if (run.modes) {
+    const solver::ModalResult& r = *run.modes;
+    ordered_json frequencies = ordered_json::array(), kinds = ordered_json::array();
+    for (const solver::Mode& mode : r.modes) {
+      frequencies.push_back(mode.frequency);
+      kinds.push_back(solver::mode_kind_name(mode.kind));
+    }
+    j["modes"] = {{"about", run.modes_about},
+                  {"count", r.modes.size()},
+                  {"frequencies", frequencies},
+                  {"kinds", kinds},
+                  {"n_free", r.n_free},
+                  {"n_dof", r.n_dof},
+                  {"redundant_constraints", r.redundant_constraints},
+                  {"method", r.dense ? "dense" : "shift-invert"},
+                  {"iterations", r.iterations},
+                  {"residual", r.residual},
+                  {"asymmetry", r.asymmetry}};
+  }
   write_file_atomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "exporter/atomic_file.hpp"
+#include "solver/modal_analysis.hpp"
 #include "solver/model.hpp"
 
 namespace rf::exporter {
@@ -61,7 +62,7 @@ class ElementTableWriter {
 
 struct RunSummary {
   std::string status;            // "converged", "failed" or "interrupted"
-  std::string analysis;          // "static"
+  std::string analysis;          // "static", "dynamic" or "modal"
   std::string message;
   std::string model_file;
   int steps = 0;
@@ -76,6 +77,10 @@ struct RunSummary {
   std::vector<std::string> warnings;
   std::string model_hash;  // model_content_hash of model_file; empty: ResultWriter::finish takes
                            // file_content_hash (a model without referenced files)
+  // A modal analysis: the modes found (null: none, as when the equilibrium failed) and the state they are about
+  // ("reference" or "static"); summary.json's "modes".
+  const solver::ModalResult* modes = nullptr;
+  std::string modes_about;
 };
 
 /// Content hash of a file, "fnv1a64:" + 16 hex digits (change detection, not security); "" if unreadable.

@@ -74,6 +74,7 @@ rodforge_tests(exporter_tests exporter
 
 rodforge_tests(cli_tests cli
   FILES cli inspect_cli build_cli project_samples
+        modal_cli                         # `solve` of a modal analysis against closed forms
         output_folder                     # the folder lock, interruptions and an earlier run's results
         bad_input_catalogue               # one bad input or fault per case, as docs/errors.md lists them
   LIBS rf_importer rf_topology assimp::assimp nlohmann_json::nlohmann_json
