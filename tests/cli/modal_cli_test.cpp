@@ -23,7 +23,7 @@ namespace {
 
 using Rows = std::vector<std::map<std::string, std::string>>;
 
-fs::path temp_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_modal_cli_test", name); }
+fs::path modal_temp_dir(const std::string& name) { return rf::test::fresh_temp_dir("rodforge_modal_cli_test", name); }
 
 double number(const std::map<std::string, std::string>& row, const std::string& column) {
   return std::strtod(row.at(column).c_str(), nullptr);
@@ -59,7 +59,7 @@ constexpr double kClampedFree[3] = {1.8751040687, 4.6940911330, 7.8547574382};
 }  // namespace
 
 TEST(ModalCli, CantileverSampleGivesTheEulerBernoulliFrequencies) {
-  const fs::path out = temp_dir("cantilever");
+  const fs::path out = modal_temp_dir("cantilever");
   const std::string sample = rf::test::source_path("samples/benchmarks/cantilever_modes.yaml").string();
   const rf::test::ProcessResult r = rf::test::run_rodforge("solve " + sample + " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -162,7 +162,7 @@ TEST(ModalCli, PinnedBeamUnderTensionStiffensAsTheStringBeamFormula) {
   // static equilibrium under T = 10 N (the geometric stiffness of the pre-stress and of the dead load).
   std::map<double, std::vector<double>> y, z;  // T -> angular frequencies along y and z
   for (const double T : {0.0, 10.0}) {
-    const fs::path d = temp_dir(T == 0.0 ? "pinned_free" : "pinned_tension");
+    const fs::path d = modal_temp_dir(T == 0.0 ? "pinned_free" : "pinned_tension");
     const fs::path model = d / "model.yaml";
     std::ofstream(model) << pinned_beam(T, T == 0.0 ? "reference" : "static");
     const rf::test::ProcessResult r =
@@ -204,7 +204,7 @@ TEST(ModalCli, PinnedBeamUnderTensionStiffensAsTheStringBeamFormula) {
 }
 
 TEST(ModalCli, OutputsWithoutCsvWriteNoModeTables) {
-  const fs::path out = temp_dir("no_tables");
+  const fs::path out = modal_temp_dir("no_tables");
   const std::string sample = rf::test::source_path("samples/benchmarks/cantilever_modes.yaml").string();
   const rf::test::ProcessResult r = rf::test::run_rodforge("solve " + sample + " -q --outputs vtk -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
