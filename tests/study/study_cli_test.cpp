@@ -256,6 +256,29 @@ TEST(StudyCli, AModelFileBaseIsVariedByPathAndEachDesignSolvesItsOwnValues) {
   }
 }
 
+// Natural frequencies as criteria, on the modal cantilever: K is proportional to E and M to the density, so the
+// frequencies scale exactly as sqrt(E / rho) (the eigenproblem K phi = omega^2 M phi).
+TEST(StudyCli, ModalFrequenciesAreCriteriaAndScaleAsTheSquareRootOfStiffnessOverMass) {
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_study_cli_test", "modes");
+  std::ofstream(dir / "study.yaml")
+      << "base: " << rf::test::source_path("samples/benchmarks/cantilever_modes.yaml").string() << "\n"
+      << "designs:\n  grid:\n    materials.steel.E: [2.1e11, 8.4e11]\n    materials.steel.density: [7850, 31400]\n"
+      << "criteria:\n  - {name: f1, mode: 1, quantity: frequency, of: final, min: 5}\n"
+      << "  - {name: f3, mode: 3, quantity: frequency, of: final}\n";
+  const auto r = rf::test::run_rodforge("study " + (dir / "study.yaml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;  // the heavy, soft design's first mode is below 5 Hz
+  const Rows rows = read_results(dir / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  const double f1 = num(rows[0], "f1"), f3 = num(rows[0], "f3");  // E 2.1e11, density 7850
+  EXPECT_NEAR(f1, 8.3557, 8.3557 * 1e-3);  // Blevins' clamped-free beam, within the discretisation
+  for (const auto& row : rows) {
+    const double scale = std::sqrt(num(row, "materials.steel.E") / 2.1e11 * 7850 / num(row, "materials.steel.density"));
+    EXPECT_NEAR(num(row, "f1"), scale * f1, 1e-12 * scale * f1) << row.at("design");
+    EXPECT_NEAR(num(row, "f3"), scale * f3, 1e-12 * scale * f3) << row.at("design");
+    EXPECT_EQ(row.at("status"), scale * f1 >= 5 ? "passed" : "failed") << row.at("design");
+  }
+}
+
 // The sample study of a model file: the soft springs let the rod swing past the requirement.
 TEST(StudyCli, ThePendulumSampleStudyFailsTheSoftSpringsOnTheirSwing) {
   const fs::path out = rf::test::fresh_temp_dir("rodforge_study_cli_test", "pendulum");
