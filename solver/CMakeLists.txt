@@ -13,6 +13,7 @@ add_library(rf_solver
   initial_state.cpp
   state.cpp
   sparse_lu.cpp
+  rest_linearisation.cpp
   modal_analysis.cpp
 )
 target_link_libraries(rf_solver PUBLIC rf_common PRIVATE SuiteSparse::KLU Spectra::Spectra)

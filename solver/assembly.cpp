@@ -334,6 +334,20 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
   }
 }
 
+ResidualNorms residual_norms(const Model& m, const Workspace& ws) {
+  const double inv_l = 1.0 / m.characteristic_length;
+  double r2 = 0.0, f2 = 0.0, g2 = 0.0;
+  for (int i = 0; i < ws.n_dof; ++i) {
+    if (ws.free_index[i] < 0) continue;
+    const double w = (i % 6) < 3 ? 1.0 : inv_l;
+    const double r = (ws.g[i] - ws.f[i]) * w;
+    r2 += r * r;
+    f2 += ws.f[i] * w * ws.f[i] * w;
+    g2 += ws.g[i] * w * ws.g[i] * w;
+  }
+  return {std::sqrt(r2), std::sqrt(std::max(f2, g2))};
+}
+
 double continuous_angle(double q, double near) {
   if (!std::isfinite(near)) return q;
   return q + 2.0 * M_PI * std::round((near - q) / (2.0 * M_PI));

@@ -75,6 +75,15 @@ std::vector<JointState> compute_joint_states(const Model& model, const std::vect
                                              const std::vector<Vec6>* vdot = nullptr, const DriveTime& when = {},
                                              const std::vector<double>* q_near = nullptr);
 
+/// The residual ||g - f|| on the free dofs and the force scale max(||f||, ||g||), with moments divided by the
+/// characteristic length so that both halves of a wrench are in newtons (ws.g holds the constraint and joint-spring
+/// forces too). The static solver's convergence measure and the modal analysis's equilibrium check.
+struct ResidualNorms {
+  double residual = 0.0;
+  double reference = 0.0;
+};
+ResidualNorms residual_norms(const Model& model, const Workspace& ws);
+
 /// Generalized force of one load on its node (body frame) and its derivative with respect to the node's
 /// right-trivialised rotation increment (zero for follower loads). Exposed for tests.
 void nodal_load_force(const NodalLoad& load, const SE3& X_WN, Vec6& gen, Eigen::Matrix<double, 6, 3>& d_gen_dW);

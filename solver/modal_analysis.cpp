@@ -1,5 +1,5 @@
-// solver/modal_analysis.cpp — the tangent and mass at the state, the exact elimination of the joint constraints,
-// and the generalized symmetric eigenproblem (dense, or shift-invert Lanczos on a sparse factorisation).
+// solver/modal_analysis.cpp — the generalized symmetric eigenproblem of the model linearised about a state at rest
+// (dense, or shift-invert Lanczos on a sparse factorisation), and the modes' masses and participation.
 #include "solver/modal_analysis.hpp"
 
 #include <Spectra/MatOp/SparseSymMatProd.h>
@@ -15,175 +15,18 @@
 
 #include "solver/assembly.hpp"
 #include "solver/check_argument.hpp"
-#include "solver/inertia.hpp"
+#include "solver/rest_linearisation.hpp"
 #include "solver/workspace.hpp"
 
 namespace rf::solver {
 namespace {
 
 using SpMat = Eigen::SparseMatrix<double>;
-using Triplets = std::vector<Eigen::Triplet<double>>;
-
-// A pivot of B's rank-revealing QR below this fraction of the largest one marks a redundant constraint row. The
-// rows' gradients are of order 1 (unit axes, lever arms of the model's size), and a redundant row of a closed loop
-// is dependent to rounding (1e-16).
-constexpr double kRankThreshold = 1e-10;
 
 // The automatic shift as a fraction of the largest diagonal ratio K_r(i,i) / M_r(i,i) (of the order of the largest
 // eigenvalue): K_r - shift M_r stays regular with rigid modes. A stiff dof of small inertia can put it beyond the
 // lowest eigenvalues, which are then still the nearest to it but take more iterations.
 constexpr double kShiftFraction = 1e-12;
-
-const char* const kDofNames[6] = {"translation x", "translation y", "translation z",
-                                  "rotation x",    "rotation y",    "rotation z"};
-
-// The static solver's tangent at the state (pre-stress, dead loads, joint springs, constraint-force stiffness of
-// the multipliers), restricted to the free dofs, and the constraint Jacobian B (n_constraints x n_free).
-void assemble_tangent(const Model& m, const State& s, Workspace& ws, SpMat& K, SpMat& B) {
-  const DriveTime statics{NAN, s.load_factor};
-  compute_internal_forces(m, s.X_WN, true, ws, statics);
-  compute_constraints(m, s.X_WN, s.lambda, true, ws, statics);
-  compute_joint_springs(m, s.X_WN, s.joint_q, nullptr, true, 0.0, ws, statics);
-  compute_external_forces(m, s.X_WN, s.load_factor, true, ws);
-  K = ws.K.block(0, 0, ws.n_free, ws.n_free);
-  B = ws.K.block(ws.n_free, 0, ws.n_constraints, ws.n_free);
-}
-
-// ||g - f|| and max(||f||, ||g||) on the free dofs, moments over the characteristic length. ws.g holds the
-// constraint and joint-spring forces too.
-struct Residual {
-  double norm = 0.0, reference = 0.0;
-};
-
-Residual residual_of(const Model& m, const Workspace& ws) {
-  const double inv_l = 1.0 / m.characteristic_length;
-  double r2 = 0.0, f2 = 0.0, g2 = 0.0;
-  for (int i = 0; i < ws.n_dof; ++i) {
-    if (ws.free_index[i] < 0) continue;
-    const double w = (i % 6) < 3 ? 1.0 : inv_l;
-    r2 += std::pow((ws.g[i] - ws.f[i]) * w, 2);
-    f2 += std::pow(ws.f[i] * w, 2);
-    g2 += std::pow(ws.g[i] * w, 2);
-  }
-  return {std::sqrt(r2), std::sqrt(std::max(f2, g2))};
-}
-
-// The lumped node masses on the free dofs.
-SpMat free_mass(const Model& m, const std::vector<Mat6>& M, const Workspace& ws) {
-  Triplets t;
-  t.reserve(36 * m.n_nodes);
-  for (int n = 0; n < m.n_nodes; ++n)
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        const int r = ws.free_index[6 * n + i], c = ws.free_index[6 * n + j];
-        if (r >= 0 && c >= 0 && M[n](i, j) != 0.0) t.emplace_back(r, c, M[n](i, j));
-      }
-  SpMat Mf(ws.n_free, ws.n_free);
-  Mf.setFromTriplets(t.begin(), t.end());
-  return Mf;
-}
-
-// Throws naming the node of the first constrained dof (column of N, or free dof when N is empty) without inertia:
-// massless dofs would have infinite frequencies. Dofs that the joints tie to others with mass are fine.
-void check_inertia(const Model& m, const Workspace& ws, const SpMat& N, const SpMat& Mr) {
-  for (Eigen::Index i = 0; i < Mr.rows(); ++i) {
-    if (Mr.coeff(i, i) > 0.0) continue;
-    Eigen::Index free = i;
-    bool tied = false;
-    if (N.size() > 0) {
-      double largest = -1.0;
-      int entries = 0;
-      for (SpMat::InnerIterator it(N, i); it; ++it, ++entries)
-        if (std::abs(it.value()) > largest) largest = std::abs(it.value()), free = it.row();
-      tied = entries > 1;
-    }
-    const auto dof =
-        std::find(ws.free_index.begin(), ws.free_index.end(), static_cast<int>(free)) - ws.free_index.begin();
-    const std::string node = m.node_name[dof / 6], what = kDofNames[dof % 6];
-    throw std::invalid_argument(
-        "modal_analysis: " +
-        (tied ? "a motion the joints allow at node '" + node + "' (mostly its " + what + ") has no inertia"
-              : "node '" + node + "' has no inertia in its " + what) +
-        " (a free dof without mass: give its beams mass_per_length and rotary_inertia, its bodies mass and inertia)");
-  }
-}
-
-// A basis N (n_free x n_dof, orthonormal columns) of the null space of B: identity columns for the dofs that no
-// constraint row touches and, for each group of joints linked through shared nodes, the null space of the group's
-// rows from a rank-revealing QR of its dense block. A joint touches 12 dofs at most, so the cost is linear in the
-// model size unless the joints form one large group (O(dofs rows^2) for that group: a long chain of bodies). A
-// sparse QR of all of B (SPQR) gives Q only as Householder reflections, whose null-space columns would have to be
-// formed one product at a time; the groups' dense blocks are small and independent.
-SpMat constraint_null_space(const Model& m, const Workspace& ws, const SpMat& B, int& rank) {
-  const int nf = ws.n_free, nc = ws.n_constraints;
-  rank = 0;
-  std::vector<int> root(m.n_nodes);
-  std::iota(root.begin(), root.end(), 0);
-  auto find = [&](int x) {
-    while (root[x] != x) x = root[x] = root[root[x]];
-    return x;
-  };
-  for (const ConstraintRow& row : m.constraints) {
-    const Joint& j = m.joints[row.joint];
-    if (j.node_a >= 0) root[find(j.node_a)] = find(j.node_b);
-  }
-  std::vector<int> group_of_root(m.n_nodes, -1);
-  std::vector<std::vector<int>> group_rows;
-  for (int r = 0; r < nc; ++r) {
-    const int g0 = find(m.joints[m.constraints[r].joint].node_b);
-    if (group_of_root[g0] < 0) group_of_root[g0] = static_cast<int>(group_rows.size()), group_rows.emplace_back();
-    group_rows[group_of_root[g0]].push_back(r);
-  }
-  const int n_groups = static_cast<int>(group_rows.size());
-  std::vector<std::vector<int>> group_dofs(n_groups);
-  std::vector<int> group_of_dof(nf, -1);
-  for (int n = 0; n < m.n_nodes; ++n) {
-    const int g = group_of_root[find(n)];
-    if (g < 0) continue;
-    for (int k = 0; k < 6; ++k)
-      if (const int fi = ws.free_index[6 * n + k]; fi >= 0) group_dofs[g].push_back(fi), group_of_dof[fi] = g;
-  }
-  // Null-space columns of each group, in its dofs' order.
-  std::vector<Eigen::MatrixXd> group_null(n_groups);
-  std::vector<int> local_row(nc, -1);
-  for (int g = 0; g < n_groups; ++g) {
-    const std::vector<int>& rows = group_rows[g];
-    const std::vector<int>& dofs = group_dofs[g];
-    for (size_t i = 0; i < rows.size(); ++i) local_row[rows[i]] = static_cast<int>(i);
-    Eigen::MatrixXd Bt =
-        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(dofs.size()), static_cast<Eigen::Index>(rows.size()));
-    for (size_t c = 0; c < dofs.size(); ++c)
-      for (SpMat::InnerIterator it(B, dofs[c]); it; ++it)
-        Bt(static_cast<Eigen::Index>(c), local_row[it.row()]) = it.value();
-    if (dofs.empty()) continue;
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Bt);
-    qr.setThreshold(kRankThreshold);
-    const int r = static_cast<int>(qr.rank());
-    rank += r;
-    const Eigen::MatrixXd Q = qr.householderQ();
-    group_null[g] = Q.rightCols(Q.cols() - r);
-  }
-  Triplets t;
-  t.reserve(nf);
-  int col = 0;
-  std::vector<char> emitted(n_groups, 0);
-  for (int i = 0; i < nf; ++i) {
-    const int g = group_of_dof[i];
-    if (g < 0) {
-      t.emplace_back(i, col++, 1.0);
-      continue;
-    }
-    if (emitted[g]) continue;
-    emitted[g] = 1;
-    const Eigen::MatrixXd& Z = group_null[g];
-    for (Eigen::Index k = 0; k < Z.cols(); ++k, ++col)
-      for (Eigen::Index l = 0; l < Z.rows(); ++l)
-        if (Z(l, k) != 0.0) t.emplace_back(group_dofs[g][l], col, Z(l, k));
-  }
-  SpMat N(nf, col);
-  N.setFromTriplets(t.begin(), t.end());
-  return N;
-}
 
 // (K - sigma M)^-1 x for Spectra's shift-invert mode. Spectra's own SymShiftInvert factorises a sparse matrix with
 // a general LU (SparseLU); K - sigma M is symmetric, so an LDL^T does it in half the work and memory.
@@ -275,30 +118,27 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
                                     "') is not conservative: its stiffness is not symmetric and the modes would be "
                                     "complex; modal analysis supports dead loads only");
 
-  Workspace ws = make_workspace(m);
-  SpMat K, B;
-  assemble_tangent(m, about, ws, K, B);
-  const SpMat M =
-      free_mass(m, m.node_mass.size() == static_cast<size_t>(m.n_nodes) ? m.node_mass : compute_node_masses(m), ws);
+  RestLinearisation lin = linearise_at_rest(m, about);
+  const Workspace& ws = lin.ws;
+  const SpMat &K = lin.K, &M = lin.M, &N = lin.N;
 
   ModalResult res;
   res.n_free = ws.n_free;
   // Stiff terms leave a rounding floor under the residual even at the reference state, where nothing is loaded.
-  const Residual residual = residual_of(m, ws);
-  res.residual = residual.norm;
-  if (!(residual.norm <= std::max(options.equilibrium_tolerance * residual.reference, 1e2 * ws.force_roundoff))) {
+  const ResidualNorms residual = residual_norms(m, ws);
+  res.residual = residual.residual;
+  if (!(residual.residual <= std::max(options.equilibrium_tolerance * residual.reference, 1e2 * ws.force_roundoff))) {
     std::ostringstream os;
     os << "modal_analysis: the state is not an equilibrium at its load factor " << about.load_factor << " (residual "
-       << residual.norm << " N is " << residual.norm / residual.reference
+       << residual.residual << " N is " << residual.residual / residual.reference
        << " of the forces, above options.equilibrium_tolerance " << options.equilibrium_tolerance
        << "); take it from solve_static";
     throw std::invalid_argument(os.str());
   }
-  int rank = 0;
+  const int rank = lin.rank;
   const bool constrained = ws.n_constraints > 0;
-  const SpMat N = constrained ? constraint_null_space(m, ws, B, rank) : SpMat();
   res.redundant_constraints = ws.n_constraints - rank;
-  res.n_dof = constrained ? static_cast<int>(N.cols()) : ws.n_free;
+  res.n_dof = lin.n_dof;
   if (options.n_modes > res.n_dof) {
     std::ostringstream os;
     os << "modal_analysis: options.n_modes = " << options.n_modes << " is more than the " << res.n_dof
@@ -333,7 +173,7 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
   }
   const SpMat Mr_t = Mr.transpose();
   Mr = 0.5 * (Mr + Mr_t);
-  check_inertia(m, ws, N, Mr);
+  check_inertia(m, ws, N, Mr, "modal_analysis");
   const int n = res.n_dof, nev = options.n_modes;
   res.dense = options.method == ModalOptions::Method::Dense ||
               (options.method == ModalOptions::Method::Automatic && (n <= options.dense_max_dofs || 2 * nev > n));

@@ -25,26 +25,6 @@ constexpr double kMaxFirstRotationUnpredicted = 0.25;  // the same without a pre
 constexpr double kTargetFirstCorrection = 0.25;  // scaled size of the first correction we aim for
 constexpr double kMaxGrowth = 4.0;               // largest increase of the increment from one to the next
 
-struct Norms {
-  double residual = 0.0;   // scaled residual over free dofs
-  double reference = 0.0;  // scaled load / internal force magnitude
-};
-
-// Moments are divided by the characteristic length so both halves of a wrench are in newtons.
-Norms residual_norms(const Model& m, const Workspace& ws) {
-  const double inv_l = 1.0 / m.characteristic_length;
-  double r2 = 0.0, f2 = 0.0, g2 = 0.0;
-  for (int i = 0; i < ws.n_dof; ++i) {
-    if (ws.free_index[i] < 0) continue;
-    const double w = (i % 6) < 3 ? 1.0 : inv_l;
-    const double r = (ws.g[i] - ws.f[i]) * w;
-    r2 += r * r;
-    f2 += ws.f[i] * w * ws.f[i] * w;
-    g2 += ws.g[i] * w * ws.g[i] * w;
-  }
-  return {std::sqrt(r2), std::sqrt(std::max(f2, g2))};
-}
-
 struct Correction {
   double scaled_norm = 0.0;   // max over nodes of sqrt(|dU|^2 / Lc^2 + |dW|^2)
   double max_rotation = 0.0;  // largest nodal |dW| [rad]
@@ -170,7 +150,7 @@ Newton newton(const Model& m, const State& s, Workspace& ws, const StaticOptions
     // After a correction below the tolerance the next check is expected to pass: forces only.
     const bool tangent = !(it > 0 && dx_norm <= opt.increment_tolerance);
     evaluate(m, Xs, ws.lambda_trial, s.joint_q, target, tangent, ws);
-    const Norms nr = residual_norms(m, ws);
+    const ResidualNorms nr = residual_norms(m, ws);
     if (!std::isfinite(nr.residual)) { n.failure = "the residual is not finite"; break; }
     if (ws.max_relative_angle > kMaxElementAngle) {
       n.failure = "an element turned by more than 3 rad across its length (use more elements)";
