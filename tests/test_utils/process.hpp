@@ -1,10 +1,13 @@
 // tests/test_utils/process.hpp — running a program and reading files back, for end-to-end tests.
 #pragma once
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -39,9 +42,29 @@ inline ProcessResult run_rodforge(const std::string& args, bool merge_stderr = t
   return run_command(rodforge_exe() + " " + args, merge_stderr);
 }
 
+/// The process's temporary folders (fresh_temp_dir's PREFIX_PID), removed at exit when every test passed: ctest
+/// runs each test in a process of its own, and thousands of them would otherwise pile up. A failure keeps them to
+/// look into.
+inline std::vector<std::filesystem::path>& temp_roots_to_remove() {
+  static std::vector<std::filesystem::path>* roots = [] {
+    static const pid_t owner = ::getpid();  // a forked child that exits leaves its parent's folders alone
+    std::atexit([] {
+      // Registered after GoogleTest's singleton was built, so this runs before it is destroyed.
+      if (::getpid() != owner || ::testing::UnitTest::GetInstance()->Failed()) return;
+      std::error_code ec;
+      for (const auto& root : temp_roots_to_remove()) std::filesystem::remove_all(root, ec);
+    });
+    return new std::vector<std::filesystem::path>();  // never freed: the atexit handler reads it last
+  }();
+  return *roots;
+}
+
 /// A fresh, empty folder under the system's temporary directory, unique to this process and `name`.
 inline std::filesystem::path fresh_temp_dir(const std::string& prefix, const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid())) / name;
+  const auto root = std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid()));
+  auto& roots = temp_roots_to_remove();
+  if (std::find(roots.begin(), roots.end(), root) == roots.end()) roots.push_back(root);
+  const auto d = root / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
