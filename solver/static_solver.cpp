@@ -8,13 +8,16 @@
 // turning past the logarithm's range cuts the increment in half.
 #include "solver/static_solver.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "common/format_number.hpp"
 #include "solver/check_argument.hpp"
 #include "solver/lie/se3.hpp"
+#include "solver/rest_linearisation.hpp"
 
 namespace rf::solver {
 namespace {
@@ -314,6 +317,83 @@ void accept_increment(const Model& m, State& s, Workspace& ws, const StaticOptio
   if (restart_predictor) c.dlambda = std::max(0.05 * (1.0 - s.load_factor), 1e-3);  // leave the critical point gently
 }
 
+// Models up to this many constrained dofs get the free motion of a singular unloaded stiffness named (a dense
+// symmetric eigenproblem, 0.1 s at this size); larger ones get the general message.
+constexpr int kMaxDiagnosedDofs = 600;
+
+// The part a node belongs to: a beam node's name is "BEAM.i", a rigid body's node is named as the body.
+std::string part_of_node(const std::string& node) {
+  const auto dot = node.rfind('.');
+  if (dot == std::string::npos || dot + 1 == node.size()) return node;
+  for (size_t i = dot + 1; i < node.size(); ++i)
+    if (node[i] < '0' || node[i] > '9') return node;
+  return node.substr(0, dot);
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  constexpr size_t kShown = 6;
+  std::string out;
+  for (size_t i = 0; i < names.size() && i < kShown; ++i) out += (i ? ", '" : "'") + names[i] + "'";
+  if (names.size() > kShown) out += " and " + std::to_string(names.size() - kShown) + " more";
+  return out;
+}
+
+// What moves freely when the unloaded stiffness is singular: the eigenvector of the constrained stiffness
+// N^T K N nearest zero, named by the joints whose coordinates it turns and the parts it moves (those moving at
+// least a tenth of the most, rotations and translations over the model size alike). Empty for large models.
+std::string free_motion(const Model& m, const State& s) {
+  const RestLinearisation lin = linearise_at_rest(m, s);
+  if (lin.n_dof == 0 || lin.n_dof > kMaxDiagnosedDofs) return "";
+  const bool constrained = lin.ws.n_constraints > 0;
+  Eigen::MatrixXd Kr = constrained ? Eigen::MatrixXd(lin.N.transpose() * (lin.K * lin.N)) : Eigen::MatrixXd(lin.K);
+  Kr = 0.5 * (Kr + Kr.transpose()).eval();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Kr);
+  if (es.info() != Eigen::Success) return "";
+  Eigen::Index k;
+  es.eigenvalues().cwiseAbs().minCoeff(&k);
+  const Eigen::VectorXd z = es.eigenvectors().col(k);
+  const Eigen::VectorXd phi = constrained ? Eigen::VectorXd(lin.N * z) : z;
+  const double lc = m.characteristic_length;
+  std::vector<Vec6> dh(m.n_nodes, Vec6::Zero());
+  std::vector<double> node_motion(m.n_nodes, 0.0);
+  double largest = 0.0;
+  for (int n = 0; n < m.n_nodes; ++n) {
+    for (int c = 0; c < 6; ++c)
+      if (const int fi = lin.ws.free_index[6 * n + c]; fi >= 0) dh[n][c] = phi[fi];
+    node_motion[n] = std::hypot(dh[n].head<3>().norm() / lc, dh[n].tail<3>().norm());
+    largest = std::max(largest, node_motion[n]);
+  }
+  if (!(largest > 0.0)) return "";
+  std::vector<double> joint_motion(m.joints.size(), 0.0);
+  double largest_joint = 0.0;
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const Joint& joint = m.joints[j];
+    if (!has_coordinate(joint.type)) continue;
+    const SE3* X_A = joint.node_a >= 0 ? &s.X_WN[joint.node_a] : nullptr;
+    double q;
+    Vec6 ga, gb;
+    joint_coordinate(joint, X_A, s.X_WN[joint.node_b], q, ga, gb);
+    double rate = gb.dot(dh[joint.node_b]) + (X_A ? ga.dot(dh[joint.node_a]) : 0.0);
+    if (joint.type == JointType::Prismatic) rate /= lc;
+    joint_motion[j] = std::abs(rate);
+    largest_joint = std::max(largest_joint, joint_motion[j]);
+  }
+  std::vector<std::string> joints, parts;
+  for (size_t j = 0; j < m.joints.size(); ++j)
+    if (joint_motion[j] >= 0.1 * std::max(largest_joint, 1e-6 * largest)) joints.push_back(m.joints[j].name);
+  std::set<std::string> seen;
+  for (int n = 0; n < m.n_nodes; ++n)
+    if (node_motion[n] >= 0.1 * largest)
+      if (const std::string part = part_of_node(m.node_name[n]); seen.insert(part).second) parts.push_back(part);
+  std::string out = "a motion costs no energy in the unloaded state: ";
+  if (!joints.empty())
+    return out + "it turns joint" + (joints.size() > 1 ? "s " : " ") + quoted_list(joints) + " and moves " +
+           quoted_list(parts) +
+           " (a mechanism: give one of those joints a drive or a spring, or run a dynamic analysis)";
+  return out + "it moves " + quoted_list(parts) +
+         " as a rigid body (hold it by a support, directly or through joints to other parts)";
+}
+
 }  // namespace
 
 void check_static_options(const StaticOptions& o) {
@@ -400,8 +480,10 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
 
   // The sign of det K in the unloaded state: a stable equilibrium keeps it (see the stability check).
   if (!factorize_reference(m, s, ws)) {
-    res.message = "static solve failed at load factor 0: the stiffness matrix is singular (is every part held "
-                  "by a support, directly or through other parts?)";
+    const std::string motion = free_motion(m, s);
+    res.message = "static solve failed at load factor 0: the stiffness matrix is singular" +
+                  (motion.empty() ? std::string(" (is every part held by a support, directly or through other parts?)")
+                                  : ": " + motion);
     res.X_WN = s.X_WN;
     res.reactions = Eigen::VectorXd::Zero(ws.n_dof);
     return res;

@@ -428,6 +428,17 @@ std::vector<Case> catalogue() {
        1,
        "modal analysis failed: node 'arm.1' has no inertia in its translation x",
        Left::kFailedRun},
+      {"solve/static-mechanism",
+       "statics of a mechanism: a pendulum on a hinge without spring or drive",
+       {{"m.yaml",
+         "rigid_bodies:\n  - {name: bob, mass: 1.0, inertia: [1.0e-3, 1.0e-3, 1.0e-3], position: [0, 0, -0.5]}\n"
+         "joints:\n  - {name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0]}\n"
+         "loads:\n  - {type: gravity, value: [0, 0, -9.81]}\n"}},
+       "solve {D}/m.yaml" + solve_out,
+       1,
+       "the stiffness matrix is singular: a motion costs no energy in the unloaded state: it turns joint 'hinge' "
+       "and moves 'bob' (a mechanism",
+       Left::kFailedRun},
       {"model/unknown-joint-type",
        "a misspelt joint type",
        {{"m.yaml", kModel + "joints:\n  - {name: j, type: hinge, a: arm.end, b: ground}\n"}},

@@ -16,6 +16,7 @@
 
 using namespace rf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -165,4 +166,39 @@ TEST(SolveStatic, StopsAfterTheIncrementDuringWhichTheStopFlagWasRaised) {
   EXPECT_LT(r.load_factor, 1.0);
   EXPECT_EQ(r.message, "interrupted at load factor " + rf::format_significant(r.load_factor, 6) +
                            " after 2 load increments");
+}
+
+// A singular unloaded stiffness is explained by the motion that costs no energy: the joints of a mechanism it
+// turns, or the parts it moves as a rigid body.
+TEST(SolveStatic, ASingularStiffnessNamesTheMechanismsJointsOrTheFloatingPart) {
+  // A planar four-bar of rigid links on revolute joints: one free coordinate, which turns all four joints.
+  const solver::Model four_bar = compile(R"(rigid_bodies:
+  - {name: crank, mass: 0.2, inertia: [1.0e-4, 7.0e-4, 7.0e-4], position: [0.0, 0.1, 0]}
+  - {name: coupler, mass: 0.6, inertia: [1.0e-4, 1.8e-2, 1.8e-2], position: [0.3, 0.2, 0]}
+  - {name: rocker, mass: 0.5, inertia: [1.0e-4, 1.0e-2, 1.0e-2], position: [0.6, 0.1, 0]}
+joints:
+  - {name: j0, type: revolute, a: ground, b: crank, position: [0, 0, 0]}
+  - {name: j1, type: revolute, a: crank, b: coupler, position: [0, 0.2, 0]}
+  - {name: j2, type: revolute, a: coupler, b: rocker, position: [0.6, 0.2, 0]}
+  - {name: j3, type: revolute, a: ground, b: rocker, position: [0.6, 0, 0]}
+loads: [{type: gravity, value: [-9.81, 0, 0]}]
+)");
+  const solver::StaticResult r = solver::solve_static(four_bar, {});
+  EXPECT_FALSE(r.converged);
+  EXPECT_THAT(r.message, HasSubstr("turns joints 'j0', 'j1', 'j2', 'j3' and moves 'crank', 'coupler', 'rocker'"));
+  EXPECT_THAT(r.message, HasSubstr("a mechanism"));
+
+  // A clamped beam and a second beam held by nothing: only the second one floats.
+  const solver::Model floating = compile(R"(beams:
+  - {name: held, start: [0, 0, 0], end: [1, 0, 0], elements: 4,
+     section: {EA: 1.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 1.0, EI2: 1.0, EI3: 1.0}}
+  - {name: loose, start: [0, 1, 0], end: [1, 1, 0], elements: 4,
+     section: {EA: 1.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 1.0, EI2: 1.0, EI3: 1.0}}
+supports: [{point: held.start, type: clamp}]
+loads: [{type: force, point: held.end, value: [0, 0, -1.0]}]
+)");
+  const solver::StaticResult f = solver::solve_static(floating, {});
+  EXPECT_FALSE(f.converged);
+  EXPECT_THAT(f.message, HasSubstr("it moves 'loose' as a rigid body"));
+  EXPECT_THAT(f.message, Not(HasSubstr("'held'")));
 }
