@@ -1,5 +1,7 @@
 // tests/solver/static_solver_test.cpp — the static solver's pieces: load increments by hand with step_static
 // repeat solve_static bit for bit, and the entry points reject bad arguments by name.
+#include "solver/static_solver.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -11,8 +13,8 @@
 #include "common/format_number.hpp"
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
-#include "solver/static_solver.hpp"
 #include "tests/test_utils/compile_yaml.hpp"
+#include "tests/test_utils/process.hpp"
 
 using namespace rf;
 using ::testing::HasSubstr;
@@ -171,18 +173,9 @@ TEST(SolveStatic, StopsAfterTheIncrementDuringWhichTheStopFlagWasRaised) {
 // A singular unloaded stiffness is explained by the motion that costs no energy: the joints of a mechanism it
 // turns, or the parts it moves as a rigid body.
 TEST(SolveStatic, ASingularStiffnessNamesTheMechanismsJointsOrTheFloatingPart) {
-  // A planar four-bar of rigid links on revolute joints: one free coordinate, which turns all four joints.
-  const solver::Model four_bar = compile(R"(rigid_bodies:
-  - {name: crank, mass: 0.2, inertia: [1.0e-4, 7.0e-4, 7.0e-4], position: [0.0, 0.1, 0]}
-  - {name: coupler, mass: 0.6, inertia: [1.0e-4, 1.8e-2, 1.8e-2], position: [0.3, 0.2, 0]}
-  - {name: rocker, mass: 0.5, inertia: [1.0e-4, 1.0e-2, 1.0e-2], position: [0.6, 0.1, 0]}
-joints:
-  - {name: j0, type: revolute, a: ground, b: crank, position: [0, 0, 0]}
-  - {name: j1, type: revolute, a: crank, b: coupler, position: [0, 0.2, 0]}
-  - {name: j2, type: revolute, a: coupler, b: rocker, position: [0.6, 0.2, 0]}
-  - {name: j3, type: revolute, a: ground, b: rocker, position: [0.6, 0, 0]}
-loads: [{type: gravity, value: [-9.81, 0, 0]}]
-)");
+  // The four-bar sample (rigid links on revolute joints): one free coordinate, which turns all four joints.
+  const solver::Model four_bar =
+      compile(rf::test::read_text(rf::test::source_path("samples/dynamics/four_bar.yaml")), "four_bar.yaml");
   const solver::StaticResult r = solver::solve_static(four_bar, {});
   EXPECT_FALSE(r.converged);
   EXPECT_THAT(r.message, HasSubstr("turns joints 'j0', 'j1', 'j2', 'j3' and moves 'crank', 'coupler', 'rocker'"));
