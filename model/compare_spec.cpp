@@ -192,6 +192,25 @@ void compare(Diff& d, const AnalysisSpec& a, const AnalysisSpec& b) {
   d.text("analysis.dynamics.initial_state", x.initial_state, y.initial_state);
   d.integer("analysis.modal.modes", a.modal.modes, b.modal.modes);
   d.text("analysis.modal.about", a.modal.about, b.modal.about);
+  const LinearizeAnalysisSpec &la = a.linearize, &lb = b.linearize;
+  d.text("analysis.linearize.about", la.about, lb.about);
+  if (d.same_size("analysis.linearize.inputs", la.inputs.size(), lb.inputs.size()))
+    for (size_t i = 0; i < la.inputs.size(); ++i) {
+      const std::string p = "analysis.linearize.inputs[" + std::to_string(i) + "]";
+      d.text(p + ".joint", la.inputs[i].joint, lb.inputs[i].joint);
+      d.integer(p + ".load", la.inputs[i].load, lb.inputs[i].load);
+      d.text(p + ".actuation", la.inputs[i].actuation, lb.inputs[i].actuation);
+    }
+  if (d.same_size("analysis.linearize.outputs", la.outputs.size(), lb.outputs.size()))
+    for (size_t i = 0; i < la.outputs.size(); ++i) {
+      const std::string p = "analysis.linearize.outputs[" + std::to_string(i) + "]";
+      const LinearOutputSpec &x = la.outputs[i], &y = lb.outputs[i];
+      d.text(p + ".point", x.point, y.point);
+      d.text(p + ".joint", x.joint, y.joint);
+      d.text(p + ".beam", x.beam, y.beam);
+      d.integer(p + ".element", x.element, y.element);
+      d.text(p + ".quantity", x.quantity, y.quantity);
+    }
 }
 
 void compare(Diff& d, const std::string& p, const SurfaceSpec& a, const SurfaceSpec& b) {

@@ -452,6 +452,7 @@ struct Compiler {
   }
 
   int current_profile = -1;  // profile index of the load being compiled
+  int current_source = -1;   // index in spec.loads of the load being compiled
   bool current_gravity = false;
 
   void build_joints() {
@@ -623,6 +624,7 @@ struct Compiler {
     l.follower = follower;
     l.gravity = current_gravity;
     l.profile = current_profile;
+    l.source = current_source;
     m.loads.push_back(l);
   }
 
@@ -634,6 +636,7 @@ struct Compiler {
       const std::string who = "loads[" + std::to_string(i) + "]";
       current_gravity = l.kind == LoadSpec::Kind::Gravity;
       current_profile = -1;
+      current_source = static_cast<int>(i);
       if (l.profile.kind != solver::TimeProfile::Kind::Constant || l.profile.to != 1.0) {
         current_profile = static_cast<int>(m.profiles.size());
         m.profiles.push_back(l.profile);
@@ -676,6 +679,7 @@ struct Compiler {
           }
           solver::BeamActuation act;
           act.profile = current_profile;
+          act.source = current_source;
           for (int e = adr + l.first_station; e < adr + last; ++e) {
             act.elements.push_back(e);
             act.rest_strain_shift.push_back(m.elem_stiffness[e].ldlt().solve(l.stress));
@@ -738,6 +742,79 @@ struct Compiler {
                    "'about: reference'");
   }
 
+  // A linearize analysis: every input and output names something of the model (the nearest name suggested), joint
+  // inputs and outputs have a coordinate that is free, and no follower load is in the equilibrium it is about.
+  void check_linearize() {
+    if (spec.analysis.type != "linearize") return;
+    const LinearizeAnalysisSpec& lin = spec.analysis.linearize;
+    std::vector<std::string> joint_names;
+    for (const solver::Joint& j : m.joints) joint_names.push_back(j.name);
+    auto unknown = [&](const std::string& what, const std::string& kind, const std::string& name,
+                       const std::vector<std::string>& names) {
+      std::string msg = what + ": unknown " + kind + " '" + name + "'";
+      const std::string s = closest_match(name, names);
+      if (!s.empty()) msg += " (did you mean '" + s + "'?)";
+      return msg;
+    };
+    auto check_joint = [&](const std::string& what, const std::string& name, const SourceLoc& at, bool force) {
+      const auto it = std::find(joint_names.begin(), joint_names.end(), name);
+      if (it == joint_names.end()) return sink.error(at, unknown(what, "joint", name, joint_names));
+      const solver::Joint& j = m.joints[it - joint_names.begin()];
+      if (!solver::has_coordinate(j.type))
+        sink.error(at, what + ": joint '" + name + "' is " + solver::joint_type_name(j.type) +
+                           ": only revolute and prismatic joints have a coordinate");
+      else if (force && j.driven_rigidly())
+        sink.error(at, what + ": joint '" + name +
+                           "' is driven by a motion: its coordinate is prescribed and a force on it does no work");
+    };
+    for (size_t i = 0; i < lin.inputs.size(); ++i) {
+      const LinearInputSpec& in = lin.inputs[i];
+      const std::string what = "analysis: inputs[" + std::to_string(i) + "]";
+      if (!in.joint.empty()) {
+        check_joint(what, in.joint, in.target_src, true);
+      } else if (in.load >= 0) {
+        if (in.load >= static_cast<int>(spec.loads.size()))
+          sink.error(in.target_src, what + ": load: " + std::to_string(in.load) + " but the model has " +
+                                        std::to_string(spec.loads.size()) + " loads (loads[0] to loads[" +
+                                        std::to_string(static_cast<int>(spec.loads.size()) - 1) + "])");
+      } else if (!in.actuation.empty()) {
+        if (std::find(m.beam_name.begin(), m.beam_name.end(), in.actuation) == m.beam_name.end()) {
+          sink.error(in.target_src, unknown(what + ": actuation", "beam", in.actuation, m.beam_name));
+        } else {
+          bool found = false;
+          for (const LoadSpec& l : spec.loads)
+            found |= l.kind == LoadSpec::Kind::ActiveStress && l.beam == in.actuation;
+          if (!found)
+            sink.error(in.target_src, what + ": actuation: beam '" + in.actuation +
+                                          "' carries no active_stress load (an actuation input is the level of one)");
+        }
+      }
+    }
+    for (size_t i = 0; i < lin.outputs.size(); ++i) {
+      const LinearOutputSpec& out = lin.outputs[i];
+      const std::string what = "analysis: outputs[" + std::to_string(i) + "]";
+      if (!out.point.empty()) {
+        if (!find_point(out.point)) sink.error(out.target_src, unknown_point_message(what, out.point));
+      } else if (!out.joint.empty()) {
+        check_joint(what, out.joint, out.target_src, false);
+      } else if (!out.beam.empty()) {
+        const auto it = std::find(m.beam_name.begin(), m.beam_name.end(), out.beam);
+        if (it == m.beam_name.end()) {
+          sink.error(out.target_src, unknown(what, "beam", out.beam, m.beam_name));
+        } else if (const int num = m.beam_elem_num[it - m.beam_name.begin()]; out.element >= num) {
+          sink.error(out.element_src, what + ": element: " + std::to_string(out.element) + " but beam '" + out.beam +
+                                          "' has elements 0 to " + std::to_string(num - 1));
+        }
+      }
+    }
+    if (lin.about == "reference") return;
+    for (const LoadSpec& l : spec.loads)
+      if (l.follower)
+        sink.error(l.src,
+                   "a follower load is not conservative: the linear model about an equilibrium it loads would have "
+                   "a tangent that is not symmetric; make the load dead (follower: false) or use 'about: reference'");
+  }
+
   void set_characteristic_length() {
     if (m.n_nodes == 0) return;
     Vec3 lo = m.node_X0[0].p, hi = lo;
@@ -764,8 +841,73 @@ solver::Model compile_model(const Spec& spec, DiagnosticSink& sink) {
   c.m.node_mass = solver::compute_node_masses(c.m);
   c.drop_redundant_constraints();
   c.check_modal();
+  c.check_linearize();
   if (!c.m.node_v0.empty()) c.m.node_v0.resize(c.m.n_nodes, Vec6::Zero());
   return std::move(c.m);
+}
+
+}  // namespace rf::model
+
+namespace rf::model {
+
+std::vector<solver::LinearInput> linear_inputs(const Spec& spec, const solver::Model& m) {
+  std::vector<solver::LinearInput> inputs;
+  for (const LinearInputSpec& in : spec.analysis.linearize.inputs) {
+    solver::LinearInput li;
+    // An active_stress load's multiplier is its actuation's level.
+    int actuation_source = -1;
+    if (!in.joint.empty()) {
+      li.kind = solver::LinearInput::Kind::JointForce;
+      li.name = "joint " + in.joint;
+      for (size_t j = 0; j < m.joints.size(); ++j)
+        if (m.joints[j].name == in.joint) li.index = static_cast<int>(j);
+    } else if (in.load >= 0) {
+      li.name = "load " + std::to_string(in.load);
+      if (spec.loads[in.load].kind == LoadSpec::Kind::ActiveStress)
+        actuation_source = in.load;
+      else
+        for (size_t l = 0; l < m.loads.size(); ++l)
+          if (m.loads[l].source == in.load) li.loads.push_back(static_cast<int>(l));
+    } else {
+      li.name = "actuation " + in.actuation;
+      for (size_t l = 0; l < spec.loads.size() && actuation_source < 0; ++l)
+        if (spec.loads[l].kind == LoadSpec::Kind::ActiveStress && spec.loads[l].beam == in.actuation)
+          actuation_source = static_cast<int>(l);
+    }
+    if (actuation_source >= 0) {
+      li.kind = solver::LinearInput::Kind::Actuation;
+      for (size_t a = 0; a < m.actuations.size(); ++a)
+        if (m.actuations[a].source == actuation_source) li.index = static_cast<int>(a);
+    }
+    inputs.push_back(std::move(li));
+  }
+  return inputs;
+}
+
+std::vector<solver::LinearOutput> linear_outputs(const Spec& spec, const solver::Model& m) {
+  using Kind = solver::LinearOutput::Kind;
+  std::vector<solver::LinearOutput> outputs;
+  for (const LinearOutputSpec& out : spec.analysis.linearize.outputs) {
+    solver::LinearOutput lo;
+    if (!out.point.empty()) {
+      lo.kind = out.quantity == "rotation" ? Kind::PointRotation : Kind::PointPosition;
+      lo.name = "point " + out.point + " " + out.quantity;
+      for (size_t p = 0; p < m.points.size(); ++p)
+        if (m.points[p].name == out.point) lo.index = static_cast<int>(p);
+    } else if (!out.joint.empty()) {
+      lo.kind = out.quantity == "q_dot" ? Kind::JointRate : Kind::JointCoordinate;
+      lo.name = "joint " + out.joint;
+      for (size_t j = 0; j < m.joints.size(); ++j)
+        if (m.joints[j].name == out.joint) lo.index = static_cast<int>(j);
+    } else {
+      lo.kind = Kind::ElementStrain;
+      lo.name = "beam " + out.beam + " element " + std::to_string(out.element) + " strain";
+      for (size_t b = 0; b < m.beam_name.size(); ++b)
+        if (m.beam_name[b] == out.beam) lo.index = m.beam_elem_adr[b] + out.element;
+    }
+    outputs.push_back(std::move(lo));
+  }
+  return outputs;
 }
 
 }  // namespace rf::model

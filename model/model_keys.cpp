@@ -146,15 +146,25 @@ const KeyTable kLoadKeys{"#/$defs/load", {
     list_key("stations", kNonNegative),  // [first, last], whole numbers
 }};
 
-const KeyTable kStaticAnalysisKeys{"#/$defs/analysis/oneOf/0", {
+// The static solver's settings: a static analysis's, and those of the equilibrium a modal or linearize analysis
+// with about: static is taken at (one list, so that the three tables cannot drift apart).
+namespace {
+std::vector<Key> static_solver_keys(std::vector<Key> first) {
+  for (Key k : {
+      integer_key("load_steps", kAtLeastOne).or_default(1),
+      integer_key("max_load_steps", kAtLeastOne).or_default(1000),
+      number_key("min_step", Range{0.0, 1.0, true, false}).or_default(1e-6),
+      integer_key("max_iterations", kAtLeastOne).or_default(25),
+      number_key("residual_tolerance", kPositive).or_default(1e-10),
+      number_key("increment_tolerance", kPositive).or_default(1e-10),
+  }) first.push_back(std::move(k));
+  return first;
+}
+}  // namespace
+
+const KeyTable kStaticAnalysisKeys{"#/$defs/analysis/oneOf/0", static_solver_keys({
     choice_key("type", {"static"}).or_default(std::string("static")),
-    integer_key("load_steps", kAtLeastOne).or_default(1),
-    integer_key("max_load_steps", kAtLeastOne).or_default(1000),
-    number_key("min_step", Range{0.0, 1.0, true, false}).or_default(1e-6),
-    integer_key("max_iterations", kAtLeastOne).or_default(25),
-    number_key("residual_tolerance", kPositive).or_default(1e-10),
-    number_key("increment_tolerance", kPositive).or_default(1e-10),
-}};
+})};
 
 const KeyTable kDynamicAnalysisKeys{"#/$defs/analysis/oneOf/1", {
     choice_key("type", {"dynamic"}).required(),
@@ -171,16 +181,33 @@ const KeyTable kDynamicAnalysisKeys{"#/$defs/analysis/oneOf/1", {
 }};
 
 // The static keys apply with about: static (the equilibrium solved first), as for a static analysis.
-const KeyTable kModalAnalysisKeys{"#/$defs/analysis/oneOf/2", {
+const KeyTable kModalAnalysisKeys{"#/$defs/analysis/oneOf/2", static_solver_keys({
     choice_key("type", {"modal"}).required(),
     integer_key("modes", kAtLeastOne).or_default(10),
     choice_key("about", {"reference", "static"}).or_default(std::string("reference")),
-    integer_key("load_steps", kAtLeastOne).or_default(1),
-    integer_key("max_load_steps", kAtLeastOne).or_default(1000),
-    number_key("min_step", Range{0.0, 1.0, true, false}).or_default(1e-6),
-    integer_key("max_iterations", kAtLeastOne).or_default(25),
-    number_key("residual_tolerance", kPositive).or_default(1e-10),
-    number_key("increment_tolerance", kPositive).or_default(1e-10),
+})};
+
+const KeyTable kLinearizeAnalysisKeys{"#/$defs/analysis/oneOf/3", static_solver_keys({
+    choice_key("type", {"linearize"}).required(),
+    choice_key("about", {"reference", "static"}).or_default(std::string("reference")),
+    list_key("inputs").required(),
+    list_key("outputs").required(),
+})};
+
+// One input: exactly one of the three.
+const KeyTable kLinearInputKeys{"#/$defs/linear_input", {
+    string_key("joint"),
+    integer_key("load", kNonNegative),
+    string_key("actuation"),
+}};
+
+// One output: point with position | rotation, joint with q | q_dot, or beam and element with strain.
+const KeyTable kLinearOutputKeys{"#/$defs/linear_output", {
+    string_key("point"),
+    string_key("joint"),
+    string_key("beam"),
+    integer_key("element", kNonNegative),
+    choice_key("quantity", {"position", "rotation", "q", "q_dot", "strain"}).required(),
 }};
 
 const KeyTable kOutputKeys{"#/$defs/outputs", {
@@ -200,10 +227,26 @@ const KeyTable kSurfaceKeys{"#/$defs/surface", {
 // clang-format on
 
 const std::vector<const KeyTable*>& model_key_tables() {
-  static const std::vector<const KeyTable*> all = {
-      &kModelKeys,          &kMaterialKeys,        &kShapeKeys,         &kSectionKeys,     &kArcKeys,     &kBeamKeys,
-      &kBeamStationKeys,    &kRigidBodyKeys,       &kJointKeys,         &kTimeProfileKeys, &kSupportKeys, &kLoadKeys,
-      &kStaticAnalysisKeys, &kDynamicAnalysisKeys, &kModalAnalysisKeys, &kOutputKeys,      &kSurfaceKeys};
+  static const std::vector<const KeyTable*> all = {&kModelKeys,
+                                                   &kMaterialKeys,
+                                                   &kShapeKeys,
+                                                   &kSectionKeys,
+                                                   &kArcKeys,
+                                                   &kBeamKeys,
+                                                   &kBeamStationKeys,
+                                                   &kRigidBodyKeys,
+                                                   &kJointKeys,
+                                                   &kTimeProfileKeys,
+                                                   &kSupportKeys,
+                                                   &kLoadKeys,
+                                                   &kStaticAnalysisKeys,
+                                                   &kDynamicAnalysisKeys,
+                                                   &kModalAnalysisKeys,
+                                                   &kLinearizeAnalysisKeys,
+                                                   &kLinearInputKeys,
+                                                   &kLinearOutputKeys,
+                                                   &kOutputKeys,
+                                                   &kSurfaceKeys};
   return all;
 }
 

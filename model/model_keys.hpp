@@ -23,6 +23,9 @@ extern const KeyTable kLoadKeys;             // loads[i]
 extern const KeyTable kStaticAnalysisKeys;   // analysis, type: static
 extern const KeyTable kDynamicAnalysisKeys;  // analysis, type: dynamic
 extern const KeyTable kModalAnalysisKeys;    // analysis, type: modal
+extern const KeyTable kLinearizeAnalysisKeys;  // analysis, type: linearize
+extern const KeyTable kLinearInputKeys;        // analysis.inputs[i] (linearize)
+extern const KeyTable kLinearOutputKeys;       // analysis.outputs[i] (linearize)
 extern const KeyTable kOutputKeys;           // outputs
 extern const KeyTable kSurfaceKeys;          // surfaces[i]
 

@@ -1,5 +1,6 @@
 // model/read_analysis.cpp — the analysis (static: incremental loading; dynamic: time integration; modal: modes
-// about the reference state or a static equilibrium) and what to write.
+// about the reference state or a static equilibrium; linearize: a linear state-space model about one) and what to
+// write.
 #include <algorithm>
 
 #include "model/model_keys.hpp"
@@ -37,20 +38,121 @@ void read_statics(MapReader& m, StaticAnalysisSpec& st) {
   st.increment_tolerance = m.number_or_default("increment_tolerance");
 }
 
+// analysis.inputs / analysis.outputs of a linearize analysis: non-empty lists of maps.
+bool read_list(Reader& r, MapReader& m, const std::string& key, const std::string& example, SourceLoc& src,
+               YAML::Node& list) {
+  if (!m.require(key)) return false;
+  src = m.value_loc(key);
+  list = m.value(key);
+  if (!list.IsSequence() || list.size() == 0) {
+    r.error(src, m.label(key) + ": expected a non-empty list of " + key + " such as " + example + ", got " +
+                     (list.IsSequence() ? std::string("an empty list") : describe(list)));
+    return false;
+  }
+  return true;
+}
+
+void read_linearize(Reader& r, MapReader& m, LinearizeAnalysisSpec& lin) {
+  YAML::Node list;
+  if (read_list(r, m, "inputs", "{joint: shoulder}, {load: 0} or {actuation: rod}", lin.inputs_src, list)) {
+    for (size_t i = 0; i < list.size(); ++i) {
+      const SourceLoc at = r.value_loc(list[i], lin.inputs_src);
+      MapReader item(r, list[i], at, m.label("inputs") + "[" + std::to_string(i) + "]", kLinearInputKeys);
+      if (!item.valid()) continue;
+      LinearInputSpec in;
+      in.src = at;
+      int given = 0;
+      for (const char* key : {"joint", "load", "actuation"}) {
+        if (!item.has(key)) continue;
+        ++given;
+        in.target_src = item.value_loc(key);
+        if (std::string(key) == "load")
+          in.load = item.integer(key).value_or(-1);
+        else
+          (std::string(key) == "joint" ? in.joint : in.actuation) = item.string(key).value_or("");
+      }
+      if (given != 1)
+        r.error(at, item.prefix() +
+                        "give exactly one of joint (a joint's force), load (the multiplier of loads[k]) "
+                        "or actuation (the active stress level of a beam)");
+      else
+        lin.inputs.push_back(in);
+    }
+  }
+  if (read_list(r, m, "outputs",
+                "{point: arm.end, quantity: position}, {joint: shoulder, quantity: q} or "
+                "{beam: rod, element: 0, quantity: strain}",
+                lin.outputs_src, list)) {
+    for (size_t i = 0; i < list.size(); ++i) {
+      const SourceLoc at = r.value_loc(list[i], lin.outputs_src);
+      MapReader item(r, list[i], at, m.label("outputs") + "[" + std::to_string(i) + "]", kLinearOutputKeys);
+      if (!item.valid()) continue;
+      LinearOutputSpec out;
+      out.src = at;
+      int given = 0;
+      for (const char* key : {"point", "joint", "beam"}) {
+        if (!item.has(key)) continue;
+        ++given;
+        out.target_src = item.value_loc(key);
+        const std::string k = key;
+        (k == "point" ? out.point : k == "joint" ? out.joint : out.beam) = item.string(key).value_or("");
+      }
+      const auto quantity = item.choice("quantity");
+      if (item.has("element")) {
+        out.element_src = item.value_loc("element");
+        out.element = item.integer("element").value_or(-1);
+      }
+      if (given != 1) {
+        r.error(at, item.prefix() + "give exactly one of point, joint or beam");
+        continue;
+      }
+      if (!quantity) continue;
+      out.quantity = *quantity;
+      const char* wanted = !out.point.empty() ? "position or rotation" : !out.joint.empty() ? "q or q_dot" : "strain";
+      const bool fits = !out.point.empty()   ? (out.quantity == "position" || out.quantity == "rotation")
+                        : !out.joint.empty() ? (out.quantity == "q" || out.quantity == "q_dot")
+                                             : out.quantity == "strain";
+      if (!fits) {
+        r.error(item.value_loc("quantity"), item.label("quantity") + ": '" + out.quantity +
+                                                "' is not a quantity of a " +
+                                                (!out.point.empty()   ? "point"
+                                                 : !out.joint.empty() ? "joint"
+                                                                      : "beam") +
+                                                " (give " + wanted + ")");
+        continue;
+      }
+      if (out.beam.empty() && item.has("element")) {
+        item.not_allowed("element", "without beam (it numbers a beam's elements)");
+        continue;
+      }
+      if (!out.beam.empty() && !item.has("element")) {
+        item.missing("element", "the element of the beam whose strain is output, 0 at the beam's start");
+        continue;
+      }
+      lin.outputs.push_back(out);
+    }
+  }
+}
+
 }  // namespace
 
 void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, AnalysisSpec& an) {
   an.src = at;
   an.statics.src = at;
   an.modal.modes_src = at;
-  const std::vector<const KeyTable*> tables = {&kStaticAnalysisKeys, &kDynamicAnalysisKeys, &kModalAnalysisKeys};
+  const std::vector<const KeyTable*> tables = {&kStaticAnalysisKeys, &kDynamicAnalysisKeys, &kModalAnalysisKeys,
+                                               &kLinearizeAnalysisKeys};
   MapReader m(r, n, at, "analysis", tables);
   if (!m.valid()) return;
   std::vector<std::string> types;
   for (const KeyTable* table : tables)
     for (const std::string& t : table->find("type")->choices) types.push_back(t);
   if (const auto type = m.choice_among("type", types, false)) an.type = *type;
-  const bool dynamic = an.type == "dynamic", modal = an.type == "modal";
+  const bool dynamic = an.type == "dynamic", modal = an.type == "modal", linear = an.type == "linearize";
+  if (linear) {
+    m.prefer(kLinearizeAnalysisKeys);
+    if (const auto about = m.choice("about")) an.linearize.about = *about;
+  }
   if (modal) {
     m.prefer(kModalAnalysisKeys);
     an.modal.modes = m.integer_or_default("modes");
@@ -58,22 +160,26 @@ void read_analysis(Reader& r, const YAML::Node& n, const SourceLoc& at, Analysis
     if (const auto about = m.choice("about")) an.modal.about = *about;
   }
   // Keys of the other analysis types are errors, so a setting is never silently ignored: the static keys of a
-  // modal analysis set the equilibrium it is about, so they need about: static.
-  const KeyTable& mine = dynamic ? kDynamicAnalysisKeys : modal ? kModalAnalysisKeys : kStaticAnalysisKeys;
-  const bool about_static = modal && an.modal.about == "static";
+  // modal or linearize analysis set the equilibrium it is about, so they need about: static.
+  const KeyTable& mine = dynamic  ? kDynamicAnalysisKeys
+                         : modal  ? kModalAnalysisKeys
+                         : linear ? kLinearizeAnalysisKeys
+                                  : kStaticAnalysisKeys;
+  const bool about_kind = modal || linear;
+  const bool about_static = (modal && an.modal.about == "static") || (linear && an.linearize.about == "static");
   for (const auto& k : m.keys()) {
     if (k == "type") continue;
     if (!mine.find(k))
       m.not_allowed(k, std::string("for a ") + an.type + " analysis");
-    else if (modal && !about_static && kStaticAnalysisKeys.find(k))
-      m.not_allowed(k,
-                    "for a modal analysis about the reference state (it sets the static equilibrium of "
-                    "'about: static')");
+    else if (about_kind && !about_static && kStaticAnalysisKeys.find(k))
+      m.not_allowed(k, std::string("for a ") + an.type +
+                           " analysis about the reference state (it sets the static equilibrium of 'about: static')");
   }
   if (dynamic)
     read_dynamics(r, m, an.dynamics);
-  else if (!modal || about_static)
+  else if (!about_kind || about_static)
     read_statics(m, an.statics);
+  if (linear) read_linearize(r, m, an.linearize);
 }
 
 namespace {

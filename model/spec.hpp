@@ -188,12 +188,42 @@ struct ModalAnalysisSpec {
                                     // model's loads, drives and actuations (solved with `statics`'s settings)
 };
 
+/// An input of a linear model (solver/state_space.hpp): exactly one of a revolute or prismatic joint's generalized
+/// force (`joint:`), the multiplier of a load of `loads:` (`load:` its index; an active_stress load's is its level)
+/// or the level of the active stress on a beam (`actuation:` the beam's name).
+struct LinearInputSpec {
+  SourceLoc src;
+  std::string joint;
+  int load = -1;
+  std::string actuation;
+  SourceLoc target_src;  // the value of the key given
+};
+
+/// An output of a linear model: a named point's position or rotation, a joint's q or q_dot, or the section strain of
+/// element `element` (0-based along the beam) of `beam`.
+struct LinearOutputSpec {
+  SourceLoc src;
+  std::string point, joint, beam;
+  int element = -1;
+  std::string quantity;  // position | rotation | q | q_dot | strain
+  SourceLoc target_src, element_src;
+};
+
+/// A linear state-space model about a state at rest (solver/state_space.hpp).
+struct LinearizeAnalysisSpec {
+  std::string about = "reference";  // as ModalAnalysisSpec::about
+  std::vector<LinearInputSpec> inputs;
+  std::vector<LinearOutputSpec> outputs;
+  SourceLoc inputs_src, outputs_src;
+};
+
 struct AnalysisSpec {
   SourceLoc src;
-  std::string type = "static";  // static | dynamic | modal
-  StaticAnalysisSpec statics;   // static, and modal about: static
+  std::string type = "static";  // static | dynamic | modal | linearize
+  StaticAnalysisSpec statics;   // static, and modal or linearize about: static
   DynamicAnalysisSpec dynamics;
   ModalAnalysisSpec modal;
+  LinearizeAnalysisSpec linearize;
 };
 
 struct OutputSpec {

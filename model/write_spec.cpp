@@ -396,6 +396,26 @@ void write_analysis(Writer& w, const AnalysisSpec& a) {
     if (a.modal.about != def.about) line("about", name(a.modal.about));
     if (a.modal.about != "static") return;  // the static settings belong to about: static alone
   }
+  if (a.type == "linearize") {
+    const LinearizeAnalysisSpec& lin = a.linearize;
+    if (lin.about != LinearizeAnalysisSpec().about) line("about", name(lin.about));
+    w.out << "  inputs:\n";
+    for (const LinearInputSpec& in : lin.inputs)
+      w.out << "    - {"
+            << (!in.joint.empty() ? "joint: " + name(in.joint)
+                : in.load >= 0    ? "load: " + std::to_string(in.load)
+                                  : "actuation: " + name(in.actuation))
+            << "}\n";
+    w.out << "  outputs:\n";
+    for (const LinearOutputSpec& o : lin.outputs) {
+      w.out << "    - {";
+      if (!o.point.empty()) w.out << "point: " << name(o.point);
+      if (!o.joint.empty()) w.out << "joint: " << name(o.joint);
+      if (!o.beam.empty()) w.out << "beam: " << name(o.beam) << ", element: " << o.element;
+      w.out << ", quantity: " << name(o.quantity) << "}\n";
+    }
+    if (lin.about != "static") return;
+  }
   const StaticAnalysisSpec& s = a.statics;
   const StaticAnalysisSpec def;
   if (s.load_steps != def.load_steps) line("load_steps", std::to_string(s.load_steps));

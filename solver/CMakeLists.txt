@@ -15,6 +15,7 @@ add_library(rf_solver
   sparse_lu.cpp
   rest_linearisation.cpp
   modal_analysis.cpp
+  state_space.cpp
 )
 target_link_libraries(rf_solver PUBLIC rf_common PRIVATE SuiteSparse::KLU Spectra::Spectra)
 rodforge_warnings(rf_solver)

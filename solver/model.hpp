@@ -22,6 +22,7 @@ struct NodalLoad {
   bool follower = false;
   bool gravity = false;       // from a gravity load: its work is reported as gravitational potential
   int profile = -1;           // index in Model::profiles (dynamics), -1 = constant
+  int source = -1;            // index of the model file's load (`loads:`) it comes from, -1: none
 };
 
 /// Active stress in beam elements (a pneumatic chamber's pressure, an embedded muscle or cable): the section
@@ -32,6 +33,7 @@ struct BeamActuation {
   std::vector<int> elements;
   std::vector<Vec6> rest_strain_shift;  // (elements.size()) C_e^-1 sigma_a at level 1
   int profile = -1;                     // index in Model::profiles (dynamics), -1 = constant
+  int source = -1;                      // index of the model file's load (`loads:`) it comes from, -1: none
 };
 
 /// A named frame for loads, supports and outputs ("arm.end", "hub").

@@ -30,6 +30,7 @@ rodforge_tests(solver_tests solver
   FILES lie beam_element joints time_profile
         static_solver dynamic_solver      # the solvers' steps, state and argument checks
         modal_analysis                    # modes about a state against closed forms
+        state_space                       # the linear model against modes, differences and the dynamics
   LIBS rf_solver rf_model)
 
 rodforge_tests(model_tests model

@@ -297,6 +297,11 @@ TEST(ModelKeys, TableDefaultsAreTheSpecDefaults) {
     EXPECT_EQ(table_default<int>(kModalAnalysisKeys, k), table_default<int>(kStaticAnalysisKeys, k)) << k;
   for (const char* k : {"min_step", "residual_tolerance", "increment_tolerance"})
     EXPECT_EQ(table_default<double>(kModalAnalysisKeys, k), table_default<double>(kStaticAnalysisKeys, k)) << k;
+  EXPECT_EQ(table_default<std::string>(kLinearizeAnalysisKeys, "about"), LinearizeAnalysisSpec().about);
+  for (const char* k : {"load_steps", "max_load_steps", "max_iterations"})  // about: static's equilibrium
+    EXPECT_EQ(table_default<int>(kLinearizeAnalysisKeys, k), table_default<int>(kStaticAnalysisKeys, k)) << k;
+  for (const char* k : {"min_step", "residual_tolerance", "increment_tolerance"})
+    EXPECT_EQ(table_default<double>(kLinearizeAnalysisKeys, k), table_default<double>(kStaticAnalysisKeys, k)) << k;
   const OutputSpec out;
   EXPECT_EQ(table_default<bool>(kOutputKeys, "all_steps"), out.all_steps);
   EXPECT_EQ(table_default<bool>(kOutputKeys, "png_plots"), out.png_plots);
