@@ -16,6 +16,7 @@
 #include "cli/output_folder.hpp"
 #include "cli/run_size_check.hpp"
 #include "exporter/result_writer.hpp"
+#include "exporter/write_linear.hpp"
 #include "exporter/write_modes.hpp"
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
@@ -24,6 +25,7 @@
 #include "solver/dynamic_solver.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/modal_analysis.hpp"
+#include "solver/state_space.hpp"
 #include "solver/static_solver.hpp"
 
 namespace rf::cli {
@@ -79,6 +81,14 @@ std::string modal_failure(const std::exception& e) {
   const std::string prefix = "modal_analysis: ";
   if (why.compare(0, prefix.size(), prefix) == 0) why.erase(0, prefix.size());
   return "modal analysis failed: " + why;
+}
+
+// "linearization failed: WHY", without the core's "linearise: " prefix.
+std::string linear_failure(const std::exception& e) {
+  std::string why = e.what();
+  const std::string prefix = "linearise: ";
+  if (why.compare(0, prefix.size(), prefix) == 0) why.erase(0, prefix.size());
+  return "linearization failed: " + why;
 }
 
 int interrupted_exit(const InterruptHandler& interrupt) {
@@ -265,10 +275,11 @@ int run_solve(const SolveOptions& opt) {
         progress_shown = true;
       }
     };
-    // A modal analysis is about the reference state (stored as the one frame, unloaded) or about the static
-    // equilibrium under the model's loads, solved and stored as a static analysis's.
-    const bool modal = spec.analysis.type == "modal";
-    const bool about_reference = modal && spec.analysis.modal.about == "reference";
+    // A modal or linearize analysis is about the reference state (stored as the one frame, unloaded) or about the
+    // static equilibrium under the model's loads, solved and stored as a static analysis's.
+    const bool modal = spec.analysis.type == "modal", linear = spec.analysis.type == "linearize";
+    const std::string about_what = modal ? spec.analysis.modal.about : linear ? spec.analysis.linearize.about : "";
+    const bool about_reference = about_what == "reference";
     solver::State about;
     solver::StaticResult r;
     if (about_reference) {
@@ -288,9 +299,9 @@ int run_solve(const SolveOptions& opt) {
       options.stop = interrupt.stop_flag();
       r = solver::solve_static(model, options, [&](const solver::StaticStep& s) {
         on_step(s);
-        if (modal) about = *s.state;
+        if (modal || linear) about = *s.state;
       });
-      if (modal && !r.converged && !r.interrupted)
+      if ((modal || linear) && !r.converged && !r.interrupted)
         r.message = "the static equilibrium (about: static) did not converge: " + r.message;
     }
     if (progress_shown) std::fprintf(stderr, "\n");
@@ -317,6 +328,24 @@ int run_solve(const SolveOptions& opt) {
       }
       if (modes && wopt.vtk) exporter::write_mode_series(opt.out_dir, model, about.X_WN, *modes);
     }
+    // The linear model, written to linear/ whatever the output formats (it is the analysis's result).
+    std::string linear_summary;
+    if (linear && r.converged) {
+      try {
+        const std::vector<solver::LinearInput> inputs = model::linear_inputs(spec, model);
+        const std::vector<solver::LinearOutput> outputs = model::linear_outputs(spec, model);
+        const solver::StateSpaceModel lm = solver::linearise(model, about, inputs, outputs);
+        linear_summary = exporter::write_linear_model(std::filesystem::path(opt.out_dir) / "linear", model, lm, inputs,
+                                                      outputs, about_what);
+        r.message =
+            "linear model about the " + std::string(about_reference ? "reference state" : "static equilibrium") + ": " +
+            std::to_string(lm.n_dof) + " generalised coordinates, " + std::to_string(inputs.size()) + " inputs, " +
+            std::to_string(lm.Cz.rows()) + " output rows" + (lm.first_order ? "" : " (" + lm.first_order_note + ")");
+      } catch (const std::invalid_argument& e) {
+        modes_failed = true;
+        r.message = linear_failure(e);
+      }
+    }
     const bool converged = r.converged && !modes_failed;
 
     exporter::RunSummary run;
@@ -324,6 +353,7 @@ int run_solve(const SolveOptions& opt) {
     run.analysis = spec.analysis.type;
     if (modes) run.modes = &*modes;
     if (modal) run.modes_about = spec.analysis.modal.about;
+    run.linear = linear_summary;
     run.message = r.message;
     run.model_file = opt.model_path;
     run.model_hash = exporter::model_content_hash(opt.model_path, model::referenced_files(spec));
@@ -346,7 +376,8 @@ int run_solve(const SolveOptions& opt) {
       return r.interrupted ? interrupted_exit(interrupt) : kSolveFailed;
     }
     if (!opt.quiet) std::cerr << "rodforge: " << r.message << "\n";
-    std::cout << "results: " << out << "/summary.json" << (wopt.tables ? ", " + out + "/tables/" : "") << "\n";
+    std::cout << "results: " << out << "/summary.json" << (wopt.tables ? ", " + out + "/tables/" : "")
+              << (linear ? ", " + out + "/linear/" : "") << "\n";
     return kOk;
   } catch (const exporter::OutputError& e) {
     std::cerr << "rodforge: " << e.what() << "\n";

@@ -6,6 +6,7 @@ add_library(rf_exporter
   write_joints.cpp
   write_results.cpp
   write_modes.cpp
+  write_linear.cpp
   sink.cpp
   result_writer.cpp
   tables_sink.cpp

@@ -109,9 +109,9 @@ std::string frame_file_name(const char* prefix, int step, const std::string& ext
 std::vector<int> output_point_indices(const solver::Model& model, const std::vector<std::string>& names);
 
 /// Whether the run is a statics run (frame times are load factors).
-/// A modal run stores the state its modes are about: the static equilibrium's increments, or the reference state.
+/// A modal or linearize run stores the state it is about: the static equilibrium's increments, or the reference state.
 inline bool is_statics(const RunSummary& run) {
-  return run.analysis.empty() || run.analysis == "static" || run.analysis == "modal";
+  return run.analysis.empty() || run.analysis == "static" || run.analysis == "modal" || run.analysis == "linearize";
 }
 
 }  // namespace rf::exporter

@@ -208,6 +208,7 @@ void write_summary(const std::filesystem::path& path, const solver::Model& m, co
                   {"residual", r.residual},
                   {"asymmetry", r.asymmetry}};
   }
+  if (!run.linear.empty()) j["linear"] = ordered_json::parse(run.linear);
   write_file_atomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 

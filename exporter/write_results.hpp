@@ -62,7 +62,7 @@ class ElementTableWriter {
 
 struct RunSummary {
   std::string status;            // "converged", "failed" or "interrupted"
-  std::string analysis;          // "static", "dynamic" or "modal"
+  std::string analysis;          // "static", "dynamic", "modal" or "linearize"
   std::string message;
   std::string model_file;
   int steps = 0;
@@ -81,6 +81,8 @@ struct RunSummary {
   // ("reference" or "static"); summary.json's "modes".
   const solver::ModalResult* modes = nullptr;
   std::string modes_about;
+  // A linearize analysis: summary.json's "linear" object as JSON text (write_linear_model's), or "".
+  std::string linear;
 };
 
 /// Content hash of a file, "fnv1a64:" + 16 hex digits (change detection, not security); "" if unreadable.

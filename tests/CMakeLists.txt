@@ -63,6 +63,7 @@ rodforge_tests(tagging_tests tagging
 rodforge_tests(validation_tests validation
   FILES statics_validation dynamics_validation joints_validation driven_joints_validation grm_validation
         actuation_validation fibre_stress_validation
+        state_space_validation            # the linear model of a damped pendulum against its closed form
   LIBS rf_exporter rf_topology rf_model rf_solver)
 
 # outputs read back by VTK (python3-vtk9), the Khronos glTF validator, assimp and libpng (libpng-dev)
@@ -76,6 +77,7 @@ rodforge_tests(exporter_tests exporter
 rodforge_tests(cli_tests cli
   FILES cli inspect_cli build_cli project_samples
         modal_cli                         # `solve` of a modal analysis against closed forms
+        linearize_cli                     # `solve` of a linearize analysis: the .mtx files and the index
         output_folder                     # the folder lock, interruptions and an earlier run's results
         bad_input_catalogue               # one bad input or fault per case, as docs/errors.md lists them
   LIBS rf_importer rf_topology assimp::assimp nlohmann_json::nlohmann_json
