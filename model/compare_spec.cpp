@@ -204,12 +204,12 @@ void compare(Diff& d, const AnalysisSpec& a, const AnalysisSpec& b) {
   if (d.same_size("analysis.linearize.outputs", la.outputs.size(), lb.outputs.size()))
     for (size_t i = 0; i < la.outputs.size(); ++i) {
       const std::string p = "analysis.linearize.outputs[" + std::to_string(i) + "]";
-      const LinearOutputSpec &x = la.outputs[i], &y = lb.outputs[i];
-      d.text(p + ".point", x.point, y.point);
-      d.text(p + ".joint", x.joint, y.joint);
-      d.text(p + ".beam", x.beam, y.beam);
-      d.integer(p + ".element", x.element, y.element);
-      d.text(p + ".quantity", x.quantity, y.quantity);
+      const LinearOutputSpec &oa = la.outputs[i], &ob = lb.outputs[i];
+      d.text(p + ".point", oa.point, ob.point);
+      d.text(p + ".joint", oa.joint, ob.joint);
+      d.text(p + ".beam", oa.beam, ob.beam);
+      d.integer(p + ".element", oa.element, ob.element);
+      d.text(p + ".quantity", oa.quantity, ob.quantity);
     }
 }
 

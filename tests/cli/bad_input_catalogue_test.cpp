@@ -438,6 +438,7 @@ std::vector<Case> catalogue() {
        1,
        "the stiffness matrix is singular: a motion costs no energy in the unloaded state: it turns joint 'hinge' "
        "and moves 'bob' (a mechanism",
+       Left::kFailedRun},
       {"model/linearize-unknown-point",
        "a linear model's output at a misspelt point",
        {{"m.yaml", dynamic_model("analysis: {type: linearize, inputs: [{load: 0}], outputs: [{point: arm.ned, "

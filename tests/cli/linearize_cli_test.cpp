@@ -48,7 +48,7 @@ Eigen::MatrixXd read_mtx(const fs::path& path) {
   return A;
 }
 
-nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(rf::test::read_text(path)); }
+nlohmann::json read_linear_json(const fs::path& path) { return nlohmann::json::parse(rf::test::read_text(path)); }
 
 }  // namespace
 
@@ -93,7 +93,7 @@ TEST(LinearizeCli, PendulumSampleGivesTheDampedOscillatorsMatrices) {
   // The gravity multiplier exerts no moment about the hanging equilibrium: its column is zero.
   EXPECT_NEAR(B(1, 1), 0.0, 1e-12);
   // index.json names the states, inputs and output rows with units.
-  const nlohmann::json index = read_json(dir / "index.json");
+  const nlohmann::json index = read_linear_json(dir / "index.json");
   EXPECT_EQ(index["about"], "static");
   EXPECT_EQ(index["n_dof"], 1);
   EXPECT_EQ(index["first_order"], true);
@@ -116,7 +116,7 @@ TEST(LinearizeCli, PendulumSampleGivesTheDampedOscillatorsMatrices) {
   for (const char* f : {"A.mtx", "B.mtx", "C.mtx", "D.mtx", "M.mtx", "Dmp.mtx", "K.mtx", "Bu.mtx", "Cz.mtx", "Cv.mtx"})
     EXPECT_TRUE(index["files"].contains(f)) << f;
   // summary.json: the eigenvalues -zeta omega_n +- i omega_n sqrt(1 - zeta^2) = -0.192308 +- 4.959600 i.
-  const nlohmann::json summary = read_json(out / "summary.json");
+  const nlohmann::json summary = read_linear_json(out / "summary.json");
   EXPECT_EQ(summary["analysis"], "linearize");
   EXPECT_EQ(summary["status"], "converged");
   const nlohmann::json& lin = summary["linear"];

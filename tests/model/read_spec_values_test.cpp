@@ -568,7 +568,7 @@ TEST(LoadSpec, RejectsBadAnalysisType) {
   EXPECT_EQ(
       single_error(yaml),
       "inline.yaml:9:9: error: analysis: unknown type 'dinamic' (did you mean 'dynamic'?); valid: static, dynamic, "
-      "modal");
+      "modal, linearize");
 }
 
 TEST(LoadSpec, AnalysisKeysMustMatchItsType) {
