@@ -6,8 +6,10 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <complex>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -77,6 +79,77 @@ Eigen::MatrixXd rigid_motions(const Model& m, const State& s, const Workspace& w
   return r;
 }
 
+// Eigenvalues (2n) and displacement parts (n x 2n) of the eigenvectors of the first-order operator of
+// Mr z'' + Dr z' + Kr z = 0 on (z, z').
+void first_order_roots(const Eigen::MatrixXd& Kr, const Eigen::MatrixXd& Dr, const Eigen::MatrixXd& Mr,
+                       Eigen::VectorXcd& roots, Eigen::MatrixXcd& shapes) {
+  const Eigen::Index n = Kr.rows();
+  const Eigen::LLT<Eigen::MatrixXd> llt(Mr);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n).setIdentity();
+  A.bottomLeftCorner(n, n) = -llt.solve(Kr);
+  A.bottomRightCorner(n, n) = -llt.solve(Dr);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
+  if (es.info() != Eigen::Success)
+    throw std::runtime_error("modal_analysis: the damped first-order eigenproblem did not converge");
+  roots = es.eigenvalues();
+  shapes = es.eigenvectors().topRows(n);
+}
+
+// Gives each mode (phi: its Mr-normalised reduced shape, a column) the roots whose displacement vector is nearest its
+// shape, by the modal assurance criterion |phi^T Mr v|^2 / (v^H Mr v): an underdamped mode the pair s, conj(s)
+// (Im(s) > 0), an overdamped one its two real roots. Roots are taken once, modes in increasing order of omega.
+void assign_damped_roots(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& Mr, const Eigen::VectorXcd& roots,
+                         const Eigen::MatrixXcd& shapes, std::vector<Mode>& modes) {
+  const Eigen::Index n_roots = roots.size();
+  std::vector<bool> used(n_roots, false);
+  Eigen::VectorXd scale(n_roots);
+  const Eigen::MatrixXcd Mv = Mr.cast<std::complex<double>>() * shapes;
+  for (Eigen::Index j = 0; j < n_roots; ++j) scale[j] = std::real(shapes.col(j).dot(Mv.col(j)));
+  // A root is real when its imaginary part is rounding next to its magnitude.
+  auto is_real = [&](Eigen::Index j) { return std::abs(roots[j].imag()) <= 1e-10 * std::abs(roots[j]); };
+  for (size_t k = 0; k < modes.size(); ++k) {
+    const Eigen::VectorXcd Mphi = Mr * phi.col(static_cast<Eigen::Index>(k));
+    auto mac = [&](Eigen::Index j) { return std::norm(shapes.col(j).dot(Mphi)) / scale[j]; };
+    Eigen::Index best = -1;
+    for (Eigen::Index j = 0; j < n_roots; ++j)
+      if (!used[j] && (is_real(j) || roots[j].imag() > 0.0) && (best < 0 || mac(j) > mac(best))) best = j;
+    if (best < 0) break;
+    used[best] = true;
+    Mode& mode = modes[k];
+    if (!is_real(best)) {
+      // Its conjugate is the root nearest conj(s) among the others.
+      Eigen::Index partner = -1;
+      for (Eigen::Index j = 0; j < n_roots; ++j)
+        if (!used[j] && (partner < 0 || std::abs(roots[j] - std::conj(roots[best])) <
+                                            std::abs(roots[partner] - std::conj(roots[best]))))
+          partner = j;
+      if (partner >= 0) used[partner] = true;
+      const std::complex<double> s = roots[best];
+      mode.roots = {s, std::conj(s)};
+      if (mode.kind == ModeKind::Regular) {
+        mode.natural_angular_frequency = std::abs(s);
+        mode.damping_ratio = -s.real() / std::abs(s);
+        mode.damped_angular_frequency = s.imag();
+        mode.damped_frequency = s.imag() / (2.0 * M_PI);
+      }
+      continue;
+    }
+    Eigen::Index second = -1;
+    for (Eigen::Index j = 0; j < n_roots; ++j)
+      if (!used[j] && is_real(j) && (second < 0 || mac(j) > mac(second))) second = j;
+    const double s1 = roots[best].real(), s2 = second >= 0 ? roots[second].real() : 0.0;
+    if (second >= 0) used[second] = true;
+    mode.roots = {std::min(s1, s2), std::max(s1, s2)};
+    if (mode.kind == ModeKind::Unstable) mode.growth_rate = std::max(s1, s2);
+    if (mode.kind == ModeKind::Regular && s1 * s2 > 0.0) {
+      mode.overdamped = true;
+      mode.natural_angular_frequency = std::sqrt(s1 * s2);
+      mode.damping_ratio = -(s1 + s2) / (2.0 * mode.natural_angular_frequency);
+    }
+  }
+}
+
 }  // namespace
 
 const char* mode_kind_name(ModeKind kind) {
@@ -104,6 +177,7 @@ void check_modal_options(const ModalOptions& o) {
   check_argument(o.max_iterations >= 1, "options.max_iterations", ">= 1", o.max_iterations);
   check_argument(o.eigen_tolerance > 0.0 && std::isfinite(o.eigen_tolerance), "options.eigen_tolerance",
                  "finite and > 0", o.eigen_tolerance);
+  check_argument(o.damped_max_dofs >= 0, "options.damped_max_dofs", ">= 0", o.damped_max_dofs);
   if (!o.reference_point.allFinite()) throw std::invalid_argument("options.reference_point is not finite");
 }
 
@@ -175,6 +249,14 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
   Mr = 0.5 * (Mr + Mr_t);
   check_inertia(m, ws, N, Mr, "modal_analysis");
   const int n = res.n_dof, nev = options.n_modes;
+  res.damped = lin.damped;
+  if (res.damped && n > options.damped_max_dofs) {
+    std::ostringstream os;
+    os << "modal_analysis: the model has joint dampers and " << n << " constrained dofs, more than "
+       << "options.damped_max_dofs = " << options.damped_max_dofs << " for the dense first-order eigenproblem of its "
+       << "damped modes (" << 2 * n << " x " << 2 * n << "); raise the limit, or remove the dampers for undamped modes";
+    throw std::invalid_argument(os.str());
+  }
   res.dense = options.method == ModalOptions::Method::Dense ||
               (options.method == ModalOptions::Method::Automatic && (n <= options.dense_max_dofs || 2 * nev > n));
   Eigen::VectorXd values;
@@ -227,6 +309,8 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
   res.rigid_mass = (r.transpose() * Mr_d).diagonal();
   const SpMat Kr_abs = Kr.cwiseAbs();
   const double lc = m.characteristic_length;
+  Eigen::MatrixXd phi_sorted(n, nev);
+  for (int i = 0; i < nev; ++i) phi_sorted.col(i) = vectors.col(order[i]);
   for (int k : order) {
     Mode mode;
     mode.eigenvalue = values[k];
@@ -259,7 +343,20 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
     if (w_max * lc > 1e-9 * u_max) mode.modal_inertia = 1.0 / (w_max * w_max);
     mode.participation = (phi.transpose() * Mr_d).transpose();
     mode.effective_mass = mode.participation.cwiseAbs2();
+    mode.natural_angular_frequency = mode.angular_frequency;
     res.modes.push_back(std::move(mode));
+  }
+  if (res.damped) {
+    const SpMat Dr0 = constrained ? SpMat(N.transpose() * (lin.D * N)) : lin.D;
+    const Eigen::MatrixXd Mr_dense(Mr);
+    const Eigen::MatrixXd Dr = 0.5 * (Eigen::MatrixXd(Dr0) + Eigen::MatrixXd(Dr0).transpose());
+    // The reduced shapes Mr-normalised (the dense solver's are; Spectra's are too, up to rounding).
+    for (int i = 0; i < nev; ++i) phi_sorted.col(i) /= std::sqrt(phi_sorted.col(i).dot(Mr_dense * phi_sorted.col(i)));
+    Eigen::VectorXcd roots;
+    Eigen::MatrixXcd shapes;
+    first_order_roots(Eigen::MatrixXd(Kr), Dr, Mr_dense, roots, shapes);
+    for (Mode& mode : res.modes) mode.natural_angular_frequency = 0.0;
+    assign_damped_roots(phi_sorted, Mr_dense, roots, shapes, res.modes);
   }
   return res;
 }

@@ -7,8 +7,17 @@
 // right-trivialised node increments H <- H exp(hat(dh)) (body frames, [dU; dW]), so the modes are the small
 // oscillations M dh'' + K dh = 0 of the generalized-alpha solver's equations about the state. Joint constraints
 // B dh = 0 are eliminated exactly through a basis N of B's null space: K_r = N^T K N, M_r = N^T M N.
+//
+// With joint dampers (D != 0) the modes are also those of M_r z'' + D_r z' + K_r z = 0 (D_r = N^T D N): the roots s of
+// det(s^2 M_r + s D_r + K_r) = 0, eigenvalues of the first-order operator [[0, I], [-M_r^-1 K_r, -M_r^-1 D_r]] on
+// (z, z'), dense (Eigen's real Schur form) up to ModalOptions::damped_max_dofs. Each undamped mode is given the
+// conjugate pair s = -zeta w +- i w sqrt(1 - zeta^2) (or the two real roots of an overdamped mode) whose
+// displacement vector is nearest its shape (largest modal assurance criterion); with proportional damping the
+// pairing is exact and |s| is the undamped omega.
 #pragma once
+#include <array>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 #include "common/types.hpp"
@@ -55,6 +64,10 @@ struct ModalOptions {
   double shift = NAN;
   int max_iterations = 1000;            // shift-invert restarts
   double eigen_tolerance = 1e-12;       // shift-invert: relative accuracy of the converged Ritz values
+  // Largest constrained dofs n for the damped modes of a model with joint dampers: the dense first-order eigenproblem
+  // is 2n x 2n, O(8 n^3) (0.1 s at n = 300). Above it modal_analysis throws, naming this option: the undamped modes of
+  // a damped model would be misread as its modes.
+  int damped_max_dofs = 1500;
   Vec3 reference_point = Vec3::Zero();  // [m] rotations of the effective masses are about world axes through it
 };
 
@@ -64,7 +77,17 @@ struct Mode {
   double stiffness_scale = 0.0;    // [rad^2/s^2] phi^T |K| phi / phi^T M phi, the scale of the zero tolerance
   double angular_frequency = 0.0;  // [rad/s] sqrt(eigenvalue) for a regular mode, 0 otherwise
   double frequency = 0.0;          // [Hz] angular_frequency / 2 pi
-  double growth_rate = 0.0;        // [1/s] sqrt(-eigenvalue) for an unstable mode, 0 otherwise
+  double growth_rate = 0.0;        // [1/s] sqrt(-eigenvalue) for an unstable mode (with dampers: its positive root),
+                                   // 0 otherwise
+  // With joint dampers (ModalResult::damped), from the mode's roots s of the first-order system; 0 (and roots 0)
+  // without. Underdamped: roots s and conj(s), Im(s) > 0. Overdamped: two real negative roots, damping_ratio >= 1 and
+  // damped frequencies 0. Rigid and unstable modes keep their roots, with damping ratio and frequencies 0.
+  std::array<std::complex<double>, 2> roots{};
+  double damping_ratio = 0.0;              // -Re(s) / |s| (overdamped: -(s1 + s2) / (2 sqrt(s1 s2)))
+  double damped_angular_frequency = 0.0;   // [rad/s] Im(s)
+  double damped_frequency = 0.0;           // [Hz] Im(s) / 2 pi
+  double natural_angular_frequency = 0.0;  // [rad/s] |s| (overdamped: sqrt(s1 s2)); angular_frequency without dampers
+  bool overdamped = false;                 // two real roots
   // (n_nodes) node increments [dU; dW] in node body frames, mass-normalised (sum phi^T M phi = 1), 0 on held dofs;
   // the sign makes the largest entry positive
   std::vector<Vec6> shape;
@@ -92,13 +115,14 @@ struct ModalResult {
   double residual = 0.0;           // [N] the state's residual ||g + B^T lambda - f||, moments over the model size
   double asymmetry = 0.0;          // ||K_r - K_r^T||_F / ||K_r||_F before symmetrisation
   bool dense = false;              // the method used
+  bool damped = false;             // the model has joint dampers: the modes carry their damped roots
   int iterations = 0;              // shift-invert restarts (0 when dense)
   Vec6 rigid_mass = Vec6::Zero();  // r_d^T M r_d per direction d [kg; kg m^2]
 };
 
 /// Throws std::invalid_argument naming the option out of range (n_modes >= 1, dense_max_dofs >= 0,
 /// zero_tolerance >= 0, equilibrium_tolerance > 0, symmetry_tolerance > 0, shift NaN or finite, max_iterations >= 1,
-/// eigen_tolerance > 0, reference_point finite).
+/// eigen_tolerance > 0, damped_max_dofs >= 0, reference_point finite).
 void check_modal_options(const ModalOptions& options);
 
 /// The options.n_modes lowest modes (shift-invert: nearest the shift) of the model about `about` (poses, multipliers,
@@ -107,7 +131,8 @@ void check_modal_options(const ModalOptions& options);
 /// the model (check_state), more modes than the constrained model has dofs, active follower loads (not conservative:
 /// the tangent is not symmetric and the modes would be complex), a state off equilibrium (its residual above
 /// options.equilibrium_tolerance, or a tangent more asymmetric than options.symmetry_tolerance), or a mass matrix that
-/// is not positive definite on the constrained dofs (a dof without inertia; the message names its node). Throws
+/// is not positive definite on the constrained dofs (a dof without inertia; the message names its node), or joint
+/// dampers on more than options.damped_max_dofs constrained dofs. Throws
 /// std::runtime_error when the shift-invert iterations do not converge.
 ModalResult modal_analysis(const Model& model, const State& about, const ModalOptions& options = {});
 

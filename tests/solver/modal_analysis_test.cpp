@@ -505,3 +505,132 @@ TEST(ModalAnalysis, TheGrmAtRestIsAnEquilibriumDespiteRounding) {
 }
 
 }  // namespace
+
+namespace {
+
+// Exactly, as model files are read.
+std::string modal_exact_text(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+// A body on a sprung, damped hinge (body_on_hinge's, without gravity) and a chain ground - b1 - b2 of two 1 kg bodies
+// on sprung, damped prismatic joints along x.
+std::string damped_hinge(double stiffness, double damping) {
+  return "rigid_bodies:\n  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [0, 0, -0.5]}\n"
+         "joints: [{name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0], "
+         "stiffness: " +
+         modal_exact_text(stiffness) + ", damping: " + modal_exact_text(damping) + "}]\n";
+}
+
+std::string damped_chain(double k1, double c1, double k2, double c2) {
+  auto joint = [](const std::string& name, const std::string& a, const std::string& b, double x, double k, double c) {
+    return "  - {name: " + name + ", type: prismatic, a: " + a + ", b: " + b + ", position: [" + std::to_string(x) +
+           ", 0, 0], axis: [1, 0, 0], stiffness: " + modal_exact_text(k) + ", damping: " + modal_exact_text(c) + "}\n";
+  };
+  return "rigid_bodies:\n  - {name: b1, mass: 1.0, inertia: [0.01, 0.01, 0.01], position: [1, 0, 0]}\n"
+         "  - {name: b2, mass: 1.0, inertia: [0.01, 0.01, 0.01], position: [2, 0, 0]}\njoints:\n" +
+         joint("j1", "ground", "b1", 0.5, k1, c1) + joint("j2", "b1", "b2", 1.5, k2, c2);
+}
+
+}  // namespace
+
+TEST(ModalAnalysis, DampedHingeHasTheDampedOscillatorsRoots) {
+  // One dof J theta'' + c theta' + k theta = 0 (J = J_c + m d^2 = 0.52 kg m^2 about the hinge): s = -zeta w +- i w
+  // sqrt(1 - zeta^2), w = sqrt(k / J), zeta = c / (2 sqrt(k J)) (e.g. Meirovitch, Fundamentals of Vibrations, 2001,
+  // sec. 2.6). Overdamped (zeta > 1): two real roots s = -w (zeta -+ sqrt(zeta^2 - 1)).
+  const double J = 0.02 + 2.0 * 0.25, k = 3.0;
+  const double w = std::sqrt(k / J);
+  ModalOptions o;
+  o.n_modes = 1;
+  for (const double zeta : {0.05, 0.5, 2.0}) {
+    const double c = 2.0 * zeta * std::sqrt(k * J);
+    const solver::Model model = compile(damped_hinge(k, c));
+    const ModalResult r = solver::modal_analysis(model, solver::make_state(model), o);
+    ASSERT_TRUE(r.damped);
+    ASSERT_EQ(r.modes.size(), 1u);
+    const Mode& mode = r.modes[0];
+    EXPECT_EQ(mode.kind, ModeKind::Regular);
+    EXPECT_NEAR(mode.angular_frequency / w, 1.0, 1e-12);  // the undamped mode is unchanged
+    EXPECT_NEAR(mode.natural_angular_frequency / w, 1.0, 1e-12) << zeta;
+    EXPECT_NEAR(mode.damping_ratio / zeta, 1.0, 1e-12) << zeta;
+    if (zeta < 1.0) {
+      EXPECT_FALSE(mode.overdamped);
+      EXPECT_NEAR(mode.damped_angular_frequency / (w * std::sqrt(1.0 - zeta * zeta)), 1.0, 1e-12);
+      EXPECT_NEAR(mode.damped_frequency, mode.damped_angular_frequency / (2.0 * M_PI), 1e-15);
+      EXPECT_NEAR(mode.roots[0].real() / (-zeta * w), 1.0, 1e-12);
+      EXPECT_EQ(mode.roots[1], std::conj(mode.roots[0]));
+    } else {
+      EXPECT_TRUE(mode.overdamped);
+      EXPECT_EQ(mode.damped_angular_frequency, 0.0);
+      const double q = std::sqrt(zeta * zeta - 1.0);
+      EXPECT_NEAR(mode.roots[0].real() / (-w * (zeta + q)), 1.0, 1e-12);
+      EXPECT_NEAR(mode.roots[1].real() / (-w * (zeta - q)), 1.0, 1e-12);
+    }
+  }
+  // Without the damper: no damped roots.
+  const solver::Model undamped = compile(damped_hinge(k, 0.0));
+  const ModalResult r0 = solver::modal_analysis(undamped, solver::make_state(undamped), o);
+  EXPECT_FALSE(r0.damped);
+  EXPECT_EQ(r0.modes[0].damping_ratio, 0.0);
+  EXPECT_EQ(r0.modes[0].natural_angular_frequency, r0.modes[0].angular_frequency);
+}
+
+TEST(ModalAnalysis, TwoMassChainWithProportionalDampingHasZetaOfHalfBetaOmega) {
+  // m1 = m2 = 1 kg, k1 = k2 = k: w^2 = (k / m) (3 -+ sqrt 5) / 2. Dampers c_i = beta k_i make D = beta K
+  // (stiffness-proportional Rayleigh damping): the undamped modes decouple and zeta_i = beta w_i / 2 (Caughey 1960;
+  // Chopra, Dynamics of Structures, eq. 11.4.4). beta = 0.1 s: zeta = 0.031, 0.081; beta = 1.5 s: the second mode
+  // (w = 1.618 sqrt k) overdamped at zeta = 1.21 with k = 1.
+  for (const double beta : {0.1, 1.5}) {
+    const double k = 1.0;
+    const solver::Model model = compile(damped_chain(k, beta * k, k, beta * k));
+    ModalOptions o;
+    o.n_modes = 2;
+    const ModalResult r = solver::modal_analysis(model, solver::make_state(model), o);
+    ASSERT_EQ(r.n_dof, 2);
+    ASSERT_TRUE(r.damped);
+    const double w[2] = {std::sqrt(k * (3.0 - std::sqrt(5.0)) / 2.0), std::sqrt(k * (3.0 + std::sqrt(5.0)) / 2.0)};
+    for (int i = 0; i < 2; ++i) {
+      const Mode& mode = r.modes[i];
+      const double zeta = beta * w[i] / 2.0;
+      EXPECT_NEAR(mode.angular_frequency / w[i], 1.0, 1e-12);
+      EXPECT_NEAR(mode.natural_angular_frequency / w[i], 1.0, 1e-10) << beta << " mode " << i;
+      EXPECT_NEAR(mode.damping_ratio / zeta, 1.0, 1e-10) << beta << " mode " << i;
+      EXPECT_EQ(mode.overdamped, zeta > 1.0);
+      if (zeta < 1.0) EXPECT_NEAR(mode.damped_angular_frequency / (w[i] * std::sqrt(1.0 - zeta * zeta)), 1.0, 1e-10);
+    }
+  }
+}
+
+TEST(ModalAnalysis, DampedRootsSolveTheCharacteristicPolynomialOfANonProportionalChain) {
+  // A damper on the first joint only (c1 = 0.4, c2 = 0): D is not proportional to K and the modes do not decouple.
+  // The roots are those of det(s^2 M + s D + K) = s^4 + c1 s^3 + (k1 + 2 k2) s^2 + c1 k2 s + k1 k2 (m = 1 kg), and
+  // the sum of the four roots is -c1 (Vieta).
+  const double k1 = 1.0, k2 = 2.0, c1 = 0.4;
+  const solver::Model model = compile(damped_chain(k1, c1, k2, 0.0));
+  ModalOptions o;
+  o.n_modes = 2;
+  const ModalResult r = solver::modal_analysis(model, solver::make_state(model), o);
+  std::complex<double> sum = 0.0;
+  for (const Mode& mode : r.modes)
+    for (const std::complex<double> s : mode.roots) {
+      const std::complex<double> p = s * s * s * s + c1 * s * s * s + (k1 + 2.0 * k2) * s * s + c1 * k2 * s + k1 * k2;
+      EXPECT_LT(std::abs(p), 1e-12 * (k1 * k2 + std::norm(s) * std::norm(s)));
+      EXPECT_LT(mode.damping_ratio, 1.0);
+      EXPECT_GT(mode.damping_ratio, 0.0);
+      sum += s;
+    }
+  EXPECT_NEAR(sum.real(), -c1, 1e-12);
+  EXPECT_NEAR(sum.imag(), 0.0, 1e-12);
+}
+
+TEST(ModalAnalysis, DampedModelsAboveTheDenseLimitAreRefusedByName) {
+  const solver::Model model = compile(damped_chain(1.0, 0.1, 1.0, 0.1));
+  ModalOptions o;
+  o.n_modes = 1;
+  o.damped_max_dofs = 1;
+  EXPECT_THAT([&] { solver::modal_analysis(model, solver::make_state(model), o); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("options.damped_max_dofs = 1")));
+}
