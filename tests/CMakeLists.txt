@@ -62,6 +62,7 @@ rodforge_tests(tagging_tests tagging
 rodforge_tests(validation_tests validation
   FILES statics_validation dynamics_validation joints_validation driven_joints_validation grm_validation
         actuation_validation fibre_stress_validation
+        modal_validation                  # a stocky beam against the Timoshenko frequency equation
   LIBS rf_exporter rf_topology rf_model rf_solver)
 
 # outputs read back by VTK (python3-vtk9), the Khronos glTF validator, assimp and libpng (libpng-dev)
