@@ -110,8 +110,9 @@ int remove_stale_temporaries(const fs::path& dir) {
 
 bool clear_previous_results(const fs::path& dir) {
   // summary.json first: a removal that fails half-way leaves no summary claiming the rest.
-  static const char* const kEntries[] = {"summary.json",  "tables", "vtk",   "beams.pvd",   "surfaces.pvd", "modes.pvd",
-                                         "animation.glb", "meshes", "plots", "report.html", "geometry"};
+  static const char* const kEntries[] = {"summary.json", "tables",    "vtk",         "beams.pvd",
+                                         "surfaces.pvd", "modes.pvd", "modes",       "animation.glb",
+                                         "meshes",       "plots",     "report.html", "geometry"};
   bool any = false;
   for (const char* entry : kEntries) {
     const fs::path p = dir / entry;

@@ -316,6 +316,8 @@ int run_solve(const SolveOptions& opt) {
                                           about.X_WN, *modes);
       }
       if (modes && wopt.vtk) exporter::write_mode_series(opt.out_dir, model, about.X_WN, *modes);
+      if (modes && wopt.animation)
+        exporter::write_mode_animations(opt.out_dir, model, about.X_WN, *modes, writer.skin());
     }
     const bool converged = r.converged && !modes_failed;
 

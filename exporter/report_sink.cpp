@@ -1,10 +1,12 @@
 // exporter/report_sink.cpp — the HTML report of a run.
 #include "exporter/report_sink.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
 #include "exporter/report.hpp"
+#include "exporter/write_modes.hpp"
 
 namespace rf::exporter {
 
@@ -57,6 +59,73 @@ void ReportSink::write_points_table(std::ostream& h) const {
   h << "</table>\n";
 }
 
+// The modes' table (as tables/modes.csv's main columns) and pictures of the first kReportModes: the model at its
+// state (dashed centrelines) and displaced by the mode (mode_amplitude: 10 % of the model size), with the skin when
+// it is small enough to draw.
+constexpr int kReportModes = 4;
+constexpr std::size_t kReportMaxTriangles = 20000;
+
+void ReportSink::write_modes_section(std::ostream& h, const RunSummary& run) const {
+  const solver::ModalResult& r = *run.modes;
+  const solver::Model& m = run_->model;
+  h << "<h2>Modes</h2>\n<p>" << r.modes.size() << " modes about the " << html_escape(run.modes_about)
+    << (run.modes_about == "reference" ? " state" : " equilibrium") << "; " << r.n_dof << " degrees of freedom ("
+    << (r.dense ? "dense" : "shift-invert") << (r.damped ? "; joint dampers: damped roots" : "") << ").</p>\n"
+    << "<table><tr><th>mode</th><th>kind</th><th>frequency [Hz]</th><th>angular frequency [rad/s]</th>";
+  if (r.damped) h << "<th>damping ratio</th><th>damped frequency [Hz]</th>";
+  h << "<th>modal mass [kg]</th>" << (links_.animation ? "<th>animation</th>" : "") << "</tr>\n";
+  const int count = static_cast<int>(r.modes.size());
+  for (int i = 0; i < count; ++i) {
+    const solver::Mode& mode = r.modes[i];
+    h << "<tr><td>" << i + 1 << "</td><td>" << solver::mode_kind_name(mode.kind)
+      << (mode.overdamped ? " (overdamped)" : "") << "</td>";
+    for (double v : {mode.frequency, mode.angular_frequency}) h << "<td>" << std::setprecision(6) << v << "</td>";
+    if (r.damped)
+      for (double v : {mode.damping_ratio, mode.damped_frequency}) h << "<td>" << std::setprecision(6) << v << "</td>";
+    h << "<td>" << std::setprecision(6) << mode.modal_mass << "</td>";
+    if (links_.animation) {
+      const std::string file = mode_animation_file(i + 1, count);
+      h << "<td><a href=\"" << file << "\">" << file << "</a></td>";
+    }
+    h << "</tr>\n";
+  }
+  h << "</table>\n";
+  const Skin* skin = run_->surfaces ? run_->surfaces->skin.get() : nullptr;
+  std::size_t triangles = 0;
+  if (skin)
+    for (const SkinPart& part : skin->parts) triangles += part.F.size();
+  const bool draw_skin = skin && triangles <= kReportMaxTriangles;
+  auto centrelines = [&](const std::vector<SE3>& X) {
+    std::vector<std::vector<Vec3>> lines;
+    for (int e = 0; e < m.n_elements; ++e) lines.push_back({X[m.elem_node_a[e]].p, X[m.elem_node_b[e]].p});
+    return lines;
+  };
+  ElementFrames ef;
+  std::vector<Eigen::Vector3f> placed;
+  for (int i = 0; i < std::min(count, kReportModes); ++i) {
+    const solver::Mode& mode = r.modes[i];
+    const std::vector<SE3> X = displaced_poses(last_X_, mode, mode_amplitude(mode, 0.1 * m.characteristic_length));
+    StillScene scene;
+    scene.reference_lines = centrelines(last_X_);
+    scene.deformed_lines = centrelines(X);
+    if (draw_skin) {
+      compute_element_frames(m, X, ef);
+      for (const SkinPart& part : skin->parts) {
+        place_part(part, X, ef, placed);
+        for (const auto& t : part.F)
+          for (std::uint32_t v : t) scene.tri_vertices.push_back(placed[v]);
+      }
+    }
+    std::ostringstream title;
+    title << "mode " << i + 1 << ": " << std::setprecision(6) << mode.frequency << " Hz";
+    if (mode.kind != solver::ModeKind::Regular) title << " (" << solver::mode_kind_name(mode.kind) << ")";
+    if (r.damped && mode.kind == solver::ModeKind::Regular)
+      title << ", zeta " << std::setprecision(3) << mode.damping_ratio;
+    h << "<figure>" << svg_still(scene, title.str(), 480, 320) << "<figcaption>mode " << i + 1
+      << " (the shape scaled to 10 % of the model size; dashed: the state the modes are about)</figcaption></figure>\n";
+  }
+}
+
 void ReportSink::finish(const RunSummary& run) {
   if (!have_frame_) return;
   const solver::Model& m = run_->model;
@@ -68,6 +137,7 @@ void ReportSink::finish(const RunSummary& run) {
     << "<h1>" << html_escape(m.title.empty() ? "rodforge run" : m.title) << "</h1>\n";
   write_summary_table(h, run);
   write_points_table(h);
+  if (run.modes) write_modes_section(h, run);
   h << "<h2>Figures</h2>\n";
   if (plots_)
     for (const PlotFigure& f : plots_->figures()) {

@@ -1,5 +1,6 @@
 // exporter/report_sink.hpp — report.html: the run summary, the output points at the last frame, the plots of
-// a PlotsSink inline (no scripts, no network: the page opens from disk) and links to the other outputs.
+// a PlotsSink inline (no scripts, no network: the page opens from disk) and links to the other outputs; a modal run's
+// frequency table and pictures of its first modes.
 #pragma once
 #include <vector>
 
@@ -26,6 +27,7 @@ class ReportSink : public Sink {
  private:
   void write_summary_table(std::ostream& h, const RunSummary& run) const;
   void write_points_table(std::ostream& h) const;
+  void write_modes_section(std::ostream& h, const RunSummary& run) const;
 
   const PlotsSink* plots_;
   ReportLinks links_;

@@ -192,14 +192,20 @@ void write_summary(const std::filesystem::path& path, const solver::Model& m, co
   if (run.modes) {
     const solver::ModalResult& r = *run.modes;
     ordered_json frequencies = ordered_json::array(), kinds = ordered_json::array();
+    ordered_json damping = ordered_json::array(), damped = ordered_json::array();
     for (const solver::Mode& mode : r.modes) {
       frequencies.push_back(mode.frequency);
       kinds.push_back(solver::mode_kind_name(mode.kind));
+      damping.push_back(mode.damping_ratio);
+      damped.push_back(mode.damped_frequency);
     }
     j["modes"] = {{"about", run.modes_about},
                   {"count", r.modes.size()},
                   {"frequencies", frequencies},
                   {"kinds", kinds},
+                  {"damped", r.damped},
+                  {"damping_ratios", damping},
+                  {"damped_frequencies", damped},
                   {"n_free", r.n_free},
                   {"n_dof", r.n_dof},
                   {"redundant_constraints", r.redundant_constraints},

@@ -4,8 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -52,6 +54,39 @@ std::vector<double> family(const Rows& modes, const Rows& shapes, int c) {
   return w;
 }
 
+// A GLB's JSON chunk and BIN chunk (glTF 2.0, section 4.4 "Binary glTF layout").
+struct ModalGlb {
+  nlohmann::json doc;
+  std::string bin;
+};
+ModalGlb read_mode_glb(const fs::path& f) {
+  const std::string all = rf::test::read_text(f);
+  ModalGlb g;
+  std::uint32_t head[5];
+  if (all.size() < 28) return g;
+  std::memcpy(head, all.data(), 20);
+  EXPECT_EQ(head[0], 0x46546C67u);  // "glTF"
+  EXPECT_EQ(head[2], all.size());
+  g.doc = nlohmann::json::parse(all.substr(20, head[3]));
+  std::uint32_t bin_head[2];
+  std::memcpy(bin_head, all.data() + 20 + head[3], 8);
+  EXPECT_EQ(bin_head[1], 0x004E4942u);  // "BIN"
+  g.bin = all.substr(20 + head[3] + 8, bin_head[0]);
+  return g;
+}
+
+// The VEC3 floats of accessor `a` as points.
+std::vector<Eigen::Vector3d> mode_glb_points(const ModalGlb& g, int a) {
+  const auto& acc = g.doc["accessors"][a];
+  const auto& view = g.doc["bufferViews"][acc["bufferView"].get<int>()];
+  const std::size_t n = acc["count"].get<std::size_t>();
+  std::vector<float> v(3 * n);
+  std::memcpy(v.data(), g.bin.data() + view["byteOffset"].get<std::size_t>(), v.size() * 4);
+  std::vector<Eigen::Vector3d> p(n);
+  for (std::size_t i = 0; i < n; ++i) p[i] = Eigen::Vector3d(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+  return p;
+}
+
 // Cantilever roots beta_n L of cos(bL) cosh(bL) = -1 (Blevins, Formulas for Natural Frequency and Mode Shape,
 // 1979, table 8-1).
 constexpr double kClampedFree[3] = {1.8751040687, 4.6940911330, 7.8547574382};
@@ -66,7 +101,8 @@ TEST(ModalCli, CantileverSampleGivesTheEulerBernoulliFrequencies) {
   EXPECT_THAT(r.output, HasSubstr("6 modes about the reference state"));
   const std::string modes_text = rf::test::read_text(out / "tables" / "modes.csv");
   EXPECT_EQ(modes_text.substr(0, modes_text.find('\n')),
-            "mode,kind,frequency,angular_frequency,growth_rate,eigenvalue,modal_mass,modal_inertia,participation_x,"
+            "mode,kind,frequency,angular_frequency,growth_rate,eigenvalue,damping_ratio,damped_frequency,"
+            "damped_angular_frequency,natural_angular_frequency,overdamped,modal_mass,modal_inertia,participation_x,"
             "participation_y,participation_z,participation_rx,participation_ry,participation_rz,effective_mass_x,"
             "effective_mass_y,effective_mass_z,effective_mass_rx,effective_mass_ry,effective_mass_rz");
   const Rows modes = rf::test::read_csv(out / "tables" / "modes.csv");
@@ -213,4 +249,87 @@ TEST(ModalCli, OutputsWithoutCsvWriteNoModeTables) {
   EXPECT_TRUE(fs::exists(out / "modes.pvd"));
   const auto j = nlohmann::json::parse(rf::test::read_text(out / "summary.json"));
   EXPECT_EQ(j["modes"]["count"], 6);  // summary.json is always written
+}
+
+TEST(ModalCli, EachModeIsAnAnimatedGlbOfTheSkinMovedThroughTheExponentialMap) {
+  // The cantilever sample's beam surface (generated from its section) in modes/mode_NN.glb: 33 morph targets, a
+  // cycle sin(2 pi k / 32). The tip's end face moves as a rigid section (the helicoidal interpolation of poses
+  // X exp(a phi), rotations through the exponential map): its vertices keep their distances, where displacing
+  // them linearly by the mode's rotation theta would stretch the face by sqrt(1 + theta^2) - 1 (1 % here, theta = 0.14
+  // rad).
+  const fs::path out = modal_temp_dir("animations");
+  const std::string sample = rf::test::source_path("samples/benchmarks/cantilever_modes.yaml").string();
+  const rf::test::ProcessResult r = rf::test::run_rodforge("solve " + sample + " -q -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (int i = 1; i <= 6; ++i) EXPECT_TRUE(fs::exists(out / "modes" / ("mode_0" + std::to_string(i) + ".glb"))) << i;
+  const ModalGlb g = read_mode_glb(out / "modes" / "mode_01.glb");
+  const auto& primitive = g.doc["meshes"][0]["primitives"][0];
+  ASSERT_EQ(primitive["targets"].size(), 33u);
+  const std::vector<Eigen::Vector3d> base = mode_glb_points(g, primitive["attributes"]["POSITION"].get<int>());
+  double x_max = -1e300;
+  for (const auto& p : base) x_max = std::max(x_max, p.x());
+  std::vector<int> face;
+  for (int i = 0; i < static_cast<int>(base.size()); ++i)
+    if (base[i].x() > x_max - 1e-6) face.push_back(i);
+  ASSERT_GE(face.size(), 4u);
+  // Frame 0 is the state (sin 0); frame 8 the largest excursion: the tip by 10 % of the model size (1 m).
+  for (const int k : {0, 8, 24}) {
+    const std::vector<Eigen::Vector3d> d = mode_glb_points(g, primitive["targets"][k]["POSITION"].get<int>());
+    double tip = 0.0;
+    for (int i : face) tip = std::max(tip, d[i].norm());
+    if (k == 0) {
+      EXPECT_EQ(tip, 0.0);
+      continue;
+    }
+    EXPECT_NEAR(tip, 0.1, 0.01) << "frame " << k;
+    for (int i : face)
+      for (int j : face) {
+        const double before = (base[i] - base[j]).norm(), after = (base[i] + d[i] - base[j] - d[j]).norm();
+        EXPECT_NEAR(after, before, 1e-6) << "frame " << k << " vertices " << i << ", " << j;
+      }
+  }
+  // The report's modes section: the frequency table, a picture per mode (up to four) and the animations' links.
+  const std::string html = rf::test::read_text(out / "report.html");
+  EXPECT_THAT(html, HasSubstr("<h2>Modes</h2>"));
+  const Rows modes = rf::test::read_csv(out / "tables" / "modes.csv");
+  for (int i = 1; i <= 4; ++i) {
+    EXPECT_THAT(html, HasSubstr("mode " + std::to_string(i) + ": ")) << i;
+    EXPECT_THAT(html, HasSubstr("<a href=\"modes/mode_0" + std::to_string(i) + ".glb\">")) << i;
+  }
+  EXPECT_THAT(html, ::testing::Not(HasSubstr("mode 5: ")));  // pictures of the first four only
+  char f1[32];
+  std::snprintf(f1, sizeof f1, "%.6g", number(modes[0], "frequency"));
+  EXPECT_THAT(html, HasSubstr("<td>" + std::string(f1) + "</td>"));
+  size_t svgs = 0;
+  for (size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) ++svgs;
+  EXPECT_GE(svgs, 4u);
+}
+
+TEST(ModalCli, DampedHingeReportsItsDampingRatioInTheTableAndSummary) {
+  // A 2 kg body 0.5 m below a revolute joint (J = 0.52 kg m^2 about it) with k = 3 N m/rad, c = 0.2 N m s/rad:
+  // zeta = c / (2 sqrt(k J)) = 0.08006, w_d = sqrt(k / J) sqrt(1 - zeta^2) (Meirovitch, Fundamentals of Vibrations,
+  // 2001, sec. 2.6); c = 10: overdamped, zeta = 4.003.
+  for (const double c : {0.2, 10.0}) {
+    const fs::path d = modal_temp_dir(c < 1.0 ? "damped_hinge" : "overdamped_hinge");
+    std::ofstream(d / "model.yaml")
+        << "rigid_bodies:\n  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [0, 0, -0.5]}\n"
+        << "joints: [{name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0], "
+        << "stiffness: 3, damping: " << c << "}]\nanalysis: {type: modal, modes: 1}\n";
+    const rf::test::ProcessResult r =
+        rf::test::run_rodforge("solve " + (d / "model.yaml").string() + " -q --outputs csv -o " + (d / "out").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Rows modes = rf::test::read_csv(d / "out" / "tables" / "modes.csv");
+    ASSERT_EQ(modes.size(), 1u);
+    const double J = 0.52, w = std::sqrt(3.0 / J), zeta = c / (2.0 * std::sqrt(3.0 * J));
+    EXPECT_NEAR(number(modes[0], "damping_ratio") / zeta, 1.0, 1e-12);
+    EXPECT_NEAR(number(modes[0], "natural_angular_frequency") / w, 1.0, 1e-12);
+    EXPECT_EQ(modes[0].at("overdamped"), zeta > 1.0 ? "1" : "0");
+    const double wd = zeta < 1.0 ? w * std::sqrt(1.0 - zeta * zeta) : 0.0;
+    EXPECT_NEAR(number(modes[0], "damped_angular_frequency"), wd, 1e-12 * w);
+    EXPECT_NEAR(number(modes[0], "damped_frequency"), wd / (2.0 * M_PI), 1e-12 * w);
+    const auto j = nlohmann::json::parse(rf::test::read_text(d / "out" / "summary.json"));
+    EXPECT_TRUE(j["modes"]["damped"].get<bool>());
+    EXPECT_EQ(j["modes"]["damping_ratios"][0].get<double>(), number(modes[0], "damping_ratio"));
+    EXPECT_EQ(j["modes"]["damped_frequencies"][0].get<double>(), number(modes[0], "damped_frequency"));
+  }
 }
