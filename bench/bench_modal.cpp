@@ -1,6 +1,7 @@
 // bench/bench_modal.cpp — speed of modal analysis: the first 10 modes of a clamped slender beam (L/r = 100) of 200
-// and 2000 elements, and of 10 to 60 elements by each method (where the automatic choice switches). Release build, from
-// the repository root:
+// and 2000 elements, of 10 to 60 elements by each method (where the automatic choice switches), and of the GRM sample
+// (samples/grm/: undamped and with its joint dampers, whose damped roots take the dense first-order solve). Release
+// build, from the repository root:
 //   build/bench/bench_modal --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -58,6 +59,35 @@ BENCHMARK(BM_Modes)
     ->Args({200, 0})
     ->Args({2000, 0})
     ->Unit(benchmark::kMillisecond);
+
+// The GRM's first 10 modes about its reference state: 77 dofs (114 free, 37 joint rows), flexible joints (variant 0)
+// or flexible damped joints (variant 1). Run from the repository root (the sample's path is relative).
+void BM_GrmModes(benchmark::State& state) {
+  const char* file =
+      state.range(0) == 0 ? "samples/grm/grm_flexible_joints.yaml" : "samples/grm/grm_flexible_damped_joints.yaml";
+  rf::DiagnosticSink sink;
+  const rf::model::Spec spec = rf::model::read_spec(file, sink);
+  rf::solver::Model m;
+  if (!sink.has_errors()) m = rf::model::compile_model(spec, sink);
+  if (sink.has_errors()) {
+    state.SkipWithError(sink.format_all().c_str());
+    return;
+  }
+  const rf::solver::State about = rf::solver::make_state(m);
+  rf::solver::ModalOptions o;
+  o.n_modes = 10;
+  rf::solver::ModalResult r;
+  for (auto _ : state) {
+    r = rf::solver::modal_analysis(m, about, o);
+    benchmark::DoNotOptimize(r.modes.data());
+  }
+  state.counters["dofs"] = r.n_dof;
+  state.counters["dense"] = r.dense;
+  state.counters["damped"] = r.damped;
+  state.counters["f1_Hz"] = r.modes[0].frequency;
+  state.counters["zeta1"] = r.modes[0].damping_ratio;
+}
+BENCHMARK(BM_GrmModes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
