@@ -65,9 +65,9 @@ struct ModalOptions {
   int max_iterations = 1000;            // shift-invert restarts
   double eigen_tolerance = 1e-12;       // shift-invert: relative accuracy of the converged Ritz values
   // Largest constrained dofs n for the damped modes of a model with joint dampers: the dense first-order eigenproblem
-  // is 2n x 2n, O(8 n^3) (0.1 s at n = 300). Above it modal_analysis throws, naming this option: the undamped modes of
-  // a damped model would be misread as its modes.
-  int damped_max_dofs = 1500;
+  // is 2n x 2n, O(n^3): 16.6 ms of CPU at n = 77 (the damped GRM, docs/benchmarks.md), so about 4 s at 500. Above it
+  // modal_analysis throws, naming this option: the undamped modes of a damped model would be misread as its modes.
+  int damped_max_dofs = 500;
   Vec3 reference_point = Vec3::Zero();  // [m] rotations of the effective masses are about world axes through it
 };
 
