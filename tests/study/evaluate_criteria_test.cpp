@@ -122,14 +122,18 @@ TEST(EvaluateCriteria, AnOutputTheRunDoesNotHaveIsNamedWithWhatItHas) {
 TEST(EvaluateCriteria, AModeIsItsRowOfModesCsv) {
   const fs::path dir = write_run("modes");
   std::ofstream(dir / "tables" / "modes.csv")
-      << "mode,kind,frequency,angular_frequency,growth_rate,eigenvalue,modal_mass,modal_inertia,participation_x,"
+      << "mode,kind,frequency,angular_frequency,growth_rate,eigenvalue,damping_ratio,damped_frequency,"
+         "damped_angular_frequency,natural_angular_frequency,overdamped,modal_mass,modal_inertia,participation_x,"
          "participation_y,participation_z,participation_rx,participation_ry,participation_rz,effective_mass_x,"
          "effective_mass_y,effective_mass_z,effective_mass_rx,effective_mass_ry,effective_mass_rz\n"
-         "1,rigid,0,0,0,1e-14,1,0,1,0,0,0,0,0,1,0,0,0,0,0\n"
-         "2,regular,3.5,21.99114857512855,0,483.6106,0.25,0,0,0.5,0,0,0,0,0,0.25,0,0,0,0\n";
+         "1,rigid,0,0,0,1e-14,0,0,0,0,0,1,0,1,0,0,0,0,0,1,0,0,0,0,0\n"
+         "2,regular,3.5,21.99114857512855,0,483.6106,0.05,3.4956,21.96364,21.99114857512855,0,0.25,0,0,0.5,0,0,0,0,0,"
+         "0.25,0,0,0,0\n";
   EXPECT_DOUBLE_EQ(measured(dir, {Measure::Item::Mode, "2", {}, "frequency", "final"}), 3.5);
   EXPECT_DOUBLE_EQ(measured(dir, {Measure::Item::Mode, "2", {}, "effective_mass_y", "max"}), 0.25);
   EXPECT_DOUBLE_EQ(measured(dir, {Measure::Item::Mode, "1", {}, "frequency", "min"}), 0.0);
+  EXPECT_DOUBLE_EQ(measured(dir, {Measure::Item::Mode, "2", {}, "damping_ratio", "final"}), 0.05);
+  EXPECT_DOUBLE_EQ(measured(dir, {Measure::Item::Mode, "2", {}, "damped_frequency", "final"}), 3.4956);
   std::string error;
   EXPECT_FALSE(rf::study::measure_run({Measure::Item::Mode, "3", {}, "frequency", "final"}, dir, error));
   EXPECT_THAT(error, HasSubstr("mode 3 is not in modes.csv: the analysis found 2 modes"));
