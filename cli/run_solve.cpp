@@ -327,6 +327,8 @@ int run_solve(const SolveOptions& opt) {
                                           about.X_WN, *modes);
       }
       if (modes && wopt.vtk) exporter::write_mode_series(opt.out_dir, model, about.X_WN, *modes);
+      if (modes && wopt.animation)
+        exporter::write_mode_animations(opt.out_dir, model, about.X_WN, *modes, writer.skin());
     }
     // The linear model, written to linear/ whatever the output formats (it is the analysis's result).
     std::string linear_summary;

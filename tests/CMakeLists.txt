@@ -64,6 +64,7 @@ rodforge_tests(validation_tests validation
   FILES statics_validation dynamics_validation joints_validation driven_joints_validation grm_validation
         actuation_validation fibre_stress_validation
         state_space_validation            # the linear model of a damped pendulum against its closed form
+        modal_validation                  # a stocky beam against the Timoshenko frequency equation
   LIBS rf_exporter rf_topology rf_model rf_solver)
 
 # outputs read back by VTK (python3-vtk9), the Khronos glTF validator, assimp and libpng (libpng-dev)
