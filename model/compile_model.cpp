@@ -452,6 +452,7 @@ struct Compiler {
   }
 
   int current_profile = -1;  // profile index of the load being compiled
+  int current_item = -1;     // index in spec.loads of the load being compiled
   bool current_gravity = false;
 
   void build_joints() {
@@ -623,10 +624,12 @@ struct Compiler {
     l.follower = follower;
     l.gravity = current_gravity;
     l.profile = current_profile;
+    l.item = current_item;
     m.loads.push_back(l);
   }
 
   void build_loads() {
+    m.n_load_items = static_cast<int>(spec.loads.size());
     std::map<std::string, int> beam_id;
     for (size_t b = 0; b < m.beam_name.size(); ++b) beam_id[m.beam_name[b]] = static_cast<int>(b);
     for (size_t i = 0; i < spec.loads.size(); ++i) {
@@ -634,6 +637,7 @@ struct Compiler {
       const std::string who = "loads[" + std::to_string(i) + "]";
       current_gravity = l.kind == LoadSpec::Kind::Gravity;
       current_profile = -1;
+      current_item = static_cast<int>(i);
       if (l.profile.kind != solver::TimeProfile::Kind::Constant || l.profile.to != 1.0) {
         current_profile = static_cast<int>(m.profiles.size());
         m.profiles.push_back(l.profile);
@@ -676,6 +680,7 @@ struct Compiler {
           }
           solver::BeamActuation act;
           act.profile = current_profile;
+          act.item = current_item;
           for (int e = adr + l.first_station; e < adr + last; ++e) {
             act.elements.push_back(e);
             act.rest_strain_shift.push_back(m.elem_stiffness[e].ldlt().solve(l.stress));

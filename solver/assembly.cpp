@@ -6,6 +6,7 @@
 #include "solver/beam_element.hpp"
 #include "solver/lie/se3.hpp"
 #include "solver/lie/so3.hpp"
+#include "solver/state.hpp"
 
 namespace rf::solver {
 namespace {
@@ -136,7 +137,9 @@ void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool 
   if (!m.actuations.empty()) {
     ws.elem_rest_strain = m.elem_strain0;
     for (const BeamActuation& act : m.actuations) {
-      const double level = (!std::isnan(when.time) && act.profile >= 0)
+      const double in = when.inputs ? input_at(when.inputs->load_level, act.item) : NAN;
+      const double level = !std::isnan(in) ? when.load_factor * in
+                           : (!std::isnan(when.time) && act.profile >= 0)
                                ? when.load_factor * m.profiles[act.profile].value(when.time)
                                : when.load_factor;
       for (size_t k = 0; k < act.elements.size(); ++k)
@@ -198,6 +201,7 @@ void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool 
   if (!std::isnan(when.time))
     for (const BeamActuation& act : m.actuations) {
       if (act.profile < 0) continue;
+      if (when.inputs && !std::isnan(input_at(when.inputs->load_level, act.item))) continue;  // held: no rate
       const double rate = when.load_factor * m.profiles[act.profile].evaluate(when.time).rate;
       if (rate == 0.0) continue;
       for (size_t k = 0; k < act.elements.size(); ++k) {
@@ -234,6 +238,33 @@ ProfileValue drive_value(const Model& m, const Joint& j, const DriveTime& when) 
   return p.evaluate(when.time);
 }
 
+namespace {
+
+// An input standing for a profile's value: in statics it grows with the load factor, as the final value does.
+double input_value(double input, const DriveTime& when) {
+  return std::isnan(when.time) ? when.load_factor * input : input;
+}
+
+// A force input on a joint coordinate without a force drive (acting alongside its spring), NaN: none.
+double extra_joint_force(const Model& m, int jj, const DriveTime& when) {
+  const Joint& j = m.joints[jj];
+  if (!when.inputs || j.drive == Joint::Drive::Force || j.driven_rigidly() || !has_coordinate(j.type)) return NAN;
+  return input_at(when.inputs->joint_force, jj);
+}
+
+}  // namespace
+
+ProfileValue drive_value(const Model& m, int jj, const DriveTime& when) {
+  const Joint& j = m.joints[jj];
+  if (when.inputs) {
+    double in = NAN;
+    if (j.drive == Joint::Drive::Motion) in = input_at(when.inputs->joint_target, jj);
+    if (j.drive == Joint::Drive::Force) in = input_at(when.inputs->joint_force, jj);
+    if (!std::isnan(in)) return {input_value(in, when), 0.0, 0.0};
+  }
+  return drive_value(m, j, when);
+}
+
 void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eigen::VectorXd& lambda, bool tangent,
                          Workspace& ws, const DriveTime& when) {
   ws.drive_power_rows = 0.0;
@@ -253,7 +284,7 @@ void compute_constraints(const Model& m, const std::vector<SE3>& X_WN, const Eig
       Vec6 ga, gb;
       constraint_row(j, m.constraints[r], X_A, X_B, c, ga, gb);
       if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate) {
-        const ProfileValue target = drive_value(m, j, when);
+        const ProfileValue target = drive_value(m, jj, when);
         c -= target.value;
         if (j.type == JointType::Revolute) c = std::remainder(c, 2.0 * M_PI);
         // The row's force on the coordinate is -lambda; the coordinate moves at q_d'.
@@ -296,7 +327,8 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
   for (size_t jj = 0; jj < m.joints.size(); ++jj) {
     const Joint& j = m.joints[jj];
     const bool force_drive = j.drive == Joint::Drive::Force;
-    if (!j.flexible() && !force_drive) continue;
+    const double extra = extra_joint_force(m, static_cast<int>(jj), when);
+    if (!j.flexible() && !force_drive && std::isnan(extra)) continue;
     const SE3* X_A = j.node_a >= 0 ? &X_WN[j.node_a] : nullptr;
     double q;
     Vec6 ga, gb;
@@ -308,11 +340,11 @@ void compute_joint_springs(const Model& m, const std::vector<SE3>& X_WN, const s
     if (v) q_dot = (X_A ? ga.dot((*v)[j.node_a]) : 0.0) + gb.dot((*v)[j.node_b]);
     // The spring and damper act about the rest value, or about the prescribed motion of a series
     // elastic actuator; a force drive adds its tau.
-    const ProfileValue drive = drive_value(m, j, when);
+    const ProfileValue drive = drive_value(m, static_cast<int>(jj), when);
     const bool sea = j.drive == Joint::Drive::Motion;
     const double q_ref = sea ? drive.value : j.rest, rate_ref = sea ? drive.rate : 0.0;
     const double spring = j.stiffness * (q - q_ref) + j.damping * (q_dot - rate_ref);
-    const double tau = force_drive ? drive.value : 0.0;
+    const double tau = force_drive ? drive.value : std::isnan(extra) ? 0.0 : input_value(extra, when);
     const double gen = spring - tau;  // generalized joint force in the residual
     ws.joint_energy += 0.5 * j.stiffness * (q - q_ref) * (q - q_ref);
     ws.joint_power_dissipated += j.damping * (q_dot - rate_ref) * (q_dot - rate_ref);
@@ -390,15 +422,18 @@ std::vector<JointState> compute_joint_states(const Model& m, const std::vector<S
         const Vec6& aa = X_A ? (*vdot)[j.node_a] : zero;
         s.q_ddot = ga.dot(aa) + gb.dot((*vdot)[j.node_b]) + ((gap - gam).dot(va) + (gbp - gbm).dot(vb)) / (2.0 * eps);
       }
-      if (j.flexible() || j.drive == Joint::Drive::Force) {
-        const ProfileValue drive = drive_value(m, j, when);
+      const double extra = extra_joint_force(m, static_cast<int>(jj), when);
+      if (j.flexible() || j.drive == Joint::Drive::Force || !std::isnan(extra)) {
+        const ProfileValue drive = drive_value(m, static_cast<int>(jj), when);
         const bool sea = j.drive == Joint::Drive::Motion;
         const double q_dot = std::isnan(s.q_dot) ? 0.0 : s.q_dot;
         const double spring = j.stiffness * (s.q - (sea ? drive.value : j.rest)) + j.damping * (q_dot - (sea ? drive.rate : 0.0));
-        const double tau = j.drive == Joint::Drive::Force ? drive.value : 0.0;
+        const double tau = j.drive == Joint::Drive::Force ? drive.value
+                           : std::isnan(extra)            ? 0.0
+                                                          : input_value(extra, when);
         on_b[jj] -= (spring - tau) * gb;
         if (sea) s.drive_force = -spring;
-        if (j.drive == Joint::Drive::Force) s.drive_force = tau;
+        if (j.drive == Joint::Drive::Force || (!sea && !std::isnan(extra))) s.drive_force = tau;
       }
     }
     // Relative pose of the joint frames and its rates.
@@ -446,16 +481,18 @@ void nodal_load_force(const NodalLoad& load, const SE3& X_WN, Vec6& gen, Eigen::
   gen.tail<3>() = r.cross(f) + mo;
 }
 
-void compute_external_forces(const Model& m, const std::vector<SE3>& X_WN, double lambda, bool tangent,
-                             Workspace& ws, double time) {
+void compute_external_forces(const Model& m, const std::vector<SE3>& X_WN, double lambda, bool tangent, Workspace& ws,
+                             double time, const Inputs* inputs) {
   ws.f.setZero();
   double* Kv = ws.K.valuePtr();
   Vec6 gen;
   Eigen::Matrix<double, 6, 3> dW;
   const bool timed = !std::isnan(time);
   for (const NodalLoad& load : m.loads) {
-    const double factor =
-        (timed && load.profile >= 0) ? lambda * m.profiles[load.profile].value(time) : lambda;
+    const double in = inputs ? input_at(inputs->load_level, load.item) : NAN;
+    const double factor = !std::isnan(in)                ? lambda * in
+                          : (timed && load.profile >= 0) ? lambda * m.profiles[load.profile].value(time)
+                                                         : lambda;
     if (factor == 0.0) continue;
     nodal_load_force(load, X_WN[load.node], gen, dW);
     ws.f.segment<6>(6 * load.node) += factor * gen;

@@ -11,15 +11,23 @@
 
 namespace rf::solver {
 
+struct Inputs;
+
 /// When the drives are evaluated: in dynamics at `time`; in statics (time NaN) every drive is at
 /// load_factor times its profile's final value (joint motions and forces grow with the loads).
+/// `inputs` (State::inputs, or null: none) replace profile values where they are set (not NaN).
 struct DriveTime {
   double time = NAN;
   double load_factor = 1.0;
+  const Inputs* inputs = nullptr;
 };
 
-/// The target q_d (with rate and acceleration) of a Motion drive, or the force tau of a Force drive.
+/// The target q_d (with rate and acceleration) of a Motion drive, or the force tau of a Force drive, from the
+/// joint's profile alone.
 ProfileValue drive_value(const Model& model, const Joint& joint, const DriveTime& when);
+/// The same for model.joints[joint] with when.inputs: a set target or force replaces the profile's value (held:
+/// rate and acceleration 0).
+ProfileValue drive_value(const Model& model, int joint, const DriveTime& when);
 
 /// Internal forces ws.g and, when tangent, resets ws.K and adds the element stiffnesses. `when` sets the level
 /// of the beam actuations (as loads: load_factor in statics, load_factor times the profile at `time` in dynamics).
@@ -27,9 +35,15 @@ void compute_internal_forces(const Model& model, const std::vector<SE3>& X_WN, b
                              const DriveTime& when = {});
 
 /// External forces ws.f at load factor lambda and, when tangent, adds -d(ws.f)/dq to ws.K.
-/// In dynamics, pass the time: each load is then also scaled by its profile at t.
+/// In dynamics, pass the time: each load is then also scaled by its profile at t, or by its item's
+/// inputs->load_level where that is set.
 void compute_external_forces(const Model& model, const std::vector<SE3>& X_WN, double lambda, bool tangent,
-                             Workspace& ws, double time = NAN);
+                             Workspace& ws, double time = NAN, const Inputs* inputs = nullptr);
+
+/// The input in slot i of `values` (Inputs' vectors), NaN when there is none (empty vector, i < 0).
+inline double input_at(const std::vector<double>& values, int i) {
+  return i >= 0 && static_cast<size_t>(i) < values.size() ? values[static_cast<size_t>(i)] : NAN;
+}
 
 /// Joint constraints: ws.phi, their forces B^T lambda added to ws.g and, when tangent, B (right-multiplied by
 /// the tangent operator if set), B^T and the constraint-force stiffness d(B^T lambda)/dq into ws.K.

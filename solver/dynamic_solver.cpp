@@ -19,15 +19,22 @@
 namespace rf::solver {
 namespace {
 
+// The state's inputs for the assembly: null when none is set, so that the model alone is evaluated.
+const Inputs* inputs_of(const State& s) {
+  const Inputs& in = s.inputs;
+  return in.joint_force.empty() && in.joint_target.empty() && in.load_level.empty() ? nullptr : &in;
+}
+
 // Gravitational potential of the gravity loads and power of the others at the current state.
-void load_energies(const Model& m, const std::vector<SE3>& X, const std::vector<Vec6>& v, double t, double& V_g,
-                   double& power) {
+void load_energies(const Model& m, const std::vector<SE3>& X, const std::vector<Vec6>& v, double t,
+                   const Inputs* inputs, double& V_g, double& power) {
   V_g = 0.0;
   power = 0.0;
   Vec6 gen;
   Eigen::Matrix<double, 6, 3> dW;
   for (const NodalLoad& l : m.loads) {
-    const double factor = l.profile >= 0 ? m.profiles[l.profile].value(t) : 1.0;
+    const double in = inputs ? input_at(inputs->load_level, l.item) : NAN;
+    const double factor = !std::isnan(in) ? in : l.profile >= 0 ? m.profiles[l.profile].value(t) : 1.0;
     if (l.gravity) {
       V_g -= factor * l.force.dot((X[l.node] * l.X_NP).p);
     } else {
@@ -89,7 +96,8 @@ bool constrained_initial_accelerations(const Model& m, State& s, Workspace& ws) 
   const Eigen::VectorXd lam0 = Eigen::VectorXd::Zero(ws.n_constraints);
   bool done = false;
   std::fill(ws.K.valuePtr(), ws.K.valuePtr() + ws.K.nonZeros(), 0.0);
-  compute_constraints(m, s.X_WN, lam0, true, ws, {t});  // B and B^T (no stiffness at lambda = 0)
+  const DriveTime at{t, 1.0, inputs_of(s)};
+  compute_constraints(m, s.X_WN, lam0, true, ws, at);  // B and B^T (no stiffness at lambda = 0)
   Eigen::VectorXd b0 = Eigen::VectorXd::Zero(ws.n_free + ws.n_constraints);
   for (int n = 0; n < m.n_nodes; ++n) {
     const int* sc = &ws.node_scatter[36 * n];
@@ -102,7 +110,7 @@ bool constrained_initial_accelerations(const Model& m, State& s, Workspace& ws) 
   // Driven rows q - q_d(t): B v_dot = q_d'' (the velocity terms vanish from rest).
   for (int r = 0; r < ws.n_constraints; ++r)
     if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate)
-      b0[ws.n_free + r] = drive_value(m, m.joints[m.constraints[r].joint], {t}).accel;
+      b0[ws.n_free + r] = drive_value(m, m.constraints[r].joint, at).accel;
   SparseLU lu0;
   if (lu0.analyze(ws.K) && lu0.factorize(ws.K)) {
     lu0.solve_in_place(b0);
@@ -225,10 +233,11 @@ NewtonOutcome iterate_step(const Model& m, const State& s, Workspace& ws, const 
       motion = std::max(motion, scaled_norm(hdq, inv_l));
     }
     ws.tangent_right = &ws.T;
-    compute_internal_forces(m, ws.X_trial, refresh, ws, {t1});
-    compute_constraints(m, ws.X_trial, ws.lambda_trial, refresh, ws, {t1});
-    compute_joint_springs(m, ws.X_trial, s.joint_q, &ws.v1, refresh, gp, ws, {t1});
-    compute_external_forces(m, ws.X_trial, 1.0, refresh, ws, t1);
+    const DriveTime at{t1, 1.0, inputs_of(s)};
+    compute_internal_forces(m, ws.X_trial, refresh, ws, at);
+    compute_constraints(m, ws.X_trial, ws.lambda_trial, refresh, ws, at);
+    compute_joint_springs(m, ws.X_trial, s.joint_q, &ws.v1, refresh, gp, ws, at);
+    compute_external_forces(m, ws.X_trial, 1.0, refresh, ws, t1, at.inputs);
     ws.tangent_right = nullptr;
     if (!std::isfinite(ws.g.sum()) || ws.max_relative_angle > 3.0) {
       out.where = ws.max_relative_angle > 3.0 ? worst_element_message(m, ws) : "non-finite forces";
@@ -291,11 +300,12 @@ void accept_step(const Model& m, State& s, Workspace& ws, double h) {
   const double t = s.time;
   const double d0 = e.dissipation_rate;
   update_joint_coordinates(m, s.X_WN, s.joint_q);
-  compute_internal_forces(m, s.X_WN, false, ws, {t});
-  compute_constraints(m, s.X_WN, s.lambda, false, ws, {t});
-  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, {t});
-  compute_external_forces(m, s.X_WN, 1.0, false, ws, t);
-  load_energies(m, s.X_WN, s.v, t, e.gravitational, e.load_power);
+  const DriveTime at{t, 1.0, inputs_of(s)};
+  compute_internal_forces(m, s.X_WN, false, ws, at);
+  compute_constraints(m, s.X_WN, s.lambda, false, ws, at);
+  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, at);
+  compute_external_forces(m, s.X_WN, 1.0, false, ws, t, at.inputs);
+  load_energies(m, s.X_WN, s.v, t, at.inputs, e.gravitational, e.load_power);
   e.external_work += 0.5 * (p0 + e.load_power) * h;
   const double dp0 = e.drive_power;
   e.drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
@@ -351,7 +361,7 @@ void check_dynamic_options(const DynamicOptions& o) {
 }
 
 State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec6>* initial_velocity,
-                            const std::vector<SE3>* initial_pose) {
+                            const std::vector<SE3>* initial_pose, const Inputs* inputs) {
   if (initial_pose) {
     check_argument_size(static_cast<long long>(initial_pose->size()), m.n_nodes, "initial_pose (node poses, n_nodes)");
     check_finite(*initial_pose, "initial_pose");
@@ -364,6 +374,10 @@ State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec
   check_argument_size(ws.n_dof, 6LL * m.n_nodes, "ws.n_dof (a workspace from make_workspace(model))");
   State s = make_state(m);
   s.load_factor = 1.0;
+  if (inputs) {
+    s.inputs = *inputs;
+    check_state(m, s);  // the inputs' sizes
+  }
   if (initial_pose) s.X_WN = *initial_pose;
   update_joint_coordinates(m, s.X_WN, s.joint_q);
   if (initial_velocity) s.v = *initial_velocity;
@@ -375,18 +389,19 @@ State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec
 
   // Consistent initial accelerations (and multipliers, with joints).
   const double t = s.time;
-  compute_internal_forces(m, s.X_WN, false, ws, {t});
-  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, {t});
-  compute_external_forces(m, s.X_WN, 1.0, false, ws, t);
+  const DriveTime at{t, 1.0, inputs_of(s)};
+  compute_internal_forces(m, s.X_WN, false, ws, at);
+  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, at);
+  compute_external_forces(m, s.X_WN, 1.0, false, ws, t, at.inputs);
   const bool constrained_done = ws.n_constraints > 0 && constrained_initial_accelerations(m, s, ws);
   if (!constrained_done) nodal_initial_accelerations(m, s, ws);
   s.a = s.vdot;
 
-  compute_constraints(m, s.X_WN, s.lambda, false, ws, {t});
-  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, {t});
+  compute_constraints(m, s.X_WN, s.lambda, false, ws, at);
+  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, at);
   s.energy.dissipation_rate = ws.joint_power_dissipated;
   s.energy.drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
-  load_energies(m, s.X_WN, s.v, t, s.energy.gravitational, s.energy.load_power);
+  load_energies(m, s.X_WN, s.v, t, at.inputs, s.energy.gravitational, s.energy.load_power);
   return s;
 }
 
@@ -459,7 +474,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   check_dynamic_options(opt);
   DynamicResult res;
   Workspace ws = make_workspace(m);
-  State s = initial_dynamic_state(m, ws, initial_velocity, initial_pose);
+  State s = initial_dynamic_state(m, ws, initial_velocity, initial_pose, opt.inputs);
   auto emit = [&](int iterations) {
     if (on_frame) {
       DynamicFrame f;
@@ -484,6 +499,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
     ++res.frames;
   };
   emit(0);
+  if (opt.control) opt.control(s, ws);
 
   const double out_dt = opt.output_interval > 0.0 ? opt.output_interval : 0.0;
   double next_output = out_dt > 0.0 ? out_dt : INFINITY;
@@ -503,6 +519,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       emit(step.iterations);
       if (out_dt > 0.0) next_output = std::min(t_end, (std::floor(s.time / out_dt + 0.5) + 1.0) * out_dt);
     }
+    if (opt.control) opt.control(s, ws);
     if (opt.stop && opt.stop->load() && s.time < t_end - 1e-12 * t_end) {
       res.interrupted = true;
       break;

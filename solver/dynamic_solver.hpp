@@ -32,6 +32,11 @@ struct DynamicOptions {
   // Read after every accepted step: once it holds true, solve_dynamic stops there (result.interrupted). Not
   // owned; set from a signal handler, for example. Null: never.
   const std::atomic<bool>* stop = nullptr;
+  // solve_dynamic calls it with the state at t = 0 and after every accepted step (and its frame), before the
+  // next step: a controller sets state.inputs there. An exception from it ends the solve and propagates.
+  std::function<void(State&, const Workspace&)> control;
+  // Inputs from t = 0 (initial_dynamic_state's), or null: none. Not owned.
+  const Inputs* inputs = nullptr;
 };
 
 /// One stored state.
@@ -85,8 +90,9 @@ struct StepReport {
 /// accelerations and multipliers, and the energy rates at t = 0. ws (from make_workspace(model)) is left with
 /// the forces, strains and stresses of that state. Throws std::invalid_argument when a given initial pose or
 /// velocity has the wrong size or a non-finite entry.
+/// `inputs` (sized as State::inputs; null: none) are the state's from t = 0, in its accelerations and multipliers.
 State initial_dynamic_state(const Model& model, Workspace& ws, const std::vector<Vec6>* initial_velocity = nullptr,
-                            const std::vector<SE3>* initial_pose = nullptr);
+                            const std::vector<SE3>* initial_pose = nullptr, const Inputs* inputs = nullptr);
 
 /// Advances `state` by one accepted time step with the step control of solve_dynamic: the step tried is
 /// state.control.h (options.step at first), shortened to end on options.duration or, when t_output is

@@ -30,6 +30,13 @@ void check_state(const Model& m, const State& s) {
                       "state.lambda (joint multipliers, n_constraints)");
   check_argument_size(static_cast<long long>(s.joint_q.size()), static_cast<long long>(m.joints.size()),
                       "state.joint_q (joint coordinates, n_joints)");
+  const auto check_inputs = [](const std::vector<double>& in, size_t n, const char* what) {
+    if (!in.empty()) check_argument_size(static_cast<long long>(in.size()), static_cast<long long>(n), what);
+  };
+  check_inputs(s.inputs.joint_force, m.joints.size(), "state.inputs.joint_force (n_joints, or empty)");
+  check_inputs(s.inputs.joint_target, m.joints.size(), "state.inputs.joint_target (n_joints, or empty)");
+  check_inputs(s.inputs.load_level, static_cast<size_t>(m.n_load_items),
+               "state.inputs.load_level (n_load_items, or empty)");
   check_finite(s.X_WN, "state.X_WN");
   check_finite(s.v, "state.v");
   check_finite(s.vdot, "state.vdot");

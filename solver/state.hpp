@@ -33,6 +33,22 @@ struct EnergyBalance {
   double drive_power = 0.0;       // [W] power of the drives and actuations at the state
 };
 
+/// Values set from outside while stepping (a controller's commands), each replacing what the model's profile
+/// would give from the next step on; NaN: the model's own. An empty vector: no input of that kind, as make_state
+/// leaves them (results are then those of the model alone, bit for bit). Read by the assembly through DriveTime.
+/// In statics each value grows with the load factor, as the profile's final value it stands for does.
+struct Inputs {
+  // (n_joints) generalized force on a revolute or prismatic joint's coordinate [N m] or [N]: replaces a force
+  // drive's tau(t); on any other joint with a coordinate that is not rigidly driven it acts alongside its spring.
+  std::vector<double> joint_force;
+  // (n_joints) prescribed coordinate q_d of a motion drive (rigid, or a series elastic actuator's far end)
+  // [rad] or [m], held: its rate and acceleration are 0.
+  std::vector<double> joint_target;
+  // (Model::n_load_items) multiplier of the model file's loads[i] (a force, moment, gravity, distributed load or
+  // active stress), replacing its profile's value (1 for a constant load).
+  std::vector<double> load_level;
+};
+
 struct State {
   double time = 0.0;              // [s] (dynamics)
   double load_factor = 0.0;       // statics: fraction of the loads and drives applied; dynamics: 1
@@ -46,6 +62,7 @@ struct State {
                                   // torsion spring would snap); NaN for joints without a coordinate
   StepControl control;
   EnergyBalance energy;           // dynamics
+  Inputs inputs;                  // set by a caller between steps; empty: none
 };
 
 /// The reference configuration at rest: node_X0, zero twists, accelerations and multipliers, t = 0, load factor 0.
