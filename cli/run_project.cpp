@@ -37,7 +37,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool parse_overrides(const std::vector<std::string>& set, std::map<std::string, double>& out) {
+}  // namespace
+
+bool parse_overrides(const std::vector<std::string>& set, std::map<std::string, double>& out, std::string& error) {
   for (const auto& s : set) {
     const auto eq = s.find('=');
     double v = 0.0;
@@ -52,13 +54,15 @@ bool parse_overrides(const std::vector<std::string>& set, std::map<std::string, 
       }
     }
     if (!ok) {
-      std::cerr << "rodforge: --set '" << s << "': expected NAME=NUMBER\n";
+      error = "--set '" + s + "': expected NAME=NUMBER";
       return false;
     }
     out[s.substr(0, eq)] = v;
   }
   return true;
 }
+
+namespace {
 
 /// Whether `path` is a model file (beams or rigid bodies, no project sections) rather than a project file.
 bool is_model_file(const std::string& path) {
@@ -94,13 +98,13 @@ tagging::ResolvedProject read_model_with_values(const std::string& path, const s
 
 // Resolves and compiles the project (so that every error shows before anything is written).
 bool resolve(const ProjectOptions& o, tagging::ResolvedProject& project) {
-  tagging::ResolveOptions ro;
-  if (!parse_overrides(o.set, ro.parameter_overrides)) return false;
+  std::map<std::string, double> values;
+  if (std::string error; !parse_overrides(o.set, values, error)) {
+    std::cerr << "rodforge: " << error << "\n";
+    return false;
+  }
   DiagnosticSink sink;
-  project = is_model_file(o.project_path) ? read_model_with_values(o.project_path, ro.parameter_overrides, sink)
-                                          : tagging::resolve_project(o.project_path, ro, sink);
-  if (!sink.has_errors()) check_run_fits(project.spec, {o.allow_large, o.out_dir}, sink);  // before compiling
-  if (!sink.has_errors()) model::compile_model(project.spec, sink);
+  project = resolve_input(o.project_path, values, o.allow_large, o.out_dir, sink);
   for (const auto& d : sink.diagnostics()) std::cerr << d.format() << "\n";
   if (sink.has_errors()) {
     std::cerr << "rodforge: " << sink.error_count() << (sink.error_count() == 1 ? " error" : " errors") << " in '"
@@ -196,6 +200,20 @@ std::optional<int> reuse_unchanged_inputs(const ProjectOptions& o) {
 }
 
 }  // namespace
+
+tagging::ResolvedProject resolve_input(const std::string& path, const std::map<std::string, double>& values,
+                                       bool allow_large, const std::string& out_dir, DiagnosticSink& sink,
+                                       solver::Model* compiled) {
+  tagging::ResolveOptions ro;
+  ro.parameter_overrides = values;
+  tagging::ResolvedProject project =
+      is_model_file(path) ? read_model_with_values(path, values, sink) : tagging::resolve_project(path, ro, sink);
+  if (!sink.has_errors()) check_run_fits(project.spec, {allow_large, out_dir}, sink);  // before compiling
+  if (sink.has_errors()) return project;
+  solver::Model m = model::compile_model(project.spec, sink);
+  if (compiled) *compiled = std::move(m);
+  return project;
+}
 
 bool is_project_file(const std::string& path) {
   if (!regular_file_problem(path).empty()) return false;  // a FIFO would block here; the reader names it
@@ -331,6 +349,8 @@ int run_project(const ProjectOptions& o) {
   solve.output_used_before = lock->used_before();
   solve.allow_large = o.allow_large;
   solve.outputs = o.outputs;
+  solve.control = o.control;
+  solve.inputs = o.inputs;
   return run_solve(solve);
 }
 

@@ -1,13 +1,22 @@
 // cli/run_project.hpp — project files: `rodforge build project.yaml` (resolve into an explicit model file and
 // per-part reports) and `rodforge run project.yaml` (build, solve and export in one go).
 #pragma once
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "common/diagnostics.hpp"
+
 namespace rf::tagging {
 struct ResolvedProject;
 }
+namespace rf::solver {
+struct Inputs;
+struct Model;
+struct State;
+struct Workspace;
+}  // namespace rf::solver
 
 namespace rf::cli {
 
@@ -19,7 +28,20 @@ struct ProjectOptions {
   bool allow_large = false;  // past the size limits of cli/run_size_check.hpp
   std::vector<std::string> outputs;  // run: --outputs, as for solve
   bool reuse = false;  // run: keep OUT's results when they are of the same model (its hash) instead of solving
+  std::function<void(solver::State&, const solver::Workspace&)> control;  // run: SolveOptions::control
+  const solver::Inputs* inputs = nullptr;                                 // run: SolveOptions::inputs
 };
+
+/// `--set NAME=VALUE` texts into values; false (with the message in `error`) for one that is not NAME=NUMBER.
+bool parse_overrides(const std::vector<std::string>& set, std::map<std::string, double>& out, std::string& error);
+
+/// The project or model file at `path` resolved into a Spec as `rodforge run` does it: a project through the
+/// tagging passes with `values` as its parameters, a model file with `values` set by path
+/// (model/number_at_path.hpp); then checked against the run size limits (allow_large, the output folder's disk)
+/// and compiled (into *compiled when given), so that every problem is in `sink` before anything is written.
+tagging::ResolvedProject resolve_input(const std::string& path, const std::map<std::string, double>& values,
+                                       bool allow_large, const std::string& out_dir, DiagnosticSink& sink,
+                                       solver::Model* compiled = nullptr);
 
 /// Writes OUT/model.yaml, OUT/choices.txt (what was decided) and OUT/parts/<beam>/{stations.csv,outline.svg}.
 /// Nothing is written when the project has errors. Exit codes as for solve.

@@ -102,6 +102,7 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     fd.elem_stress = &f.ws->elem_stress;
     fd.constraint_forces = f.constraint_forces;
     fd.joint_q = f.joint_q;
+    if (f.state) fd.inputs = &f.state->inputs;
     exporter::EnergyRow e;
     e.step = f.step;
     e.time = f.time;
@@ -143,8 +144,31 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
   }
   solver::DynamicOptions options = model::dynamic_options(spec.analysis.dynamics);
   options.stop = interrupt.stop_flag();
-  const solver::DynamicResult r =
-      solver::solve_dynamic(model, options, on_frame, nullptr, start_pose.empty() ? nullptr : &start_pose);
+  options.inputs = opt.inputs;
+  // The caller's control, with the last state it saw, so that the results so far are kept when it throws.
+  std::vector<SE3> X_last = start_pose.empty() ? model.node_X0 : start_pose;
+  double t_last = 0.0;
+  if (opt.control)
+    options.control = [&](solver::State& s, const solver::Workspace& ws) {
+      X_last = s.X_WN;
+      t_last = s.time;
+      opt.control(s, ws);
+    };
+  solver::DynamicResult r;
+  try {
+    r = solver::solve_dynamic(model, options, on_frame, nullptr, start_pose.empty() ? nullptr : &start_pose);
+  } catch (...) {
+    exporter::RunSummary run;
+    run.status = "failed";
+    run.analysis = "dynamic";
+    run.message = "stopped at t = " + std::to_string(t_last) + " s by an exception from the control";
+    run.model_file = opt.model_path;
+    run.model_hash = exporter::model_content_hash(opt.model_path, model::referenced_files(spec));
+    run.load_factor = t_last;
+    run.X_WN = X_last;
+    writer.finish(run);
+    throw;
+  }
   if (progress_shown) std::fprintf(stderr, "\n");
   exporter::RunSummary run;
   run.status = r.completed ? "converged" : r.interrupted ? "interrupted" : "failed";

@@ -1,10 +1,12 @@
 // cli/run_solve.hpp — the `solve` and `validate` subcommands: chain read_spec -> compile_model ->
 // solve_static -> exporter, and map every failure to a message and an exit code.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "exporter/sink.hpp"
+#include "solver/workspace.hpp"
 
 namespace rf::cli {
 
@@ -26,6 +28,10 @@ struct SolveOptions {
   bool output_used_before = false;  // with output_locked: the caller's OutputLock::used_before()
   bool allow_large = false;         // past the size limits of cli/run_size_check.hpp
   std::vector<std::string> outputs;  // --outputs: model::output_formats() names; empty: the model's outputs.formats
+  // Dynamics: called at t = 0 and after every accepted step (solver::DynamicOptions::control); a controller sets
+  // the state's inputs there. An exception from it propagates after the frames so far are written. Empty: none.
+  std::function<void(solver::State&, const solver::Workspace&)> control;
+  const solver::Inputs* inputs = nullptr;  // dynamics: inputs from t = 0 (solver::DynamicOptions::inputs); not owned
 };
 
 /// The output families `formats` (model::output_formats() names; empty: model::kDefaultOutputFormats) switch

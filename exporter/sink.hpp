@@ -10,6 +10,7 @@
 #include "exporter/write_energy.hpp"
 #include "exporter/write_results.hpp"
 #include "solver/model.hpp"
+#include "solver/state.hpp"
 
 namespace rf::exporter {
 
@@ -27,6 +28,7 @@ struct FrameData {
   const Eigen::VectorXd* constraint_forces = nullptr;  // joint multipliers (n_constraints): tables/joints.csv
   const std::vector<double>* joint_q = nullptr;        // joint coordinates (n_joints), continuous along the run
   const EnergyRow* energy = nullptr;                   // dynamics: the step's energies (tables/energy.csv)
+  const solver::Inputs* inputs = nullptr;              // the inputs set while stepping (drives in joints.csv), or null
 };
 
 /// What a run writes (docs/outputs.md). The defaults are what `rodforge solve` writes; the model file's

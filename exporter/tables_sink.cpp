@@ -31,7 +31,8 @@ void TablesSink::on_step(const FrameData& f) {
   if (energy_ && f.energy) energy_->write(*f.energy);
   if (joints_ && f.constraint_forces) {
     // Drives are evaluated at the step's time in dynamics and at its load factor in statics.
-    const solver::DriveTime when = run_->options.dynamics ? solver::DriveTime{f.time} : solver::DriveTime{NAN, f.time};
+    const solver::DriveTime when =
+        run_->options.dynamics ? solver::DriveTime{f.time, 1.0, f.inputs} : solver::DriveTime{NAN, f.time, f.inputs};
     joints_->write(f.step, f.time, run_->model,
                    solver::compute_joint_states(run_->model, *f.X_WN, *f.constraint_forces, f.velocity,
                                                 f.acceleration, when, f.joint_q));
