@@ -1,0 +1,454 @@
+// simulation/simulation.cpp — library API: the CLI's resolution of a file (cli/run_project.hpp), the solver's step
+// function on a State of its own, inputs by name, and `run` through the CLI's run.
+#include "rodforge/simulation.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "cli/run_project.hpp"
+#include "cli/run_solve.hpp"
+#include "common/diagnostics.hpp"
+#include "common/format_number.hpp"
+#include "model/analysis_options.hpp"
+#include "model/spec.hpp"
+#include "solver/assembly.hpp"
+#include "solver/dynamic_solver.hpp"
+#include "solver/initial_state.hpp"
+#include "solver/static_solver.hpp"
+#include "tagging/resolve_project.hpp"
+
+namespace rodforge {
+
+namespace rs = rf::solver;
+
+namespace {
+
+enum class InputKind { JointForce, JointTarget, LoadLevel };
+
+struct InputSlot {
+  InputKind kind = InputKind::LoadLevel;
+  int index = -1;
+};
+
+Vec3 to_array(const rf::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+FrameState frame_state(const rf::SE3& X_WF, const rf::Vec3& v_world, const rf::Vec3& w_world) {
+  FrameState f;
+  f.position = to_array(X_WF.p);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) f.rotation[3 * i + j] = X_WF.R(i, j);
+  const Eigen::Quaterniond q(X_WF.R);
+  f.quaternion = {q.w(), q.x(), q.y(), q.z()};
+  f.velocity = to_array(v_world);
+  f.angular_velocity = to_array(w_world);
+  return f;
+}
+
+// The frame X_NF fixed in node n, moving with the node's body twist [v; w].
+FrameState frame_on_node(const rs::State& s, int n, const rf::SE3& X_NF) {
+  const rf::SE3& X_WN = s.X_WN[n];
+  const rf::Vec6& tw = s.v[n];
+  const rf::Vec3 v = X_WN.R * (tw.head<3>() + tw.tail<3>().cross(X_NF.p));
+  return frame_state(X_WN * X_NF, v, X_WN.R * tw.tail<3>());
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
+}
+
+// The index of `name` among `names`, or throws Error naming the nearest one.
+int find_name(const std::vector<std::string>& names, const std::string& name, const char* what) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it != names.end()) return static_cast<int>(it - names.begin());
+  const std::string guess = rf::closest_match(name, names);
+  throw Error(std::string("unknown ") + what + " '" + name + "'" +
+              (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+              (names.empty() ? std::string("; the model has none") : "; known: " + quoted_list(names)));
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  std::string file;
+  std::map<std::string, double> set;
+  Options options;
+  rf::model::Spec spec;
+  rs::Model model;
+  rs::DynamicOptions dynamic;
+  rs::Workspace ws;
+  rs::State state;
+  double next_output = INFINITY;
+  int steps = 0;
+  std::vector<rf::SE3> start_pose;  // initial_state: static's equilibrium, or empty: the reference
+  bool restart = false;             // inputs set before the first step: the initial state is made again with them
+  std::vector<std::string> warnings;
+  // While run() is solving, its callback sees the run's state and workspace.
+  rs::State* live_state = nullptr;
+  const rs::Workspace* live_ws = nullptr;
+
+  bool dynamic_analysis() const { return spec.analysis.type == "dynamic"; }
+  const rs::State& S() const { return live_state ? *live_state : state; }
+  rs::State& S() { return live_state ? *live_state : state; }
+  const rs::Workspace& W() const { return live_ws ? *live_ws : ws; }
+
+  // Active-stress loads per beam name: the items of actuation.BEAM.
+  std::vector<std::pair<std::string, int>> actuation_items() const {
+    std::vector<std::pair<std::string, int>> out;
+    for (size_t i = 0; i < spec.loads.size(); ++i)
+      if (spec.loads[i].kind == rf::model::LoadSpec::Kind::ActiveStress)
+        out.emplace_back(spec.loads[i].beam, static_cast<int>(i));
+    return out;
+  }
+
+  std::vector<std::string> input_names() const {
+    std::vector<std::string> names;
+    for (const rs::Joint& j : model.joints) {
+      if (rs::has_coordinate(j.type) && !j.driven_rigidly()) names.push_back("joint." + j.name + ".force");
+      if (j.drive == rs::Joint::Drive::Motion) names.push_back("joint." + j.name + ".target");
+    }
+    for (int i = 0; i < model.n_load_items; ++i) names.push_back("load." + std::to_string(i));
+    for (const auto& [beam, item] : actuation_items()) {
+      const std::string name = "actuation." + beam;
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+    return names;
+  }
+
+  InputSlot slot(const std::string& name) const {
+    const auto unknown = [&]() -> Error {
+      const std::vector<std::string> names = input_names();
+      const std::string guess = rf::closest_match(name, names);
+      return Error("unknown input '" + name + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                   (names.empty() ? std::string("; the model takes none") : "; inputs: " + quoted_list(names)));
+    };
+    if (name.rfind("joint.", 0) == 0) {
+      const size_t dot = name.rfind('.');
+      if (dot <= 6) throw unknown();
+      const std::string joint = name.substr(6, dot - 6), what = name.substr(dot + 1);
+      std::vector<std::string> joints;
+      for (const rs::Joint& j : model.joints) joints.push_back(j.name);
+      const auto it = std::find(joints.begin(), joints.end(), joint);
+      if (it == joints.end() || (what != "force" && what != "target")) throw unknown();
+      const int jj = static_cast<int>(it - joints.begin());
+      const rs::Joint& j = model.joints[jj];
+      if (what == "force") {
+        if (!rs::has_coordinate(j.type))
+          throw Error("input '" + name + "': joint '" + joint + "' is " + rs::joint_type_name(j.type) +
+                      ", which has no coordinate to push on (only revolute and prismatic joints take a force)");
+        if (j.driven_rigidly())
+          throw Error("input '" + name + "': joint '" + joint +
+                      "' is rigidly driven, so a force on it only changes its reaction; set 'joint." + joint +
+                      ".target' instead");
+        return {InputKind::JointForce, jj};
+      }
+      if (j.drive != rs::Joint::Drive::Motion)
+        throw Error("input '" + name + "': joint '" + joint +
+                    "' has no motion drive, so it has no prescribed coordinate (a 'drive: {type: motion}' gives one" +
+                    (rs::has_coordinate(j.type) ? "; 'joint." + joint + ".force' pushes on it" : std::string()) + ")");
+      return {InputKind::JointTarget, jj};
+    }
+    if (name.rfind("load.", 0) == 0) {
+      const std::string digits = name.substr(5);
+      if (!digits.empty() && digits.size() < 9 &&
+          std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); })) {
+        const int i = std::stoi(digits);
+        if (i < model.n_load_items) return {InputKind::LoadLevel, i};
+        throw Error("input '" + name + "': the model file has " + std::to_string(model.n_load_items) +
+                    (model.n_load_items == 1 ? " load (load.0)" : " loads") +
+                    (model.n_load_items > 1 ? " (load.0 to load." + std::to_string(model.n_load_items - 1) + ")"
+                                            : std::string()));
+      }
+      throw unknown();
+    }
+    if (name.rfind("actuation.", 0) == 0) {
+      const std::string beam = name.substr(10);
+      std::vector<int> items;
+      for (const auto& [b, item] : actuation_items())
+        if (b == beam) items.push_back(item);
+      if (items.empty()) throw unknown();
+      if (items.size() > 1) {
+        std::string which;
+        for (int i : items) which += (which.empty() ? "load." : ", load.") + std::to_string(i);
+        throw Error("input '" + name + "': beam '" + beam + "' carries " + std::to_string(items.size()) +
+                    " active-stress loads; set one of them: " + which);
+      }
+      return {InputKind::LoadLevel, items[0]};
+    }
+    throw unknown();
+  }
+
+  std::vector<double>& values(rs::Inputs& in, InputKind kind) const {
+    switch (kind) {
+      case InputKind::JointForce:
+        return in.joint_force;
+      case InputKind::JointTarget:
+        return in.joint_target;
+      case InputKind::LoadLevel:
+        break;
+    }
+    return in.load_level;
+  }
+  size_t slots(InputKind kind) const {
+    return kind == InputKind::LoadLevel ? static_cast<size_t>(model.n_load_items) : model.joints.size();
+  }
+
+  rs::DriveTime when() const {
+    const rs::State& s = S();
+    return dynamic_analysis() ? rs::DriveTime{s.time, 1.0, &s.inputs} : rs::DriveTime{NAN, s.load_factor, &s.inputs};
+  }
+
+  std::vector<rs::JointState> joint_states() const {
+    const rs::State& s = S();
+    const bool dyn = dynamic_analysis();
+    return rs::compute_joint_states(model, s.X_WN, s.lambda, dyn ? &s.v : nullptr, dyn ? &s.vdot : nullptr, when(),
+                                    &s.joint_q);
+  }
+
+  JointState joint(int jj, const rs::JointState& js) const {
+    JointState out;
+    out.name = model.joints[jj].name;
+    out.type = rs::joint_type_name(model.joints[jj].type);
+    out.q = js.q;
+    out.q_dot = js.q_dot;
+    out.q_ddot = js.q_ddot;
+    out.drive_force = js.drive_force;
+    for (int k = 0; k < 6; ++k) out.wrench[k] = js.wrench_on_b[k];
+    return out;
+  }
+
+  std::vector<SectionState> sections(int b) const {
+    std::vector<SectionState> out;
+    const rs::Workspace& w = W();
+    double arc = 0.0;
+    for (int k = 0; k < model.beam_elem_num[b]; ++k) {
+      const int e = model.beam_elem_adr[b] + k;
+      SectionState sec;
+      sec.s = arc + 0.5 * model.elem_length[e];
+      arc += model.elem_length[e];
+      for (int i = 0; i < 6; ++i) {
+        sec.strain[i] = w.elem_strain[e][i];
+        sec.stress[i] = w.elem_stress[e][i];
+      }
+      out.push_back(sec);
+    }
+    return out;
+  }
+};
+
+Simulation::Simulation(const std::string& file, const std::map<std::string, double>& set, const Options& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.file = file;
+  d.set = set;
+  d.options = options;
+  for (const auto& [name, value] : set)
+    if (!std::isfinite(value)) throw Error("set '" + name + "': the value is not a finite number");
+  rf::DiagnosticSink sink;
+  rf::tagging::ResolvedProject project = rf::cli::resolve_input(file, set, options.allow_large, "", sink, &d.model);
+  std::string errors;
+  for (const rf::Diagnostic& diag : sink.diagnostics()) {
+    if (diag.severity == rf::Severity::Error)
+      errors += diag.format() + "\n";
+    else
+      d.warnings.push_back(diag.format());
+  }
+  if (sink.has_errors()) {
+    errors +=
+        std::to_string(sink.error_count()) + (sink.error_count() == 1 ? " error" : " errors") + " in '" + file + "'";
+    throw Error(errors);
+  }
+  d.spec = std::move(project.spec);
+  d.ws = rs::make_workspace(d.model);
+  if (!d.dynamic_analysis()) {
+    d.state = rs::make_state(d.model);
+    return;
+  }
+  d.dynamic = rf::model::dynamic_options(d.spec.analysis.dynamics);
+  // As `rodforge solve` starts: at rest, or from the static equilibrium under the loads and drives at t = 0.
+  std::vector<rf::SE3>& start_pose = d.start_pose;
+  if (d.spec.analysis.dynamics.initial_state == "static") {
+    const rs::StaticResult eq =
+        rs::solve_equilibrium_at(d.model, 0.0, rf::model::static_options(d.spec.analysis.statics));
+    if (!eq.converged)
+      throw Error(file + ": the initial static equilibrium (initial_state: static) did not converge: " + eq.message);
+    start_pose = eq.X_WN;
+  }
+  d.state = rs::initial_dynamic_state(d.model, d.ws, nullptr, start_pose.empty() ? nullptr : &start_pose);
+  d.next_output = d.dynamic.output_interval > 0.0 ? d.dynamic.output_interval : INFINITY;
+}
+
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+const std::string& Simulation::file() const { return impl_->file; }
+std::string Simulation::analysis() const { return impl_->spec.analysis.type; }
+double Simulation::time() const { return impl_->S().time; }
+double Simulation::duration() const { return impl_->dynamic_analysis() ? impl_->dynamic.duration : 0.0; }
+int Simulation::steps() const { return impl_->steps; }
+std::vector<std::string> Simulation::warnings() const { return impl_->warnings; }
+
+bool Simulation::step() {
+  Impl& d = *impl_;
+  if (d.live_state) throw Error("step() inside run(): the run steps itself; its callback may only set inputs");
+  if (!d.dynamic_analysis())
+    throw Error(d.file + ": stepping needs 'analysis: {type: dynamic}' (this is a " + d.spec.analysis.type +
+                " analysis; run() solves it)");
+  const double t_end = d.dynamic.duration;
+  if (!(d.state.time < t_end - 1e-12 * t_end)) return false;
+  if (d.restart && d.steps == 0) {  // as solve_dynamic starts with DynamicOptions::inputs
+    const rs::Inputs inputs = d.state.inputs;
+    d.ws = rs::make_workspace(d.model);
+    d.state =
+        rs::initial_dynamic_state(d.model, d.ws, nullptr, d.start_pose.empty() ? nullptr : &d.start_pose, &inputs);
+  }
+  d.restart = false;
+  // The step control of solve_dynamic, landing on every output time, so that the steps are the CLI's.
+  const rs::StepReport r = rs::step_dynamic(d.model, d.state, d.ws, d.dynamic, d.next_output);
+  if (!r.accepted)
+    throw Error(d.file + ": dynamic step from t = " + rf::format_significant(d.state.time, 6) +
+                " s failed: " + r.failure + (d.dynamic.adaptive ? " (even at the minimum step)" : ""));
+  ++d.steps;
+  const double out_dt = d.dynamic.output_interval;
+  if (r.on_output && out_dt > 0.0)
+    d.next_output = std::min(t_end, (std::floor(d.state.time / out_dt + 0.5) + 1.0) * out_dt);
+  return true;
+}
+
+int Simulation::run_until(double t, const StepCallback& callback) {
+  if (!std::isfinite(t)) throw Error("run_until: the time is not finite");
+  int n = 0;
+  while (impl_->state.time < t - 1e-12 * std::max(1.0, std::abs(t)) && step()) {
+    ++n;
+    if (callback) callback(*this);
+  }
+  return n;
+}
+
+void Simulation::set_input(const std::string& name, double value) {
+  Impl& d = *impl_;
+  if (std::isinf(value)) throw Error("input '" + name + "': the value is infinite");
+  const InputSlot s = d.slot(name);
+  std::vector<double>& v = d.values(d.S().inputs, s.kind);
+  if (v.empty()) v.assign(d.slots(s.kind), NAN);
+  v[static_cast<size_t>(s.index)] = value;
+  if (!d.live_state && d.steps == 0 && d.dynamic_analysis()) d.restart = true;
+}
+
+double Simulation::input(const std::string& name) const {
+  const InputSlot s = impl_->slot(name);
+  const rs::Inputs& in = impl_->S().inputs;
+  return rs::input_at(s.kind == InputKind::JointForce    ? in.joint_force
+                      : s.kind == InputKind::JointTarget ? in.joint_target
+                                                         : in.load_level,
+                      s.index);
+}
+
+std::vector<std::string> Simulation::input_names() const { return impl_->input_names(); }
+
+std::vector<std::string> Simulation::point_names() const {
+  std::vector<std::string> out;
+  for (const rs::NamedPoint& p : impl_->model.points) out.push_back(p.name);
+  return out;
+}
+std::vector<std::string> Simulation::body_names() const { return impl_->model.body_name; }
+std::vector<std::string> Simulation::joint_names() const {
+  std::vector<std::string> out;
+  for (const rs::Joint& j : impl_->model.joints) out.push_back(j.name);
+  return out;
+}
+std::vector<std::string> Simulation::beam_names() const { return impl_->model.beam_name; }
+int Simulation::node_count() const { return impl_->model.n_nodes; }
+
+FrameState Simulation::point(const std::string& name) const {
+  const rs::NamedPoint& p = impl_->model.points[find_name(point_names(), name, "point")];
+  return frame_on_node(impl_->S(), p.node, p.X_NP);
+}
+
+FrameState Simulation::body(const std::string& name) const {
+  const int b = find_name(impl_->model.body_name, name, "rigid body");
+  return frame_on_node(impl_->S(), impl_->model.body_node[b], impl_->model.body_X_NB[b]);
+}
+
+JointState Simulation::joint(const std::string& name) const {
+  const int jj = find_name(joint_names(), name, "joint");
+  return impl_->joint(jj, impl_->joint_states()[jj]);
+}
+
+NodeState Simulation::node(int index) const {
+  if (index < 0 || index >= impl_->model.n_nodes)
+    throw Error("node " + std::to_string(index) + ": the model has nodes 0 to " +
+                std::to_string(impl_->model.n_nodes - 1));
+  NodeState n;
+  n.name = impl_->model.node_name[index];
+  n.frame = frame_on_node(impl_->S(), index, rf::SE3());
+  for (int k = 0; k < 6; ++k) n.twist[k] = impl_->S().v[index][k];
+  return n;
+}
+
+std::vector<SectionState> Simulation::sections(const std::string& beam) const {
+  return impl_->sections(find_name(impl_->model.beam_name, beam, "beam"));
+}
+
+State Simulation::state() const {
+  const Impl& d = *impl_;
+  State out;
+  out.time = d.S().time;
+  for (int n = 0; n < d.model.n_nodes; ++n) out.nodes.push_back(node(n));
+  for (const rs::NamedPoint& p : d.model.points) out.points[p.name] = frame_on_node(d.S(), p.node, p.X_NP);
+  for (size_t b = 0; b < d.model.body_name.size(); ++b)
+    out.bodies[d.model.body_name[b]] = frame_on_node(d.S(), d.model.body_node[b], d.model.body_X_NB[b]);
+  const std::vector<rs::JointState> js = d.joint_states();
+  for (size_t j = 0; j < d.model.joints.size(); ++j)
+    out.joints[d.model.joints[j].name] = d.joint(static_cast<int>(j), js[j]);
+  for (size_t b = 0; b < d.model.beam_name.size(); ++b)
+    out.beams[d.model.beam_name[b]] = d.sections(static_cast<int>(b));
+  return out;
+}
+
+void Simulation::run(const std::string& folder, const StepCallback& callback) {
+  Impl& d = *impl_;
+  if (d.live_state) throw Error("run() inside run()");
+  rf::cli::ProjectOptions o;
+  o.project_path = d.file;
+  o.out_dir = folder;
+  o.quiet = true;
+  o.allow_large = d.options.allow_large;
+  for (const auto& [name, value] : d.set) o.set.push_back(name + "=" + rf::format_number(value));
+  const rs::Inputs initial = d.state.inputs;  // the inputs set so far act from t = 0
+  o.inputs = &initial;
+  if (callback)
+    o.control = [&](rs::State& s, const rs::Workspace& w) {
+      d.live_state = &s;
+      d.live_ws = &w;
+      struct Reset {
+        Impl& impl;
+        ~Reset() { impl.live_state = nullptr, impl.live_ws = nullptr; }
+      } reset{d};
+      callback(*this);
+    };
+  // The CLI's messages are the error's text; its own lines to stdout are not the library's to print.
+  std::ostringstream err, out;
+  struct Restore {
+    std::streambuf* cerr_buf;
+    std::streambuf* cout_buf;
+    ~Restore() {
+      std::cerr.rdbuf(cerr_buf);
+      std::cout.rdbuf(cout_buf);
+    }
+  } restore{std::cerr.rdbuf(err.rdbuf()), std::cout.rdbuf(out.rdbuf())};
+  const int rc = rf::cli::run_project(o);
+  if (rc != rf::cli::kOk) {
+    std::string text = err.str();
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    throw Error(text.empty() ? "run into '" + folder + "' failed (exit code " + std::to_string(rc) + ")" : text);
+  }
+}
+
+}  // namespace rodforge
