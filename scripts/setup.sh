@@ -38,12 +38,15 @@ PACKAGES=(
   libmuparser-dev
   librsvg2-dev
   zlib1g-dev
+  pybind11-dev     # the Python module (python/)
+  python3-dev
+  python3-numpy
 )
 
 # What only the tests, benchmarks and fuzzing need: GoogleTest, Google Benchmark and /usr/bin/time (peak memory),
 # clang (the libFuzzer targets), VTK's Python module and libpng (outputs read back), and a real Slurm cluster that
 # tests/study/slurm_cluster.sh starts on this machine (slurmctld, slurmd, the clients, munge; ss from iproute2
-# finds free ports, pkill from procps).
+# finds free ports, pkill from procps), and pytest for the Python module's tests.
 TEST_PACKAGES=(
   libgtest-dev
   libgmock-dev
@@ -58,6 +61,7 @@ TEST_PACKAGES=(
   munge
   iproute2
   procps
+  python3-pytest   # the Python module's tests (tests/python/)
 )
 if [[ "${1:-}" == "--tests" ]]; then
   PACKAGES+=("${TEST_PACKAGES[@]}")
