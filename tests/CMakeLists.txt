@@ -86,3 +86,14 @@ rodforge_tests(study_tests study
         slurm_study                       # --executor slurm on a real cluster (tests/study/slurm_cluster.sh)
   LIBS rf_study nlohmann_json::nlohmann_json Eigen3::Eigen
   NEEDS rodforge)
+
+# the library API (include/rodforge/simulation.hpp): stepping against the CLI's runs, inputs against the physics
+rodforge_tests(simulation_tests simulation FILES simulation LIBS rodforge::simulation NEEDS rodforge)
+
+# the Python module, by Debian's /usr/bin/python3 and pytest, against the CLI's runs
+if(TARGET rf_python)
+  add_test(NAME python.rodforge_module
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_rodforge_module.py)
+  set_tests_properties(python.rodforge_module PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RODFORGE_EXE=$<TARGET_FILE:rodforge>;RODFORGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,271 @@
+// tests/simulation/simulation_test.cpp — the library API (include/rodforge/simulation.hpp): stepping equal to the
+// CLI's run, inputs against the physics they stand for, and the errors of bad files and inputs.
+#include "rodforge/simulation.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/test_utils/paths.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rodforge::Simulation;
+
+fs::path sim_test_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("rf_simulation_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path write_sim_model(const fs::path& dir, const std::string& text) {
+  const fs::path f = dir / "model.yaml";
+  std::ofstream(f) << text;
+  return f;
+}
+
+// A rigid bob of mass 2 kg at 0.5 m from a revolute pin about z at the origin: 0.52 kg m^2 about the pin.
+constexpr double kPivotInertia = 0.02 + 2.0 * 0.5 * 0.5;
+std::string pendulum_model(const std::string& joint_extra = "", const std::string& loads = "") {
+  return "rigid_bodies:\n"
+         "  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.02], position: [0.5, 0, 0]}\n"
+         "joints:\n"
+         "  - {name: pin, type: revolute, a: ground, b: bob, position: [0, 0, 0]" +
+         joint_extra + "}\n" + (loads.empty() ? "" : "loads:\n" + loads) +
+         "analysis: {type: dynamic, duration: 1.0, step: 0.01, output_interval: 0.1}\n";
+}
+
+// points.csv of a CLI run: the rows of `point` as (time, x, y, z).
+std::vector<std::array<double, 4>> cli_point_rows(const fs::path& csv, const std::string& point) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header: step,time,point,x,y,z,...
+  std::vector<std::array<double, 4>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<std::string> cells;
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (cells.size() < 6 || cells[2] != point) continue;
+    rows.push_back({std::stod(cells[1]), std::stod(cells[3]), std::stod(cells[4]), std::stod(cells[5])});
+  }
+  return rows;
+}
+
+TEST(Simulation, StepsAsTheCliRuns) {
+  const fs::path dir = sim_test_dir("cli");
+  const std::string model = rf::test::source_path("samples/dynamics/flexible_pendulum_joint.yaml").string();
+  const std::string cmd = rf::test::rodforge_exe() + " run " + model + " --set joints.shoulder.stiffness=2 -o " +
+                          (dir / "out").string() + " --outputs csv > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto rows = cli_point_rows(dir / "out" / "tables" / "points.csv", "rod.end");
+  ASSERT_EQ(rows.size(), 101u);  // 2 s at 0.02 s, and t = 0
+
+  Simulation sim(model, {{"joints.shoulder.stiffness", 2.0}});
+  size_t row = 0;
+  auto compare = [&](const Simulation& s) {
+    if (row < rows.size() && std::abs(s.time() - rows[row][0]) < 1e-9) {
+      const rodforge::Vec3 p = s.point("rod.end").position;
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k], rows[row][1 + k], 1e-12) << "t = " << s.time();
+      ++row;
+    }
+  };
+  compare(sim);
+  sim.run_until(2.0, compare);
+  EXPECT_EQ(row, rows.size());
+  EXPECT_FALSE(sim.step());  // at the duration
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, JointTorqueAcceleratesThePendulum) {
+  const fs::path dir = sim_test_dir("torque");
+  const std::string model = write_sim_model(dir, pendulum_model()).string();
+  Simulation rest(model);
+  EXPECT_THAT(rest.input_names(), ::testing::ElementsAre("joint.pin.force"));
+  rest.run_until(0.3);
+  EXPECT_EQ(rest.joint("pin").q, 0.0);  // no load: at rest
+
+  // Set before the first step, the torque is in the initial accelerations: a constant torque about a fixed axis
+  // gives q = tau t^2 / (2 I), which generalized-alpha integrates exactly (a constant acceleration).
+  Simulation sim(model);
+  const double tau = 0.26, alpha = tau / kPivotInertia;
+  sim.set_input("joint.pin.force", tau);
+  EXPECT_EQ(sim.input("joint.pin.force"), tau);
+  sim.run_until(0.5);
+  const rodforge::JointState j = sim.joint("pin");
+  EXPECT_NEAR(j.q, 0.5 * alpha * 0.25, 1e-12);
+  EXPECT_NEAR(j.q_dot, alpha * 0.5, 1e-12);
+  EXPECT_NEAR(j.drive_force, tau, 1e-15);
+  // The bob turns about the pin at 0.5 m.
+  const rodforge::Vec3 p = sim.body("bob").position;
+  EXPECT_NEAR(p[0], 0.5 * std::cos(j.q), 1e-12);
+  EXPECT_NEAR(p[1], 0.5 * std::sin(j.q), 1e-12);
+  // NaN gives the model back: no torque, so the rate settles and holds. A command changed between steps acts from
+  // the middle of the next step in generalized-alpha's velocity update (its pseudo-acceleration carries the step
+  // over, a transient that rho_inf = 0.9 damps out): the impulse is tau (0.5 s + h / 2), h = 0.01 s.
+  sim.set_input("joint.pin.force", NAN);
+  EXPECT_TRUE(std::isnan(sim.input("joint.pin.force")));
+  sim.run_until(1.0);
+  EXPECT_NEAR(sim.joint("pin").q_dot, alpha * 0.505, 1e-9);
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, TargetInputMovesARigidlyDrivenJoint) {
+  const fs::path dir = sim_test_dir("target");
+  Simulation sim(write_sim_model(dir, pendulum_model(", motion: {type: constant, value: 0}")).string());
+  EXPECT_THAT(sim.input_names(), ::testing::ElementsAre("joint.pin.target"));
+  sim.step();
+  EXPECT_NEAR(sim.joint("pin").q, 0.0, 1e-12);
+  sim.set_input("joint.pin.target", 0.2);
+  sim.step();
+  EXPECT_NEAR(sim.joint("pin").q, 0.2, 1e-9);  // the constraint row q - q_d holds at the step's end
+  sim.run_until(0.5);
+  EXPECT_NEAR(sim.joint("pin").q, 0.2, 1e-9);
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, LoadLevelScalesALoadAsItsValueDoes) {
+  const fs::path dir = sim_test_dir("load");
+  const std::string gravity = "  - {type: gravity, value: [0, -9.81, 0]}\n";
+  Simulation scaled(write_sim_model(dir, pendulum_model("", gravity)).string());
+  Simulation doubled(write_sim_model(dir, pendulum_model("", gravity)).string(), {{"loads.0.value.1", -19.62}});
+  scaled.set_input("load.0", 2.0);
+  for (int i = 0; i < 30; ++i) {
+    ASSERT_TRUE(scaled.step());
+    ASSERT_TRUE(doubled.step());
+    EXPECT_NEAR(scaled.joint("pin").q, doubled.joint("pin").q, 1e-12) << "t = " << scaled.time();
+  }
+  EXPECT_LT(scaled.joint("pin").q, -0.1);  // it swings down
+  Simulation off(write_sim_model(dir, pendulum_model("", gravity)).string());
+  off.set_input("load.0", 0.0);
+  off.run_until(0.3);
+  EXPECT_EQ(off.joint("pin").q, 0.0);
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, ActuationLevelScalesTheActiveStress) {
+  const fs::path dir = sim_test_dir("actuation");
+  const std::string bar =
+      "beams:\n  - name: bar\n    start: [0, 0, 0]\n    end: [0.5, 0, 0]\n    elements: 6\n"
+      "    section: {EA: 2.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 0.6, EI2: 0.8, EI3: 0.8, mass_per_length: 0.2, "
+      "rotary_inertia: [1e-4, 5e-5, 5e-5]}\n"
+      "supports:\n  - {point: bar.start, type: clamp}\n"
+      "loads:\n  - {type: active_stress, beam: bar, stress: [0, 0, 0, 0, 0, 0.1]}\n"
+      "analysis: {type: dynamic, duration: 0.2, step: 0.002}\n";
+  Simulation sim(write_sim_model(dir, bar).string());
+  Simulation tripled(write_sim_model(dir, bar).string(), {{"loads.0.stress.5", 0.3}});
+  EXPECT_THAT(sim.input_names(), ::testing::ElementsAre("load.0", "actuation.bar"));
+  sim.set_input("actuation.bar", 3.0);
+  EXPECT_EQ(sim.input("load.0"), 3.0);  // the same item
+  sim.run_until(0.1);
+  tripled.run_until(0.1);
+  const rodforge::Vec3 a = sim.point("bar.end").position, b = tripled.point("bar.end").position;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 1e-12);
+  EXPECT_GT(std::abs(a[1]), 1e-3);  // the moment bends the bar in its plane
+  const std::vector<rodforge::SectionState> s = sim.sections("bar");
+  ASSERT_EQ(s.size(), 6u);
+  EXPECT_NEAR(s[0].s, 0.5 / 12, 1e-15);
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, BadInputsNameTheNearestOrSayWhy) {
+  const fs::path dir = sim_test_dir("bad");
+  Simulation sim(write_sim_model(dir, pendulum_model()).string());
+  const auto message = [&](const std::string& name) {
+    try {
+      sim.set_input(name, 1.0);
+    } catch (const rodforge::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(message("joint.pn.force"), ::testing::HasSubstr("unknown input 'joint.pn.force' (did you mean "
+                                                              "'joint.pin.force'?)"));
+  EXPECT_THAT(message("joint.pin.target"), ::testing::HasSubstr("has no motion drive"));
+  EXPECT_THAT(message("load.0"), ::testing::HasSubstr("the model file has 0 loads"));
+  EXPECT_THAT(message("actuation.bar"), ::testing::HasSubstr("unknown input 'actuation.bar'"));
+  EXPECT_THROW(sim.set_input("joint.pin.force", INFINITY), rodforge::Error);
+  EXPECT_THROW(sim.point("nowhere"), rodforge::Error);
+  Simulation driven(write_sim_model(dir, pendulum_model(", motion: {type: constant, value: 0}")).string());
+  try {
+    driven.set_input("joint.pin.force", 1.0);
+    ADD_FAILURE() << "no error";
+  } catch (const rodforge::Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("rigidly driven"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, BadFilesThrowTheCliMessages) {
+  const fs::path dir = sim_test_dir("badfile");
+  const fs::path f = write_sim_model(dir, pendulum_model() + "colour: red\n");
+  try {
+    Simulation sim(f.string());
+    ADD_FAILURE() << "no error";
+  } catch (const rodforge::Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(f.string() + ":6:1: error:"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("colour"));
+  }
+  try {
+    Simulation sim(write_sim_model(dir, pendulum_model()).string(), {{"joints.pin.stifness", 1.0}});
+    ADD_FAILURE() << "no error";
+  } catch (const rodforge::Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("--set joints.pin.stifness"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, RunWritesTheCliOutputsWithTheCallbackInTheLoop) {
+  const fs::path dir = sim_test_dir("run");
+  const std::string model = write_sim_model(dir, pendulum_model()).string();
+  Simulation sim(model);
+  int calls = 0;
+  sim.set_input("joint.pin.force", 0.26);  // from t = 0
+  sim.run((dir / "out").string(), [&](Simulation& s) {
+    ++calls;
+    s.set_input("joint.pin.force", 0.26);  // a controller holding its command
+  });
+  EXPECT_EQ(calls, 101);       // t = 0 and 100 steps
+  EXPECT_EQ(sim.time(), 0.0);  // the stepped state is left as it was
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "model" / "model.yaml"));
+  // joints.csv records the input's torque as the drive force; the last row's rate is alpha * 1 s.
+  std::ifstream in(dir / "out" / "tables" / "joints.csv");
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line)) last = line;
+  std::vector<std::string> names, cells;
+  std::stringstream hs(header), ls(last);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+  ASSERT_EQ(names.size(), cells.size());
+  const auto col = [&](const std::string& n) -> double {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i].rfind(n, 0) == 0) return std::stod(cells[i]);
+    ADD_FAILURE() << "no column " << n << " in " << header;
+    return NAN;
+  };
+  EXPECT_NEAR(col("q_dot"), 0.26 / kPivotInertia, 1e-12);
+  EXPECT_NEAR(col("drive_force"), 0.26, 1e-15);
+  // An exception from the callback ends the run and propagates; the frames so far are written.
+  EXPECT_THROW(sim.run((dir / "out2").string(),
+                       [](Simulation& s) {
+                         if (s.time() > 0.25) throw std::runtime_error("controller fault");
+                       }),
+               std::runtime_error);
+  EXPECT_TRUE(fs::exists(dir / "out2" / "summary.json"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
