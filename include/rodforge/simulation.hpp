@@ -87,7 +87,8 @@ using StepCallback = std::function<void(Simulation&)>;
 ///   joint.NAME.force   generalized force on a revolute or prismatic joint's coordinate [N m] or [N]: replaces a
 ///                      force drive's profile, or acts on a free or flexible joint alongside its spring
 ///   joint.NAME.target  prescribed coordinate [rad] or [m] of a joint with a motion drive (rigid, or a series elastic
-///                      actuator)
+///                      actuator); on a rigid drive it should follow a smooth trajectory (a jump moves the joint in
+///                      one step)
 ///   load.N             multiplier of the model file's loads[N] (force, moment, gravity, distributed, active stress),
 ///                      replacing its profile's value (1 for a constant load)
 ///   actuation.BEAM     the same for the active-stress load on beam BEAM (the pressure of a pneumatic chamber)

@@ -140,3 +140,25 @@ def test_bad_inputs_and_files(tmp_path):
     with pytest.raises(rodforge.Error, match=str(bad) + r":6:1: error:"):
         rodforge.Simulation(str(bad))
     assert issubclass(rodforge.Error, RuntimeError)
+
+
+def test_target_on_a_driven_joint_and_the_state_views(tmp_path):
+    # A smooth trajectory commanded a step ahead: the rigid drive holds q on it at every step.
+    sim = rodforge.Simulation(pendulum(str(tmp_path), joint_extra=", motion: {type: constant, value: 0}"))
+    assert sim.input_names == ["joint.pin.target"]
+    amp, w, h = 0.1, 2.0 * math.pi, 0.01
+    q_d = lambda t: amp * (1.0 - math.cos(w * t))
+    errors = []
+
+    def command(s):
+        errors.append(abs(s.joints["pin"].q - q_d(s.t)))
+        s.set_input("joint.pin.target", q_d(s.t + h))
+
+    sim.set_input("joint.pin.target", q_d(h))
+    assert sim.run_until(1.0, command) == 100
+    assert max(errors) < 1e-12
+    assert len(sim.nodes) == 1
+    node = sim.nodes[0]
+    np.testing.assert_allclose(node.position, sim.bodies["bob"].position, atol=1e-15)  # the bob's node at its CG
+    assert node.rotation.shape == (3, 3) and node.twist.shape == (6,)
+    np.testing.assert_allclose(node.rotation @ node.rotation.T, np.eye(3), atol=1e-12)

@@ -125,13 +125,20 @@ TEST(Simulation, TargetInputMovesARigidlyDrivenJoint) {
   const fs::path dir = sim_test_dir("target");
   Simulation sim(write_sim_model(dir, pendulum_model(", motion: {type: constant, value: 0}")).string());
   EXPECT_THAT(sim.input_names(), ::testing::ElementsAre("joint.pin.target"));
-  sim.step();
-  EXPECT_NEAR(sim.joint("pin").q, 0.0, 1e-12);
-  sim.set_input("joint.pin.target", 0.2);
-  sim.step();
-  EXPECT_NEAR(sim.joint("pin").q, 0.2, 1e-9);  // the constraint row q - q_d holds at the step's end
-  sim.run_until(0.5);
-  EXPECT_NEAR(sim.joint("pin").q, 0.2, 1e-9);
+  // A controller commanding the next step's point of a smooth trajectory q_d = A (1 - cos w t): the rigid drive's
+  // row holds q on it at every step, and the rate follows q_d' to the integrator's second order (A w^3 h^2).
+  const double A = 0.1, w = 2.0 * M_PI, h = 0.01;
+  const auto q_d = [&](double t) { return A * (1.0 - std::cos(w * t)); };
+  sim.set_input("joint.pin.target", q_d(h));
+  int steps = 0;
+  sim.run_until(1.0, [&](Simulation& s) {
+    const rodforge::JointState j = s.joint("pin");
+    EXPECT_NEAR(j.q, q_d(s.time()), 1e-12) << "t = " << s.time();
+    EXPECT_NEAR(j.q_dot, A * w * std::sin(w * s.time()), A * w * w * w * h * h) << "t = " << s.time();
+    s.set_input("joint.pin.target", q_d(s.time() + h));
+    ++steps;
+  });
+  EXPECT_EQ(steps, 100);
   fs::remove_all(dir);
 }
 
