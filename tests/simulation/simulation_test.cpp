@@ -121,6 +121,38 @@ TEST(Simulation, JointTorqueAcceleratesThePendulum) {
   fs::remove_all(dir);
 }
 
+TEST(Simulation, ForceInputReplacesAForceDrivesProfile) {
+  const fs::path dir = sim_test_dir("force_drive");
+  // The drive's own 5 N m is replaced: the pendulum turns as under the input's 0.26 N m alone.
+  Simulation sim(write_sim_model(dir, pendulum_model(", force: {type: constant, value: 5.0}")).string());
+  EXPECT_THAT(sim.input_names(), ::testing::ElementsAre("joint.pin.force"));
+  sim.set_input("joint.pin.force", 0.26);
+  sim.run_until(0.5);
+  const double alpha = 0.26 / kPivotInertia;
+  EXPECT_NEAR(sim.joint("pin").q, 0.5 * alpha * 0.25, 1e-12);
+  EXPECT_NEAR(sim.joint("pin").drive_force, 0.26, 1e-15);
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, NanInputsAreTheModelBitForBit) {
+  const fs::path dir = sim_test_dir("nan");
+  const std::string model =
+      write_sim_model(dir, pendulum_model(", stiffness: 3.0, damping: 0.1",
+                                          "  - {type: gravity, value: [0, -9.81, 0], profile: {type: ramp, to: 1.0, "
+                                          "start: 0, end: 0.5}}\n"))
+          .string();
+  Simulation plain(model), cleared(model);
+  cleared.set_input("joint.pin.force", NAN);
+  cleared.set_input("load.0", NAN);
+  while (plain.step()) {
+    ASSERT_TRUE(cleared.step());
+    ASSERT_EQ(plain.joint("pin").q, cleared.joint("pin").q) << "t = " << plain.time();
+    ASSERT_EQ(plain.body("bob").velocity, cleared.body("bob").velocity) << "t = " << plain.time();
+  }
+  EXPECT_LT(plain.joint("pin").q, -0.5);  // it did move
+  fs::remove_all(dir);
+}
+
 TEST(Simulation, TargetInputMovesARigidlyDrivenJoint) {
   const fs::path dir = sim_test_dir("target");
   Simulation sim(write_sim_model(dir, pendulum_model(", motion: {type: constant, value: 0}")).string());
