@@ -452,7 +452,7 @@ struct Compiler {
   }
 
   int current_profile = -1;  // profile index of the load being compiled
-  int current_item = -1;     // index in spec.loads of the load being compiled
+  int current_source = -1;   // index in spec.loads of the load being compiled
   bool current_gravity = false;
 
   void build_joints() {
@@ -624,7 +624,7 @@ struct Compiler {
     l.follower = follower;
     l.gravity = current_gravity;
     l.profile = current_profile;
-    l.item = current_item;
+    l.source = current_source;
     m.loads.push_back(l);
   }
 
@@ -637,7 +637,7 @@ struct Compiler {
       const std::string who = "loads[" + std::to_string(i) + "]";
       current_gravity = l.kind == LoadSpec::Kind::Gravity;
       current_profile = -1;
-      current_item = static_cast<int>(i);
+      current_source = static_cast<int>(i);
       if (l.profile.kind != solver::TimeProfile::Kind::Constant || l.profile.to != 1.0) {
         current_profile = static_cast<int>(m.profiles.size());
         m.profiles.push_back(l.profile);
@@ -680,7 +680,7 @@ struct Compiler {
           }
           solver::BeamActuation act;
           act.profile = current_profile;
-          act.item = current_item;
+          act.source = current_source;
           for (int e = adr + l.first_station; e < adr + last; ++e) {
             act.elements.push_back(e);
             act.rest_strain_shift.push_back(m.elem_stiffness[e].ldlt().solve(l.stress));

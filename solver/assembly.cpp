@@ -137,7 +137,7 @@ void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool 
   if (!m.actuations.empty()) {
     ws.elem_rest_strain = m.elem_strain0;
     for (const BeamActuation& act : m.actuations) {
-      const double in = when.inputs ? input_at(when.inputs->load_level, act.item) : NAN;
+      const double in = when.inputs ? input_at(when.inputs->load_level, act.source) : NAN;
       const double level = !std::isnan(in) ? when.load_factor * in
                            : (!std::isnan(when.time) && act.profile >= 0)
                                ? when.load_factor * m.profiles[act.profile].value(when.time)
@@ -201,7 +201,7 @@ void compute_internal_forces(const Model& m, const std::vector<SE3>& X_WN, bool 
   if (!std::isnan(when.time))
     for (const BeamActuation& act : m.actuations) {
       if (act.profile < 0) continue;
-      if (when.inputs && !std::isnan(input_at(when.inputs->load_level, act.item))) continue;  // held: no rate
+      if (when.inputs && !std::isnan(input_at(when.inputs->load_level, act.source))) continue;  // held: no rate
       const double rate = when.load_factor * m.profiles[act.profile].evaluate(when.time).rate;
       if (rate == 0.0) continue;
       for (size_t k = 0; k < act.elements.size(); ++k) {
@@ -489,7 +489,7 @@ void compute_external_forces(const Model& m, const std::vector<SE3>& X_WN, doubl
   Eigen::Matrix<double, 6, 3> dW;
   const bool timed = !std::isnan(time);
   for (const NodalLoad& load : m.loads) {
-    const double in = inputs ? input_at(inputs->load_level, load.item) : NAN;
+    const double in = inputs ? input_at(inputs->load_level, load.source) : NAN;
     const double factor = !std::isnan(in)                ? lambda * in
                           : (timed && load.profile >= 0) ? lambda * m.profiles[load.profile].value(time)
                                                          : lambda;

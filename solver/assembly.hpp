@@ -35,7 +35,7 @@ void compute_internal_forces(const Model& model, const std::vector<SE3>& X_WN, b
                              const DriveTime& when = {});
 
 /// External forces ws.f at load factor lambda and, when tangent, adds -d(ws.f)/dq to ws.K.
-/// In dynamics, pass the time: each load is then also scaled by its profile at t, or by its item's
+/// In dynamics, pass the time: each load is then also scaled by its profile at t, or by its source's
 /// inputs->load_level where that is set.
 void compute_external_forces(const Model& model, const std::vector<SE3>& X_WN, double lambda, bool tangent,
                              Workspace& ws, double time = NAN, const Inputs* inputs = nullptr);

@@ -33,7 +33,7 @@ void load_energies(const Model& m, const std::vector<SE3>& X, const std::vector<
   Vec6 gen;
   Eigen::Matrix<double, 6, 3> dW;
   for (const NodalLoad& l : m.loads) {
-    const double in = inputs ? input_at(inputs->load_level, l.item) : NAN;
+    const double in = inputs ? input_at(inputs->load_level, l.source) : NAN;
     const double factor = !std::isnan(in) ? in : l.profile >= 0 ? m.profiles[l.profile].value(t) : 1.0;
     if (l.gravity) {
       V_g -= factor * l.force.dot((X[l.node] * l.X_NP).p);

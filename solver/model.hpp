@@ -22,7 +22,7 @@ struct NodalLoad {
   bool follower = false;
   bool gravity = false;       // from a gravity load: its work is reported as gravitational potential
   int profile = -1;           // index in Model::profiles (dynamics), -1 = constant
-  int item = -1;              // index of the model file's load it comes from (Inputs::load_level), -1: none
+  int source = -1;            // index of the model file's load (`loads:`) it comes from, -1: none
 };
 
 /// Active stress in beam elements (a pneumatic chamber's pressure, an embedded muscle or cable): the section
@@ -33,7 +33,7 @@ struct BeamActuation {
   std::vector<int> elements;
   std::vector<Vec6> rest_strain_shift;  // (elements.size()) C_e^-1 sigma_a at level 1
   int profile = -1;                     // index in Model::profiles (dynamics), -1 = constant
-  int item = -1;                        // index of the model file's load it comes from (Inputs::load_level)
+  int source = -1;                      // index of the model file's load (`loads:`) it comes from, -1: none
 };
 
 /// A named frame for loads, supports and outputs ("arm.end", "hub").
@@ -93,7 +93,7 @@ struct Model {
   std::vector<TimeProfile> profiles;
   std::vector<NamedPoint> points;
   std::vector<BeamActuation> actuations;  // scaled by the load factor and their profile, as loads are
-  int n_load_items = 0;                   // loads of the model file (NodalLoad::item, BeamActuation::item)
+  int n_load_items = 0;                   // loads of the model file (NodalLoad::source, BeamActuation::source)
 
   double characteristic_length = 1.0;  // [m], scales moments and rotations in convergence norms
   std::string title;
