@@ -629,6 +629,7 @@ struct Compiler {
   }
 
   void build_loads() {
+    m.n_load_items = static_cast<int>(spec.loads.size());
     std::map<std::string, int> beam_id;
     for (size_t b = 0; b < m.beam_name.size(); ++b) beam_id[m.beam_name[b]] = static_cast<int>(b);
     for (size_t i = 0; i < spec.loads.size(); ++i) {

@@ -93,6 +93,7 @@ struct Model {
   std::vector<TimeProfile> profiles;
   std::vector<NamedPoint> points;
   std::vector<BeamActuation> actuations;  // scaled by the load factor and their profile, as loads are
+  int n_load_items = 0;                   // loads of the model file (NodalLoad::source, BeamActuation::source)
 
   double characteristic_length = 1.0;  // [m], scales moments and rotations in convergence norms
   std::string title;
