@@ -30,8 +30,8 @@ void check_state(const Model& m, const State& s) {
                       "state.lambda (joint multipliers, n_constraints)");
   check_argument_size(static_cast<long long>(s.joint_q.size()), static_cast<long long>(m.joints.size()),
                       "state.joint_q (joint coordinates, n_joints)");
-  const auto check_inputs = [](const std::vector<double>& in, size_t n, const char* what) {
-    if (!in.empty()) check_argument_size(static_cast<long long>(in.size()), static_cast<long long>(n), what);
+  const auto check_inputs = [](const std::vector<double>& in, size_t size, const char* what) {
+    if (!in.empty()) check_argument_size(static_cast<long long>(in.size()), static_cast<long long>(size), what);
   };
   check_inputs(s.inputs.joint_force, m.joints.size(), "state.inputs.joint_force (n_joints, or empty)");
   check_inputs(s.inputs.joint_target, m.joints.size(), "state.inputs.joint_target (n_joints, or empty)");

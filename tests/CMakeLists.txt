@@ -98,6 +98,17 @@ rodforge_tests(simulation_tests simulation FILES simulation LIBS rodforge::simul
 if(TARGET rf_python)
   add_test(NAME python.rodforge_module
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_rodforge_module.py)
-  set_tests_properties(python.rodforge_module PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RODFORGE_EXE=$<TARGET_FILE:rodforge>;RODFORGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(python_test_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RODFORGE_EXE=$<TARGET_FILE:rodforge>;RODFORGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(RODFORGE_SANITIZE)
+    # An instrumented module in an uninstrumented interpreter: ASan's runtime must be loaded first, and libstdc++
+    # with it, or ASan finds no __cxa_throw to intercept and aborts at the module's first exception. CPython keeps
+    # its interned objects to the end, which LeakSanitizer would report as leaks of the interpreter's.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6 OUTPUT_VARIABLE cxx_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_test_env "LD_PRELOAD=${asan_runtime}:${cxx_runtime}"
+         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
+  set_tests_properties(python.rodforge_module PROPERTIES ENVIRONMENT "${python_test_env}")
 endif()

@@ -104,7 +104,7 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   const std::string& file() const;
-  std::string analysis() const;               // "static", "dynamic" or "modal"
+  std::string analysis() const;               // "static", "dynamic", "modal" or "linearize"
   double time() const;                        // [s]
   double duration() const;                    // [s] the model's analysis.dynamics.duration
   int steps() const;                          // accepted steps so far
