@@ -194,25 +194,18 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
 
   RestLinearisation lin = linearise_at_rest(m, about);
   const Workspace& ws = lin.ws;
-  const SpMat &K = lin.K, &M = lin.M, &N = lin.N;
+  const SpMat &M = lin.M, &N = lin.N;
 
   ModalResult res;
   res.n_free = ws.n_free;
-  // Stiff terms leave a rounding floor under the residual even at the reference state, where nothing is loaded.
-  const ResidualNorms residual = residual_norms(m, ws);
-  res.residual = residual.residual;
-  if (!(residual.residual <= std::max(options.equilibrium_tolerance * residual.reference, 1e2 * ws.force_roundoff))) {
-    std::ostringstream os;
-    os << "modal_analysis: the state is not an equilibrium at its load factor " << about.load_factor << " (residual "
-       << residual.residual << " N is " << residual.residual / residual.reference
-       << " of the forces, above options.equilibrium_tolerance " << options.equilibrium_tolerance
-       << "); take it from solve_static";
-    throw std::invalid_argument(os.str());
-  }
   const int rank = lin.rank;
   const bool constrained = ws.n_constraints > 0;
   res.redundant_constraints = ws.n_constraints - rank;
   res.n_dof = lin.n_dof;
+  const ReducedSystem reduced =
+      reduce_at_equilibrium(m, about, lin, options.equilibrium_tolerance, options.symmetry_tolerance, "modal_analysis");
+  res.residual = reduced.residual;
+  res.asymmetry = reduced.asymmetry;
   if (options.n_modes > res.n_dof) {
     std::ostringstream os;
     os << "modal_analysis: options.n_modes = " << options.n_modes << " is more than the " << res.n_dof
@@ -220,34 +213,7 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
        << "constraints (" << rank << " independent rows) are removed";
     throw std::invalid_argument(os.str());
   }
-  SpMat Kr, Mr;
-  if (constrained) {
-    const SpMat Nt = N.transpose();
-    Kr = Nt * (K * N);
-    Mr = Nt * (M * N);
-  } else {
-    Kr = K;
-    Mr = M;
-  }
-  // The tangent is symmetric at an equilibrium (the Hessian of the potential plus the constraints' curvature
-  // times their multipliers); what is left is rounding and the residual's tolerance, removed here.
-  {
-    const SpMat Kt = Kr.transpose();
-    const double norm = Kr.norm();
-    res.asymmetry = norm > 0.0 ? SpMat(Kr - Kt).norm() / norm : 0.0;
-    if (!(res.asymmetry <= options.symmetry_tolerance)) {
-      std::ostringstream os;
-      os << "modal_analysis: the tangent stiffness is not symmetric (relative asymmetry " << res.asymmetry
-         << " > options.symmetry_tolerance " << options.symmetry_tolerance
-         << "): the state is not an equilibrium at its load factor " << about.load_factor
-         << " (take it from solve_static)";
-      throw std::invalid_argument(os.str());
-    }
-    Kr = 0.5 * (Kr + Kt);
-  }
-  const SpMat Mr_t = Mr.transpose();
-  Mr = 0.5 * (Mr + Mr_t);
-  check_inertia(m, ws, N, Mr, "modal_analysis");
+  const SpMat &Kr = reduced.K, &Mr = reduced.M;
   const int n = res.n_dof, nev = options.n_modes;
   res.damped = lin.damped;
   if (res.damped && n > options.damped_max_dofs) {
@@ -347,9 +313,8 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
     res.modes.push_back(std::move(mode));
   }
   if (res.damped) {
-    const SpMat Dr0 = constrained ? SpMat(N.transpose() * (lin.D * N)) : lin.D;
     const Eigen::MatrixXd Mr_dense(Mr);
-    const Eigen::MatrixXd Dr = 0.5 * (Eigen::MatrixXd(Dr0) + Eigen::MatrixXd(Dr0).transpose());
+    const Eigen::MatrixXd Dr(reduced.D);
     // The reduced shapes Mr-normalised (the dense solver's are; Spectra's are too, up to rounding).
     for (int i = 0; i < nev; ++i) phi_sorted.col(i) /= std::sqrt(phi_sorted.col(i).dot(Mr_dense * phi_sorted.col(i)));
     Eigen::VectorXcd roots;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -76,6 +77,49 @@ RestLinearisation linearise_at_rest(const Model& m, const State& s) {
     lin.n_dof = nf;
   }
   return lin;
+}
+
+ReducedSystem reduce_at_equilibrium(const Model& m, const State& about, const RestLinearisation& lin,
+                                    double equilibrium_tolerance, double symmetry_tolerance, const char* who) {
+  const Workspace& ws = lin.ws;
+  ReducedSystem r;
+  const ResidualNorms residual = residual_norms(m, ws);
+  r.residual = residual.residual;
+  if (!(residual.residual <= std::max(equilibrium_tolerance * residual.reference, 1e2 * ws.force_roundoff))) {
+    std::ostringstream os;
+    os << who << ": the state is not an equilibrium at its load factor " << about.load_factor << " (residual "
+       << residual.residual << " N is " << residual.residual / residual.reference
+       << " of the forces, above options.equilibrium_tolerance " << equilibrium_tolerance
+       << "); take it from solve_static";
+    throw std::invalid_argument(os.str());
+  }
+  if (lin.N.size() > 0) {
+    const SpMat Nt = lin.N.transpose();
+    r.K = Nt * (lin.K * lin.N);
+    r.M = Nt * (lin.M * lin.N);
+    r.D = Nt * (lin.D * lin.N);
+  } else {
+    r.K = lin.K;
+    r.M = lin.M;
+    r.D = lin.D;
+  }
+  // What is left of the asymmetry at an equilibrium is rounding and the residual's tolerance, removed here.
+  const SpMat Kt = r.K.transpose();
+  const double norm = r.K.norm();
+  r.asymmetry = norm > 0.0 ? SpMat(r.K - Kt).norm() / norm : 0.0;
+  if (!(r.asymmetry <= symmetry_tolerance)) {
+    std::ostringstream os;
+    os << who << ": the tangent stiffness is not symmetric (relative asymmetry " << r.asymmetry
+       << " > options.symmetry_tolerance " << symmetry_tolerance << "): the state is not an equilibrium at its load "
+       << "factor " << about.load_factor << " (take it from solve_static)";
+    throw std::invalid_argument(os.str());
+  }
+  r.K = 0.5 * (r.K + Kt);
+  const SpMat Mt = r.M.transpose(), Dt = r.D.transpose();
+  r.M = 0.5 * (r.M + Mt);
+  r.D = 0.5 * (r.D + Dt);
+  check_inertia(m, ws, lin.N, r.M, who);
+  return r;
 }
 
 void check_inertia(const Model& m, const Workspace& ws, const SpMat& N, const SpMat& Mr, const char* who) {

@@ -29,6 +29,22 @@ struct RestLinearisation {
   bool damped = false;  // D has a nonzero entry
 };
 
+/// The system on the motions the joints allow, about an equilibrium: K_r = N^T K N and M_r = N^T M N symmetrised,
+/// D_r = N^T D N (K, M and D themselves when the model has no constraint rows).
+struct ReducedSystem {
+  Eigen::SparseMatrix<double> K, D, M;  // (n_dof^2)
+  double residual = 0.0;                // [N] the state's residual ||g + B^T lambda - f||, moments over the model size
+  double asymmetry = 0.0;               // ||K_r - K_r^T||_F / ||K_r||_F before symmetrisation
+};
+
+/// Reduces `lin` (linearise_at_rest at `about`). Throws std::invalid_argument, its message starting with `who`, when
+/// the state is not an equilibrium: its residual above equilibrium_tolerance of its force scale (and above 100 times
+/// the rounding floor of the stiff terms, which is there even unloaded), or K_r's relative asymmetry above
+/// symmetry_tolerance (at an equilibrium of a conservative system the tangent is symmetric: its antisymmetric part is
+/// half the co-adjoint of the residual); and, through check_inertia, when a dof has no inertia.
+ReducedSystem reduce_at_equilibrium(const Model& model, const State& about, const RestLinearisation& lin,
+                                    double equilibrium_tolerance, double symmetry_tolerance, const char* who);
+
 /// Assembles K, D, M and B at `about` (poses, multipliers, joint coordinates and load factor; twists are taken as
 /// zero) and the null-space basis N. Uses model.node_mass (compute_node_masses() when it is empty). The caller checks
 /// that the state is an equilibrium (residual_norms on the returned workspace).

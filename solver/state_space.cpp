@@ -296,16 +296,13 @@ StateSpaceModel linearise(const Model& m, const State& about, const std::vector<
   res.free_dof.assign(ws.n_free, -1);
   for (int i = 0; i < ws.n_dof; ++i)
     if (ws.free_index[i] >= 0) res.free_dof[ws.free_index[i]] = i;
-  const ResidualNorms residual = residual_norms(m, ws);
-  res.residual = residual.residual;
-  if (!(residual.residual <= std::max(options.equilibrium_tolerance * residual.reference, 1e2 * ws.force_roundoff))) {
-    std::ostringstream os;
-    os << "linearise: the state is not an equilibrium at its load factor " << about.load_factor << " (residual "
-       << residual.residual << " N is " << residual.residual / residual.reference
-       << " of the forces, above options.equilibrium_tolerance " << options.equilibrium_tolerance
-       << "); take it from solve_static";
-    throw std::invalid_argument(os.str());
-  }
+  ReducedSystem reduced =
+      reduce_at_equilibrium(m, about, lin, options.equilibrium_tolerance, options.symmetry_tolerance, "linearise");
+  res.residual = reduced.residual;
+  res.asymmetry = reduced.asymmetry;
+  res.K = std::move(reduced.K);
+  res.D = std::move(reduced.D);
+  res.M = std::move(reduced.M);
   if (lin.N.size() == 0) {
     res.N.resize(ws.n_free, ws.n_free);
     res.N.setIdentity();
@@ -314,25 +311,6 @@ StateSpaceModel linearise(const Model& m, const State& about, const std::vector<
   }
   const SpMat& N = res.N;
   const SpMat Nt = N.transpose();
-  SpMat Kr = Nt * (lin.K * N), Mr = Nt * (lin.M * N);
-  res.D = Nt * (lin.D * N);
-  {
-    const SpMat Kt = Kr.transpose();
-    const double norm = Kr.norm();
-    res.asymmetry = norm > 0.0 ? SpMat(Kr - Kt).norm() / norm : 0.0;
-    if (!(res.asymmetry <= options.symmetry_tolerance)) {
-      std::ostringstream os;
-      os << "linearise: the tangent stiffness is not symmetric (relative asymmetry " << res.asymmetry
-         << " > options.symmetry_tolerance " << options.symmetry_tolerance
-         << "): the state is not an equilibrium at its load factor " << about.load_factor
-         << " (take it from solve_static)";
-      throw std::invalid_argument(os.str());
-    }
-    res.K = 0.5 * (Kr + Kt);
-  }
-  const SpMat Mt = Mr.transpose();
-  res.M = 0.5 * (Mr + Mt);
-  check_inertia(m, ws, lin.N, res.M, "linearise");
 
   // Inputs (ws.g is scratch from here on).
   const int n_in = static_cast<int>(inputs.size());
