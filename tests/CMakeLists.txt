@@ -94,6 +94,14 @@ rodforge_tests(study_tests study
 # the library API (include/rodforge/simulation.hpp): stepping against the CLI's runs, inputs against the physics
 rodforge_tests(simulation_tests simulation FILES simulation LIBS rodforge::simulation NEEDS rodforge)
 
+# the installed CMake package: the tree installed into a fresh prefix, samples/library built against it and run.
+# Not in the sanitizer tree, whose library a program built without the sanitizers cannot load.
+if(NOT RODFORGE_SANITIZE)
+  add_test(NAME simulation.installed_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulation/installed_package_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+endif()
+
 # the Python module, by Debian's /usr/bin/python3 and pytest, against the CLI's runs
 if(TARGET rf_python)
   add_test(NAME python.rodforge_module
