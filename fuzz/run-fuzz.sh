@@ -70,18 +70,35 @@ run_target fuzz_profile_csv "${text_seconds}" "${build}/corpus-profile"
 run_target fuzz_study_file "${text_seconds}" "${build}/corpus-study"
 
 # A sanitizer report in a reader child (importer/read_in_child) writes an artifact without stopping this process.
-# An out-of-memory inside assimp there (an OFF header that claims 10^19 vertices makes it ask for 29 GB) is
-# assimp's, not ours, and the program reports such a child's end as a failed read: those are listed, not failed
-# on, as assimp's leaks are not. Any other report fails the run.
+# A report whose first frame below the sanitizer's interceptors (memcpy, malloc...) and the C and C++ runtimes is in
+# libassimp is assimp's (an out-of-memory on an OFF header that claims 10^19 vertices, an overflow in one of its
+# readers): the child dies, and the program reports a failed read of that file, as it does for assimp's leaks. Those
+# are listed, not failed on. A report from our code (statically linked into the fuzzer) fails the run.
+# classify_reports LOG...: prints "assimp" or "ours" and the deciding frame, one line per report.
+classify_reports() {
+  awk '
+    /^==[0-9]+==ERROR: / { if (open) print "ours", "(no frame found)"; open = 1; next }
+    open && /^ *#[0-9]+ 0x[0-9a-f]+ in / {
+      frame = $0
+      if (frame ~ / in (__interceptor_|__asan_|__sanitizer_|__lsan_|operator new|operator delete|malloc|calloc|realloc|free)/) next
+      if (frame ~ /\((\/[^ ]*\/)?(libc\.so|libstdc\+\+\.so|libgcc_s\.so|libm\.so)/) next
+      sub(/^ */, "", frame)
+      print (frame ~ /libassimp\.so/ ? "assimp" : "ours"), frame
+      open = 0
+    }
+    END { if (open) print "ours", "(no frame found)" }
+  ' "$@"
+}
 if (($(ls "${build}/fuzz-artifacts" | wc -l) > artifacts_before)); then
-  reports=$(grep -hcE '^==[0-9]+==ERROR: ' "${build}"/*.log | awk '{ n += $1 } END { print n + 0 }')
-  assimp_oom=$(grep -hA3 'ERROR: AddressSanitizer: allocator is out of memory' "${build}"/*.log |
-    grep -c 'in Assimp::BaseImporter::ReadFile' || true)
-  if ((reports > 0 && reports == assimp_oom)); then
-    echo "fuzz: note: ${reports} out-of-memory report(s) inside assimp in a reader child (not ours; the program" \
-      "reports a failed read); inputs in ${build}/fuzz-artifacts/"
+  verdicts=$(classify_reports "${build}"/*.log)
+  if [ -n "${verdicts}" ] && ! grep -q '^ours' <<<"${verdicts}"; then
+    echo "fuzz: note: $(wc -l <<<"${verdicts}") report(s) inside assimp in a reader child (not ours; the program" \
+      "reports a failed read); inputs in ${build}/fuzz-artifacts/:"
+    sort <<<"${verdicts}" | uniq -c | head -n 20
   else
-    grep -hE 'ERROR: |SUMMARY: ' "${build}"/*.log | head -n 20
+    grep -hE -A14 'ERROR: AddressSanitizer|ERROR: UndefinedBehaviorSanitizer|runtime error: ' "${build}"/*.log | head -n 80
+    echo "fuzz: reports by their first frame outside the sanitizer and the C/C++ runtimes:"
+    sort <<<"${verdicts}" | uniq -c | head -n 20
     echo "fuzz: FAILED: new inputs in ${build}/fuzz-artifacts/ (a report in a child process);" \
       "the logs are ${build}/*.log" >&2
     exit 1
