@@ -113,6 +113,7 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     fd.constraint_forces = f.constraint_forces;
     fd.joint_q = f.joint_q;
     if (f.state) fd.inputs = &f.state->inputs;
+    if (f.state && !f.state->controllers.empty()) fd.controllers = &f.state->controllers;
     exporter::EnergyRow e;
     e.step = f.step;
     e.time = f.time;

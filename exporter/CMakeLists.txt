@@ -4,6 +4,7 @@ add_library(rf_exporter
   atomic_file.cpp
   write_energy.cpp
   write_joints.cpp
+  write_controllers.cpp
   write_results.cpp
   write_modes.cpp
   write_linear.cpp

@@ -29,6 +29,7 @@ struct FrameData {
   const std::vector<double>* joint_q = nullptr;        // joint coordinates (n_joints), continuous along the run
   const EnergyRow* energy = nullptr;                   // dynamics: the step's energies (tables/energy.csv)
   const solver::Inputs* inputs = nullptr;              // the inputs set while stepping (drives in joints.csv), or null
+  const std::vector<solver::ControllerMemory>* controllers = nullptr;  // dynamics: tables/controllers.csv, or null
 };
 
 /// What a run writes (docs/outputs.md). The defaults are what `rodforge solve` writes; the model file's

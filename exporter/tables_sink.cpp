@@ -25,10 +25,13 @@ void TablesSink::begin(const SinkContext& run) {
   if (step_tables && o.dynamics) energy_ = std::make_unique<EnergyTableWriter>(dir / "energy.csv");
   if (step_tables && !run.model.joints.empty())
     joints_ = std::make_unique<JointTableWriter>(dir / "joints.csv");
+  if (step_tables && o.dynamics && !run.model.controllers.empty())
+    controllers_ = std::make_unique<ControllerTableWriter>(dir / "controllers.csv");
 }
 
 void TablesSink::on_step(const FrameData& f) {
   if (energy_ && f.energy) energy_->write(*f.energy);
+  if (controllers_ && f.controllers) controllers_->write(f.step, f.time, run_->model, *f.controllers);
   if (joints_ && f.constraint_forces) {
     // Drives are evaluated at the step's time in dynamics and at its load factor in statics.
     const solver::DriveTime when =
@@ -121,6 +124,7 @@ void TablesSink::finish(const RunSummary& run) {
   if (points_) points_->commit();
   if (energy_) energy_->close();
   if (joints_) joints_->close();
+  if (controllers_) controllers_->close();
   if (run_->options.tables) write_reactions(run);
 }
 

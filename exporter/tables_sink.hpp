@@ -1,11 +1,13 @@
 // exporter/tables_sink.hpp — the run's CSV tables: nodes.csv and elements.csv (the output contract, when
-// WriterOptions::contract_tables), with energy.csv (dynamics) and joints.csv (a model with joints) written for
-// every step, stored or not; and stations.csv, points.csv and reactions.csv (when WriterOptions::tables).
+// WriterOptions::contract_tables), with energy.csv (dynamics), joints.csv (a model with joints) and controllers.csv
+// (dynamics with controllers) written for every step, stored or not; and stations.csv, points.csv and reactions.csv
+// (when WriterOptions::tables).
 #pragma once
 #include <memory>
 #include <vector>
 
 #include "exporter/sink.hpp"
+#include "exporter/write_controllers.hpp"
 #include "exporter/write_energy.hpp"
 #include "exporter/write_joints.hpp"
 
@@ -29,6 +31,7 @@ class TablesSink : public Sink {
   std::unique_ptr<AtomicFile> stations_, points_;
   std::unique_ptr<EnergyTableWriter> energy_;
   std::unique_ptr<JointTableWriter> joints_;
+  std::unique_ptr<ControllerTableWriter> controllers_;
   std::vector<int> point_index_;  // into model.points
   int last_step_ = -1;
   double last_time_ = 0.0;

@@ -16,6 +16,7 @@ add_library(rf_model
   read_loads.cpp
   read_analysis.cpp
   read_surfaces.cpp
+  read_controllers.cpp
   compile_model.cpp
   run_size.cpp
   section_shapes.cpp

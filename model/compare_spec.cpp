@@ -221,6 +221,33 @@ void compare(Diff& d, const std::string& p, const SurfaceSpec& a, const SurfaceS
   d.text(p + ".body", a.body, b.body);
 }
 
+void compare(Diff& d, const std::string& p, const ControllerSpec& a, const ControllerSpec& b) {
+  d.text(p + ".name", a.name, b.name);
+  d.text(p + ".type", a.type, b.type);
+  d.text(p + ".measure.joint", a.joint, b.joint);
+  d.text(p + ".measure.point", a.point, b.point);
+  d.integer(p + ".measure.component", a.component, b.component);
+  d.flag(p + ".target given", a.target_given, b.target_given);
+  compare(d, p + ".target", a.target, b.target);
+  d.text(p + ".target_file", a.target_file, b.target_file);
+  d.text(p + ".command", a.command, b.command);
+  d.number(p + ".kp", a.kp, b.kp);
+  d.number(p + ".ki", a.ki, b.ki);
+  d.number(p + ".kd", a.kd, b.kd);
+  d.number(p + ".derivative_filter", a.derivative_filter, b.derivative_filter);
+  d.text(p + ".derivative_on", a.derivative_on, b.derivative_on);
+  d.number(p + ".offset", a.offset, b.offset);
+  if (d.both(p + ".limits", a.limits, b.limits)) {
+    d.number(p + ".limits[0]", (*a.limits)[0], (*b.limits)[0]);
+    d.number(p + ".limits[1]", (*a.limits)[1], (*b.limits)[1]);
+  }
+  d.text(p + ".anti_windup", a.anti_windup, b.anti_windup);
+  d.number(p + ".tracking_time", a.tracking_time, b.tracking_time);
+  d.number(p + ".sample_period", a.sample_period, b.sample_period);
+  d.number(p + ".sensor.delay", a.delay, b.delay);
+  d.number(p + ".sensor.quantization", a.quantization, b.quantization);
+}
+
 // Each pair of a list's items, as "key[i]".
 template <class T>
 void compare_list(Diff& d, const std::string& key, const std::vector<T>& a, const std::vector<T>& b) {
@@ -263,6 +290,7 @@ std::string first_difference(const Spec& a, const Spec& b) {
   d.flag("outputs.png_plots", a.outputs.png_plots, b.outputs.png_plots);
   d.texts("outputs.formats", a.outputs.formats, b.outputs.formats);
   compare_list(d, "surfaces", a.surfaces, b.surfaces);
+  compare_list(d, "controllers", a.controllers, b.controllers);
   return d.first();
 }
 

@@ -10,6 +10,7 @@
 
 #include "model/section_shapes.hpp"
 #include "solver/inertia.hpp"
+#include "solver/input_names.hpp"
 #include "solver/lie/se3.hpp"
 
 namespace rf::model {
@@ -816,6 +817,119 @@ struct Compiler {
                    "a tangent that is not symmetric; make the load dead (follower: false) or use 'about: reference'");
   }
 
+  // The model file's controllers: measurements and commands resolved against the model (the nearest name suggested),
+  // one controller per input, and their laws' parameters.
+  void build_controllers() {
+    if (spec.controllers.empty()) return;
+    if (spec.analysis.type != "dynamic")
+      sink.warning(spec.controllers.front().src,
+                   "controllers act in dynamic analyses only; this " + spec.analysis.type + " analysis ignores them");
+    std::vector<std::string> joint_names;
+    for (const solver::Joint& j : m.joints) joint_names.push_back(j.name);
+    std::vector<std::string> commanded;  // each controller's command, by index
+    for (size_t i = 0; i < spec.controllers.size(); ++i) {
+      const ControllerSpec& cs = spec.controllers[i];
+      commanded.push_back("");
+      const std::string what = "controllers[" + std::to_string(i) + "] '" + cs.name + "'";
+      solver::Controller c;
+      c.name = cs.name;
+      bool ok = true;
+      if (!cs.joint.empty()) {
+        const auto it = std::find(joint_names.begin(), joint_names.end(), cs.joint);
+        if (it == joint_names.end()) {
+          const std::string guess = closest_match(cs.joint, joint_names);
+          sink.error(cs.measure_target_src, what + ": measure: unknown joint '" + cs.joint + "'" +
+                                                (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                                                (joint_names.empty() ? "; the model has no joints" : ""));
+          ok = false;
+        } else {
+          c.measure = solver::Controller::Measure::JointCoordinate;
+          c.joint = static_cast<int>(it - joint_names.begin());
+          const solver::Joint& j = m.joints[c.joint];
+          if (!solver::has_coordinate(j.type)) {
+            sink.error(cs.measure_target_src, what + ": measure: joint '" + cs.joint + "' is " +
+                                                  solver::joint_type_name(j.type) +
+                                                  ": only revolute and prismatic joints have a coordinate to measure");
+            ok = false;
+          }
+        }
+      } else if (!cs.point.empty()) {
+        if (!find_point(cs.point)) {
+          sink.error(cs.measure_target_src, unknown_point_message(what + ": measure", cs.point));
+          ok = false;
+        } else {
+          c.measure = solver::Controller::Measure::PointPosition;
+          c.point = point_index.at(cs.point);
+          c.component = cs.component;
+        }
+      } else {
+        ok = false;  // reported by the reader
+      }
+      if (!cs.command.empty()) {
+        try {
+          c.command = solver::find_input(m, cs.command);
+          commanded.back() = cs.command;
+          c.command_name = cs.command;
+          if (c.command.kind == solver::InputSlot::Kind::JointTarget && m.joints[c.command.index].driven_rigidly()) {
+            sink.error(cs.command_src,
+                       what + ": command: joint '" + m.joints[c.command.index].name +
+                           "' is rigidly driven: a controller's command steps at every sample, and a rigid drive would "
+                           "make its coordinate jump; give the joint a stiffness (a series elastic actuator), or drop "
+                           "its motion and command 'joint." +
+                           m.joints[c.command.index].name + ".force'");
+            ok = false;
+          }
+          if (const auto other = std::find(commanded.begin(), commanded.end() - 1, cs.command);
+              other != commanded.end() - 1) {
+            const size_t k = static_cast<size_t>(other - commanded.begin());
+            sink.error(cs.command_src, what + ": command: '" + cs.command + "' is written by controllers[" +
+                                           std::to_string(k) + "] '" + spec.controllers[k].name +
+                                           "' already (one controller per input)");
+            ok = false;
+          }
+        } catch (const std::invalid_argument& e) {
+          std::string why = e.what();
+          if (why.rfind("input '", 0) == 0) why = why.substr(why.find("': ") + 3);
+          sink.error(cs.command_src, what + ": command: " + (why == e.what() ? why : "'" + cs.command + "': " + why));
+          ok = false;
+        }
+      }
+      if (!ok) continue;
+      c.target = cs.target;
+      c.kp = cs.kp;
+      c.ki = cs.ki;
+      c.kd = cs.kd;
+      c.derivative_filter = cs.derivative_filter;
+      c.derivative_on_measurement = cs.derivative_on == "measurement";
+      c.offset = cs.offset;
+      if (cs.limits) {
+        c.min = (*cs.limits)[0];
+        c.max = (*cs.limits)[1];
+      }
+      using AW = solver::Controller::AntiWindup;
+      c.anti_windup = cs.anti_windup == "back_calculation" ? AW::BackCalculation
+                      : cs.anti_windup == "none"           ? AW::None
+                                                           : AW::Clamp;
+      c.tracking_time = cs.tracking_time;
+      if (c.anti_windup == AW::BackCalculation && c.tracking_time <= 0.0) {
+        // Astrom & Hagglund's rule of thumb: T_t = sqrt(T_i T_d), or T_i without a derivative term.
+        if (cs.ki == 0.0) {
+          sink.error(cs.anti_windup_src, what +
+                                             ": anti_windup: back_calculation needs an integral term (ki) or a "
+                                             "tracking_time");
+          continue;
+        }
+        const double Ti = cs.kp / cs.ki, Td = cs.kp != 0.0 ? cs.kd / cs.kp : 0.0;
+        c.tracking_time = Td > 0.0 && Ti > 0.0 ? std::sqrt(Ti * Td) : std::abs(Ti);
+        if (!(c.tracking_time > 0.0)) c.tracking_time = 1.0 / std::abs(cs.ki);
+      }
+      c.sample_period = cs.sample_period;
+      c.delay = cs.delay;
+      c.quantization = cs.quantization;
+      m.controllers.push_back(std::move(c));
+    }
+  }
+
   void set_characteristic_length() {
     if (m.n_nodes == 0) return;
     Vec3 lo = m.node_X0[0].p, hi = lo;
@@ -843,6 +957,7 @@ solver::Model compile_model(const Spec& spec, DiagnosticSink& sink) {
   c.drop_redundant_constraints();
   c.check_modal();
   c.check_linearize();
+  c.build_controllers();
   if (!c.m.node_v0.empty()) c.m.node_v0.resize(c.m.n_nodes, Vec6::Zero());
   return std::move(c.m);
 }

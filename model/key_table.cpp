@@ -24,6 +24,8 @@ std::vector<std::string> json_types(ValueType type) {
     case ValueType::Choice: return {"string"};
     case ValueType::List: return {"array"};
     case ValueType::Map: return {"object"};
+    case ValueType::NumberOrMap:
+      return {"number", "object"};
     case ValueType::PointOrName:
     case ValueType::ListOrFile:
       return {"array", "string"};

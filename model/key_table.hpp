@@ -37,6 +37,7 @@ enum class ValueType {
   Map,          // a map: a nested object, or items keyed by name
   PointOrName,  // coordinates [x, y, z] or a point's name
   ListOrFile,   // a list of rows, or the name of a file that holds them (a study's design table)
+  NumberOrMap,  // a number, or a map that stands for a history (a controller's target: a constant or a profile)
 };
 
 /// The JSON types a value of this type takes ("number", "array"...), as the schema's "type" names them.

@@ -22,6 +22,7 @@ const KeyTable kModelKeys{"#", {
     map_key("analysis"),
     map_key("outputs"),
     list_key("surfaces"),
+    list_key("controllers"),
 }};
 
 const KeyTable kMaterialKeys{"#/$defs/material", {
@@ -224,6 +225,38 @@ const KeyTable kSurfaceKeys{"#/$defs/surface", {
     list_key("beams"),
     string_key("body"),
 }};
+
+// A controller: its law (pid), what it measures, its target, the input it writes, and its sensor.
+const KeyTable kControllerKeys{"#/$defs/controller", {
+    string_key("name").required(),
+    choice_key("type", {"pid"}).or_default(std::string("pid")),
+    map_key("measure").required(),
+    typed_key("target", ValueType::NumberOrMap),
+    string_key("command").required(),
+    number_key("kp").or_default(0.0),
+    number_key("ki").or_default(0.0),
+    number_key("kd").or_default(0.0),
+    number_key("derivative_filter", kNonNegative).or_default(0.0),
+    choice_key("derivative_on", {"error", "measurement"}).or_default(std::string("error")),
+    number_key("offset").or_default(0.0),
+    list_key("limits"),
+    choice_key("anti_windup", {"clamp", "back_calculation", "none"}).or_default(std::string("clamp")),
+    number_key("tracking_time", kPositive),
+    number_key("sample_period", kNonNegative).or_default(0.0),
+    map_key("sensor"),
+}};
+
+// What a controller measures: a joint's coordinate, or a component of a named point's position in world.
+const KeyTable kControllerMeasureKeys{"#/$defs/controller_measure", {
+    string_key("joint"),
+    string_key("point"),
+    choice_key("component", {"x", "y", "z"}),
+}};
+
+const KeyTable kSensorKeys{"#/$defs/sensor", {
+    number_key("delay", kNonNegative).or_default(0.0),
+    number_key("quantization", kNonNegative).or_default(0.0),
+}};
 // clang-format on
 
 const std::vector<const KeyTable*>& model_key_tables() {
@@ -246,7 +279,10 @@ const std::vector<const KeyTable*>& model_key_tables() {
                                                    &kLinearInputKeys,
                                                    &kLinearOutputKeys,
                                                    &kOutputKeys,
-                                                   &kSurfaceKeys};
+                                                   &kSurfaceKeys,
+                                                   &kControllerKeys,
+                                                   &kControllerMeasureKeys,
+                                                   &kSensorKeys};
   return all;
 }
 

@@ -28,6 +28,9 @@ extern const KeyTable kLinearInputKeys;        // analysis.inputs[i] (linearize)
 extern const KeyTable kLinearOutputKeys;       // analysis.outputs[i] (linearize)
 extern const KeyTable kOutputKeys;           // outputs
 extern const KeyTable kSurfaceKeys;          // surfaces[i]
+extern const KeyTable kControllerKeys;       // controllers[i]
+extern const KeyTable kControllerMeasureKeys;  // controllers[i].measure
+extern const KeyTable kSensorKeys;             // controllers[i].sensor
 
 /// All of the above.
 const std::vector<const KeyTable*>& model_key_tables();

@@ -66,4 +66,9 @@ SurfaceSpec read_surface(Reader& r, const YAML::Node& n, const SourceLoc& at, co
 /// surface (its soft part; rigid bodies may carry several).
 void check_surface_targets(Reader& r, const Spec& spec);
 
+// model/read_controllers.cpp
+/// `names` holds the controller names read so far (they must be unique).
+ControllerSpec read_controller(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx,
+                               std::vector<std::string>& names);
+
 }  // namespace rf::model::detail

@@ -121,6 +121,10 @@ void read_model(Reader& r, const YAML::Node& root, Spec& spec) {
     spec.surfaces.push_back(read_surface(r, n, loc, item_ctx("surfaces", i, n)));
   });
   check_surface_targets(r, spec);
+  std::vector<std::string> controller_names;
+  for_each_item(r, top, "controllers", [&](const YAML::Node& n, size_t i, const SourceLoc& loc) {
+    spec.controllers.push_back(read_controller(r, n, loc, item_ctx("controllers", i, n), controller_names));
+  });
 
   // Material names are the one cross-reference checked here: they live in this file's own table.
   std::vector<std::string> known;

@@ -259,6 +259,33 @@ struct SurfaceSpec {
   bool on_ground() const { return beam.empty() && beams.empty() && body == "ground"; }
 };
 
+/// A feedback controller of the dynamics (`controllers:`, solver/controllers.hpp): a PID law from a measurement
+/// (a joint's coordinate, or a component of a named point's world position) through a sensor to one input.
+struct ControllerSpec {
+  SourceLoc src;
+  std::string name;
+  std::string type = "pid";
+  std::string joint, point;  // measure: exactly one
+  int component = -1;        // measure.component with point: 0, 1, 2 for x, y, z
+  SourceLoc measure_src, measure_target_src;
+  solver::TimeProfile target;  // `target:` a number (constant) or a profile; 0 when absent
+  std::string target_file;     // a table or spline target's `file:`, or ""
+  bool target_given = false;
+  std::string command;  // the input written: joint.NAME.force | joint.NAME.target | load.N | actuation.B
+  SourceLoc command_src;
+  double kp = 0.0, ki = 0.0, kd = 0.0;
+  double derivative_filter = 0.0;       // [s]
+  std::string derivative_on = "error";  // error | measurement
+  double offset = 0.0;
+  std::optional<Vec2> limits;  // [min, max] of the command
+  SourceLoc limits_src;
+  std::string anti_windup = "clamp";  // clamp | back_calculation | none
+  double tracking_time = 0.0;         // [s] back_calculation; 0: sqrt(Ti Td), or Ti without a derivative term
+  SourceLoc anti_windup_src;
+  double sample_period = 0.0;              // [s] 0: every step
+  double delay = 0.0, quantization = 0.0;  // sensor
+};
+
 /// A whole model file.
 struct Spec {
   std::string file;                  // path it was read from (for messages)
@@ -272,6 +299,7 @@ struct Spec {
   AnalysisSpec analysis;
   OutputSpec outputs;
   std::vector<SurfaceSpec> surfaces;
+  std::vector<ControllerSpec> controllers;
 };
 
 /// Reads a model file strictly: unknown keys, wrong types, missing required fields and non-physical

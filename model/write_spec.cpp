@@ -352,6 +352,41 @@ std::string load(const Writer& w, const LoadSpec& l) {
   return f.str();
 }
 
+std::string controller(const Writer& w, const ControllerSpec& c) {
+  Flow f;
+  f.add("name", name(c.name)).add("type", c.type);
+  Flow measure;
+  if (!c.joint.empty())
+    measure.add("joint", name(c.joint));
+  else
+    measure.add("point", name(c.point)).add("component", std::string(1, static_cast<char>('x' + c.component)));
+  f.add("measure", measure.str());
+  if (c.target_given) {
+    if (c.target.kind == TimeProfile::Kind::Constant && c.target_file.empty())
+      f.add("target", num(c.target.to));
+    else
+      f.add("target", profile(w, c.target, c.target_file));
+  }
+  f.add("command", name(c.command));
+  if (c.kp != 0.0) f.add("kp", num(c.kp));
+  if (c.ki != 0.0) f.add("ki", num(c.ki));
+  if (c.kd != 0.0) f.add("kd", num(c.kd));
+  if (c.derivative_filter != 0.0) f.add("derivative_filter", num(c.derivative_filter));
+  if (c.derivative_on != "error") f.add("derivative_on", c.derivative_on);
+  if (c.offset != 0.0) f.add("offset", num(c.offset));
+  if (c.limits) f.add("limits", "[" + num((*c.limits)[0]) + ", " + num((*c.limits)[1]) + "]");
+  if (c.anti_windup != "clamp") f.add("anti_windup", c.anti_windup);
+  if (c.tracking_time != 0.0) f.add("tracking_time", num(c.tracking_time));
+  if (c.sample_period != 0.0) f.add("sample_period", num(c.sample_period));
+  if (c.delay != 0.0 || c.quantization != 0.0) {
+    Flow sensor;
+    if (c.delay != 0.0) sensor.add("delay", num(c.delay));
+    if (c.quantization != 0.0) sensor.add("quantization", num(c.quantization));
+    f.add("sensor", sensor.str());
+  }
+  return f.str();
+}
+
 std::string surface(const Writer& w, const SurfaceSpec& s) {
   Flow f;
   f.add("name", quoted(s.name)).add("mesh", quoted(w.file_ref(s.mesh)));
@@ -473,6 +508,7 @@ std::string write_spec(const Spec& spec, const WriteSpecOptions& options) {
   write_analysis(w, spec.analysis);
   write_outputs(w, spec.outputs);
   write_list(w, "surfaces", spec.surfaces, [&](const SurfaceSpec& s) { return surface(w, s); });
+  write_list(w, "controllers", spec.controllers, [&](const ControllerSpec& c) { return controller(w, c); });
   return w.out.str();
 }
 

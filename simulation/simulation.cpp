@@ -18,6 +18,7 @@
 #include "solver/assembly.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/initial_state.hpp"
+#include "solver/input_names.hpp"
 #include "solver/static_solver.hpp"
 #include "tagging/resolve_project.hpp"
 
@@ -26,13 +27,6 @@ namespace rodforge {
 namespace rs = rf::solver;
 
 namespace {
-
-enum class InputKind { JointForce, JointTarget, LoadLevel };
-
-struct InputSlot {
-  InputKind kind = InputKind::LoadLevel;
-  int index = -1;
-};
 
 Vec3 to_array(const rf::Vec3& v) { return {v[0], v[1], v[2]}; }
 
@@ -97,105 +91,14 @@ struct Simulation::Impl {
   rs::State& S() { return live_state ? *live_state : state; }
   const rs::Workspace& W() const { return live_ws ? *live_ws : ws; }
 
-  // Active-stress loads per beam name: the items of actuation.BEAM.
-  std::vector<std::pair<std::string, int>> actuation_items() const {
-    std::vector<std::pair<std::string, int>> out;
-    for (size_t i = 0; i < spec.loads.size(); ++i)
-      if (spec.loads[i].kind == rf::model::LoadSpec::Kind::ActiveStress)
-        out.emplace_back(spec.loads[i].beam, static_cast<int>(i));
-    return out;
-  }
+  std::vector<std::string> input_names() const { return rs::input_names(model); }
 
-  std::vector<std::string> input_names() const {
-    std::vector<std::string> names;
-    for (const rs::Joint& j : model.joints) {
-      if (rs::has_coordinate(j.type) && !j.driven_rigidly()) names.push_back("joint." + j.name + ".force");
-      if (j.drive == rs::Joint::Drive::Motion) names.push_back("joint." + j.name + ".target");
+  rs::InputSlot slot(const std::string& name) const {
+    try {
+      return rs::find_input(model, name);
+    } catch (const std::invalid_argument& e) {
+      throw Error(e.what());
     }
-    for (int i = 0; i < model.n_load_items; ++i) names.push_back("load." + std::to_string(i));
-    for (const auto& [beam, item] : actuation_items()) {
-      const std::string name = "actuation." + beam;
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    }
-    return names;
-  }
-
-  InputSlot slot(const std::string& name) const {
-    const auto unknown = [&]() -> Error {
-      const std::vector<std::string> names = input_names();
-      const std::string guess = rf::closest_match(name, names);
-      return Error("unknown input '" + name + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                   (names.empty() ? std::string("; the model takes none") : "; inputs: " + quoted_list(names)));
-    };
-    if (name.rfind("joint.", 0) == 0) {
-      const size_t dot = name.rfind('.');
-      if (dot <= 6) throw unknown();
-      const std::string joint = name.substr(6, dot - 6), what = name.substr(dot + 1);
-      std::vector<std::string> joints;
-      for (const rs::Joint& j : model.joints) joints.push_back(j.name);
-      const auto it = std::find(joints.begin(), joints.end(), joint);
-      if (it == joints.end() || (what != "force" && what != "target")) throw unknown();
-      const int jj = static_cast<int>(it - joints.begin());
-      const rs::Joint& j = model.joints[jj];
-      if (what == "force") {
-        if (!rs::has_coordinate(j.type))
-          throw Error("input '" + name + "': joint '" + joint + "' is " + rs::joint_type_name(j.type) +
-                      ", which has no coordinate to push on (only revolute and prismatic joints take a force)");
-        if (j.driven_rigidly())
-          throw Error("input '" + name + "': joint '" + joint +
-                      "' is rigidly driven, so a force on it only changes its reaction; set 'joint." + joint +
-                      ".target' instead");
-        return {InputKind::JointForce, jj};
-      }
-      if (j.drive != rs::Joint::Drive::Motion)
-        throw Error("input '" + name + "': joint '" + joint +
-                    "' has no motion drive, so it has no prescribed coordinate (a 'drive: {type: motion}' gives one" +
-                    (rs::has_coordinate(j.type) ? "; 'joint." + joint + ".force' pushes on it" : std::string()) + ")");
-      return {InputKind::JointTarget, jj};
-    }
-    if (name.rfind("load.", 0) == 0) {
-      const std::string digits = name.substr(5);
-      if (!digits.empty() && digits.size() < 9 &&
-          std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); })) {
-        const int i = std::stoi(digits);
-        if (i < model.n_load_items) return {InputKind::LoadLevel, i};
-        throw Error("input '" + name + "': the model file has " + std::to_string(model.n_load_items) +
-                    (model.n_load_items == 1 ? " load (load.0)" : " loads") +
-                    (model.n_load_items > 1 ? " (load.0 to load." + std::to_string(model.n_load_items - 1) + ")"
-                                            : std::string()));
-      }
-      throw unknown();
-    }
-    if (name.rfind("actuation.", 0) == 0) {
-      const std::string beam = name.substr(10);
-      std::vector<int> items;
-      for (const auto& [b, item] : actuation_items())
-        if (b == beam) items.push_back(item);
-      if (items.empty()) throw unknown();
-      if (items.size() > 1) {
-        std::string which;
-        for (int i : items) which += (which.empty() ? "load." : ", load.") + std::to_string(i);
-        throw Error("input '" + name + "': beam '" + beam + "' carries " + std::to_string(items.size()) +
-                    " active-stress loads; set one of them: " + which);
-      }
-      return {InputKind::LoadLevel, items[0]};
-    }
-    throw unknown();
-  }
-
-  std::vector<double>& values(rs::Inputs& in, InputKind kind) const {
-    switch (kind) {
-      case InputKind::JointForce:
-        return in.joint_force;
-      case InputKind::JointTarget:
-        return in.joint_target;
-      case InputKind::LoadLevel:
-        break;
-    }
-    return in.load_level;
-  }
-  size_t slots(InputKind kind) const {
-    return kind == InputKind::LoadLevel ? static_cast<size_t>(model.n_load_items) : model.joints.size();
   }
 
   rs::DriveTime when() const {
@@ -315,6 +218,9 @@ bool Simulation::step() {
     throw Error(d.file + ": dynamic step from t = " + rf::format_significant(d.state.time, 6) +
                 " s failed: " + r.failure + (d.dynamic.adaptive ? " (even at the minimum step)" : ""));
   ++d.steps;
+  if (!r.controller_failure.empty())
+    throw Error(d.file + ": dynamic step to t = " + rf::format_significant(d.state.time, 6) +
+                " s: " + r.controller_failure);
   const double out_dt = d.dynamic.output_interval;
   if (r.on_output && out_dt > 0.0)
     d.next_output = std::min(t_end, (std::floor(d.state.time / out_dt + 0.5) + 1.0) * out_dt);
@@ -334,20 +240,13 @@ int Simulation::run_until(double t, const StepCallback& callback) {
 void Simulation::set_input(const std::string& name, double value) {
   Impl& d = *impl_;
   if (std::isinf(value)) throw Error("input '" + name + "': the value is infinite");
-  const InputSlot s = d.slot(name);
-  std::vector<double>& v = d.values(d.S().inputs, s.kind);
-  if (v.empty()) v.assign(d.slots(s.kind), NAN);
-  v[static_cast<size_t>(s.index)] = value;
+  rs::set_input_value(d.model, d.S().inputs, d.slot(name), value);
   if (!d.live_state && d.steps == 0 && d.dynamic_analysis()) d.restart = true;
 }
 
 double Simulation::input(const std::string& name) const {
-  const InputSlot s = impl_->slot(name);
-  const rs::Inputs& in = impl_->S().inputs;
-  return rs::input_at(s.kind == InputKind::JointForce    ? in.joint_force
-                      : s.kind == InputKind::JointTarget ? in.joint_target
-                                                         : in.load_level,
-                      s.index);
+  const rs::InputSlot s = impl_->slot(name);
+  return rs::input_at(rs::input_values(impl_->S().inputs, s.kind), s.index);
 }
 
 std::vector<std::string> Simulation::input_names() const { return impl_->input_names(); }

@@ -16,6 +16,8 @@ add_library(rf_solver
   rest_linearisation.cpp
   modal_analysis.cpp
   state_space.cpp
+  controllers.cpp
+  input_names.cpp
 )
 target_link_libraries(rf_solver PUBLIC rf_common PRIVATE SuiteSparse::KLU Spectra::Spectra)
 rodforge_warnings(rf_solver)

@@ -12,6 +12,7 @@
 
 #include "common/format_number.hpp"
 #include "solver/check_argument.hpp"
+#include "solver/controllers.hpp"
 #include "solver/inertia.hpp"
 #include "solver/lie/se3.hpp"
 #include "solver/sparse_lu.hpp"
@@ -386,6 +387,8 @@ State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec
   for (int n = 0; n < m.n_nodes; ++n)
     for (int k = 0; k < 6; ++k)
       if (m.node_fixed[n] & (1u << k)) s.v[n][k] = 0.0;
+  // The controllers' first sample, so that their commands are in the initial accelerations.
+  if (!m.controllers.empty()) update_controllers(m, s);
 
   // Consistent initial accelerations (and multipliers, with joints).
   const double t = s.time;
@@ -424,10 +427,16 @@ StepReport step_dynamic(const Model& m, State& s, Workspace& ws, const DynamicOp
   StepControl& c = s.control;
   if (c.h <= 0.0) c.h = opt.step;
   StepReport report;
+  const double t_sample = m.controllers.empty() ? INFINITY : next_sampling_time(m, s);
   for (;;) {
     double h_try = std::min(c.h, t_end - s.time);
-    bool on_output = false;
-    if (std::isfinite(t_output) && s.time + h_try >= t_output - 1e-12 * (out_dt > 0.0 ? out_dt : opt.step)) {
+    bool on_output = false, on_sample = false;
+    const double tol = 1e-12 * (out_dt > 0.0 ? out_dt : opt.step);
+    // A controller's sampling instant before the output time ends the step there (no output).
+    if (s.time + h_try >= t_sample - tol && t_sample < t_output - tol) {
+      h_try = t_sample - s.time;
+      on_sample = true;
+    } else if (std::isfinite(t_output) && s.time + h_try >= t_output - tol) {
       h_try = t_output - s.time;
       on_output = true;
     }
@@ -458,7 +467,14 @@ StepReport step_dynamic(const Model& m, State& s, Workspace& ws, const DynamicOp
       continue;
     }
     accept_step(m, s, ws, h_try);
-    size_next_step(c, opt, h_try, on_output, n.iterations, error_ratio);
+    size_next_step(c, opt, h_try, on_output || on_sample, n.iterations, error_ratio);
+    if (!m.controllers.empty()) {
+      try {
+        update_controllers(m, s);
+      } catch (const ControllerError& e) {
+        report.controller_failure = e.what();
+      }
+    }
     report.accepted = true;
     report.h = h_try;
     report.iterations = n.iterations;
@@ -474,7 +490,15 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   check_dynamic_options(opt);
   DynamicResult res;
   Workspace ws = make_workspace(m);
-  State s = initial_dynamic_state(m, ws, initial_velocity, initial_pose, opt.inputs);
+  State s;
+  try {
+    s = initial_dynamic_state(m, ws, initial_velocity, initial_pose, opt.inputs);
+  } catch (const ControllerError& e) {  // the first sample, at t = 0
+    res.X_WN = initial_pose ? *initial_pose : m.node_X0;
+    res.v = initial_velocity ? *initial_velocity : std::vector<Vec6>(m.n_nodes, Vec6::Zero());
+    res.message = std::string("dynamic solve stopped at t = 0 s: ") + e.what();
+    return res;
+  }
   auto emit = [&](int iterations) {
     if (on_frame) {
       DynamicFrame f;
@@ -505,6 +529,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   double next_output = out_dt > 0.0 ? out_dt : INFINITY;
   const double t_end = opt.duration;
   std::string failure;
+  bool controller_stopped = false;
   while (s.time < t_end - 1e-12 * t_end) {
     const StepReport step = step_dynamic(m, s, ws, opt, next_output);
     res.newton_iterations += step.newton_iterations;
@@ -515,9 +540,14 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
       break;
     }
     ++res.steps;
-    if (step.on_output || out_dt == 0.0) {
+    if (step.on_output || out_dt == 0.0 || !step.controller_failure.empty()) {
       emit(step.iterations);
       if (out_dt > 0.0) next_output = std::min(t_end, (std::floor(s.time / out_dt + 0.5) + 1.0) * out_dt);
+    }
+    if (!step.controller_failure.empty()) {
+      failure = step.controller_failure;
+      controller_stopped = true;
+      break;
     }
     if (opt.control) opt.control(s, ws);
     if (opt.stop && opt.stop->load() && s.time < t_end - 1e-12 * t_end) {
@@ -528,7 +558,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
   res.time = s.time;
   res.X_WN = s.X_WN;
   res.v = s.v;
-  res.completed = s.time >= t_end - 1e-12 * t_end;
+  res.completed = !controller_stopped && s.time >= t_end - 1e-12 * t_end;
   if (res.completed)
     res.message = "integrated to t = " + format_significant(s.time, 6) + " s in " + std::to_string(res.steps) +
                   " steps, " + std::to_string(res.newton_iterations) + " Newton iterations";
@@ -537,7 +567,7 @@ DynamicResult solve_dynamic(const Model& m, const DynamicOptions& opt,
                   " steps";
   else
     res.message = "dynamic solve stopped at t = " + format_significant(s.time, 6) + " s: " + failure +
-                  (opt.adaptive ? " (even at the minimum step)" : "");
+                  (opt.adaptive && !controller_stopped ? " (even at the minimum step)" : "");
   return res;
 }
 

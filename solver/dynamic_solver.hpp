@@ -83,6 +83,9 @@ struct StepReport {
   int factorizations = 0;      // numerical factorisations of the iteration matrix
   bool on_output = false;      // the step ended on t_output or on options.duration
   std::string failure;         // why no step was accepted (when !accepted)
+  // The step was accepted but a controller could not sample its end (a measurement or command not finite,
+  // controllers.hpp's ControllerError): why. The run cannot go on from this state.
+  std::string controller_failure;
 };
 
 /// The state at t = 0: the reference poses at rest, or `initial_pose` (e.g. a static equilibrium, n_nodes)

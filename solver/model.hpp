@@ -8,6 +8,7 @@
 
 #include "common/diagnostics.hpp"
 #include "common/types.hpp"
+#include "solver/controllers.hpp"
 #include "solver/joints.hpp"
 #include "solver/time_profile.hpp"
 
@@ -94,6 +95,9 @@ struct Model {
   std::vector<NamedPoint> points;
   std::vector<BeamActuation> actuations;  // scaled by the load factor and their profile, as loads are
   int n_load_items = 0;                   // loads of the model file (NodalLoad::source, BeamActuation::source)
+
+  // ---- feedback controllers of the dynamics (solver/controllers.hpp), each writing one input
+  std::vector<Controller> controllers;
 
   double characteristic_length = 1.0;  // [m], scales moments and rotations in convergence norms
   std::string title;

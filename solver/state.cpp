@@ -17,6 +17,7 @@ State make_state(const Model& m) {
   s.joint_q.assign(m.joints.size(), NAN);
   for (size_t j = 0; j < m.joints.size(); ++j)
     if (has_coordinate(m.joints[j].type)) s.joint_q[j] = 0.0;
+  s.controllers = make_controller_memory(m);
   return s;
 }
 
@@ -37,6 +38,8 @@ void check_state(const Model& m, const State& s) {
   check_inputs(s.inputs.joint_target, m.joints.size(), "state.inputs.joint_target (n_joints, or empty)");
   check_inputs(s.inputs.load_level, static_cast<size_t>(m.n_load_items),
                "state.inputs.load_level (n_load_items, or empty)");
+  check_argument_size(static_cast<long long>(s.controllers.size()), static_cast<long long>(m.controllers.size()),
+                      "state.controllers (controller memory, one per Model::controllers)");
   check_finite(s.X_WN, "state.X_WN");
   check_finite(s.v, "state.v");
   check_finite(s.vdot, "state.vdot");

@@ -62,7 +62,8 @@ struct State {
                                   // torsion spring would snap); NaN for joints without a coordinate
   StepControl control;
   EnergyBalance energy;           // dynamics
-  Inputs inputs;                  // set by a caller between steps; empty: none
+  Inputs inputs;                  // set by a caller between steps, and by the model's controllers; empty: none
+  std::vector<ControllerMemory> controllers;  // (Model::controllers) dynamics: their memory and last signals
 };
 
 /// The reference configuration at rest: node_X0, zero twists, accelerations and multipliers, t = 0, load factor 0.

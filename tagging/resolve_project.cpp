@@ -23,9 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 
 void check_top_level_keys(const YAML::Node& root, ProjectYaml& y) {
-  static const std::vector<std::string> kKeys = {"title",  "parameters", "geometry", "materials", "parts",
-                                                 "beams",  "rigid_bodies", "joints", "supports", "loads",
-                                                 "analysis", "outputs"};
+  static const std::vector<std::string> kKeys = {"title",    "parameters",   "geometry",   "materials", "parts",
+                                                 "beams",    "rigid_bodies", "joints",     "supports",  "loads",
+                                                 "analysis", "outputs",      "controllers"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.Scalar();
     if (std::find(kKeys.begin(), kKeys.end(), k) != kKeys.end()) continue;

@@ -31,6 +31,7 @@ rodforge_tests(solver_tests solver
         static_solver dynamic_solver      # the solvers' steps, state and argument checks
         modal_analysis                    # modes about a state against closed forms
         state_space                       # the linear model against modes, differences and the dynamics
+        controllers                       # the PID law, the sensor and the zero-order hold, sample by sample
   LIBS rf_solver rf_model)
 
 rodforge_tests(model_tests model
@@ -65,6 +66,7 @@ rodforge_tests(validation_tests validation
         actuation_validation fibre_stress_validation
         state_space_validation            # the linear model of a damped pendulum against its closed form
         modal_validation                  # a stocky beam against the Timoshenko frequency equation
+        controller_validation             # PID loops against the exact sampled-data closed loop
   LIBS rf_exporter rf_topology rf_model rf_solver)
 
 # outputs read back by VTK (python3-vtk9), the Khronos glTF validator, assimp and libpng (libpng-dev)

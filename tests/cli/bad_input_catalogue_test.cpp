@@ -89,6 +89,19 @@ std::string dynamic_model(const std::string& analysis) {
   return model_with("analysis:\n  type: static\n", analysis, model_with("EI3: 1.0}", kMass));
 }
 
+// A pendulum on a hinge (`joint` adds to the hinge's map) under gravity, in dynamics, with one controller (`keys` after
+// its name) on line 9.
+std::string pid_model(const std::string& keys, const std::string& joint = "") {
+  return "rigid_bodies:\n  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [0, 0, -0.5]}\n"
+         "joints:\n  - {name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0]" +
+         joint +
+         "}\n"
+         "loads:\n  - {type: gravity, value: [0, 0, -9.81]}\n"
+         "analysis: {type: dynamic, duration: 0.05, step: 0.001}\n"
+         "controllers:\n  - {name: servo, " +
+         keys + "}\n";
+}
+
 std::string profile_model(const std::string& table) {
   return model_with("value: [0, 0, -0.1]}", "value: [0, 0, -0.1], profile: {type: table, file: " + table + "}}",
                     dynamic_model("analysis: {type: dynamic, duration: 0.1, step: 0.01}\n"));
@@ -483,6 +496,71 @@ std::vector<Case> catalogue() {
        "solve {D}/m.yaml" + solve_out,
        1,
        "the static equilibrium (about: static) did not converge: static solve failed at load factor 0",
+       Left::kFailedRun},
+      {"model/controller-unknown-input",
+       "a controller commanding a misspelt input",
+       {{"m.yaml", pid_model("measure: {joint: hinge}, command: joint.hinge.forse, kp: 10")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:9:53: error: controllers[0] 'servo': command: unknown input 'joint.hinge.forse' (did you mean "
+       "'joint.hinge.force'?)"},
+      {"model/controller-rigidly-driven-joint",
+       "a controller pushing on a joint whose motion is prescribed",
+       {{"m.yaml", pid_model("measure: {joint: hinge}, command: joint.hinge.force, kp: 10",
+                             ", motion: {type: ramp, start: 0, end: 1, to: 0.5}")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:9:53: error: controllers[0] 'servo': command: 'joint.hinge.force': joint 'hinge' is rigidly driven, "
+       "so a force on it only changes its reaction"},
+      {"model/controller-rigid-drive-target",
+       "a controller moving the target of a rigid motion drive",
+       {{"m.yaml", pid_model("measure: {joint: hinge}, command: joint.hinge.target, kp: 10",
+                             ", motion: {type: ramp, start: 0, end: 1, to: 0.5}")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:9:53: error: controllers[0] 'servo': command: joint 'hinge' is rigidly driven: a controller's "
+       "command steps at every sample"},
+      {"model/controller-unknown-joint",
+       "a controller measuring a misspelt joint",
+       {{"m.yaml", pid_model("measure: {joint: hnge}, command: joint.hinge.force, kp: 10")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:9:36: error: controllers[0] 'servo': measure: unknown joint 'hnge' (did you mean 'hinge'?)"},
+      {"model/controller-point-component",
+       "a controller measuring a point without saying which component",
+       {{"m.yaml", pid_model("measure: {point: bob}, command: joint.hinge.force, kp: 10")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:9:28: error: controllers[0] 'servo': measure: missing required key 'component'"},
+      {"model/controller-limits",
+       "a controller whose limits are the wrong way round",
+       {{"m.yaml", pid_model("measure: {joint: hinge}, command: joint.hinge.force, kp: 10, limits: [5, -5]")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:9:88: error: controllers[0] 'servo': limits: min 5 must be below max -5"},
+      {"model/controller-anti-windup-without-limits",
+       "a controller with anti-windup but no saturation",
+       {{"m.yaml", pid_model("measure: {joint: hinge}, command: joint.hinge.force, ki: 10, anti_windup: "
+                             "back_calculation")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:9:93: error: controllers[0] 'servo': anti-windup needs limits: [min, max]"},
+      {"model/controller-input-twice",
+       "two controllers writing one input",
+       {{"m.yaml", pid_model("measure: {joint: hinge}, command: joint.hinge.force, kp: 10}\n"
+                             "  - {name: second, measure: {point: bob, component: x}, command: joint.hinge.force, "
+                             "kp: 1")}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:10:66: error: controllers[1] 'second': command: 'joint.hinge.force' is written by controllers[0] "
+       "'servo' already"},
+      {"solve/controller-command-not-finite",
+       "a controller whose command overflows",
+       {{"m.yaml", pid_model("measure: {joint: hinge}, target: 1, command: joint.hinge.force, kp: 1.0e308, "
+                             "offset: 1.0e308")}},
+       "solve {D}/m.yaml" + solve_out,
+       1,
+       "controller 'servo': its command to 'joint.hinge.force' is not finite at t = 0 s",
        Left::kFailedRun},
       {"model/unknown-joint-type",
        "a misspelt joint type",

@@ -1,0 +1,146 @@
+// solver/controllers.cpp — the PID law, the sensor's delay and quantisation, and the zero-order hold of the
+// model's controllers (see controllers.hpp).
+#include "solver/controllers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/format_number.hpp"
+#include "solver/input_names.hpp"
+#include "solver/model.hpp"
+#include "solver/state.hpp"
+
+namespace rf::solver {
+namespace {
+
+// Instants closer than this fraction of the sample period count as the same (steps end on them up to round-off).
+constexpr double kSampleTolerance = 1e-9;
+
+int ring(const ControllerMemory& m, int k) { return (m.history_head + k) % static_cast<int>(m.history_t.size()); }
+
+void record(ControllerMemory& m, double t, double y) {
+  if (m.history_size > 0 && m.history_t[ring(m, m.history_size - 1)] >= t) {  // the same instant again
+    m.history_y[ring(m, m.history_size - 1)] = y;
+    return;
+  }
+  if (m.history_size == static_cast<int>(m.history_t.size())) {  // full: unroll into twice the room
+    const int cap = std::max(16, 2 * m.history_size);
+    std::vector<double> t2(cap), y2(cap);
+    for (int k = 0; k < m.history_size; ++k) {
+      t2[k] = m.history_t[ring(m, k)];
+      y2[k] = m.history_y[ring(m, k)];
+    }
+    m.history_t.swap(t2);
+    m.history_y.swap(y2);
+    m.history_head = 0;
+  }
+  m.history_t[ring(m, m.history_size)] = t;
+  m.history_y[ring(m, m.history_size)] = y;
+  ++m.history_size;
+}
+
+// The recorded value at time tq (linear between step ends; the oldest value before it), dropping what no later
+// query needs (queries only move forward).
+double delayed(ControllerMemory& m, double tq) {
+  while (m.history_size >= 2 && m.history_t[ring(m, 1)] <= tq) {
+    m.history_head = ring(m, 1);
+    --m.history_size;
+  }
+  const double t0 = m.history_t[ring(m, 0)], y0 = m.history_y[ring(m, 0)];
+  if (m.history_size < 2 || tq <= t0) return y0;
+  const double t1 = m.history_t[ring(m, 1)], y1 = m.history_y[ring(m, 1)];
+  return y0 + (y1 - y0) * (tq - t0) / (t1 - t0);
+}
+
+std::string at_time(double t) { return "at t = " + format_significant(t, 9) + " s"; }
+
+}  // namespace
+
+std::vector<ControllerMemory> make_controller_memory(const Model& model) {
+  return std::vector<ControllerMemory>(model.controllers.size());
+}
+
+double controller_measurement(const Model& model, const Controller& c, const State& state) {
+  if (c.measure == Controller::Measure::JointCoordinate) return state.joint_q[c.joint];
+  const NamedPoint& p = model.points[c.point];
+  return point_pose(model, state.X_WN, p).p[c.component];
+}
+
+double next_sampling_time(const Model& model, const State& state) {
+  double next = INFINITY;
+  for (size_t i = 0; i < model.controllers.size(); ++i) {
+    const double Ts = model.controllers[i].sample_period;
+    if (Ts <= 0.0 || i >= state.controllers.size()) continue;
+    const double t = state.controllers[i].next_sample;
+    if (t > state.time + kSampleTolerance * Ts) next = std::min(next, t);
+  }
+  return next;
+}
+
+void update_controllers(const Model& model, State& state) {
+  const double t = state.time;
+  for (size_t i = 0; i < model.controllers.size(); ++i) {
+    const Controller& c = model.controllers[i];
+    ControllerMemory& m = state.controllers[i];
+    const double raw = controller_measurement(model, c, state);
+    if (!std::isfinite(raw))
+      throw ControllerError("controller '" + c.name + "': the measurement is not finite " + at_time(t));
+    if (c.delay > 0.0) record(m, t, raw);
+    const bool due = c.sample_period <= 0.0 || t >= m.next_sample - kSampleTolerance * c.sample_period;
+    if (c.delay > 0.0) (void)delayed(m, t - c.delay);  // drop what no query needs, sampled or not
+    if (!due) continue;
+
+    double y = c.delay > 0.0 ? delayed(m, t - c.delay) : raw;
+    if (c.quantization > 0.0) y = c.quantization * std::round(y / c.quantization);
+    const double r = c.target.value(t);
+    const double e = r - y;
+    const bool first = std::isnan(m.last_sample);
+    const double dt = first ? 0.0 : t - m.last_sample;
+    const double signal = c.derivative_on_measurement ? -y : e;
+
+    // D: backward Euler of T_f D' + D = kd s' (the plain difference quotient without a filter).
+    if (first || c.kd == 0.0)
+      m.derivative = 0.0;
+    else if (c.derivative_filter > 0.0 || dt > 0.0)
+      m.derivative =
+          (c.derivative_filter * m.derivative + c.kd * (signal - m.last_signal)) / (c.derivative_filter + dt);
+
+    // I: backward rectangle, kept from winding up while the command is saturated.
+    double integral = m.integral + c.ki * e * dt;
+    double unsaturated = c.offset + c.kp * e + integral + m.derivative;
+    double u = std::clamp(unsaturated, c.min, c.max);
+    switch (c.anti_windup) {
+      case Controller::AntiWindup::Clamp:
+        // Conditional integration: no integration that would push further into the limit it is at.
+        if (u != unsaturated && (unsaturated - u) * c.ki * e > 0.0) {
+          integral = m.integral;
+          unsaturated = c.offset + c.kp * e + integral + m.derivative;
+          u = std::clamp(unsaturated, c.min, c.max);
+        }
+        break;
+      case Controller::AntiWindup::BackCalculation:
+        if (c.tracking_time > 0.0) integral += (u - unsaturated) * dt / c.tracking_time;
+        break;
+      case Controller::AntiWindup::None:
+        break;
+    }
+    if (!std::isfinite(u))
+      throw ControllerError("controller '" + c.name + "': its command to '" + c.command_name + "' is not finite " +
+                            at_time(t) + " (target " + format_significant(r, 6) + ", measurement " +
+                            format_significant(y, 6) + ")");
+    set_input_value(model, state.inputs, c.command, u);
+
+    m.integral = integral;
+    m.last_signal = signal;
+    m.last_sample = t;
+    m.target = r;
+    m.measurement = y;
+    m.error = e;
+    m.command = u;
+    m.saturated = u != unsaturated;
+    if (c.sample_period > 0.0)
+      m.next_sample = (std::floor(t / c.sample_period + kSampleTolerance) + 1.0) * c.sample_period;
+  }
+}
+
+}  // namespace rf::solver

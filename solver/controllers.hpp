@@ -1,0 +1,99 @@
+// solver/controllers.hpp — feedback controllers in the loop of the dynamics (the model file's `controllers:`): each
+// samples a measurement through its sensor (delay, quantisation), compares it with a target history and writes one
+// solver input (state.hpp's Inputs: a joint force, a motion drive's target, a load's or an actuation's level), held
+// between samples (zero-order hold). The compiled description lives in Model::controllers, what changes from sample
+// to sample in State::controllers; step_dynamic lands on the sampling instants and updates them after every
+// accepted step, initial_dynamic_state at t = 0, so solve_dynamic, the library's Simulation and `rodforge run` all
+// run them the same way.
+#pragma once
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solver/time_profile.hpp"
+
+namespace rf::solver {
+
+struct Model;
+struct State;
+
+/// Where a solver input is in Inputs: which vector and which entry.
+struct InputSlot {
+  enum class Kind { JointForce, JointTarget, LoadLevel } kind = Kind::LoadLevel;
+  int index = -1;  // joint (JointForce, JointTarget) or model-file load (LoadLevel)
+};
+
+/// A PID controller: u = offset + kp e + I + D with e = target - measurement, the derivative term low-pass
+/// filtered, the command saturated to [min, max] with anti-windup of the integral.
+struct Controller {
+  std::string name;
+
+  // ---- what is measured: a joint's coordinate q [rad | m] or a component of a named point's world position [m]
+  enum class Measure { JointCoordinate, PointPosition } measure = Measure::JointCoordinate;
+  int joint = -1;     // JointCoordinate
+  int point = -1;     // PointPosition: Model::points
+  int component = 0;  // PointPosition: 0, 1, 2 for x, y, z
+
+  // ---- the sensor: the controller sees the measurement `delay` seconds late (linearly interpolated between the
+  // states at step ends; before t = 0 the initial value), rounded to a multiple of `quantization` (0: exact)
+  double delay = 0.0;
+  double quantization = 0.0;
+
+  TimeProfile target;  // r(t), in the measurement's unit
+
+  // ---- the law
+  double kp = 0.0, ki = 0.0, kd = 0.0;
+  double derivative_filter = 0.0;          // [s] time constant T_f of D' = (kd e' - D) / T_f (backward Euler); 0: none
+  bool derivative_on_measurement = false;  // D from -y instead of e (no kick when the target jumps)
+  double offset = 0.0;                     // command at zero error (a feed-forward or bias)
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  enum class AntiWindup { Clamp, BackCalculation, None } anti_windup = AntiWindup::Clamp;
+  double tracking_time = 0.0;  // [s] back-calculation: I' += (u_sat - u) / tracking_time
+
+  double sample_period = 0.0;  // [s] 0: every accepted step
+
+  InputSlot command;         // the input it writes
+  std::string command_name;  // "joint.shoulder.force" (tables, messages)
+};
+
+/// What a controller carries from sample to sample, and its signals at the last one (tables/controllers.csv).
+struct ControllerMemory {
+  double next_sample = 0.0;  // [s] the next sampling instant (every step: 0, i.e. at every update)
+  double last_sample = std::numeric_limits<double>::quiet_NaN();  // [s] time of the last sample, NaN before the first
+  double integral = 0.0;                                          // I
+  double derivative = 0.0;                                        // D (filtered)
+  double last_signal = 0.0;  // e (or -y) at the last sample, for the difference quotient
+  // The signals at the last sample.
+  double target = 0.0, measurement = 0.0, error = 0.0, command = 0.0;
+  bool saturated = false;
+  // The sensor's history for the delay: (time, raw value) at step ends, a ring buffer grown by doubling (so a steady
+  // run allocates nothing once it holds `delay` worth of steps).
+  std::vector<double> history_t, history_y;
+  int history_head = 0, history_size = 0;
+};
+
+/// A controller's measurement or command that is not finite: the run stops there (solve_dynamic reports it as its
+/// failure, with the results so far).
+struct ControllerError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The controllers' state at the start of a run: nothing sampled yet.
+std::vector<ControllerMemory> make_controller_memory(const Model& model);
+
+/// The earliest sampling instant after state.time of a controller with a sample period, or +inf (none, or all
+/// sample at every step): step_dynamic shortens a step to end there.
+double next_sampling_time(const Model& model, const State& state);
+
+/// After an accepted step (and at t = 0): records the measurements in the sensors' histories, samples the
+/// controllers due at state.time and writes their commands into state.inputs (sized on first use, NaN elsewhere).
+/// Reads the poses and joint coordinates of `state` only. Throws ControllerError naming the controller and the time
+/// when a measurement or a command is not finite.
+void update_controllers(const Model& model, State& state);
+
+/// The measured quantity of `c` at the state (before its sensor).
+double controller_measurement(const Model& model, const Controller& c, const State& state);
+
+}  // namespace rf::solver
