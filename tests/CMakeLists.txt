@@ -36,6 +36,7 @@ rodforge_tests(solver_tests solver
 
 rodforge_tests(model_tests model
   FILES read_spec read_spec_values read_surfaces compile_model write_spec run_size number_at_path
+        read_controllers                  # controllers: each form read and compiled, the reader's refusals
         write_spec_project                # the models the sample projects resolve into, through tagging
   LIBS rf_tagging rf_model yaml-cpp)
 

@@ -39,7 +39,7 @@ model::Spec read_text(const std::string& yaml, const std::string& name) {
 std::vector<fs::path> sample_models() {
   std::vector<fs::path> files;
   const fs::path root = rf::test::source_path("samples");
-  for (const char* dir : {"benchmarks", "dynamics", "grm"})
+  for (const char* dir : {"benchmarks", "dynamics", "grm", "controllers"})
     for (const auto& e : fs::directory_iterator(root / dir)) {
       const fs::path& p = e.path();
       if (p.extension() != ".yaml") continue;
@@ -107,6 +107,20 @@ std::string model_difference(const solver::Model& a, const solver::Model& b) {
         a.actuations[i].rest_strain_shift != b.actuations[i].rest_strain_shift ||
         a.actuations[i].profile != b.actuations[i].profile)
       return item("actuations", i);
+  if (a.controllers.size() != b.controllers.size()) return "controller count";
+  for (size_t i = 0; i < a.controllers.size(); ++i) {
+    const solver::Controller &x = a.controllers[i], &y = b.controllers[i];
+    const bool same_law =
+        x.name == y.name && x.measure == y.measure && x.joint == y.joint && x.point == y.point &&
+        x.component == y.component && x.kp == y.kp && x.ki == y.ki && x.kd == y.kd &&
+        x.derivative_filter == y.derivative_filter && x.derivative_on_measurement == y.derivative_on_measurement &&
+        x.offset == y.offset && x.min == y.min && x.max == y.max && x.anti_windup == y.anti_windup &&
+        x.tracking_time == y.tracking_time && x.sample_period == y.sample_period && x.delay == y.delay &&
+        x.quantization == y.quantization && x.command.kind == y.command.kind && x.command.index == y.command.index;
+    if (!same_law) return item("controllers", i);
+    for (double t : {0.0, 0.1, 0.25, 0.5, 1.0})
+      if (x.target.value(t) != y.target.value(t)) return item("controllers", i) + ".target";
+  }
   if (a.characteristic_length != b.characteristic_length || a.title != b.title) return "characteristic_length or title";
   return "";
 }
@@ -372,6 +386,33 @@ std::vector<model::JointSpec> every_joint_form() {
   return joints;
 }
 
+// Every key of a PID controller; a point's component with a profile target; the defaults.
+std::vector<model::ControllerSpec> every_controller_form() {
+  model::ControllerSpec all;
+  all.name = "every_key";
+  all.joint = "j_revolute";
+  all.target_given = true;
+  all.target.kind = K::Constant, all.target.to = 0.2;
+  all.command = "joint.j_revolute.force";
+  all.kp = 3.5, all.ki = 0.25, all.kd = 0.125, all.derivative_filter = 0.01, all.derivative_on = "measurement";
+  all.offset = -0.5, all.limits = Vec2(-2.0, 3.0), all.anti_windup = "back_calculation", all.tracking_time = 0.3;
+  all.sample_period = 0.002, all.delay = 0.001, all.quantization = 1e-4;
+  model::ControllerSpec point;
+  point.name = "tip_z";
+  point.point = "arm.end", point.component = 2;
+  point.target_given = true;
+  point.target = profile(K::Ramp);
+  point.target.start = 0.1, point.target.end = 0.5, point.target.from = 0.0, point.target.to = 0.02;
+  point.command = "joint.j_drive.target";
+  point.kp = 2.0, point.limits = Vec2(-1.0, 1.0), point.anti_windup = "none";
+  model::ControllerSpec defaults;
+  defaults.name = "slide";
+  defaults.joint = "j_prismatic";
+  defaults.target.kind = K::Constant, defaults.target.to = 0.0;
+  defaults.command = "load.0";
+  return {all, point, defaults};
+}
+
 model::LoadSpec load(model::LoadSpec::Kind kind, const std::string& target, const Vec3& value,
                      const solver::TimeProfile& p = {}) {
   model::LoadSpec l;
@@ -453,6 +494,7 @@ model::Spec every_field_spec(const fs::path& dir) {
   s.outputs.formats = {"csv", "report", "3mf"};
   s.surfaces = {surface("arm skin", "arm", {}, ""), surface("branched \"part\"", "", {"poly", "arc"}, ""),
                 surface("hub shell", "", {}, "hub"), surface("base", "", {}, "ground")};
+  s.controllers = every_controller_form();
   return s;
 }
 
