@@ -227,6 +227,7 @@ void compare(Diff& d, const std::string& p, const ControllerSpec& a, const Contr
   d.text(p + ".measure.joint", a.joint, b.joint);
   d.text(p + ".measure.point", a.point, b.point);
   d.integer(p + ".measure.component", a.component, b.component);
+  d.flag(p + ".measure.quantity rotation", a.rotation, b.rotation);
   d.flag(p + ".target given", a.target_given, b.target_given);
   compare(d, p + ".target", a.target, b.target);
   d.text(p + ".target_file", a.target_file, b.target_file);

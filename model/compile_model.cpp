@@ -858,7 +858,8 @@ struct Compiler {
           sink.error(cs.measure_target_src, unknown_point_message(what + ": measure", cs.point));
           ok = false;
         } else {
-          c.measure = solver::Controller::Measure::PointPosition;
+          c.measure =
+              cs.rotation ? solver::Controller::Measure::PointRotation : solver::Controller::Measure::PointPosition;
           c.point = point_index.at(cs.point);
           c.component = cs.component;
         }

@@ -246,11 +246,13 @@ const KeyTable kControllerKeys{"#/$defs/controller", {
     map_key("sensor"),
 }};
 
-// What a controller measures: a joint's coordinate, or a component of a named point's position in world.
+// What a controller measures: a joint's coordinate, or a component of a named point's position in world or of its
+// rotation vector from the reference state.
 const KeyTable kControllerMeasureKeys{"#/$defs/controller_measure", {
     string_key("joint"),
     string_key("point"),
     choice_key("component", {"x", "y", "z"}),
+    choice_key("quantity", {"position", "rotation"}).or_default(std::string("position")),
 }};
 
 const KeyTable kSensorKeys{"#/$defs/sensor", {

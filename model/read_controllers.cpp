@@ -35,10 +35,12 @@ ControllerSpec read_controller(Reader& r, const YAML::Node& n, const SourceLoc& 
         c.measure_target_src = meas.value_loc("joint");
         c.joint = meas.ref("joint", "a joint name").value_or("");
         if (meas.has("component")) meas.not_allowed("component", "with joint (a joint has one coordinate)");
+        if (meas.has("quantity")) meas.not_allowed("quantity", "with joint (it measures the joint's coordinate)");
       } else {
         c.measure_target_src = meas.value_loc("point");
         c.point = meas.ref("point", kPointName).value_or("");
         if (const auto comp = meas.choice("component", true)) c.component = (*comp)[0] - 'x';
+        if (const auto q = meas.choice("quantity")) c.rotation = *q == "rotation";
       }
     }
   }

@@ -267,6 +267,7 @@ struct ControllerSpec {
   std::string type = "pid";
   std::string joint, point;  // measure: exactly one
   int component = -1;        // measure.component with point: 0, 1, 2 for x, y, z
+  bool rotation = false;     // measure.quantity: rotation (the point's rotation vector from the reference), or position
   SourceLoc measure_src, measure_target_src;
   solver::TimeProfile target;  // `target:` a number (constant) or a profile; 0 when absent
   std::string target_file;     // a table or spline target's `file:`, or ""

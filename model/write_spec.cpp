@@ -360,6 +360,7 @@ std::string controller(const Writer& w, const ControllerSpec& c) {
     measure.add("joint", name(c.joint));
   else
     measure.add("point", name(c.point)).add("component", std::string(1, static_cast<char>('x' + c.component)));
+  if (c.rotation) measure.add("quantity", "rotation");
   f.add("measure", measure.str());
   if (c.target_given) {
     if (c.target.kind == TimeProfile::Kind::Constant && c.target_file.empty())

@@ -7,6 +7,7 @@
 
 #include "common/format_number.hpp"
 #include "solver/input_names.hpp"
+#include "solver/lie/so3.hpp"
 #include "solver/model.hpp"
 #include "solver/state.hpp"
 
@@ -63,7 +64,10 @@ std::vector<ControllerMemory> make_controller_memory(const Model& model) {
 double controller_measurement(const Model& model, const Controller& c, const State& state) {
   if (c.measure == Controller::Measure::JointCoordinate) return state.joint_q[c.joint];
   const NamedPoint& p = model.points[c.point];
-  return point_pose(model, state.X_WN, p).p[c.component];
+  const SE3 X = point_pose(model, state.X_WN, p);
+  if (c.measure == Controller::Measure::PointPosition) return X.p[c.component];
+  const Mat3 R0 = (model.node_X0[p.node] * p.X_NP).R;
+  return lie::log_so3(X.R * R0.transpose())[c.component];
 }
 
 double next_sampling_time(const Model& model, const State& state) {

@@ -29,11 +29,12 @@ struct InputSlot {
 struct Controller {
   std::string name;
 
-  // ---- what is measured: a joint's coordinate q [rad | m] or a component of a named point's world position [m]
-  enum class Measure { JointCoordinate, PointPosition } measure = Measure::JointCoordinate;
+  // ---- what is measured: a joint's coordinate q [rad | m], a component of a named point's world position [m], or
+  // of its rotation from the reference state, the rotation vector log(R R_0^T) in world axes [rad] (|angle| < pi)
+  enum class Measure { JointCoordinate, PointPosition, PointRotation } measure = Measure::JointCoordinate;
   int joint = -1;     // JointCoordinate
-  int point = -1;     // PointPosition: Model::points
-  int component = 0;  // PointPosition: 0, 1, 2 for x, y, z
+  int point = -1;     // PointPosition, PointRotation: Model::points
+  int component = 0;  // PointPosition, PointRotation: 0, 1, 2 for x, y, z
 
   // ---- the sensor: the controller sees the measurement `delay` seconds late (linearly interpolated between the
   // states at step ends; before t = 0 the initial value), rounded to a multiple of `quantization` (0: exact)

@@ -90,6 +90,8 @@ TEST(ReadControllers, TheReadersRefusalsNameTheirPlace) {
       {"{name: a, measure: {joint: hinge, component: x}, command: joint.hinge.force}",
        "m.yaml:9:39: error: controllers[0] 'a': measure: 'component' is not allowed with joint (a joint has one "
        "coordinate)"},
+      {"{name: a, measure: {joint: hinge, quantity: rotation}, command: joint.hinge.force}",
+       "m.yaml:9:39: error: controllers[0] 'a': measure: 'quantity' is not allowed with joint"},
       {"{name: a, measure: {joint: hinge}, command: joint.hinge.force, tracking_time: 0.1, limits: [-1, 1]}",
        "m.yaml:9:68: error: controllers[0] 'a': 'tracking_time' is not allowed unless anti_windup is back_calculation"},
       {"{name: a, measure: {joint: hinge}, command: joint.hinge.force, target: fast}",

@@ -404,6 +404,7 @@ std::vector<model::ControllerSpec> every_controller_form() {
   point.target = profile(K::Ramp);
   point.target.start = 0.1, point.target.end = 0.5, point.target.from = 0.0, point.target.to = 0.02;
   point.command = "joint.j_drive.target";
+  point.rotation = true;
   point.kp = 2.0, point.limits = Vec2(-1.0, 1.0), point.anti_windup = "none";
   model::ControllerSpec defaults;
   defaults.name = "slide";

@@ -146,3 +146,88 @@ TEST_P(PidClosedLoop, MatchesTheExactSampledDataResponseAndConvergesWithTheStep)
 INSTANTIATE_TEST_SUITE_P(Hinges, PidClosedLoop,
                          ::testing::Values(Hinge{0.0, 0.0},    // a rigid pendulum under gravity
                                            Hinge{3.0, 0.2}));  // on a sprung, damped hinge
+
+// The energy balance with a controller in the loop: the hinge torque's work (tables/energy.csv's actuation_work)
+// accounts for the change of kinetic and gravitational energy, to an error of second order in the step (the
+// trapezoidal rule on the drive's power, generalized-alpha without numerical dissipation).
+TEST(PidEnergyBalance, TheTorquesWorkIsTheChangeOfEnergy) {
+  double previous = INFINITY;
+  for (const double h : {2e-3, 1e-3, 5e-4}) {
+    const std::string yaml =
+        "rigid_bodies:\n"
+        "  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [0, 0, -0.5]}\n"
+        "joints:\n"
+        "  - {name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0]}\n"
+        "loads:\n"
+        "  - {type: gravity, value: [0, 0, -9.81]}\n"
+        "controllers:\n"
+        "  - {name: swing, measure: {joint: hinge}, command: joint.hinge.force, kp: 30, ki: 20, kd: 3,\n"
+        "     target: {type: smooth, start: 0, end: 0.5, from: 0, to: 0.8}, limits: [-12, 12]}\n";
+    DiagnosticSink sink;
+    const model::Spec spec = model::read_spec_from_string(yaml, "swing.yaml", sink);
+    const solver::Model m = model::compile_model(spec, sink);
+    ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+    solver::DynamicOptions o;
+    o.duration = 1.5;
+    o.step = h;
+    o.adaptive = false;
+    o.rho_inf = 1.0;  // no numerical dissipation: what the balance misses is the integration error alone
+    double worst = 0.0, work = 0.0, start = NAN;
+    const solver::DynamicResult r = solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) {
+      const double balance = f.kinetic + f.elastic + f.gravitational - f.external_work - f.drive_work + f.dissipated;
+      if (std::isnan(start)) start = balance;
+      worst = std::max(worst, std::abs(balance - start));
+      work = std::max(work, std::abs(f.drive_work));
+    });
+    ASSERT_TRUE(r.completed) << r.message;
+    const double relative = worst / work;
+    SCOPED_TRACE("h = " + std::to_string(h) + ": balance error " + std::to_string(relative) + " of the work");
+    EXPECT_GT(work, 2.97);  // at least m g d (1 - cos 0.8) = 2.97 J to lift the bob (3.8 J at the most)
+    // Second order in the step with every-step sampling: measured 2.9e-5, 7.2e-6 and 1.8e-6 of the work.
+    EXPECT_LT(relative, 1e-4);
+    if (std::isfinite(previous)) EXPECT_LT(relative, 0.3 * previous);
+    previous = relative;
+  }
+}
+
+// A soft finger's tip angle regulated by its actuation level (a pneumatic bending actuator's pressure): a clamped
+// bar (L = 0.5 m, EI = 0.8 N m^2) whose active stress is a uniform moment of 1.6 N m at level 1, a PI controller on
+// the tip's rotation about z writing actuation.bar. Under a uniform moment the bar is an exact arc, tip angle
+// M L / EI (Euler's elastica under a pure end moment; the roll-up case of Simo & Vu-Quoc 1986), so holding 0.6 rad
+// takes the level 0.6 EI / (1.6 L) = 0.6. The bar has no structural damping: its first bending mode (28 rad/s) keeps
+// ringing about the target, so the level (the integral, smooth) and the tip angle's mean are what settle.
+TEST(PidSoftFinger, TipAngleRegulatedByTheActuationLevelSettlesOnTheExactArc) {
+  const std::string yaml =
+      "beams:\n"
+      "  - {name: bar, start: [0, 0, 0], end: [0.5, 0, 0], elements: 8,\n"
+      "     section: {EA: 2.0e4, GA2: 1.0e4, GA3: 1.0e4, GJ: 0.6, EI2: 0.8, EI3: 0.8, mass_per_length: 0.2,\n"
+      "               rotary_inertia: [1e-4, 5e-5, 5e-5]}}\n"
+      "supports:\n"
+      "  - {point: bar.start, type: clamp}\n"
+      "loads:\n"
+      "  - {type: active_stress, beam: bar, stress: [0, 0, 0, 0, 0, 1.6], profile: {type: constant, value: 0}}\n"
+      "controllers:\n"
+      "  - {name: tip_angle, measure: {point: bar.end, quantity: rotation, component: z}, command: actuation.bar,\n"
+      "     target: {type: smooth, start: 0, end: 1.5, from: 0, to: 0.6}, kp: 0.1, ki: 4}\n";
+  DiagnosticSink sink;
+  const model::Spec spec = model::read_spec_from_string(yaml, "finger.yaml", sink);
+  const solver::Model m = model::compile_model(spec, sink);
+  ASSERT_FALSE(sink.has_errors()) << sink.format_all();
+  solver::DynamicOptions o;
+  o.duration = 4.0;
+  o.step = 1e-3;
+  o.adaptive = false;
+  double level = NAN, angle_sum = 0.0;
+  int samples = 0;
+  const solver::DynamicResult r = solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) {
+    const solver::ControllerMemory& c = f.state->controllers[0];
+    level = c.command;
+    if (f.time > 3.0 + 1e-9) {
+      angle_sum += c.measurement;
+      ++samples;
+    }
+  });
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_NEAR(level, 0.6, 1e-3);                // measured 0.59951 (the integral still follows the ringing)
+  EXPECT_NEAR(angle_sum / samples, 0.6, 1e-4);  // the mean over the last second: measured 0.600001
+}
