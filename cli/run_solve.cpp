@@ -15,6 +15,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/run_size_check.hpp"
+#include "common/format_number.hpp"
 #include "exporter/result_writer.hpp"
 #include "exporter/write_linear.hpp"
 #include "exporter/write_modes.hpp"
@@ -169,10 +170,21 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
   try {
     r = solver::solve_dynamic(model, options, on_frame, nullptr, start_pose.empty() ? nullptr : &start_pose);
   } catch (...) {
+    // The exception's own message (its first line: a Python error's traceback follows) says which input or
+    // controller failed; it is rethrown unchanged.
+    std::string why;
+    try {
+      throw;
+    } catch (const std::exception& e) {
+      why = e.what();
+      why = why.substr(0, why.find('\n'));
+    } catch (...) {
+    }
     exporter::RunSummary run;
     run.status = "failed";
     run.analysis = "dynamic";
-    run.message = "stopped at t = " + std::to_string(t_last) + " s by an exception from the control";
+    run.message = "stopped at t = " + format_significant(t_last, 6) + " s by an exception from the control" +
+                  (why.empty() ? "" : ": " + why);
     run.model_file = opt.model_path;
     run.model_hash = exporter::model_content_hash(opt.model_path, model::referenced_files(spec));
     run.load_factor = t_last;

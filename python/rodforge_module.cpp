@@ -1,5 +1,6 @@
 // python/rodforge_module.cpp — the Python module `rodforge` (pybind11): rodforge::Simulation with NumPy arrays,
-// name-keyed views of points, bodies and joints, and Python callbacks run each step (python/rodforge.pyi).
+// name-keyed views of points, bodies, joints and controllers, Python callbacks run each step, and the modes and linear
+// models of modal and linearize files as NumPy arrays (python/rodforge.pyi).
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "rodforge/analysis.hpp"
 #include "rodforge/simulation.hpp"
 
 namespace py = pybind11;
@@ -22,8 +24,9 @@ py::array_t<double> matrix_array(const double* data, py::ssize_t rows, py::ssize
   return py::array_t<double>({rows, cols}, data);
 }
 
-// sim.points / sim.bodies / sim.joints: a read-only mapping by name, each item computed when it is asked for.
-enum class ViewKind { Points, Bodies, Joints };
+// sim.points / sim.bodies / sim.joints / sim.controllers: a read-only mapping by name, each item computed when it is
+// asked for.
+enum class ViewKind { Points, Bodies, Joints, Controllers };
 
 struct NamedView {
   Simulation* sim;
@@ -34,6 +37,8 @@ struct NamedView {
         return sim->point_names();
       case ViewKind::Bodies:
         return sim->body_names();
+      case ViewKind::Controllers:
+        return sim->controller_names();
       case ViewKind::Joints:
         break;
     }
@@ -42,6 +47,7 @@ struct NamedView {
   py::object get(const std::string& name) const {
     try {
       if (kind == ViewKind::Joints) return py::cast(sim->joint(name));
+      if (kind == ViewKind::Controllers) return py::cast(sim->controller(name));
       return py::cast(kind == ViewKind::Points ? sim->point(name) : sim->body(name));
     } catch (const rodforge::Error& e) {  // the library's message names the nearest; a mapping raises KeyError
       throw py::key_error(e.what());
@@ -52,6 +58,25 @@ struct NamedView {
 struct NodesView {
   Simulation* sim;
 };
+
+// A read-only NumPy view of `n` doubles at `data` with `shape`, kept alive by `owner` (its base: no copy).
+py::array owned_view(const double* data, std::vector<py::ssize_t> shape, py::handle owner) {
+  py::array_t<double> a(shape, data, owner);
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
+template <rodforge::Matrix rodforge::LinearModel::*field>
+py::array linear_matrix(py::object self) {
+  const rodforge::Matrix& m = self.cast<const rodforge::LinearModel&>().*field;
+  return owned_view(m.data.data(), {m.rows, m.cols}, self);
+}
+
+template <std::vector<double> rodforge::Modes::*field>
+py::array modes_vector(py::object self) {
+  const std::vector<double>& v = self.cast<const rodforge::Modes&>().*field;
+  return owned_view(v.data(), {static_cast<py::ssize_t>(v.size())}, self);
+}
 
 }  // namespace
 
@@ -103,6 +128,22 @@ PYBIND11_MODULE(rodforge, m) {
         return "Joint('" + j.name + "', " + j.type + ", q=" + std::to_string(j.q) + ")";
       });
 
+  py::class_<rodforge::ControllerState>(m, "Controller",
+                                        "A model-file controller at its last sample (a row of tables/controllers.csv).")
+      .def_readonly("name", &rodforge::ControllerState::name)
+      .def_readonly("input", &rodforge::ControllerState::input, "The input it writes, 'joint.hinge.force', ...")
+      .def_readonly("sampled_at", &rodforge::ControllerState::sampled_at,
+                    "Time of the last sample [s]; NaN before the first.")
+      .def_readonly("target", &rodforge::ControllerState::target, "Target at the last sample.")
+      .def_readonly("measurement", &rodforge::ControllerState::measurement,
+                    "The measurement as the sensor gave it (delayed, quantised).")
+      .def_readonly("error", &rodforge::ControllerState::error, "target - measurement.")
+      .def_readonly("command", &rodforge::ControllerState::command, "The command held on its input.")
+      .def_readonly("saturated", &rodforge::ControllerState::saturated, "Whether the command is at a limit.")
+      .def("__repr__", [](const rodforge::ControllerState& c) {
+        return "Controller('" + c.name + "', " + c.input + ", command=" + std::to_string(c.command) + ")";
+      });
+
   py::class_<rodforge::NodeState>(m, "Node", "A node of the compiled model.")
       .def_readonly("name", &rodforge::NodeState::name)
       .def_property_readonly(
@@ -141,6 +182,77 @@ PYBIND11_MODULE(rodforge, m) {
            })
       .def("__len__", [](const NodesView& v) { return v.sim->node_count(); });
 
+  py::class_<rodforge::Modes>(m, "Modes",
+                              "The modes of a modal analysis file (tables/modes.csv, mode_shapes.csv), by increasing "
+                              "eigenvalue; the arrays are read-only views of this object.")
+      .def_readonly("about", &rodforge::Modes::about, "'reference' or 'static'.")
+      .def_readonly("kinds", &rodforge::Modes::kinds, "Per mode: 'regular', 'rigid' or 'unstable'.")
+      .def_readonly("node_names", &rodforge::Modes::node_names, "The compiled model's nodes.")
+      .def_property_readonly("frequencies", &modes_vector<&rodforge::Modes::frequencies>,
+                             "Undamped natural frequencies [Hz], shape (n_modes,).")
+      .def_property_readonly("damping_ratios", &modes_vector<&rodforge::Modes::damping_ratios>,
+                             "Damping ratios with joint dampers (else 0), shape (n_modes,).")
+      .def_property_readonly("damped_frequencies", &modes_vector<&rodforge::Modes::damped_frequencies>,
+                             "Damped frequencies [Hz] with joint dampers (else 0), shape (n_modes,).")
+      .def_property_readonly(
+          "shapes",
+          [](py::object self) {
+            const rodforge::Modes& r = self.cast<const rodforge::Modes&>();
+            const auto modes = static_cast<py::ssize_t>(r.frequencies.size());
+            return owned_view(r.shapes.data(), {modes, static_cast<py::ssize_t>(r.node_names.size()), 6}, self);
+          },
+          "Mode shapes (n_modes, n_nodes, 6): [ux, uy, uz, rx, ry, rz] per node in world, mass-normalised, as "
+          "mode_shapes.csv.")
+      .def("__len__", [](const rodforge::Modes& r) { return r.frequencies.size(); });
+
+  py::class_<rodforge::LinearModel>(
+      m, "LinearModel",
+      "The linear model of a linearize analysis file (linear/*.mtx, index.json): M z'' + Dmp z' + K z = Bu u, "
+      "y = Cz z + Cv z' + D u; x' = A x + B u, y = C x + D u with x = [z; z']. Dense read-only arrays (views of this "
+      "object).")
+      .def_readonly("about", &rodforge::LinearModel::about, "'reference' or 'static'.")
+      .def_property_readonly("A", &linear_matrix<&rodforge::LinearModel::A>,
+                             "(2 n_dof, 2 n_dof); empty when first_order is False.")
+      .def_property_readonly("B", &linear_matrix<&rodforge::LinearModel::B>,
+                             "(2 n_dof, n_inputs); empty when first_order is False.")
+      .def_property_readonly("C", &linear_matrix<&rodforge::LinearModel::C>, "(n_outputs, 2 n_dof) [Cz Cv].")
+      .def_property_readonly("D", &linear_matrix<&rodforge::LinearModel::D>, "(n_outputs, n_inputs).")
+      .def_property_readonly("M", &linear_matrix<&rodforge::LinearModel::M>, "Mass on z, (n_dof, n_dof).")
+      .def_property_readonly("Dmp", &linear_matrix<&rodforge::LinearModel::Dmp>, "Damping on z, (n_dof, n_dof).")
+      .def_property_readonly("K", &linear_matrix<&rodforge::LinearModel::K>, "Stiffness on z, (n_dof, n_dof).")
+      .def_property_readonly("Bu", &linear_matrix<&rodforge::LinearModel::Bu>, "(n_dof, n_inputs).")
+      .def_property_readonly("Cz", &linear_matrix<&rodforge::LinearModel::Cz>, "(n_outputs, n_dof).")
+      .def_property_readonly("Cv", &linear_matrix<&rodforge::LinearModel::Cv>, "(n_outputs, n_dof).")
+      .def_readonly("first_order", &rodforge::LinearModel::first_order)
+      .def_readonly("first_order_note", &rodforge::LinearModel::first_order_note, "Why A and B are empty, or ''.")
+      .def_readonly("state_names", &rodforge::LinearModel::state_names)
+      .def_readonly("state_units", &rodforge::LinearModel::state_units)
+      .def_readonly("input_names", &rodforge::LinearModel::input_names)
+      .def_readonly("input_units", &rodforge::LinearModel::input_units)
+      .def_readonly("output_names", &rodforge::LinearModel::output_names)
+      .def_readonly("output_units", &rodforge::LinearModel::output_units);
+
+  m.def(
+      "modes",
+      [](const std::string& file, const std::map<std::string, double>& set, bool allow_large) {
+        rodforge::Options o;
+        o.allow_large = allow_large;
+        return rodforge::modes(file, set, o);
+      },
+      py::arg("file"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
+      "Solves the modes of a modal analysis file (`analysis: {type: modal}`) as `rodforge solve` does, about the "
+      "reference state or the static equilibrium (about: static). Raises rodforge.Error.");
+  m.def(
+      "linearize",
+      [](const std::string& file, const std::map<std::string, double>& set, bool allow_large) {
+        rodforge::Options o;
+        o.allow_large = allow_large;
+        return rodforge::linearize(file, set, o);
+      },
+      py::arg("file"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
+      "The linear state-space model of a linearize analysis file (`analysis: {type: linearize}`) as `rodforge "
+      "solve` writes it to linear/. Raises rodforge.Error.");
+
   py::class_<Simulation>(m, "Simulation",
                          "A model or project file built as `rodforge run FILE --set NAME=VALUE` builds it, at t = 0.\n"
                          "Stepping needs `analysis: {type: dynamic}`; its steps are `rodforge solve`'s.")
@@ -171,7 +283,10 @@ PYBIND11_MODULE(rodforge, m) {
            "stepped state is left as it was.")
       .def("set_input", &Simulation::set_input, py::arg("name"), py::arg("value"),
            "Sets an input from the next step on: 'joint.NAME.force', 'joint.NAME.target', 'load.N', "
-           "'actuation.BEAM' (input_names lists them); NaN gives the model's profile back.")
+           "'actuation.BEAM' (input_names lists them). A NaN or infinite value raises rodforge.Error naming the "
+           "input and the time (clear_input gives the profile back).")
+      .def("clear_input", &Simulation::clear_input, py::arg("name"),
+           "The model's profile for the input again, from the next step on.")
       .def("input", &Simulation::input, py::arg("name"), "The value set for an input, NaN when none.")
       .def_property_readonly("input_names", &Simulation::input_names, "Every input this model takes.")
       .def_property_readonly(
@@ -193,7 +308,24 @@ PYBIND11_MODULE(rodforge, m) {
           },
           py::keep_alive<0, 1>(), "Joints: sim.joints['j1'].q.")
       .def_property_readonly(
+          "controllers",
+          [](Simulation& s) {
+            return NamedView{&s, ViewKind::Controllers};
+          },
+          py::keep_alive<0, 1>(), "The model file's controllers: sim.controllers['hold_angle'].command.")
+      .def_property_readonly(
           "nodes", [](Simulation& s) { return NodesView{&s}; }, py::keep_alive<0, 1>(), "Nodes by index.")
+      .def_property_readonly(
+          "node_positions",
+          [](py::object self) {
+            const Simulation::PositionsView v = self.cast<const Simulation&>().node_positions_view();
+            const auto d = static_cast<py::ssize_t>(sizeof(double));
+            py::array_t<double> a({static_cast<py::ssize_t>(v.count), py::ssize_t{3}}, {v.stride * d, d}, v.data, self);
+            a.attr("setflags")(py::arg("write") = false);
+            return a;
+          },
+          "Every node's world position [m], shape (n_nodes, 3): a read-only view of the simulation's state (no "
+          "copy; its base is the Simulation), updated in place by each step.")
       .def_property_readonly("beams", &Simulation::beam_names, "Beam names.")
       .def(
           "sections",

@@ -15,6 +15,7 @@
 #include "common/format_number.hpp"
 #include "model/analysis_options.hpp"
 #include "model/spec.hpp"
+#include "simulation/resolve_file.hpp"
 #include "solver/assembly.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/initial_state.hpp"
@@ -125,6 +126,26 @@ struct Simulation::Impl {
     return out;
   }
 
+  ControllerState controller(int i) const {
+    const rs::Controller& c = model.controllers[i];
+    ControllerState out;
+    out.name = c.name;
+    out.input = c.command_name;
+    const std::vector<rs::ControllerMemory>& memory = S().controllers;
+    if (static_cast<size_t>(i) >= memory.size()) {  // not a dynamic analysis: nothing sampled
+      out.sampled_at = out.target = out.measurement = out.error = out.command = NAN;
+      return out;
+    }
+    const rs::ControllerMemory& m = memory[i];
+    out.sampled_at = m.last_sample;
+    out.target = m.target;
+    out.measurement = m.measurement;
+    out.error = m.error;
+    out.command = m.command;
+    out.saturated = m.saturated;
+    return out;
+  }
+
   std::vector<SectionState> sections(int b) const {
     std::vector<SectionState> out;
     const rs::Workspace& w = W();
@@ -144,29 +165,42 @@ struct Simulation::Impl {
   }
 };
 
-Simulation::Simulation(const std::string& file, const std::map<std::string, double>& set, const Options& options)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& d = *impl_;
-  d.file = file;
-  d.set = set;
-  d.options = options;
+namespace detail {
+
+ResolvedFile resolve_file(const std::string& file, const std::map<std::string, double>& set, const Options& options,
+                          rf::solver::Model& model) {
   for (const auto& [name, value] : set)
     if (!std::isfinite(value)) throw Error("set '" + name + "': the value is not a finite number");
+  ResolvedFile out;
   rf::DiagnosticSink sink;
-  rf::tagging::ResolvedProject project = rf::cli::resolve_input(file, set, options.allow_large, "", sink, &d.model);
+  rf::tagging::ResolvedProject project = rf::cli::resolve_input(file, set, options.allow_large, "", sink, &model);
   std::string errors;
   for (const rf::Diagnostic& diag : sink.diagnostics()) {
     if (diag.severity == rf::Severity::Error)
       errors += diag.format() + "\n";
     else
-      d.warnings.push_back(diag.format());
+      out.warnings.push_back(diag.format());
   }
   if (sink.has_errors()) {
     errors +=
         std::to_string(sink.error_count()) + (sink.error_count() == 1 ? " error" : " errors") + " in '" + file + "'";
     throw Error(errors);
   }
-  d.spec = std::move(project.spec);
+  out.spec = std::move(project.spec);
+  return out;
+}
+
+}  // namespace detail
+
+Simulation::Simulation(const std::string& file, const std::map<std::string, double>& set, const Options& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.file = file;
+  d.set = set;
+  d.options = options;
+  detail::ResolvedFile resolved = detail::resolve_file(file, set, options, d.model);
+  d.spec = std::move(resolved.spec);
+  d.warnings = std::move(resolved.warnings);
   d.ws = rs::make_workspace(d.model);
   if (!d.dynamic_analysis()) {
     d.state = rs::make_state(d.model);
@@ -208,8 +242,13 @@ bool Simulation::step() {
   if (d.restart && d.steps == 0) {  // as solve_dynamic starts with DynamicOptions::inputs
     const rs::Inputs inputs = d.state.inputs;
     d.ws = rs::make_workspace(d.model);
-    d.state =
+    rs::State fresh =
         rs::initial_dynamic_state(d.model, d.ws, nullptr, d.start_pose.empty() ? nullptr : &d.start_pose, &inputs);
+    // The poses stay in their memory: node_positions_view() points there.
+    std::vector<rf::SE3> poses = std::move(d.state.X_WN);
+    std::copy(fresh.X_WN.begin(), fresh.X_WN.end(), poses.begin());
+    fresh.X_WN.swap(poses);
+    d.state = std::move(fresh);
   }
   d.restart = false;
   // The step control of solve_dynamic, landing on every output time, so that the steps are the CLI's.
@@ -239,8 +278,18 @@ int Simulation::run_until(double t, const StepCallback& callback) {
 
 void Simulation::set_input(const std::string& name, double value) {
   Impl& d = *impl_;
-  if (std::isinf(value)) throw Error("input '" + name + "': the value is infinite");
-  rs::set_input_value(d.model, d.S().inputs, d.slot(name), value);
+  const rs::InputSlot slot = d.slot(name);
+  if (!std::isfinite(value))
+    throw Error("input '" + name + "': the value is " + (std::isnan(value) ? "NaN" : "infinite") +
+                " at t = " + rf::format_significant(d.S().time, 6) + " s; clear_input('" + name +
+                "') gives the model's profile back");
+  rs::set_input_value(d.model, d.S().inputs, slot, value);
+  if (!d.live_state && d.steps == 0 && d.dynamic_analysis()) d.restart = true;
+}
+
+void Simulation::clear_input(const std::string& name) {
+  Impl& d = *impl_;
+  rs::set_input_value(d.model, d.S().inputs, d.slot(name), NAN);  // NaN in Inputs: the model's own
   if (!d.live_state && d.steps == 0 && d.dynamic_analysis()) d.restart = true;
 }
 
@@ -308,6 +357,33 @@ State Simulation::state() const {
     out.joints[d.model.joints[j].name] = d.joint(static_cast<int>(j), js[j]);
   for (size_t b = 0; b < d.model.beam_name.size(); ++b)
     out.beams[d.model.beam_name[b]] = d.sections(static_cast<int>(b));
+  return out;
+}
+
+Simulation::PositionsView Simulation::node_positions_view() const {
+  static_assert(sizeof(rf::SE3) % sizeof(double) == 0, "SE3 is a block of doubles");
+  const std::vector<rf::SE3>& X = impl_->state.X_WN;
+  PositionsView v;
+  if (X.empty()) return v;
+  v.data = X[0].p.data();
+  v.count = static_cast<int>(X.size());
+  v.stride = static_cast<int>(sizeof(rf::SE3) / sizeof(double));
+  return v;
+}
+
+std::vector<std::string> Simulation::controller_names() const {
+  std::vector<std::string> out;
+  for (const rs::Controller& c : impl_->model.controllers) out.push_back(c.name);
+  return out;
+}
+
+ControllerState Simulation::controller(const std::string& name) const {
+  return impl_->controller(find_name(controller_names(), name, "controller"));
+}
+
+std::vector<ControllerState> Simulation::controllers() const {
+  std::vector<ControllerState> out;
+  for (size_t i = 0; i < impl_->model.controllers.size(); ++i) out.push_back(impl_->controller(static_cast<int>(i)));
   return out;
 }
 

@@ -67,6 +67,17 @@ struct State {
   std::map<std::string, std::vector<SectionState>> beams;
 };
 
+/// A model-file controller (`controllers:`) at its last sample, as a row of tables/controllers.csv: its target,
+/// the measurement as its sensor gave it (delayed, quantised), the error, the command it holds on its input, and
+/// whether that command is at a limit. Before the first sample the time is NaN.
+struct ControllerState {
+  std::string name;
+  std::string input;        // the input it writes: "joint.hinge.force", ...
+  double sampled_at = 0.0;  // [s] time of the last sample
+  double target = 0.0, measurement = 0.0, error = 0.0, command = 0.0;
+  bool saturated = false;
+};
+
 struct Options {
   bool allow_large = false;  // past the run size limits (docs/limits.md), as `--allow-large`
 };
@@ -82,8 +93,8 @@ using StepCallback = std::function<void(Simulation&)>;
 /// set the trajectory is the CLI's, bit for bit.
 ///
 /// Inputs (names from input_names()): each replaces the model's profile value from the next step on, held (zero
-/// rate); NaN gives the profile back. Inputs set before the first step act from t = 0: the initial accelerations
-/// are made with them.
+/// rate), until clear_input gives the profile back. Inputs set before the first step act from t = 0: the initial
+/// accelerations are made with them.
 ///   joint.NAME.force   generalized force on a revolute or prismatic joint's coordinate [N m] or [N]: replaces a
 ///                      force drive's profile, or acts on a free or flexible joint alongside its spring
 ///   joint.NAME.target  prescribed coordinate [rad] or [m] of a joint with a motion drive (rigid, or a series elastic
@@ -117,8 +128,11 @@ class Simulation {
   int run_until(double t, const StepCallback& callback = {});
 
   /// Sets an input (see the class comment); throws Error naming the nearest input for an unknown name, or saying
-  /// why the joint takes no such input. value NaN: the model's own again.
+  /// why the joint takes no such input, and for a value that is NaN or infinite (naming the input and the time: a
+  /// controller's division by zero is an error, not the profile back).
   void set_input(const std::string& name, double value);
+  /// The model's profile for the input again, from the next step on.
+  void clear_input(const std::string& name);
   double input(const std::string& name) const;  // NaN: not set
   std::vector<std::string> input_names() const;
 
@@ -134,11 +148,27 @@ class Simulation {
   std::vector<SectionState> sections(const std::string& beam) const;
   State state() const;
 
+  /// Every node's world position in the Simulation's own stepped state, without a copy: node n's [x, y, z] are
+  /// data[n * stride + k]. The memory is the Simulation's for its lifetime and each step() updates it in place (a
+  /// run() works on a state of its own and leaves it as it was).
+  struct PositionsView {
+    const double* data = nullptr;
+    int count = 0;   // nodes
+    int stride = 0;  // doubles from one node's x to the next's
+  };
+  PositionsView node_positions_view() const;
+
+  /// The model file's controllers, in its order, at their last sample (inside run(): the run's).
+  std::vector<std::string> controller_names() const;
+  ControllerState controller(const std::string& name) const;
+  std::vector<ControllerState> controllers() const;
+
   /// Solves the model from t = 0 into `folder` as `rodforge run FILE --set ... -o folder` does (folder/model/
   /// holds the built model, then tables, VTK files, summary.json ...), with the inputs set so far acting from t = 0
   /// and `callback` called at t = 0 and after every step (dynamics), where it may set inputs. The stepped
   /// state of this Simulation is left as it was. Throws Error with the CLI's messages when the run fails or its
-  /// results cannot be written; an exception from the callback propagates after the frames so far are written.
+  /// results cannot be written. An exception from the callback (a set_input with NaN) stops the run: summary.json says
+  /// "failed" with the time and the exception's message, the frames so far are written, and the exception propagates.
   void run(const std::string& folder, const StepCallback& callback = {});
 
   struct Impl;

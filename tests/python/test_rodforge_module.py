@@ -4,6 +4,7 @@
 import csv
 import math
 import os
+import re
 import subprocess
 import tempfile
 import traceback
@@ -162,3 +163,142 @@ def test_target_on_a_driven_joint_and_the_state_views(tmp_path):
     np.testing.assert_allclose(node.position, sim.bodies["bob"].position, atol=1e-15)  # the bob's node at its CG
     assert node.rotation.shape == (3, 3) and node.twist.shape == (6,)
     np.testing.assert_allclose(node.rotation @ node.rotation.T, np.eye(3), atol=1e-12)
+
+
+def test_nan_is_an_error_and_clear_input_gives_the_profile_back(tmp_path):
+    sim = rodforge.Simulation(pendulum(str(tmp_path)))
+    sim.set_input("joint.pin.force", 0.26)
+    sim.run_until(0.25)
+    with pytest.raises(rodforge.Error) as info:
+        sim.set_input("joint.pin.force", float("nan"))
+    assert str(info.value) == ("input 'joint.pin.force': the value is NaN at t = 0.25 s; "
+                               "clear_input('joint.pin.force') gives the model's profile back")
+    assert sim.input("joint.pin.force") == 0.26
+    sim.clear_input("joint.pin.force")
+    assert math.isnan(sim.input("joint.pin.force"))
+
+
+def test_nan_from_a_callback_in_run_stops_it_with_the_frames_so_far(tmp_path):
+    import json
+    sim = rodforge.Simulation(pendulum(str(tmp_path)))
+
+    def divides_by_zero(s):  # a gain scheduled on a quantity that vanishes at 0.26 s: 0 / 0 from there
+        scale = np.float64(0.0 if s.t > 0.255 else 1.0)
+        with np.errstate(invalid="ignore"):
+            s.set_input("joint.pin.force", float(0.26 * scale / scale))
+
+    with pytest.raises(rodforge.Error, match=r"input 'joint.pin.force': the value is NaN at t = 0.26 s") as info:
+        sim.run(str(tmp_path / "out"), divides_by_zero)
+    assert any(frame.name == "divides_by_zero" for frame in info.traceback)
+    summary = json.load(open(tmp_path / "out" / "summary.json"))
+    assert summary["status"] == "failed"
+    # The exception's first line, as Python names it: "Error: input ...".
+    assert re.match(r"stopped at t = 0\.26 s by an exception from the control: (\w+: )?input 'joint\.pin\.force': "
+                    r"the value is NaN at t = 0\.26 s", summary["message"]), summary["message"]
+    assert summary["load_factor"] == pytest.approx(0.26, abs=1e-12)
+    with open(tmp_path / "out" / "tables" / "joints.csv") as f:
+        times = [float(r["time"]) for r in csv.DictReader(f)]
+    np.testing.assert_allclose(times, [0.0, 0.1, 0.2], atol=1e-12)  # output_interval 0.1
+
+
+def test_model_file_controllers_as_the_cli_tables(tmp_path):
+    model = os.path.join(SOURCE, "samples", "controllers", "pendulum_pid.yaml")
+    out = tmp_path / "out"
+    subprocess.run([EXE, "run", model, "--set", "analysis.duration=0.4", "-o", str(out), "--outputs", "csv"],
+                   check=True, capture_output=True)
+    with open(out / "tables" / "controllers.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) > 100
+    sim = rodforge.Simulation(model, set={"analysis.duration": 0.4})
+    assert list(sim.controllers) == ["hold_angle"]
+    matched = [0]
+
+    def compare(s):
+        i = matched[0]
+        if i >= len(rows) or abs(float(rows[i]["time"]) - s.t) > 1e-9:
+            return
+        r, c = rows[i], s.controllers["hold_angle"]
+        assert (c.name, c.input) == (r["controller"], r["input"]) == ("hold_angle", "joint.hinge.force")
+        for key in ("sampled_at", "target", "measurement", "error", "command"):
+            assert getattr(c, key) == pytest.approx(float(r[key]), abs=1e-12), (key, s.t)
+        assert c.saturated == (r["saturated"] == "1")
+        matched[0] += 1
+
+    compare(sim)
+    sim.run_until(0.4, compare)
+    assert matched[0] == len(rows)
+    with pytest.raises(KeyError, match="did you mean 'hold_angle'"):
+        sim.controllers["hold_angel"]
+
+
+def read_matrix_market(path):
+    """A Matrix Market 'coordinate real general' file (1-based) as a dense array."""
+    with open(path) as f:
+        lines = [line for line in f if not line.startswith("%")]
+    rows, cols, entries = (int(v) for v in lines[0].split())
+    a = np.zeros((rows, cols))
+    for line in lines[1:1 + entries]:
+        i, j, v = line.split()
+        a[int(i) - 1, int(j) - 1] = float(v)
+    return a
+
+
+def test_linearize_returns_the_cli_linear_model(tmp_path):
+    import json
+    model = os.path.join(SOURCE, "samples", "benchmarks", "pendulum_linearize.yaml")
+    out = tmp_path / "out"
+    subprocess.run([EXE, "run", model, "-o", str(out), "--outputs", "csv"], check=True, capture_output=True)
+    lm = rodforge.linearize(model)
+    assert lm.about == "static" and lm.first_order
+    for name in ("A", "B", "C", "D", "M", "Dmp", "K", "Bu", "Cz", "Cv"):
+        np.testing.assert_allclose(getattr(lm, name), read_matrix_market(out / "linear" / (name + ".mtx")),
+                                   rtol=0, atol=1e-12, err_msg=name)
+    index = json.load(open(out / "linear" / "index.json"))
+    assert lm.state_names == [s["name"] for s in index["states"]]
+    assert lm.state_units == [s["unit"] for s in index["states"]]
+    assert lm.input_names == [u["name"] for u in index["inputs"]]
+    assert lm.input_units == [u["unit"] for u in index["inputs"]]
+    assert lm.output_names == [y["name"] for y in index["outputs"]]
+    assert lm.output_units == [y["unit"] for y in index["outputs"]]
+    # The arrays are views of the result, kept alive by it: no copy, read-only.
+    A = lm.A
+    assert not A.flags.owndata and not A.flags.writeable and A.base is lm
+    del lm
+    np.testing.assert_allclose(A, read_matrix_market(out / "linear" / "A.mtx"), rtol=0, atol=1e-12)
+
+
+def test_modes_return_the_cli_frequencies_and_shapes(tmp_path):
+    model = os.path.join(SOURCE, "samples", "benchmarks", "cantilever_modes.yaml")
+    out = tmp_path / "out"
+    subprocess.run([EXE, "run", model, "-o", str(out), "--outputs", "csv"], check=True, capture_output=True)
+    r = rodforge.modes(model)
+    with open(out / "tables" / "modes.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(r) == len(rows) == 6
+    np.testing.assert_allclose(r.frequencies, [float(m["frequency"]) for m in rows], rtol=1e-12, atol=0)
+    assert r.kinds == [m["kind"] for m in rows]
+    with open(out / "tables" / "mode_shapes.csv") as f:
+        shapes = list(csv.DictReader(f))
+    n = len(r.node_names)
+    assert r.shapes.shape == (6, n, 6)
+    expected = np.array([[float(s[k]) for k in ("ux", "uy", "uz", "rx", "ry", "rz")] for s in shapes])
+    np.testing.assert_allclose(r.shapes.reshape(-1, 6), expected, rtol=0, atol=1e-12)
+    assert [s["node"] for s in shapes[:n]] == r.node_names
+    assert r.shapes.base is r and not r.frequencies.flags.owndata
+    with pytest.raises(rodforge.Error, match=r"modes\(\) needs 'analysis: \{type: modal\}' \(this is a dynamic"):
+        rodforge.modes(pendulum(str(tmp_path)))
+
+
+def test_node_positions_are_a_view_that_each_step_updates(tmp_path):
+    model = os.path.join(SOURCE, "samples", "dynamics", "flexible_pendulum_joint.yaml")
+    sim = rodforge.Simulation(model)
+    sim.set_input("joint.shoulder.force", 0.5)  # set before the first step: the initial state is made again
+    p = sim.node_positions
+    assert p.shape == (len(sim.nodes), 3)
+    assert not p.flags.owndata and not p.flags.writeable and p.base is sim
+    before = p.copy()
+    sim.run_until(0.2)
+    assert not np.array_equal(p, before)  # it moved, and the view shows it without being fetched again
+    np.testing.assert_array_equal(p, [sim.nodes[i].position for i in range(len(sim.nodes))])
+    del sim
+    assert np.all(np.isfinite(p))  # the view keeps the Simulation alive

@@ -111,10 +111,10 @@ TEST(Simulation, JointTorqueAcceleratesThePendulum) {
   const rodforge::Vec3 p = sim.body("bob").position;
   EXPECT_NEAR(p[0], 0.5 * std::cos(j.q), 1e-12);
   EXPECT_NEAR(p[1], 0.5 * std::sin(j.q), 1e-12);
-  // NaN gives the model back: no torque, so the rate settles and holds. A command changed between steps acts from
-  // the middle of the next step in generalized-alpha's velocity update (its pseudo-acceleration carries the step
+  // clear_input gives the model back: no torque, so the rate settles and holds. A command changed between steps acts
+  // from the middle of the next step in generalized-alpha's velocity update (its pseudo-acceleration carries the step
   // over, a transient that rho_inf = 0.9 damps out): the impulse is tau (0.5 s + h / 2), h = 0.01 s.
-  sim.set_input("joint.pin.force", NAN);
+  sim.clear_input("joint.pin.force");
   EXPECT_TRUE(std::isnan(sim.input("joint.pin.force")));
   sim.run_until(1.0);
   EXPECT_NEAR(sim.joint("pin").q_dot, alpha * 0.505, 1e-9);
@@ -134,16 +134,18 @@ TEST(Simulation, ForceInputReplacesAForceDrivesProfile) {
   fs::remove_all(dir);
 }
 
-TEST(Simulation, NanInputsAreTheModelBitForBit) {
-  const fs::path dir = sim_test_dir("nan");
+TEST(Simulation, ClearedInputsAreTheModelBitForBit) {
+  const fs::path dir = sim_test_dir("cleared");
   const std::string model =
       write_sim_model(dir, pendulum_model(", stiffness: 3.0, damping: 0.1",
                                           "  - {type: gravity, value: [0, -9.81, 0], profile: {type: ramp, to: 1.0, "
                                           "start: 0, end: 0.5}}\n"))
           .string();
   Simulation plain(model), cleared(model);
-  cleared.set_input("joint.pin.force", NAN);
-  cleared.set_input("load.0", NAN);
+  cleared.set_input("joint.pin.force", 1.0);
+  cleared.set_input("load.0", 2.0);
+  cleared.clear_input("joint.pin.force");
+  cleared.clear_input("load.0");
   while (plain.step()) {
     ASSERT_TRUE(cleared.step());
     ASSERT_EQ(plain.joint("pin").q, cleared.joint("pin").q) << "t = " << plain.time();
@@ -151,6 +153,127 @@ TEST(Simulation, NanInputsAreTheModelBitForBit) {
   }
   EXPECT_LT(plain.joint("pin").q, -0.5);  // it did move
   fs::remove_all(dir);
+}
+
+// The text of the rodforge::Error `f` throws, or "no error".
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const rodforge::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string read_text(const fs::path& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The rows of a CSV file as cells, the header first.
+std::vector<std::vector<std::string>> csv_rows(const fs::path& f) {
+  std::ifstream in(f);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream ss(line);
+    rows.emplace_back();
+    for (std::string c; std::getline(ss, c, ',');) rows.back().push_back(c);
+  }
+  return rows;
+}
+
+TEST(Simulation, NanInputIsAnErrorNamingTheInputAndTheTime) {
+  const fs::path dir = sim_test_dir("nan");
+  const std::string model = write_sim_model(dir, pendulum_model()).string();
+  Simulation sim(model);
+  sim.set_input("joint.pin.force", 0.26);
+  sim.run_until(0.25);
+  EXPECT_EQ(error_of([&] { sim.set_input("joint.pin.force", NAN); }),
+            "input 'joint.pin.force': the value is NaN at t = 0.25 s; clear_input('joint.pin.force') gives the "
+            "model's profile back");
+  EXPECT_THAT(error_of([&] { sim.set_input("joint.pin.force", -INFINITY); }),
+              ::testing::HasSubstr("input 'joint.pin.force': the value is infinite at t = 0.25 s"));
+  EXPECT_EQ(sim.input("joint.pin.force"), 0.26);  // the command held is unchanged
+  // An unknown name is reported as such whatever the value.
+  EXPECT_THAT(error_of([&] { sim.set_input("joint.pn.force", NAN); }), ::testing::HasSubstr("unknown input"));
+
+  // A controller computing NaN inside run(): the run stops there, summary.json says failed at that time naming
+  // the input, the frames so far are written and the exception propagates.
+  const std::string message = error_of([&] {
+    sim.run((dir / "out").string(), [](Simulation& s) {
+      s.set_input("joint.pin.force", s.time() > 0.255 ? 0.0 / (s.time() - s.time()) : 0.26);
+    });
+  });
+  EXPECT_THAT(message, ::testing::HasSubstr("input 'joint.pin.force': the value is NaN at t = 0.26 s"));
+  const std::string summary = read_text(dir / "out" / "summary.json");
+  EXPECT_THAT(summary, ::testing::HasSubstr("\"status\": \"failed\""));
+  EXPECT_THAT(summary, ::testing::HasSubstr("stopped at t = 0.26 s by an exception from the control: input "
+                                            "'joint.pin.force': the value is NaN at t = 0.26 s"));
+  const auto rows = csv_rows(dir / "out" / "tables" / "joints.csv");
+  ASSERT_EQ(rows.size(), 4u);  // the header and t = 0, 0.1, 0.2 (output_interval 0.1)
+  EXPECT_EQ(std::stod(rows.back()[1]), 0.2);
+  fs::remove_all(dir);
+}
+
+// The model file's PID controller seen through the library, stepped, against `rodforge run`'s controllers.csv.
+TEST(Simulation, ControllersAsTheCliTables) {
+  const fs::path dir = sim_test_dir("controllers");
+  const std::string model = rf::test::source_path("samples/controllers/pendulum_pid.yaml").string();
+  const std::string cmd = rf::test::rodforge_exe() + " run " + model + " --set analysis.duration=0.4 -o " +
+                          (dir / "out").string() + " --outputs csv > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto rows = csv_rows(dir / "out" / "tables" / "controllers.csv");
+  ASSERT_GT(rows.size(), 100u);
+  ASSERT_THAT(rows[0], ::testing::ElementsAre("step", "time", "controller", "input", "sampled_at", "target",
+                                              "measurement", "error", "command", "saturated"));
+
+  Simulation sim(model, {{"analysis.duration", 0.4}});
+  EXPECT_THAT(sim.controller_names(), ::testing::ElementsAre("hold_angle"));
+  size_t row = 1, saturated = 0;
+  const auto compare = [&](const Simulation& s) {
+    if (row >= rows.size() || std::abs(std::stod(rows[row][1]) - s.time()) > 1e-9) return;  // not an output time
+    const std::vector<std::string>& r = rows[row];
+    ASSERT_EQ(r.size(), 10u);
+    const rodforge::ControllerState c = s.controller("hold_angle");
+    EXPECT_EQ(c.name, r[2]);
+    EXPECT_EQ(c.input, r[3]);
+    EXPECT_EQ(c.input, "joint.hinge.force");
+    EXPECT_NEAR(c.sampled_at, std::stod(r[4]), 1e-12) << "t = " << s.time();
+    EXPECT_NEAR(c.target, std::stod(r[5]), 1e-12) << "t = " << s.time();
+    EXPECT_NEAR(c.measurement, std::stod(r[6]), 1e-12) << "t = " << s.time();
+    EXPECT_NEAR(c.error, std::stod(r[7]), 1e-12) << "t = " << s.time();
+    EXPECT_NEAR(c.command, std::stod(r[8]), 1e-12) << "t = " << s.time();
+    EXPECT_EQ(c.saturated, r[9] == "1") << "t = " << s.time();
+    saturated += c.saturated;
+    ++row;
+  };
+  compare(sim);
+  sim.run_until(0.4, compare);
+  EXPECT_EQ(row, rows.size());
+  EXPECT_GT(saturated, 0u);  // the swing saturates it
+  const std::vector<rodforge::ControllerState> all = sim.controllers();
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(all[0].command, sim.controller("hold_angle").command);
+  EXPECT_THAT(error_of([&] { sim.controller("hold_angel"); }), ::testing::HasSubstr("did you mean 'hold_angle'"));
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, NodePositionsViewIsTheStateUpdatedInPlace) {
+  Simulation sim(rf::test::source_path("samples/dynamics/flexible_pendulum_joint.yaml").string());
+  sim.set_input("joint.shoulder.force", 0.5);  // before the first step: the initial state is made again
+  const Simulation::PositionsView v = sim.node_positions_view();
+  ASSERT_EQ(v.count, sim.node_count());
+  ASSERT_GE(v.stride, 3);
+  const std::vector<double> before(v.data, v.data + (v.count - 1) * v.stride + 3);
+  sim.run_until(0.2);
+  const Simulation::PositionsView w = sim.node_positions_view();
+  EXPECT_EQ(w.data, v.data);                                               // the same memory, moved by the steps
+  EXPECT_NE(std::vector<double>(v.data, v.data + before.size()), before);  // the pendulum swung
+  for (int n = 0; n < v.count; ++n)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(v.data[n * v.stride + k], sim.node(n).frame.position[k]) << n;
 }
 
 TEST(Simulation, TargetInputMovesARigidlyDrivenJoint) {

@@ -1,0 +1,24 @@
+// simulation/resolve_file.hpp — library API, internal: a model or project file resolved and compiled as
+// `rodforge run FILE --set ...` does it, for Simulation and the in-memory analyses (include/rodforge/analysis.hpp).
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "model/spec.hpp"
+#include "rodforge/simulation.hpp"
+#include "solver/model.hpp"
+
+namespace rodforge::detail {
+
+struct ResolvedFile {
+  rf::model::Spec spec;
+  std::vector<std::string> warnings;  // as the CLI prints them
+};
+
+/// Compiles into `model` (in place, as the CLI does). Throws Error with every error as the CLI prints it
+/// ("FILE:LINE:COL: error: ...", one per line).
+ResolvedFile resolve_file(const std::string& file, const std::map<std::string, double>& set, const Options& options,
+                          rf::solver::Model& model);
+
+}  // namespace rodforge::detail
