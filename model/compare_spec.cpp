@@ -246,6 +246,16 @@ void compare(Diff& d, const std::string& p, const ControllerSpec& a, const Contr
   d.number(p + ".sample_period", a.sample_period, b.sample_period);
   d.number(p + ".sensor.delay", a.delay, b.delay);
   d.number(p + ".sensor.quantization", a.quantization, b.quantization);
+  d.text(p + ".about", a.about, b.about);
+  d.text(p + ".gain", a.gain_file, b.gain_file);
+  if (d.same_size(p + ".gain rows", static_cast<size_t>(a.gain.rows()), static_cast<size_t>(b.gain.rows())) &&
+      d.same_size(p + ".gain columns", static_cast<size_t>(a.gain.cols()), static_cast<size_t>(b.gain.cols())))
+    for (Eigen::Index k = 0; k < a.gain.size() && !d.found(); ++k)
+      d.number(p + ".gain entry " + std::to_string(k), a.gain.data()[k], b.gain.data()[k]);
+  d.texts(p + ".commands", a.commands, b.commands);
+  if (d.same_size(p + ".offset", a.offsets.size(), b.offsets.size()))
+    for (size_t k = 0; k < a.offsets.size(); ++k)
+      d.number(p + ".offset[" + std::to_string(k) + "]", a.offsets[k], b.offsets[k]);
 }
 
 // Each pair of a list's items, as "key[i]".

@@ -6,12 +6,16 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
+#include "model/analysis_options.hpp"
 #include "model/section_shapes.hpp"
 #include "solver/inertia.hpp"
 #include "solver/input_names.hpp"
 #include "solver/lie/se3.hpp"
+#include "solver/rest_linearisation.hpp"
+#include "solver/static_solver.hpp"
 
 namespace rf::model {
 namespace {
@@ -831,6 +835,10 @@ struct Compiler {
       const ControllerSpec& cs = spec.controllers[i];
       commanded.push_back("");
       const std::string what = "controllers[" + std::to_string(i) + "] '" + cs.name + "'";
+      if (cs.type == "state_feedback") {
+        build_state_feedback(cs, what, commanded);
+        continue;
+      }
       solver::Controller c;
       c.name = cs.name;
       bool ok = true;
@@ -866,31 +874,11 @@ struct Compiler {
         ok = false;  // reported by the reader
       }
       if (!cs.command.empty()) {
-        try {
-          c.command = solver::find_input(m, cs.command);
+        if (const auto slot = command_slot(cs.command, cs.command_src, what, commanded)) {
+          c.command = *slot;
           commanded.back() = cs.command;
           c.command_name = cs.command;
-          if (c.command.kind == solver::InputSlot::Kind::JointTarget && m.joints[c.command.index].driven_rigidly()) {
-            sink.error(cs.command_src,
-                       what + ": command: joint '" + m.joints[c.command.index].name +
-                           "' is rigidly driven: a controller's command steps at every sample, and a rigid drive would "
-                           "make its coordinate jump; give the joint a stiffness (a series elastic actuator), or drop "
-                           "its motion and command 'joint." +
-                           m.joints[c.command.index].name + ".force'");
-            ok = false;
-          }
-          if (const auto other = std::find(commanded.begin(), commanded.end() - 1, cs.command);
-              other != commanded.end() - 1) {
-            const size_t k = static_cast<size_t>(other - commanded.begin());
-            sink.error(cs.command_src, what + ": command: '" + cs.command + "' is written by controllers[" +
-                                           std::to_string(k) + "] '" + spec.controllers[k].name +
-                                           "' already (one controller per input)");
-            ok = false;
-          }
-        } catch (const std::invalid_argument& e) {
-          std::string why = e.what();
-          if (why.rfind("input '", 0) == 0) why = why.substr(why.find("': ") + 3);
-          sink.error(cs.command_src, what + ": command: " + (why == e.what() ? why : "'" + cs.command + "': " + why));
+        } else {
           ok = false;
         }
       }
@@ -928,6 +916,119 @@ struct Compiler {
       c.quantization = cs.quantization;
       m.controllers.push_back(std::move(c));
     }
+  }
+
+  // The input named `name` for `what`'s command, or nullopt (reported). `commanded`: each controller's commands so
+  // far, by controller index, "" for none; one controller per input.
+  std::optional<solver::InputSlot> command_slot(const std::string& name, const SourceLoc& at, const std::string& what,
+                                                const std::vector<std::string>& commanded) {
+    try {
+      const solver::InputSlot slot = solver::find_input(m, name);
+      if (slot.kind == solver::InputSlot::Kind::JointTarget && m.joints[slot.index].driven_rigidly()) {
+        sink.error(at, what + ": command: joint '" + m.joints[slot.index].name +
+                           "' is rigidly driven: a controller's command steps at every sample, and a rigid drive "
+                           "would make its coordinate jump; give the joint a stiffness (a series elastic actuator), "
+                           "or drop its motion and command 'joint." +
+                           m.joints[slot.index].name + ".force'");
+        return std::nullopt;
+      }
+      for (size_t k = 0; k < commanded.size(); ++k)
+        for (const std::string& other : split_commands(commanded[k]))
+          if (other == name) {
+            sink.error(at, what + ": command: '" + name + "' is written by controllers[" + std::to_string(k) + "] '" +
+                               spec.controllers[k].name + "' already (one controller per input)");
+            return std::nullopt;
+          }
+      return slot;
+    } catch (const std::invalid_argument& e) {
+      std::string why = e.what();
+      if (why.rfind("input '", 0) == 0) why = why.substr(why.find("': ") + 3);
+      sink.error(at, what + ": command: " + (why == e.what() ? why : "'" + name + "': " + why));
+      return std::nullopt;
+    }
+  }
+
+  static std::vector<std::string> split_commands(const std::string& joined) {
+    std::vector<std::string> names;
+    size_t start = 0;
+    while (start < joined.size()) {
+      const size_t end = std::min(joined.find('\n', start), joined.size());
+      names.push_back(joined.substr(start, end - start));
+      start = end + 1;
+    }
+    return names;
+  }
+
+  // A state feedback: its commands, the state it is about, N's least-squares inverse there and the gain's size.
+  void build_state_feedback(const ControllerSpec& cs, const std::string& what, std::vector<std::string>& commanded) {
+    // N^+ is dense (n_dof x n_free): fine for the small models state feedback is designed on.
+    constexpr int kMaxFreeDofs = 600;
+    solver::Controller c;
+    c.name = cs.name;
+    c.law = solver::Controller::Law::StateFeedback;
+    bool ok = !cs.commands.empty() && cs.gain.size() > 0;  // otherwise reported by the reader
+    std::string joined;
+    for (size_t k = 0; k < cs.commands.size(); ++k) {
+      const auto slot = command_slot(cs.commands[k], cs.commands_src[k], what, commanded);
+      if (!slot) {
+        ok = false;
+        continue;
+      }
+      c.commands.push_back(*slot);
+      c.command_names.push_back(cs.commands[k]);
+      joined += (joined.empty() ? "" : "\n") + cs.commands[k];
+      commanded.back() = joined;
+    }
+    if (!ok) return;
+    solver::State about = solver::make_state(m);
+    if (cs.about == "static") {
+      const solver::StaticResult st = solver::solve_static(m, static_options(spec.analysis.statics));
+      if (!st.converged) {
+        sink.error(cs.src, what + ": about: static: the static equilibrium did not converge: " + st.message);
+        return;
+      }
+      about.X_WN = st.X_WN;
+      about.lambda = st.constraint_forces;
+      about.load_factor = 1.0;
+    }
+    const solver::RestLinearisation lin = solver::linearise_at_rest(m, about);
+    const int n_free = lin.ws.n_free;
+    if (n_free > kMaxFreeDofs) {
+      sink.error(cs.src, what + ": the model has " + std::to_string(n_free) +
+                             " free dofs; a state feedback measures its state through a dense least-squares inverse "
+                             "of the constraints' null-space basis, formed up to " +
+                             std::to_string(kMaxFreeDofs) + " free dofs");
+      return;
+    }
+    Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n_free, n_free);
+    if (lin.N.size() > 0) N = Eigen::MatrixXd(lin.N);
+    const int n_dof = static_cast<int>(N.cols());
+    const long rows = static_cast<long>(cs.commands.size()), cols = 2L * n_dof;
+    if (cs.gain.rows() != rows || cs.gain.cols() != cols) {
+      sink.error(cs.gain_src, what + ": gain: '" + cs.gain_file + "' is " + std::to_string(cs.gain.rows()) + " x " +
+                                  std::to_string(cs.gain.cols()) + "; it must be " + std::to_string(rows) + " x " +
+                                  std::to_string(cols) + ": one row per command (" + std::to_string(rows) +
+                                  "), one column per state of x = [z; z'] (2 n_dof, n_dof = " + std::to_string(n_dof) +
+                                  ": the generalised coordinates of the linear model about the " +
+                                  (cs.about == "static" ? "static equilibrium" : "reference state") + ")");
+      return;
+    }
+    c.gain = cs.gain;
+    c.N_pinv = (N.transpose() * N).ldlt().solve(N.transpose());
+    c.free_dof.assign(n_free, -1);
+    for (int dof = 0; dof < 6 * m.n_nodes; ++dof)
+      if (lin.ws.free_index[dof] >= 0) c.free_dof[lin.ws.free_index[dof]] = dof;
+    c.about_X_WN = about.X_WN;
+    c.offsets = Eigen::VectorXd::Zero(rows);
+    if (!cs.offsets.empty()) c.offsets = Eigen::Map<const Eigen::VectorXd>(cs.offsets.data(), rows);
+    if (cs.limits) {
+      c.min = (*cs.limits)[0];
+      c.max = (*cs.limits)[1];
+    }
+    c.sample_period = cs.sample_period;
+    c.command = c.commands.front();
+    c.command_name = c.command_names.front();
+    m.controllers.push_back(std::move(c));
   }
 
   void set_characteristic_length() {

@@ -226,8 +226,8 @@ const KeyTable kSurfaceKeys{"#/$defs/surface", {
     string_key("body"),
 }};
 
-// A controller: its law (pid), what it measures, its target, the input it writes, and its sensor.
-const KeyTable kControllerKeys{"#/$defs/controller", {
+// A PID controller: what it measures, its target, the input it writes, and its sensor.
+const KeyTable kControllerKeys{"#/$defs/controller/oneOf/0", {
     string_key("name").required(),
     choice_key("type", {"pid"}).or_default(std::string("pid")),
     map_key("measure").required(),
@@ -244,6 +244,18 @@ const KeyTable kControllerKeys{"#/$defs/controller", {
     number_key("tracking_time", kPositive),
     number_key("sample_period", kNonNegative).or_default(0.0),
     map_key("sensor"),
+}};
+
+// A state feedback u = offset - K x on the linear model's state about an equilibrium, one command per row of K.
+const KeyTable kStateFeedbackKeys{"#/$defs/controller/oneOf/1", {
+    string_key("name").required(),
+    choice_key("type", {"state_feedback"}).required(),
+    choice_key("about", {"reference", "static"}).or_default(std::string("reference")),
+    string_key("gain").required(),
+    list_key("commands").required(),
+    list_key("offset"),
+    list_key("limits"),
+    number_key("sample_period", kNonNegative).or_default(0.0),
 }};
 
 // What a controller measures: a joint's coordinate, or a component of a named point's position in world.
@@ -281,6 +293,7 @@ const std::vector<const KeyTable*>& model_key_tables() {
                                                    &kOutputKeys,
                                                    &kSurfaceKeys,
                                                    &kControllerKeys,
+                                                   &kStateFeedbackKeys,
                                                    &kControllerMeasureKeys,
                                                    &kSensorKeys};
   return all;

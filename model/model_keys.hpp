@@ -28,7 +28,8 @@ extern const KeyTable kLinearInputKeys;        // analysis.inputs[i] (linearize)
 extern const KeyTable kLinearOutputKeys;       // analysis.outputs[i] (linearize)
 extern const KeyTable kOutputKeys;           // outputs
 extern const KeyTable kSurfaceKeys;          // surfaces[i]
-extern const KeyTable kControllerKeys;       // controllers[i]
+extern const KeyTable kControllerKeys;       // controllers[i] (type: pid)
+extern const KeyTable kStateFeedbackKeys;    // controllers[i] (type: state_feedback)
 extern const KeyTable kControllerMeasureKeys;  // controllers[i].measure
 extern const KeyTable kSensorKeys;             // controllers[i].sensor
 

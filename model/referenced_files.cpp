@@ -18,6 +18,7 @@ std::vector<std::string> referenced_files(const Spec& spec) {
   for (const JointSpec& j : spec.joints) add(j.motion_file), add(j.force_file);
   for (const LoadSpec& l : spec.loads) add(l.profile_file);
   for (const SurfaceSpec& s : spec.surfaces) add(s.mesh);
+  for (const ControllerSpec& c : spec.controllers) add(c.gain_file);
   return files;
 }
 

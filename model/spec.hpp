@@ -284,6 +284,15 @@ struct ControllerSpec {
   SourceLoc anti_windup_src;
   double sample_period = 0.0;              // [s] 0: every step
   double delay = 0.0, quantization = 0.0;  // sensor
+  // ---- type: state_feedback (u = offset - K x, x = [z; z'] of the linear model about `about`)
+  std::string about = "reference";  // reference | static (solved with the analysis's static settings)
+  std::string gain_file;            // `gain:` a Matrix Market file, as written (relative to the model file)
+  Eigen::MatrixXd gain;             // K as read (n_commands x 2 n_dof, checked when compiled)
+  SourceLoc gain_src;
+  std::vector<std::string> commands;  // one input per row of K
+  std::vector<SourceLoc> commands_src;
+  std::vector<double> offsets;  // u_ref per command; empty: zeros
+  SourceLoc offsets_src;
 };
 
 /// A whole model file.

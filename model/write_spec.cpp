@@ -355,6 +355,21 @@ std::string load(const Writer& w, const LoadSpec& l) {
 std::string controller(const Writer& w, const ControllerSpec& c) {
   Flow f;
   f.add("name", name(c.name)).add("type", c.type);
+  if (c.type == "state_feedback") {
+    if (c.about != "reference") f.add("about", c.about);
+    f.add("gain", quoted(w.file_ref(c.gain_file)));
+    std::string commands = "[";
+    for (size_t k = 0; k < c.commands.size(); ++k) commands += (k ? ", " : "") + name(c.commands[k]);
+    f.add("commands", commands + "]");
+    if (!c.offsets.empty()) {
+      std::string offsets = "[";
+      for (size_t k = 0; k < c.offsets.size(); ++k) offsets += (k ? ", " : "") + num(c.offsets[k]);
+      f.add("offset", offsets + "]");
+    }
+    if (c.limits) f.add("limits", "[" + num((*c.limits)[0]) + ", " + num((*c.limits)[1]) + "]");
+    if (c.sample_period != 0.0) f.add("sample_period", num(c.sample_period));
+    return f.str();
+  }
   Flow measure;
   if (!c.joint.empty())
     measure.add("joint", name(c.joint));

@@ -7,6 +7,7 @@
 
 #include "common/format_number.hpp"
 #include "solver/input_names.hpp"
+#include "solver/lie/se3.hpp"
 #include "solver/model.hpp"
 #include "solver/state.hpp"
 
@@ -66,6 +67,49 @@ double controller_measurement(const Model& model, const Controller& c, const Sta
   return point_pose(model, state.X_WN, p).p[c.component];
 }
 
+Eigen::VectorXd feedback_state(const Controller& c, const State& state) {
+  const Eigen::Index n_free = static_cast<Eigen::Index>(c.free_dof.size());
+  Eigen::VectorXd dh(n_free), v(n_free);
+  int last_node = -1;
+  Vec6 d = Vec6::Zero();
+  for (Eigen::Index i = 0; i < n_free; ++i) {
+    const int node = c.free_dof[i] / 6, k = c.free_dof[i] % 6;
+    if (node != last_node) d = lie::log_se3(c.about_X_WN[node].inverse() * state.X_WN[node]), last_node = node;
+    dh[i] = d[k];
+    v[i] = state.v[node][k];
+  }
+  Eigen::VectorXd x(2 * c.N_pinv.rows());
+  x << c.N_pinv * dh, c.N_pinv * v;
+  return x;
+}
+
+namespace {
+
+// Samples a state feedback: u = offset - K x, each command saturated.
+void sample_state_feedback(const Model& model, const Controller& c, ControllerMemory& m, State& state) {
+  const double t = state.time;
+  m.state = feedback_state(c, state);
+  if (!m.state.allFinite()) throw ControllerError("controller '" + c.name + "': the state is not finite " + at_time(t));
+  const Eigen::VectorXd unsaturated = c.offsets - c.gain * m.state;
+  m.commands = unsaturated.cwiseMax(c.min).cwiseMin(c.max);
+  for (Eigen::Index k = 0; k < m.commands.size(); ++k) {
+    if (!std::isfinite(m.commands[k]))
+      throw ControllerError("controller '" + c.name + "': its command to '" + c.command_names[k] + "' is not finite " +
+                            at_time(t));
+    set_input_value(model, state.inputs, c.commands[k], m.commands[k]);
+  }
+  m.last_sample = t;
+  m.target = 0.0;
+  m.measurement = m.state.size() > 0 ? m.state[0] : 0.0;
+  m.error = -m.measurement;
+  m.command = m.commands.size() > 0 ? m.commands[0] : 0.0;
+  m.saturated = m.commands != unsaturated;
+  if (c.sample_period > 0.0)
+    m.next_sample = (std::floor(t / c.sample_period + kSampleTolerance) + 1.0) * c.sample_period;
+}
+
+}  // namespace
+
 double next_sampling_time(const Model& model, const State& state) {
   double next = INFINITY;
   for (size_t i = 0; i < model.controllers.size(); ++i) {
@@ -82,6 +126,11 @@ void update_controllers(const Model& model, State& state) {
   for (size_t i = 0; i < model.controllers.size(); ++i) {
     const Controller& c = model.controllers[i];
     ControllerMemory& m = state.controllers[i];
+    if (c.law == Controller::Law::StateFeedback) {
+      if (c.sample_period <= 0.0 || t >= m.next_sample - kSampleTolerance * c.sample_period)
+        sample_state_feedback(model, c, m, state);
+      continue;
+    }
     const double raw = controller_measurement(model, c, state);
     if (!std::isfinite(raw))
       throw ControllerError("controller '" + c.name + "': the measurement is not finite " + at_time(t));

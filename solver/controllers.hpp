@@ -6,11 +6,13 @@
 // accepted step, initial_dynamic_state at t = 0, so solve_dynamic, the library's Simulation and `rodforge run` all
 // run them the same way.
 #pragma once
+#include <Eigen/Core>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/types.hpp"
 #include "solver/time_profile.hpp"
 
 namespace rf::solver {
@@ -25,9 +27,12 @@ struct InputSlot {
 };
 
 /// A PID controller: u = offset + kp e + I + D with e = target - measurement, the derivative term low-pass
-/// filtered, the command saturated to [min, max] with anti-windup of the integral.
+/// filtered, the command saturated to [min, max] with anti-windup of the integral. Or a state feedback:
+/// u = offset - K x on the state x = [z; z'] of the linear model about an equilibrium (state_space.hpp), one
+/// command per row of K, each saturated to [min, max].
 struct Controller {
   std::string name;
+  enum class Law { Pid, StateFeedback } law = Law::Pid;
 
   // ---- what is measured: a joint's coordinate q [rad | m] or a component of a named point's world position [m]
   enum class Measure { JointCoordinate, PointPosition } measure = Measure::JointCoordinate;
@@ -54,8 +59,18 @@ struct Controller {
 
   double sample_period = 0.0;  // [s] 0: every accepted step
 
-  InputSlot command;         // the input it writes
+  InputSlot command;         // the input it writes (a state feedback: its first command)
   std::string command_name;  // "joint.shoulder.force" (tables, messages)
+
+  // ---- state feedback: z from the node increments dh = log(X_about^-1 X) on the free dofs by the least-squares
+  // inverse of the linear model's N (z' likewise from the body twists), so that x is the linear model's state.
+  Eigen::MatrixXd gain;                    // K (n_commands x 2 n_dof)
+  Eigen::MatrixXd N_pinv;                  // (N^T N)^-1 N^T (n_dof x n_free)
+  std::vector<int> free_dof;               // (n_free) node dof 6 node + k of each free dof, as StateSpaceModel's
+  std::vector<SE3> about_X_WN;             // (n_nodes) the poses x is measured from
+  std::vector<InputSlot> commands;         // (n_commands) the inputs written, one per row of K
+  std::vector<std::string> command_names;  // (n_commands)
+  Eigen::VectorXd offsets;                 // (n_commands) u_ref
 };
 
 /// What a controller carries from sample to sample, and its signals at the last one (tables/controllers.csv).
@@ -68,6 +83,9 @@ struct ControllerMemory {
   // The signals at the last sample.
   double target = 0.0, measurement = 0.0, error = 0.0, command = 0.0;
   bool saturated = false;
+  // A state feedback's state x and commands u at the last sample (target, measurement and error stand for x_1,
+  // command for u_1 in the tables).
+  Eigen::VectorXd state, commands;
   // The sensor's history for the delay: (time, raw value) at step ends, a ring buffer grown by doubling (so a steady
   // run allocates nothing once it holds `delay` worth of steps).
   std::vector<double> history_t, history_y;
@@ -92,6 +110,10 @@ double next_sampling_time(const Model& model, const State& state);
 /// Reads the poses and joint coordinates of `state` only. Throws ControllerError naming the controller and the time
 /// when a measurement or a command is not finite.
 void update_controllers(const Model& model, State& state);
+
+/// A state feedback's x = [z; z'] at the state: z = N^+ dh with dh = log(X_about^-1 X_WN) on the free dofs (the
+/// solvers' right-trivialised increments, H <- H exp(dh)), z' = N^+ v with v the body twists there.
+Eigen::VectorXd feedback_state(const Controller& c, const State& state);
 
 /// The measured quantity of `c` at the state (before its sensor).
 double controller_measurement(const Model& model, const Controller& c, const State& state);

@@ -67,6 +67,7 @@ rodforge_tests(validation_tests validation
         state_space_validation            # the linear model of a damped pendulum against its closed form
         modal_validation                  # a stocky beam against the Timoshenko frequency equation
         controller_validation             # PID loops against the exact sampled-data closed loop
+        state_feedback_validation         # the state a state feedback measures; pole placement on a pendulum
   LIBS rf_exporter rf_topology rf_model rf_solver)
 
 # outputs read back by VTK (python3-vtk9), the Khronos glTF validator, assimp and libpng (libpng-dev)
