@@ -24,6 +24,8 @@ target_link_libraries(rf_cli PUBLIC rf_tagging)
 target_sources(rf_cli PRIVATE bind_surfaces.cpp write_part_surface.cpp)
 # the output folder's lock and an earlier run's results; SIGINT and SIGTERM during a solve
 target_sources(rf_cli PRIVATE output_folder.cpp interrupt.cpp)
+# --realtime: a dynamic solve paced to the wall clock
+target_sources(rf_cli PRIVATE realtime_pacer.cpp)
 # size limits checked before a run starts
 target_sources(rf_cli PRIVATE run_size_check.cpp)
 # `study` subcommand: designs run by a pool of worker processes, criteria evaluated (study)

@@ -1,6 +1,7 @@
 // cli/main.cpp — the rodforge command line (CLI11); wiring only.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <exception>
 #include <filesystem>
@@ -62,12 +63,32 @@ const CLI::Validator kInputFile(
     },
     "FILE");
 
+// A speed factor of simulated over wall time: finite and positive (CLI11's PositiveNumber prints DBL_MAX in full).
+const CLI::Validator kPositiveSpeed(
+    [](const std::string& text) {
+      double v = 0.0;
+      size_t used = 0;
+      try {
+        v = std::stod(text, &used);
+      } catch (const std::exception&) {
+      }
+      return used == text.size() && std::isfinite(v) && v > 0.0
+                 ? std::string()
+                 : "'" + text +
+                       "' is not a speed: give simulated seconds per wall second, a positive number (1: real "
+                       "time, 0.5: half speed)";
+    },
+    "SPEED");
+
 constexpr const char* kOutputsHelp =
     "what the run writes besides summary.json, comma separated: csv, vtk, animation, report, png, stl, obj, ply, "
     "3mf, gltf, glb (default: the model's outputs.formats, else csv,vtk,animation,report)";
 constexpr const char* kAllowLarge =
     "run past the size limits (input files over 16 MB, memory beyond this machine's, more than 10,000 frames or "
     "more output than the disk has free; docs/limits.md)";
+constexpr const char* kRealtime =
+    "dynamics: hold the solve back to the wall clock (--realtime=2: twice real time) and report how late the steps "
+    "were (stderr and summary.json's realtime)";
 
 int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) would kill the process with SIGXFSZ in the middle of a write; ignored, the
@@ -85,6 +106,9 @@ int main(int argc, char** argv) {
   cmd_solve->add_flag("-q,--quiet", solve.quiet, "no progress or summary on stderr");
   cmd_solve->add_flag("--allow-large", solve.allow_large, kAllowLarge);
   cmd_solve->add_option("--outputs", solve.outputs, kOutputsHelp)->delimiter(',');
+  // A string: CLI11 reads a double flag's "=0.5" as false.
+  std::string realtime;
+  cmd_solve->add_flag("--realtime{1}", realtime, kRealtime)->check(kPositiveSpeed);
 
   std::string validate_path;
   auto* cmd_validate = app.add_subcommand("validate", "check a model file and report every problem in it");
@@ -166,6 +190,7 @@ int main(int argc, char** argv) {
   cmd_run->add_flag("-q,--quiet", project.quiet, "no progress or summary on stderr");
   cmd_run->add_flag("--allow-large", project.allow_large, kAllowLarge);
   cmd_run->add_option("--outputs", project.outputs, kOutputsHelp)->delimiter(',');
+  cmd_run->add_flag("--realtime{1}", realtime, kRealtime)->check(kPositiveSpeed);
   cmd_run->add_flag("--reuse", project.reuse,
                     "keep the results in OUT when they are of the same model (the hash of "
                     "the built model.yaml) instead of solving again");
@@ -221,6 +246,7 @@ int main(int argc, char** argv) {
         (*cmd_study && !study.study_path.empty() && !rf::cli::input_file_fits(study.study_path, false)) ||
         (*cmd_build && !yaml_fits(build.file, build.allow_large)))
       return rf::cli::kInputError;
+    solve.realtime = project.realtime = realtime.empty() ? 0.0 : std::stod(realtime);
     if (*cmd_solve) return solve_model_file(solve);
     if (*cmd_validate && rf::study::is_study_file(validate_path)) return rf::cli::run_validate_study(validate_path);
     if (*cmd_validate)

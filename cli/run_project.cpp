@@ -351,6 +351,7 @@ int run_project(const ProjectOptions& o) {
   solve.outputs = o.outputs;
   solve.control = o.control;
   solve.inputs = o.inputs;
+  solve.realtime = o.realtime;
   return run_solve(solve);
 }
 

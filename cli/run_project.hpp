@@ -30,6 +30,7 @@ struct ProjectOptions {
   bool reuse = false;  // run: keep OUT's results when they are of the same model (its hash) instead of solving
   std::function<void(solver::State&, const solver::Workspace&)> control;  // run: SolveOptions::control
   const solver::Inputs* inputs = nullptr;                                 // run: SolveOptions::inputs
+  double realtime = 0.0;                                                  // run: SolveOptions::realtime
 };
 
 /// `--set NAME=VALUE` texts into values; false (with the message in `error`) for one that is not NAME=NUMBER.

@@ -14,6 +14,7 @@
 #include "cli/bind_surfaces.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/output_folder.hpp"
+#include "cli/realtime_pacer.hpp"
 #include "cli/run_size_check.hpp"
 #include "common/format_number.hpp"
 #include "exporter/result_writer.hpp"
@@ -102,6 +103,8 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
                 exporter::ResultWriter& writer, Clock::time_point t0, bool progress, const InterruptHandler& interrupt) {
   bool progress_shown = false;
   const double duration = spec.analysis.dynamics.duration;
+  std::optional<RealtimePacer> pacer;
+  if (opt.realtime > 0.0) pacer.emplace(opt.realtime);
   auto on_frame = [&](const solver::DynamicFrame& f) {
     exporter::FrameData fd;
     fd.step = f.step;
@@ -128,9 +131,21 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     writer.write_frame(fd, f.time >= duration * (1.0 - 1e-12));
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (progress && elapsed > 1.0) {
-      std::fprintf(stderr, "\rrodforge: dynamic, t = %.4g of %.4g s, %.1f s   ", f.time, duration, elapsed);
+      if (pacer && pacer->started())
+        std::fprintf(stderr, "\rrodforge: dynamic, t = %.4g of %.4g s, %.1f s, lag %.3g ms (%d of %d steps late)   ",
+                     f.time, duration, elapsed, pacer->report().final_lag * 1e3, pacer->report().late_steps,
+                     pacer->report().steps);
+      else
+        std::fprintf(stderr, "\rrodforge: dynamic, t = %.4g of %.4g s, %.1f s   ", f.time, duration, elapsed);
       progress_shown = true;
     }
+  };
+  // summary.json's "realtime" and the closing line on stderr, whatever way the run ends.
+  auto report_pacing = [&](exporter::RunSummary& run) {
+    if (!pacer) return;
+    run.realtime = pacer->report().json();
+    if (!opt.quiet) std::cerr << (progress_shown ? "\n" : "") << "rodforge: " << pacer->report().line() << "\n";
+    progress_shown = false;
   };
   // Optionally from the static equilibrium under the loads and drives at t = 0 (e.g. sagged under gravity).
   std::vector<SE3> start_pose;
@@ -160,11 +175,14 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
   // The caller's control, with the last state it saw, so that the results so far are kept when it throws.
   std::vector<SE3> X_last = start_pose.empty() ? model.node_X0 : start_pose;
   double t_last = 0.0;
-  if (opt.control)
+  // Paced after the step's frame is written and before the control sees the state: a controller in the loop
+  // samples when the state is due, as on the real machine.
+  if (opt.control || pacer)
     options.control = [&](solver::State& s, const solver::Workspace& ws) {
       X_last = s.X_WN;
       t_last = s.time;
-      opt.control(s, ws);
+      if (pacer) pacer->release(s.time, interrupt.stop_flag());
+      if (opt.control) opt.control(s, ws);
     };
   solver::DynamicResult r;
   try {
@@ -189,10 +207,14 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
     run.model_hash = exporter::model_content_hash(opt.model_path, model::referenced_files(spec));
     run.load_factor = t_last;
     run.X_WN = X_last;
+    report_pacing(run);
     writer.finish(run);
     throw;
   }
-  if (progress_shown) std::fprintf(stderr, "\n");
+  if (progress_shown) {
+    std::fprintf(stderr, "\n");
+    progress_shown = false;
+  }
   exporter::RunSummary run;
   run.status = r.completed ? "converged" : r.interrupted ? "interrupted" : "failed";
   run.analysis = "dynamic";
@@ -207,6 +229,7 @@ int run_dynamic(const SolveOptions& opt, const model::Spec& spec, const solver::
   for (const auto& s : spec.supports) run.support_points.push_back(s.point);
   run.X_WN = r.X_WN;
   run.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  report_pacing(run);
   writer.finish(run);
   if (!r.completed) {
     std::cerr << "rodforge: " << opt.model_path << ": " << r.message << "\n"
@@ -261,6 +284,11 @@ int run_solve(const SolveOptions& opt) {
   solver::Model model;
   model::RunSizeEstimate size;
   if (!load_model(opt.model_path, {opt.allow_large, opt.out_dir}, spec, model, size)) return kInputError;
+  if (opt.realtime > 0.0 && spec.analysis.type != "dynamic") {
+    std::cerr << "rodforge: error: " << opt.model_path << ": --realtime paces a dynamic analysis; this model's "
+              << "analysis is " << spec.analysis.type << "\n";
+    return kInputError;
+  }
   if (!opt.quiet && worth_reporting(size)) std::cerr << "rodforge: this run " << describe_run_size(size) << "\n";
   std::optional<OutputLock> lock;
   if (!opt.output_locked) {

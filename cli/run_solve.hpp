@@ -32,6 +32,9 @@ struct SolveOptions {
   // the state's inputs there. An exception from it propagates after the frames so far are written. Empty: none.
   std::function<void(solver::State&, const solver::Workspace&)> control;
   const solver::Inputs* inputs = nullptr;  // dynamics: inputs from t = 0 (solver::DynamicOptions::inputs); not owned
+  // --realtime: a dynamic solve held back to the wall clock at this many simulated seconds per second
+  // (cli/realtime_pacer.hpp); 0: as fast as it goes.
+  double realtime = 0.0;
 };
 
 /// The output families `formats` (model::output_formats() names; empty: model::kDefaultOutputFormats) switch

@@ -215,6 +215,7 @@ void write_summary(const std::filesystem::path& path, const solver::Model& m, co
                   {"asymmetry", r.asymmetry}};
   }
   if (!run.linear.empty()) j["linear"] = ordered_json::parse(run.linear);
+  if (!run.realtime.empty()) j["realtime"] = ordered_json::parse(run.realtime);
   write_file_atomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 

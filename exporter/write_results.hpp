@@ -83,6 +83,8 @@ struct RunSummary {
   std::string modes_about;
   // A linearize analysis: summary.json's "linear" object as JSON text (write_linear_model's), or "".
   std::string linear;
+  // A dynamic run paced to the wall clock (`--realtime`): summary.json's "realtime" object as JSON text, or "".
+  std::string realtime;
 };
 
 /// Content hash of a file, "fnv1a64:" + 16 hex digits (change detection, not security); "" if unreadable.

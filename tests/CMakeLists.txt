@@ -84,8 +84,9 @@ rodforge_tests(cli_tests cli
         modal_cli                         # `solve` of a modal analysis against closed forms
         linearize_cli                     # `solve` of a linearize analysis: the .mtx files and the index
         output_folder                     # the folder lock, interruptions and an earlier run's results
+        realtime_cli                      # `--realtime`: pacing, lag, SIGINT while waiting
         bad_input_catalogue               # one bad input or fault per case, as docs/errors.md lists them
-  LIBS rf_importer rf_topology assimp::assimp nlohmann_json::nlohmann_json
+  LIBS rf_cli rf_importer rf_topology assimp::assimp nlohmann_json::nlohmann_json
   NEEDS rodforge)
 
 # study files, criteria from a run's files, and `rodforge study` with real worker processes and a real Slurm
