@@ -15,7 +15,9 @@
 #include "cli/run_solve.hpp"
 #include "common/csv_row.hpp"
 #include "common/regular_file.hpp"
+#include "exporter/read_modes.hpp"
 #include "exporter/result_writer.hpp"
+#include "exporter/write_modes.hpp"
 #include "model/compile_model.hpp"
 #include "model/referenced_files.hpp"
 #include "model/spec.hpp"
@@ -332,6 +334,28 @@ void stored_reactions(const nlohmann::json& summary, const solver::Model& model,
 }
 
 // Feeds every stored step of the tables to the writer; returns the number of frames, run.X_WN gets the last.
+// A modal run's modes as summary.json and the tables hold them, about the stored state X_WN; nullopt for a run
+// without modes (another analysis, or a modal analysis that failed).
+std::optional<solver::ModalResult> stored_modes(const fs::path& in, const nlohmann::json& summary,
+                                                const solver::Model& model, const std::vector<SE3>& X_WN) {
+  if (summary.value("analysis", std::string()) != "modal" || !summary.contains("modes")) return std::nullopt;
+  const nlohmann::json& j = summary["modes"];
+  solver::ModalResult r;
+  r.modes = exporter::read_modes(in / "tables", model, X_WN);
+  if (static_cast<int>(r.modes.size()) != j.value("count", -1))
+    throw std::runtime_error("tables/modes.csv holds " + std::to_string(r.modes.size()) + " modes, summary.json " +
+                             std::to_string(j.value("count", -1)));
+  r.n_free = j.value("n_free", 0);
+  r.n_dof = j.value("n_dof", 0);
+  r.redundant_constraints = j.value("redundant_constraints", 0);
+  r.dense = j.value("method", std::string()) == "dense";
+  r.damped = j.value("damped", false);
+  r.iterations = j.value("iterations", 0);
+  r.residual = j.value("residual", 0.0);
+  r.asymmetry = j.value("asymmetry", 0.0);
+  return r;
+}
+
 int feed_frames(TableReader& tables, exporter::ResultWriter& writer, exporter::RunSummary& run) {
   int step = 0, frames = 0;
   double time = 0.0;
@@ -378,6 +402,7 @@ int run_export(const ExportOptions& opt) {
   w.contract_tables = !same;  // never rewrite the stored results being read
   w.step_tables = false;      // energies and joint forces are not among the stored results
   exporter::RunSummary run = stored_summary(stored);
+  std::optional<solver::ModalResult> modes;
   try {
     // Check first, write after: a truncated or edited table must not leave half the formats rewritten.
     {
@@ -388,11 +413,32 @@ int run_export(const ExportOptions& opt) {
       int frames = 0;
       while (check.next(step, time, have_elem)) ++frames;
       if (frames == 0) throw std::runtime_error("tables/nodes.csv holds no step");
+      // A modal run's one frame is the state its modes are about.
+      modes = stored_modes(in, stored.summary, model, check.X_);
     }
     TableReader tables(in / "tables" / "nodes.csv", in / "tables" / "elements.csv", model);
     exporter::ResultWriter writer(model, out, w, exporter::output_families(w));
     const int frames = feed_frames(tables, writer, run);
     stored_reactions(stored.summary, model, run);
+    if (modes) {
+      run.modes = &*modes;
+      run.modes_about = stored.summary["modes"].value("about", std::string("reference"));
+      if (w.tables && !same) {
+        exporter::write_modes_table(out / "tables" / "modes.csv", *modes);
+        exporter::write_mode_shapes_table(out / "tables" / "mode_shapes.csv", model, run.X_WN, *modes);
+      }
+      if (w.vtk) exporter::write_mode_series(out, model, run.X_WN, *modes);
+      if (w.animation) exporter::write_mode_animations(out, model, run.X_WN, *modes, writer.skin());
+    }
+    // The analysis's results that are not frames: a linear model's files and summary.json's objects.
+    if (stored.summary.contains("linear")) {
+      if (!same && fs::is_directory(in / "linear")) {
+        fs::create_directories(out / "linear");
+        fs::copy(in / "linear", out / "linear", fs::copy_options::overwrite_existing | fs::copy_options::recursive);
+      }
+      run.linear = stored.summary["linear"].dump();
+    }
+    if (stored.summary.contains("realtime")) run.realtime = stored.summary["realtime"].dump();
     writer.finish(run);
     if (!opt.quiet)
       std::cerr << "rodforge: exported " << frames << " frame" << (frames == 1 ? "" : "s") << " as "

@@ -7,6 +7,7 @@ add_library(rf_exporter
   write_controllers.cpp
   write_results.cpp
   write_modes.cpp
+  read_modes.cpp
   write_linear.cpp
   sink.cpp
   result_writer.cpp

@@ -75,6 +75,7 @@ rodforge_tests(validation_tests validation
 find_package(PNG REQUIRED)
 rodforge_tests(exporter_tests exporter
   FILES exporter svg_to_png export_cli skin_cli skin_binding branched_skin gltf_writer
+        read_modes                        # modes.csv and mode_shapes.csv read back
         result_writer                     # the dispatcher of a run's sinks
   LIBS rf_exporter rf_topology rf_solver rf_model assimp::assimp nlohmann_json::nlohmann_json PNG::PNG
   NEEDS rodforge)

@@ -311,3 +311,83 @@ TEST(ExportCli, ATruncatedTableIsNamedAtItsLineBeforeAnythingIsWritten) {
   EXPECT_EQ(r2.exit_code, 2) << r2.output;
   EXPECT_THAT(r2.output, HasSubstr(nodes.string() + ":2: z 'zero' is not a number"));
 }
+
+// A modal run's modes are results that are not frames: re-exported from tables/modes.csv and mode_shapes.csv, they
+// give the files the solve would have written, byte for byte.
+TEST(ExportCli, ModesOfAModalRunAreExportedAsTheSolveWritesThem) {
+  const fs::path d = export_temp_dir("modal");
+  const std::string sample = rf::test::source_path("samples/benchmarks/cantilever_modes.yaml").string();
+  ASSERT_EQ(run("solve " + sample + " -q -o " + (d / "full").string()).exit_code, 0);
+  ASSERT_EQ(run("solve " + sample + " -q --outputs csv -o " + (d / "lean").string()).exit_code, 0);
+  ASSERT_FALSE(fs::exists(d / "lean" / "modes.pvd"));
+  const ProcessResult r = run("export " + (d / "lean").string() + " -f vtk,glb,report -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto full = nlohmann::json::parse(read(d / "full" / "summary.json"));
+  const auto lean = nlohmann::json::parse(read(d / "lean" / "summary.json"));
+  EXPECT_EQ(lean["modes"], full["modes"]);
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(d / "full")) {
+    const std::string rel = fs::relative(e.path(), d / "full").string();
+    if (rel == "modes.pvd" || rel.rfind("modes/", 0) == 0 || rel.rfind("vtk/modes_", 0) == 0) {
+      ++files;
+      ASSERT_TRUE(fs::exists(d / "lean" / rel)) << rel;
+      EXPECT_TRUE(read(e.path()) == read(d / "lean" / rel)) << rel;
+    }
+  }
+  EXPECT_EQ(files, 1 + 6 + 6);  // the series, 6 mode frames, 6 animations
+  EXPECT_THAT(read(d / "lean" / "report.html"), HasSubstr("<h2>Modes</h2>"));
+  // Into another folder, the mode tables go along with the frames' tables.
+  ASSERT_EQ(run("export " + (d / "full").string() + " -f csv -q -o " + (d / "copy").string()).exit_code, 0);
+  for (const char* table : {"tables/modes.csv", "tables/mode_shapes.csv"})
+    EXPECT_TRUE(read(d / "full" / table) == read(d / "copy" / table)) << table;
+  expect_no_temporaries(d);
+}
+
+TEST(ExportCli, DampedModesKeepTheirRootsThroughAnExport) {
+  const fs::path d = export_temp_dir("damped_modes");
+  std::ofstream(d / "model.yaml")
+      << "rigid_bodies:\n  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [0, 0, -0.5]}\n"
+      << "joints: [{name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0], "
+      << "stiffness: 3, damping: 0.2}]\nanalysis: {type: modal, modes: 1}\n";
+  ASSERT_EQ(run("solve " + (d / "model.yaml").string() + " -q --outputs csv -o " + (d / "out").string()).exit_code, 0);
+  const auto solved = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  const ProcessResult r = run("export " + (d / "out").string() + " -f report -q -o " + (d / "again").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto again = nlohmann::json::parse(read(d / "again" / "summary.json"));
+  EXPECT_EQ(again["modes"], solved["modes"]);
+  EXPECT_THAT(read(d / "again" / "report.html"), HasSubstr("joint dampers: damped roots"));
+}
+
+TEST(ExportCli, AModeShapeTableWithoutAllItsRowsIsNamedBeforeAnythingIsWritten) {
+  const fs::path d = export_temp_dir("modal_truncated");
+  const std::string sample = rf::test::source_path("samples/benchmarks/cantilever_modes.yaml").string();
+  ASSERT_EQ(run("solve " + sample + " -q --outputs csv -o " + (d / "out").string()).exit_code, 0);
+  const fs::path shapes = d / "out" / "tables" / "mode_shapes.csv";
+  std::string text = read(shapes);
+  text.erase(text.rfind('\n', text.size() - 2) + 1);  // the last mode's last node
+  std::ofstream(shapes, std::ios::trunc) << text;
+  const ProcessResult r = run("export " + (d / "out").string() + " -f vtk -q");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("mode_shapes.csv: mode 6 has no row for node"));
+  EXPECT_FALSE(fs::exists(d / "out" / "modes.pvd"));
+  EXPECT_FALSE(fs::exists(d / "out" / "beams.pvd"));
+}
+
+// A linear model's files and summary.json's "linear" object go along with its frames.
+TEST(ExportCli, ALinearizeRunKeepsItsLinearModelThroughAnExport) {
+  const fs::path d = export_temp_dir("linear");
+  const std::string sample = rf::test::source_path("samples/benchmarks/pendulum_linearize.yaml").string();
+  ASSERT_EQ(run("solve " + sample + " -q --outputs csv -o " + (d / "out").string()).exit_code, 0);
+  const ProcessResult r = run("export " + (d / "out").string() + " -f vtk -q -o " + (d / "again").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto solved = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  const auto again = nlohmann::json::parse(read(d / "again" / "summary.json"));
+  ASSERT_TRUE(solved.contains("linear"));
+  EXPECT_EQ(again["linear"], solved["linear"]);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(d / "out" / "linear")) {
+    ++files;
+    EXPECT_TRUE(read(e.path()) == read(d / "again" / "linear" / e.path().filename())) << e.path();
+  }
+  EXPECT_GT(files, 4);
+}
