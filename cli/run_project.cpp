@@ -64,12 +64,19 @@ bool parse_overrides(const std::vector<std::string>& set, std::map<std::string, 
 
 namespace {
 
-/// Whether `path` is a model file (beams or rigid bodies, no project sections) rather than a project file.
-bool is_model_file(const std::string& path) {
-  if (!regular_file_problem(path).empty() || is_project_file(path)) return false;
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Whether `text` is a model file (beams or rigid bodies, no project sections) rather than a project file.
+bool is_model_text(const std::string& text) {
   try {
-    const YAML::Node root = YAML::LoadFile(path);
-    return root.IsMap() && (root["beams"] || root["rigid_bodies"]);
+    const YAML::Node root = YAML::Load(text);
+    return root.IsMap() && !(root["parameters"] || root["geometry"] || root["parts"]) &&
+           (root["beams"] || root["rigid_bodies"]);
   } catch (...) {
     return false;  // the project reader reports what is wrong with it
   }
@@ -77,15 +84,12 @@ bool is_model_file(const std::string& path) {
 
 /// A model file run as a project: `--set PATH=VALUE` changes its values by path (model/number_at_path.hpp)
 /// before it is read, and its relative file references keep starting from its own folder.
-tagging::ResolvedProject read_model_with_values(const std::string& path, const std::map<std::string, double>& values,
-                                                DiagnosticSink& sink) {
+tagging::ResolvedProject read_model_with_values(const std::string& text, const std::string& path,
+                                                const std::map<std::string, double>& values, DiagnosticSink& sink) {
   tagging::ResolvedProject project;
   project.file = path;
   project.spec.file = path;
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::optional<YAML::Node> root = model::parse_yaml_document(text.str(), path, sink, "model file");
+  std::optional<YAML::Node> root = model::parse_yaml_document(text, path, sink, "model file");
   if (!root) return project;
   for (const auto& [name, value] : values)
     if (const std::string problem = model::set_number_at_path(*root, name, value); !problem.empty())
@@ -104,8 +108,9 @@ bool resolve(const ProjectOptions& o, tagging::ResolvedProject& project) {
     return false;
   }
   DiagnosticSink sink;
-  project = resolve_input(o.project_path, values, o.allow_large, o.out_dir, sink);
-  for (const auto& d : sink.diagnostics()) std::cerr << d.format() << "\n";
+  project = resolve_input(o.project_path, values, o.allow_large, o.out_dir, sink, nullptr,
+                          o.text.empty() ? nullptr : &o.text);
+  for (const auto& d : sink.diagnostics()) std::cerr << (o.describe ? o.describe(d) : d.format()) << "\n";
   if (sink.has_errors()) {
     std::cerr << "rodforge: " << sink.error_count() << (sink.error_count() == 1 ? " error" : " errors") << " in '"
               << o.project_path << "'; nothing written\n";
@@ -203,11 +208,20 @@ std::optional<int> reuse_unchanged_inputs(const ProjectOptions& o) {
 
 tagging::ResolvedProject resolve_input(const std::string& path, const std::map<std::string, double>& values,
                                        bool allow_large, const std::string& out_dir, DiagnosticSink& sink,
-                                       solver::Model* compiled) {
+                                       solver::Model* compiled, const std::string* text) {
   tagging::ResolveOptions ro;
   ro.parameter_overrides = values;
-  tagging::ResolvedProject project =
-      is_model_file(path) ? read_model_with_values(path, values, sink) : tagging::resolve_project(path, ro, sink);
+  tagging::ResolvedProject project;
+  if (text) {
+    project = is_model_text(*text) ? read_model_with_values(*text, path, values, sink)
+                                   : tagging::resolve_project_text(*text, path, ro, sink);
+    project.input_files.erase(std::remove(project.input_files.begin(), project.input_files.end(), path),
+                              project.input_files.end());  // no file of that name was read
+  } else {
+    const std::string content = regular_file_problem(path).empty() ? read_text(path) : std::string();
+    project = is_model_text(content) ? read_model_with_values(content, path, values, sink)
+                                     : tagging::resolve_project(path, ro, sink);
+  }
   if (!sink.has_errors()) check_run_fits(project.spec, {allow_large, out_dir}, sink);  // before compiling
   if (sink.has_errors()) return project;
   solver::Model m = model::compile_model(project.spec, sink);
@@ -243,8 +257,8 @@ int run_build_project(const ProjectOptions& o) {
   return write_built_project(project, o.out_dir, o.quiet);
 }
 
-int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet,
-                        bool output_locked) {
+int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet, bool output_locked,
+                        const std::string& header) {
   const fs::path target(out_dir);
   if (const std::string input = input_among_outputs(
           project.input_files, {target / "model.yaml", target / "choices.txt", target / "parts", target / "bodies"});
@@ -278,7 +292,8 @@ int write_built_project(tagging::ResolvedProject& project, const std::string& ou
     exporter::write_file_atomically(out / "choices.txt", choices.str());
     model::WriteSpecOptions wo;
     wo.base_dir = out.string();
-    wo.header = {project.beams.empty() && project.surfaces.empty() && !is_project_file(project.file)
+    wo.header = {!header.empty() ? header
+                 : project.beams.empty() && project.surfaces.empty() && !is_project_file(project.file)
                      ? "Written by `rodforge run " + fs::path(project.file).filename().string() +
                            "` with its --set values (rodforge solve runs it; edit freely)"
                      : "Written by `rodforge build " + fs::path(project.file).filename().string() +
@@ -321,7 +336,7 @@ int run_project(const ProjectOptions& o) {
   }
   const fs::path model_dir = fs::path(o.out_dir) / "model";
   const fs::path model_file = model_dir / "model.yaml";
-  if (const int rc = write_built_project(project, model_dir.string(), o.quiet, true); rc != kOk) return rc;
+  if (const int rc = write_built_project(project, model_dir.string(), o.quiet, true, o.header); rc != kOk) return rc;
   // The model's hash covers the files it refers to (profile tables, surface meshes), and so do the inputs.
   const std::vector<std::string> referenced = model::referenced_files(project.spec);
   const std::string model_hash = exporter::model_content_hash(model_file, referenced);

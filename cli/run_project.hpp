@@ -30,6 +30,11 @@ struct ProjectOptions {
   bool reuse = false;  // run: keep OUT's results when they are of the same model (its hash) instead of solving
   std::function<void(solver::State&, const solver::Workspace&)> control;  // run: SolveOptions::control
   const solver::Inputs* inputs = nullptr;                                 // run: SolveOptions::inputs
+  // A file built in code: its content, read instead of project_path's (which then names it in messages and is
+  // where its relative paths start), how its diagnostics are printed, and model.yaml's first comment line.
+  std::string text;
+  std::function<std::string(const Diagnostic&)> describe;  // default: Diagnostic::format
+  std::string header;
 };
 
 /// `--set NAME=VALUE` texts into values; false (with the message in `error`) for one that is not NAME=NUMBER.
@@ -38,10 +43,12 @@ bool parse_overrides(const std::vector<std::string>& set, std::map<std::string, 
 /// The project or model file at `path` resolved into a Spec as `rodforge run` does it: a project through the
 /// tagging passes with `values` as its parameters, a model file with `values` set by path
 /// (model/number_at_path.hpp); then checked against the run size limits (allow_large, the output folder's disk)
-/// and compiled (into *compiled when given), so that every problem is in `sink` before anything is written.
+/// and compiled (into *compiled when given), so that every problem is in `sink` before anything is written. With
+/// `text`, that is the file's content and nothing is read at `path`, which names the file in messages and is where
+/// its relative paths start.
 tagging::ResolvedProject resolve_input(const std::string& path, const std::map<std::string, double>& values,
                                        bool allow_large, const std::string& out_dir, DiagnosticSink& sink,
-                                       solver::Model* compiled = nullptr);
+                                       solver::Model* compiled = nullptr, const std::string* text = nullptr);
 
 /// Writes OUT/model.yaml, OUT/choices.txt (what was decided) and OUT/parts/<beam>/{stations.csv,outline.svg}.
 /// Nothing is written when the project has errors. Exit codes as for solve.
@@ -49,10 +56,11 @@ int run_build_project(const ProjectOptions& options);
 
 /// The files of `build` for a resolved project without errors (model.yaml, choices.txt, parts/, bodies/), as
 /// run_build_project writes them; the choices go to stderr unless `quiet`. Locks out_dir for the writing
-/// (cli/output_folder.hpp) unless the caller holds a lock already. kOk; kInputError, with nothing written, when
-/// one of project.input_files is where it would write (symbolic links followed); or kOutputError.
+/// (cli/output_folder.hpp) unless the caller holds a lock already; `header`, when given, is model.yaml's first
+/// comment line. kOk; kInputError, with nothing written, when one of project.input_files is where it would write
+/// (symbolic links followed); or kOutputError.
 int write_built_project(tagging::ResolvedProject& project, const std::string& out_dir, bool quiet,
-                        bool output_locked = false);
+                        bool output_locked = false, const std::string& header = "");
 
 /// Builds into OUT/model/, then solves OUT/model/model.yaml into OUT (tables, VTK, GLB, plots, report). With
 /// `reuse`, a finished run in OUT (summary.json converged or failed, not interrupted) of a model.yaml with the
