@@ -1,6 +1,6 @@
-# rodforge::simulation: the library API (include/rodforge/simulation.hpp, analysis.hpp) over every stage; a shared library, so
-# that a program linking it needs none of the stages' static libraries or their dependencies.
-add_library(rf_simulation SHARED simulation.cpp analysis.cpp)
+# rodforge::simulation: the library API (include/rodforge/simulation.hpp, analysis.hpp, document.hpp) over every stage;
+# a shared library, so that a program linking it needs none of the stages' static libraries or their dependencies.
+add_library(rf_simulation SHARED simulation.cpp analysis.cpp document.cpp)
 add_library(rodforge::simulation ALIAS rf_simulation)
 set_target_properties(rf_simulation PROPERTIES OUTPUT_NAME rodforge_simulation EXPORT_NAME simulation
                                                VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
@@ -16,7 +16,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS rf_simulation EXPORT rodforgeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/include/rodforge/simulation.hpp ${PROJECT_SOURCE_DIR}/include/rodforge/analysis.hpp
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rodforge)
+              ${PROJECT_SOURCE_DIR}/include/rodforge/document.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rodforge)
 install(EXPORT rodforgeTargets NAMESPACE rodforge:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rodforge)
 configure_package_config_file(rodforgeConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rodforgeConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rodforge)

@@ -11,6 +11,7 @@ trap 'rm -rf -- "${work}"' EXIT
 
 cmake --install "${build}" --prefix "${work}/prefix" > "${work}/install.log"
 test -f "${work}/prefix/include/rodforge/simulation.hpp"
+test -f "${work}/prefix/include/rodforge/document.hpp"  # included by simulation.hpp
 test -f "${work}/prefix/lib/cmake/rodforge/rodforgeConfig.cmake"
 
 cmake -S "${source}/samples/library" -B "${work}/sample" -G Ninja -DCMAKE_BUILD_TYPE=Release \
