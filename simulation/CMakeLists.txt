@@ -1,6 +1,6 @@
 # rodforge::simulation: the library API (include/rodforge/simulation.hpp, analysis.hpp, document.hpp) over every stage;
 # a shared library, so that a program linking it needs none of the stages' static libraries or their dependencies.
-add_library(rf_simulation SHARED simulation.cpp analysis.cpp document.cpp)
+add_library(rf_simulation SHARED simulation.cpp analysis.cpp document.cpp document_yaml.cpp)
 add_library(rodforge::simulation ALIAS rf_simulation)
 set_target_properties(rf_simulation PROPERTIES OUTPUT_NAME rodforge_simulation EXPORT_NAME simulation
                                                VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

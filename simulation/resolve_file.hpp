@@ -7,6 +7,7 @@
 
 #include "model/spec.hpp"
 #include "rodforge/simulation.hpp"
+#include "simulation/document_yaml.hpp"
 #include "solver/model.hpp"
 
 namespace rodforge::detail {
@@ -17,8 +18,9 @@ struct ResolvedFile {
 };
 
 /// Compiles into `model` (in place, as the CLI does). Throws Error with every error as the CLI prints it
-/// ("FILE:LINE:COL: error: ...", one per line).
+/// ("FILE:LINE:COL: error: ...", one per line). With `document`, its text is read under the name `file` (where its
+/// relative paths start) and its messages name key paths (detail::describe_diagnostic).
 ResolvedFile resolve_file(const std::string& file, const std::map<std::string, double>& set, const Options& options,
-                          rf::solver::Model& model);
+                          rf::solver::Model& model, const DocumentYaml* document = nullptr);
 
 }  // namespace rodforge::detail

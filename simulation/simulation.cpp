@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli/run_project.hpp"
@@ -70,7 +72,10 @@ int find_name(const std::vector<std::string>& names, const std::string& name, co
 }  // namespace
 
 struct Simulation::Impl {
-  std::string file;
+  std::string file;    // as given; "" for a Document
+  std::string source;  // what run() reads: the file, or the Document's text under a name in its base_dir
+  std::string label;   // in messages: the file, or "model (built in code)"
+  std::optional<detail::DocumentYaml> document;
   std::map<std::string, double> set;
   Options options;
   rf::model::Spec spec;
@@ -168,22 +173,24 @@ struct Simulation::Impl {
 namespace detail {
 
 ResolvedFile resolve_file(const std::string& file, const std::map<std::string, double>& set, const Options& options,
-                          rf::solver::Model& model) {
+                          rf::solver::Model& model, const DocumentYaml* document) {
   for (const auto& [name, value] : set)
     if (!std::isfinite(value)) throw Error("set '" + name + "': the value is not a finite number");
   ResolvedFile out;
   rf::DiagnosticSink sink;
-  rf::tagging::ResolvedProject project = rf::cli::resolve_input(file, set, options.allow_large, "", sink, &model);
+  rf::tagging::ResolvedProject project =
+      rf::cli::resolve_input(file, set, options.allow_large, "", sink, &model, document ? &document->text : nullptr);
   std::string errors;
   for (const rf::Diagnostic& diag : sink.diagnostics()) {
+    const std::string text = document ? describe_diagnostic(diag, file, *document) : diag.format();
     if (diag.severity == rf::Severity::Error)
-      errors += diag.format() + "\n";
+      errors += text + "\n";
     else
-      out.warnings.push_back(diag.format());
+      out.warnings.push_back(text);
   }
   if (sink.has_errors()) {
-    errors +=
-        std::to_string(sink.error_count()) + (sink.error_count() == 1 ? " error" : " errors") + " in '" + file + "'";
+    errors += std::to_string(sink.error_count()) + (sink.error_count() == 1 ? " error" : " errors") + " in " +
+              (document ? std::string("the model built in code") : "'" + file + "'");
     throw Error(errors);
   }
   out.spec = std::move(project.spec);
@@ -194,11 +201,28 @@ ResolvedFile resolve_file(const std::string& file, const std::map<std::string, d
 
 Simulation::Simulation(const std::string& file, const std::map<std::string, double>& set, const Options& options)
     : impl_(std::make_unique<Impl>()) {
+  impl_->file = impl_->source = impl_->label = file;
+  start(set, options);
+}
+
+Simulation::Simulation(const char* file, const std::map<std::string, double>& set, const Options& options)
+    : Simulation(std::string(file), set, options) {}
+
+Simulation::Simulation(const Document& model, const std::map<std::string, double>& set, const Options& options,
+                       const std::string& base_dir)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->source = (std::filesystem::path(base_dir) / detail::kDocumentLabel).string();
+  impl_->label = detail::kDocumentLabel;
+  impl_->document = detail::document_yaml(model);
+  start(set, options);
+}
+
+void Simulation::start(const std::map<std::string, double>& set, const Options& options) {
   Impl& d = *impl_;
-  d.file = file;
   d.set = set;
   d.options = options;
-  detail::ResolvedFile resolved = detail::resolve_file(file, set, options, d.model);
+  detail::ResolvedFile resolved =
+      detail::resolve_file(d.source, set, options, d.model, d.document ? &*d.document : nullptr);
   d.spec = std::move(resolved.spec);
   d.warnings = std::move(resolved.warnings);
   d.ws = rs::make_workspace(d.model);
@@ -213,7 +237,7 @@ Simulation::Simulation(const std::string& file, const std::map<std::string, doub
     const rs::StaticResult eq =
         rs::solve_equilibrium_at(d.model, 0.0, rf::model::static_options(d.spec.analysis.statics));
     if (!eq.converged)
-      throw Error(file + ": the initial static equilibrium (initial_state: static) did not converge: " + eq.message);
+      throw Error(d.label + ": the initial static equilibrium (initial_state: static) did not converge: " + eq.message);
     start_pose = eq.X_WN;
   }
   d.state = rs::initial_dynamic_state(d.model, d.ws, nullptr, start_pose.empty() ? nullptr : &start_pose);
@@ -235,7 +259,7 @@ bool Simulation::step() {
   Impl& d = *impl_;
   if (d.live_state) throw Error("step() inside run(): the run steps itself; its callback may only set inputs");
   if (!d.dynamic_analysis())
-    throw Error(d.file + ": stepping needs 'analysis: {type: dynamic}' (this is a " + d.spec.analysis.type +
+    throw Error(d.label + ": stepping needs 'analysis: {type: dynamic}' (this is a " + d.spec.analysis.type +
                 " analysis; run() solves it)");
   const double t_end = d.dynamic.duration;
   if (!(d.state.time < t_end - 1e-12 * t_end)) return false;
@@ -254,11 +278,11 @@ bool Simulation::step() {
   // The step control of solve_dynamic, landing on every output time, so that the steps are the CLI's.
   const rs::StepReport r = rs::step_dynamic(d.model, d.state, d.ws, d.dynamic, d.next_output);
   if (!r.accepted)
-    throw Error(d.file + ": dynamic step from t = " + rf::format_significant(d.state.time, 6) +
+    throw Error(d.label + ": dynamic step from t = " + rf::format_significant(d.state.time, 6) +
                 " s failed: " + r.failure + (d.dynamic.adaptive ? " (even at the minimum step)" : ""));
   ++d.steps;
   if (!r.controller_failure.empty())
-    throw Error(d.file + ": dynamic step to t = " + rf::format_significant(d.state.time, 6) +
+    throw Error(d.label + ": dynamic step to t = " + rf::format_significant(d.state.time, 6) +
                 " s: " + r.controller_failure);
   const double out_dt = d.dynamic.output_interval;
   if (r.on_output && out_dt > 0.0)
@@ -391,7 +415,14 @@ void Simulation::run(const std::string& folder, const StepCallback& callback) {
   Impl& d = *impl_;
   if (d.live_state) throw Error("run() inside run()");
   rf::cli::ProjectOptions o;
-  o.project_path = d.file;
+  o.project_path = d.source;
+  if (d.document) {
+    o.text = d.document->text;
+    o.describe = [&d](const rf::Diagnostic& diag) { return detail::describe_diagnostic(diag, d.source, *d.document); };
+    o.header =
+        "Written by rodforge::Simulation::run from a model built in code, with its set values (rodforge solve "
+        "runs it; edit freely)";
+  }
   o.out_dir = folder;
   o.quiet = true;
   o.allow_large = d.options.allow_large;

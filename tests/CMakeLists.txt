@@ -96,7 +96,7 @@ rodforge_tests(study_tests study
   NEEDS rodforge)
 
 # the library API (include/rodforge/simulation.hpp): stepping against the CLI's runs, inputs against the physics
-rodforge_tests(simulation_tests simulation FILES simulation analysis LIBS rodforge::simulation NEEDS rodforge)
+rodforge_tests(simulation_tests simulation FILES simulation analysis document LIBS rodforge::simulation NEEDS rodforge)
 
 # the installed CMake package: the tree installed into a fresh prefix, samples/library built against it and run.
 # Not in the sanitizer tree, whose library a program built without the sanitizers cannot load.

@@ -1,5 +1,6 @@
-// include/rodforge/simulation.hpp — library API: a model or project file as a simulation stepped from code, with
-// inputs set between steps (a controller's commands), its state read back, and the CLI's outputs (docs/library.md).
+// include/rodforge/simulation.hpp — library API: a model or project file (or one built in code) as a simulation stepped
+// from code, with inputs set between steps (a controller's commands), its state read back, and the CLI's outputs
+// (docs/library.md).
 #pragma once
 #include <array>
 #include <functional>
@@ -9,10 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "rodforge/document.hpp"
+
 namespace rodforge {
 
 /// A bad file, value or input name, or a failed step. For a model or project file, what() holds every error as
-/// the CLI prints it: "FILE:LINE:COL: error: ...", one per line.
+/// the CLI prints it: "FILE:LINE:COL: error: ...", one per line; for a Document, each names its key path instead:
+/// "model (built in code): beams[0].section.radius: error: ...".
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -108,13 +112,19 @@ class Simulation {
   /// Throws Error with the CLI's file:line:col messages when the file, a value or the model is bad.
   explicit Simulation(const std::string& file, const std::map<std::string, double>& set = {},
                       const Options& options = {});
+  explicit Simulation(const char* file, const std::map<std::string, double>& set = {}, const Options& options = {});
+  /// A model or project file built in code, read as a file of that content is: the same checks and messages, each
+  /// naming its key path. Its relative file references (profile tables, meshes, gain matrices) start from
+  /// `base_dir` ("": the current directory). `set` changes its values by path as for a file.
+  explicit Simulation(const Document& model, const std::map<std::string, double>& set = {}, const Options& options = {},
+                      const std::string& base_dir = "");
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  const std::string& file() const;
+  const std::string& file() const;            // "" when built from a Document
   std::string analysis() const;               // "static", "dynamic", "modal" or "linearize"
   double time() const;                        // [s]
   double duration() const;                    // [s] the model's analysis.dynamics.duration
@@ -164,7 +174,8 @@ class Simulation {
   std::vector<ControllerState> controllers() const;
 
   /// Solves the model from t = 0 into `folder` as `rodforge run FILE --set ... -o folder` does (folder/model/
-  /// holds the built model, then tables, VTK files, summary.json ...), with the inputs set so far acting from t = 0
+  /// holds the built model, model.yaml, which `rodforge solve` runs as this did, also for a Document; then tables,
+  /// VTK files, summary.json ...), with the inputs set so far acting from t = 0
   /// and `callback` called at t = 0 and after every step (dynamics), where it may set inputs. The stepped
   /// state of this Simulation is left as it was. Throws Error with the CLI's messages when the run fails or its
   /// results cannot be written. An exception from the callback (a set_input with NaN) stops the run: summary.json says
@@ -174,6 +185,7 @@ class Simulation {
   struct Impl;
 
  private:
+  void start(const std::map<std::string, double>& set, const Options& options);
   std::unique_ptr<Impl> impl_;
 };
 
