@@ -1,11 +1,12 @@
 # python/rodforge.pyi — type stub of the Python module rodforge (python/rodforge_module.cpp), for editors.
-from typing import Callable, Dict, Iterator, List, Mapping, Optional, Tuple
+from typing import Any, Callable, Dict, Iterator, List, Mapping, Optional, Tuple, overload
 
 import numpy as np
 import numpy.typing as npt
 
 class Error(RuntimeError):
-    """A bad file, value or input name, or a failed step; the CLI's file:line:col messages."""
+    """A bad file, value or input name, or a failed step; the CLI's file:line:col messages (key paths for a model
+    built in code)."""
 
 class Frame:
     """A frame in world at the current time."""
@@ -66,7 +67,11 @@ class NodesView:
 
 class Simulation:
     """A model or project file built as `rodforge run FILE --set NAME=VALUE` builds it, at t = 0."""
+    @overload
     def __init__(self, file: str, set: Mapping[str, float] = ..., allow_large: bool = False) -> None: ...
+    @overload
+    def __init__(self, *, model: Mapping[str, Any], set: Mapping[str, float] = ..., allow_large: bool = False,
+                 base_dir: str = "") -> None: ...  # the file's tree; messages name key paths
     @property
     def t(self) -> float: ...
     @property
@@ -78,7 +83,7 @@ class Simulation:
     @property
     def analysis(self) -> str: ...
     @property
-    def file(self) -> str: ...
+    def file(self) -> str: ...  # '' for a model built in code
     @property
     def warnings(self) -> List[str]: ...
     def step(self) -> bool: ...

@@ -72,6 +72,45 @@ py::array linear_matrix(py::object self) {
   return owned_view(m.data.data(), {m.rows, m.cols}, self);
 }
 
+// A model file's tree from Python (dict, list or tuple, str, int, float, bool, None; NumPy arrays and scalars as
+// their lists and numbers); a value of another type is a TypeError naming its path, as the reader's messages do.
+rodforge::Document to_document(py::handle value, const std::string& path) {
+  const auto where = [&] { return "model: " + (path.empty() ? std::string("the document") : path) + ": "; };
+  if (value.is_none()) return rodforge::Document();
+  if (PyBool_Check(value.ptr())) return rodforge::Document(value.cast<bool>());
+  if (PyLong_Check(value.ptr())) {
+    const double v = PyLong_AsDouble(value.ptr());
+    if (v == -1.0 && PyErr_Occurred()) {
+      PyErr_Clear();
+      throw py::value_error(where() + "the integer " + py::str(value).cast<std::string>() + " is too large");
+    }
+    return rodforge::Document(v);
+  }
+  if (PyFloat_Check(value.ptr())) return rodforge::Document(PyFloat_AsDouble(value.ptr()));
+  if (PyUnicode_Check(value.ptr())) return rodforge::Document(value.cast<std::string>());
+  if (PyDict_Check(value.ptr())) {
+    rodforge::Document map = rodforge::Document::map();
+    for (const auto& [k, v] : py::reinterpret_borrow<py::dict>(value)) {
+      if (!PyUnicode_Check(k.ptr()))
+        throw py::type_error(where() + "a key must be a str, got " + py::repr(k).cast<std::string>() + " (" +
+                             Py_TYPE(k.ptr())->tp_name + ")");
+      const std::string key = k.cast<std::string>();
+      map[key] = to_document(v, path.empty() ? key : path + "." + key);
+    }
+    return map;
+  }
+  if (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr())) {
+    rodforge::Document list = rodforge::Document::list();
+    size_t i = 0;
+    for (const py::handle item : value) list.push_back(to_document(item, path + "[" + std::to_string(i++) + "]"));
+    return list;
+  }
+  if (PyObject_HasAttrString(value.ptr(), "dtype") && PyObject_HasAttrString(value.ptr(), "tolist"))  // NumPy
+    return to_document(value.attr("tolist")(), path);
+  throw py::type_error(where() + "expected a dict, list, tuple, str, int, float, bool or None, got " +
+                       py::repr(value).cast<std::string>() + " (" + Py_TYPE(value.ptr())->tp_name + ")");
+}
+
 template <std::vector<double> rodforge::Modes::*field>
 py::array modes_vector(py::object self) {
   const std::vector<double>& v = self.cast<const rodforge::Modes&>().*field;
@@ -84,6 +123,7 @@ PYBIND11_MODULE(rodforge, m) {
   m.doc() =
       "rodforge: geometrically exact beam and multibody simulations of soft robots, stepped from Python.\n\n"
       "sim = rodforge.Simulation('model.yaml', set={'joints.j1.stiffness': 2.0})\n"
+      "# or the same tree built in code: rodforge.Simulation(model={'rigid_bodies': [...], ...})\n"
       "sim.set_input('joint.j1.force', 0.5)\n"
       "sim.run_until(1.0, lambda s: s.set_input('joint.j1.force', -s.joints['j1'].q))\n"
       "print(sim.t, sim.points['arm.end'].position)\n\n"
@@ -265,12 +305,26 @@ PYBIND11_MODULE(rodforge, m) {
            "Reads, resolves and compiles FILE (a model or project file) with `set` values (model paths such as "
            "'joints.j1.stiffness', or project parameters). Raises rodforge.Error with the CLI's file:line:col "
            "messages.")
+      .def(py::init([](py::object model, const std::map<std::string, double>& set, bool allow_large,
+                       const std::string& base_dir) {
+             const rodforge::Document doc = to_document(model, "");
+             rodforge::Options o;
+             o.allow_large = allow_large;
+             return std::make_unique<Simulation>(doc, set, o, base_dir);
+           }),
+           py::kw_only(), py::arg("model"), py::arg("set") = std::map<std::string, double>{},
+           py::arg("allow_large") = false, py::arg("base_dir") = "",
+           "A model (or project) file built in code: `model` is its tree as YAML reads it (dicts, lists, str, int, "
+           "float, bool, None; NumPy arrays as lists), read and checked as a file of that content is. Relative file "
+           "references (tables, meshes, gain matrices) start from base_dir ('': the current folder). Raises "
+           "rodforge.Error whose messages name key paths ('model (built in code): beams[0].section.EA: error: "
+           "...'), and TypeError naming the path of a value of another Python type.")
       .def_property_readonly("t", &Simulation::time, "Time [s].")
       .def_property_readonly("time", &Simulation::time, "Time [s].")
       .def_property_readonly("duration", &Simulation::duration, "The model's analysis duration [s].")
       .def_property_readonly("steps", &Simulation::steps, "Accepted steps so far.")
       .def_property_readonly("analysis", &Simulation::analysis, "'static', 'dynamic' or 'modal'.")
-      .def_property_readonly("file", &Simulation::file)
+      .def_property_readonly("file", &Simulation::file, "The file given; '' for a model built in code.")
       .def_property_readonly("warnings", &Simulation::warnings, "The model's warnings, as the CLI prints them.")
       .def("step", &Simulation::step,
            "One accepted time step; False (nothing done) at the duration. Raises rodforge.Error when it fails.")
@@ -278,8 +332,9 @@ PYBIND11_MODULE(rodforge, m) {
            "Steps until t (or the duration), calling callback(sim) after every step (a controller: it may call "
            "set_input). Returns the number of steps. An exception from the callback propagates.")
       .def("run", &Simulation::run, py::arg("folder"), py::arg("callback") = nullptr,
-           "Solves from t = 0 into `folder` as `rodforge run FILE --set ... -o folder` does (tables, VTK files, "
-           "summary.json ...), with the inputs set so far and callback(sim) at t = 0 and after every step. The "
+           "Solves from t = 0 into `folder` as `rodforge run FILE --set ... -o folder` does (folder/model/model.yaml, "
+           "which `rodforge solve` runs as this did, tables, VTK files, summary.json ...), with the inputs set so far "
+           "and callback(sim) at t = 0 and after every step. The "
            "stepped state is left as it was.")
       .def("set_input", &Simulation::set_input, py::arg("name"), py::arg("value"),
            "Sets an input from the next step on: 'joint.NAME.force', 'joint.NAME.target', 'load.N', "

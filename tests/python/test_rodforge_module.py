@@ -302,3 +302,61 @@ def test_node_positions_are_a_view_that_each_step_updates(tmp_path):
     np.testing.assert_array_equal(p, [sim.nodes[i].position for i in range(len(sim.nodes))])
     del sim
     assert np.all(np.isfinite(p))  # the view keeps the Simulation alive
+
+
+def flexible_pendulum_dict():
+    """samples/dynamics/flexible_pendulum_joint.yaml, key for key, as a Python tree."""
+    return {
+        "title": "Soft rod on a flexible, damped revolute joint",
+        "beams": [{"name": "rod", "start": [0, 0, 0], "end": np.array([1.0, 0.0, 0.0]), "elements": 10,
+                   "section": {"EA": 1.0e5, "GA2": 1.0e5, "GA3": 1.0e5, "GJ": 5.0, "EI2": 5.0, "EI3": 5.0,
+                               "mass_per_length": 0.1, "rotary_inertia": (1.0e-4, 1.0e-4, 1.0e-4)}}],
+        "joints": [{"name": "shoulder", "type": "revolute", "a": "ground", "b": "rod.start", "axis": [0, 1, 0],
+                    "stiffness": 0.5, "damping": 0.05}],
+        "loads": [{"type": "gravity", "value": [0, 0, -9.81]}],
+        "analysis": {"type": "dynamic", "duration": 2.0, "step": 0.005, "output_interval": 0.02, "rho_inf": 0.9},
+        "outputs": {"points": ["rod.end"]},
+    }
+
+
+def test_a_model_built_as_a_dict_steps_as_its_file_bit_for_bit():
+    model = os.path.join(SOURCE, "samples", "dynamics", "flexible_pendulum_joint.yaml")
+    from_file = rodforge.Simulation(model, set={"joints.shoulder.stiffness": 2.0})
+    from_dict = rodforge.Simulation(model=flexible_pendulum_dict(), set={"joints.shoulder.stiffness": 2.0})
+    assert from_dict.file == ""
+    for _ in range(150):
+        assert from_file.step() and from_dict.step()
+        assert from_dict.t == from_file.t
+        assert np.array_equal(from_dict.node_positions, from_file.node_positions)
+        assert from_dict.joints["shoulder"].q == from_file.joints["shoulder"].q
+
+
+def test_a_dict_model_names_key_paths_in_its_errors():
+    unknown = flexible_pendulum_dict()
+    unknown["beams"][0]["section"]["EI22"] = 5.0
+    with pytest.raises(rodforge.Error,
+                       match=r"model \(built in code\): beams\[0\]\.section\.EI22: error: .*did you mean 'EI2'"):
+        rodforge.Simulation(model=unknown)
+    bad = flexible_pendulum_dict()
+    bad["analysis"]["step"] = -0.005
+    with pytest.raises(rodforge.Error, match=r"model \(built in code\): analysis\.step: error: "):
+        rodforge.Simulation(model=bad)
+    wrong_type = flexible_pendulum_dict()
+    wrong_type["joints"][0]["axis"] = {0, 1}  # a set is no YAML value
+    with pytest.raises(TypeError, match=r"model: joints\[0\]\.axis: expected a dict, list, .* got \{0, 1\} \(set\)"):
+        rodforge.Simulation(model=wrong_type)
+    wrong_key = flexible_pendulum_dict()
+    wrong_key["loads"][0][3] = "x"
+    with pytest.raises(TypeError, match=r"model: loads\[0\]: a key must be a str, got 3 \(int\)"):
+        rodforge.Simulation(model=wrong_key)
+
+
+def test_run_of_a_dict_model_writes_a_model_file_the_cli_solves_the_same(tmp_path):
+    sim = rodforge.Simulation(model=flexible_pendulum_dict())
+    sim.run(str(tmp_path / "out"))
+    subprocess.run([EXE, "solve", str(tmp_path / "out" / "model" / "model.yaml"), "-o", str(tmp_path / "cli")],
+                   check=True, capture_output=True)
+    for table in ("points.csv", "joints.csv", "nodes.csv"):
+        ran = (tmp_path / "out" / "tables" / table).read_text()
+        assert len(ran) > 1000
+        assert ran == (tmp_path / "cli" / "tables" / table).read_text(), table
