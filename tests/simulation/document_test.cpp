@@ -215,6 +215,23 @@ TEST(SimulationFromDocument, ErrorsNameTheKeyPathAndTheNearestKey) {
               HasSubstr("--set joints.shoulder.stifness"));
 }
 
+TEST(SimulationFromDocument, AProjectDocumentTakesItsParameters) {
+  // With `parameters:` the document is a project file, resolved by the tagging passes; set gives a parameter.
+  Document project = flexible_pendulum();
+  project["parameters"]["L"] = 0.5;
+  project["beams"][0]["end"] = {"${L}", 0, 0};
+  Simulation from_project(project, {{"L", 1.0}});
+  Simulation from_model(flexible_pendulum());
+  for (int step = 0; step < 50; ++step) {
+    ASSERT_TRUE(from_project.step());
+    ASSERT_TRUE(from_model.step());
+    ASSERT_EQ(from_project.point("rod.end").position, from_model.point("rod.end").position) << "step " << step;
+  }
+  project["beams"][0]["end"] = {"${Lx}", 0, 0};
+  EXPECT_THAT(document_error(project),
+              HasSubstr("model (built in code): beams[0].end[0]: error: unknown parameter 'Lx' (did you mean 'L'?)"));
+}
+
 TEST(SimulationFromDocument, RunWritesAModelFileTheCliSolvesTheSame) {
   const fs::path dir = doc_test_dir("run");
   const fs::path samples = rf::test::source_path("samples/controllers");
