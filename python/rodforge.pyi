@@ -66,7 +66,8 @@ class NodesView:
     def __len__(self) -> int: ...
 
 class Simulation:
-    """A model or project file built as `rodforge run FILE --set NAME=VALUE` builds it, at t = 0."""
+    """A model or project file (or its tree built in code: model={...}) built as `rodforge run FILE --set NAME=VALUE`
+    builds it, at t = 0."""
     @overload
     def __init__(self, file: str, set: Mapping[str, float] = ..., allow_large: bool = False) -> None: ...
     @overload

@@ -294,7 +294,8 @@ PYBIND11_MODULE(rodforge, m) {
       "solve` writes it to linear/. Raises rodforge.Error.");
 
   py::class_<Simulation>(m, "Simulation",
-                         "A model or project file built as `rodforge run FILE --set NAME=VALUE` builds it, at t = 0.\n"
+                         "A model or project file (or its tree built in code: model={...}) built as `rodforge run FILE "
+                         "--set NAME=VALUE` builds it, at t = 0.\n"
                          "Stepping needs `analysis: {type: dynamic}`; its steps are `rodforge solve`'s.")
       .def(py::init([](const std::string& file, const std::map<std::string, double>& set, bool allow_large) {
              rodforge::Options o;
