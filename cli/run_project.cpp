@@ -218,7 +218,13 @@ tagging::ResolvedProject resolve_input(const std::string& path, const std::map<s
     project.input_files.erase(std::remove(project.input_files.begin(), project.input_files.end(), path),
                               project.input_files.end());  // no file of that name was read
   } else {
-    const std::string content = regular_file_problem(path).empty() ? read_text(path) : std::string();
+    // A missing file or a folder is said to be one, not read as an empty file (the library reaches here unchecked).
+    if (const std::string problem = regular_file_problem(path); !problem.empty()) {
+      sink.error(SourceLoc{path}, "cannot read '" + path + "': " + problem);
+      project.file = path;
+      return project;
+    }
+    const std::string content = read_text(path);
     project = is_model_text(content) ? read_model_with_values(content, path, values, sink)
                                      : tagging::resolve_project(path, ro, sink);
   }

@@ -332,11 +332,12 @@ PYBIND11_MODULE(rodforge, m) {
       .def("run_until", &Simulation::run_until, py::arg("t"), py::arg("callback") = nullptr,
            "Steps until t (or the duration), calling callback(sim) after every step (a controller: it may call "
            "set_input). Returns the number of steps. An exception from the callback propagates.")
-      .def("run", &Simulation::run, py::arg("folder"), py::arg("callback") = nullptr,
+      .def("run", &Simulation::run, py::arg("folder"), py::arg("callback") = nullptr, py::arg("realtime") = 0.0,
            "Solves from t = 0 into `folder` as `rodforge run FILE --set ... -o folder` does (folder/model/model.yaml, "
            "which `rodforge solve` runs as this did, tables, VTK files, summary.json ...), with the inputs set so far "
            "and callback(sim) at t = 0 and after every step. The "
-           "stepped state is left as it was.")
+           "stepped state is left as it was. realtime > 0 paces a dynamic run to the wall clock at that speed "
+           "(1: real time), as `rodforge run --realtime`; summary.json's 'realtime' says how late the steps were.")
       .def("set_input", &Simulation::set_input, py::arg("name"), py::arg("value"),
            "Sets an input from the next step on: 'joint.NAME.force', 'joint.NAME.target', 'load.N', "
            "'actuation.BEAM' (input_names lists them). A NaN or infinite value raises rodforge.Error naming the "

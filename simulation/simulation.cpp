@@ -411,9 +411,15 @@ std::vector<ControllerState> Simulation::controllers() const {
   return out;
 }
 
-void Simulation::run(const std::string& folder, const StepCallback& callback) {
+void Simulation::run(const std::string& folder, const StepCallback& callback, double realtime) {
   Impl& d = *impl_;
   if (d.live_state) throw Error("run() inside run()");
+  if (!(std::isfinite(realtime) && realtime >= 0.0))
+    throw Error("run(realtime = " + rf::format_number(realtime) +
+                "): the speed is simulated seconds per wall second, a positive number (0: as fast as it goes)");
+  if (realtime > 0.0 && !d.dynamic_analysis())
+    throw Error("run(realtime = " + rf::format_number(realtime) + "): the " + d.spec.analysis.type +
+                " analysis has no time to pace");
   rf::cli::ProjectOptions o;
   o.project_path = d.source;
   if (d.document) {
@@ -426,6 +432,7 @@ void Simulation::run(const std::string& folder, const StepCallback& callback) {
   o.out_dir = folder;
   o.quiet = true;
   o.allow_large = d.options.allow_large;
+  o.realtime = realtime;
   for (const auto& [name, value] : d.set) o.set.push_back(name + "=" + rf::format_number(value));
   const rs::Inputs initial = d.state.inputs;  // the inputs set so far act from t = 0
   o.inputs = &initial;

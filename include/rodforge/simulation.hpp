@@ -180,7 +180,11 @@ class Simulation {
   /// state of this Simulation is left as it was. Throws Error with the CLI's messages when the run fails or its
   /// results cannot be written. An exception from the callback (a set_input with NaN) stops the run: summary.json says
   /// "failed" with the time and the exception's message, the frames so far are written, and the exception propagates.
-  void run(const std::string& folder, const StepCallback& callback = {});
+  /// realtime > 0 paces a dynamic run to the wall clock at that many simulated seconds per second, as
+  /// `rodforge run --realtime=SPEED`: the callback sees each state no earlier than it is due, and summary.json's
+  /// "realtime" says how late the steps were (docs/outputs.md). Throws Error for a realtime that is negative or not
+  /// finite, or > 0 on an analysis that is not dynamic.
+  void run(const std::string& folder, const StepCallback& callback = {}, double realtime = 0.0);
 
   struct Impl;
 

@@ -360,3 +360,24 @@ def test_run_of_a_dict_model_writes_a_model_file_the_cli_solves_the_same(tmp_pat
         ran = (tmp_path / "out" / "tables" / table).read_text()
         assert len(ran) > 1000
         assert ran == (tmp_path / "cli" / "tables" / table).read_text(), table
+
+
+def test_a_paced_run_calls_back_no_earlier_than_each_state_is_due(tmp_path):
+    import json
+    import time
+    sim = rodforge.Simulation(pendulum(str(tmp_path)))
+    seen = []
+    sim.run(str(tmp_path / "paced"), lambda s: seen.append((s.t, time.monotonic())), realtime=10.0)
+    assert len(seen) == 101 and seen[-1][0] == pytest.approx(1.0)
+    t0, wall0 = seen[0]
+    for t, wall in seen[1:]:  # 1 s of motion at ten times real time: state t is due 0.1 t after the first
+        assert wall - wall0 >= (t - t0) / 10.0 - 1e-4
+    with open(tmp_path / "paced" / "summary.json") as f:
+        paced = json.load(f)["realtime"]
+    assert paced["speed"] == 10.0 and paced["steps"] == 100 and paced["simulated_seconds"] == pytest.approx(1.0)
+    sim.run(str(tmp_path / "free"))
+    for table in ("nodes.csv", "joints.csv"):
+        assert (tmp_path / "paced" / "tables" / table).read_text() == (tmp_path / "free" / "tables" / table).read_text()
+    for bad in (-1.0, float("nan")):
+        with pytest.raises(rodforge.Error, match="the speed is simulated seconds per wall second"):
+            sim.run(str(tmp_path / "bad"), realtime=bad)

@@ -385,6 +385,16 @@ TEST(Simulation, BadFilesThrowTheCliMessages) {
   } catch (const rodforge::Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("--set joints.pin.stifness"));
   }
+  // A missing file and a folder are said to be so, not read as an empty model.
+  for (const auto& [path, why] : {std::pair{dir / "missing.yaml", std::string("no such file")},
+                                  std::pair{dir, std::string("a folder, not a file")}}) {
+    try {
+      Simulation sim(path.string());
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const rodforge::Error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("cannot read '" + path.string() + "': " + why));
+    }
+  }
   fs::remove_all(dir);
 }
 
