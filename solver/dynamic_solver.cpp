@@ -14,6 +14,7 @@
 #include "solver/check_argument.hpp"
 #include "solver/controllers.hpp"
 #include "solver/inertia.hpp"
+#include "solver/input_names.hpp"
 #include "solver/lie/se3.hpp"
 #include "solver/sparse_lu.hpp"
 
@@ -88,54 +89,75 @@ double scaled_norm(const Vec6& d, double inv_l) {
   return std::sqrt(d.head<3>().squaredNorm() * inv_l * inv_l + d.tail<3>().squaredNorm());
 }
 
-// Consistent initial accelerations and multipliers with joints: [[M, B^T], [B, 0]] (from rest: B v_dot = 0).
-// ws.g and ws.f hold the internal and external forces at the state; false when the system is singular.
-bool constrained_initial_accelerations(const Model& m, State& s, Workspace& ws) {
+// Solves [[M, B^T], [B, 0]] [v_dot; lambda] = [node_rhs; row_rhs] at the state's poses: M the node masses, B the
+// joints' constraint rows, node_rhs (6 n_nodes) the forces on the nodes (the free dofs' entries are read),
+// row_rhs (n_constraints) the rows' acceleration terms. Writes the free dofs of v_dot and lambda; false (and
+// nothing written) when the system is singular. ws.g and ws.f are kept; ws.K is left holding the matrix.
+bool solve_with_constraints(const Model& m, const State& s, Workspace& ws, const Eigen::VectorXd& node_rhs,
+                            const Eigen::VectorXd& row_rhs, std::vector<Vec6>& vdot, Eigen::VectorXd& lambda) {
   const std::vector<Mat6>& M = m.node_mass;
-  const double t = s.time;
   const Eigen::VectorXd g0 = ws.g, f0 = ws.f;
   const Eigen::VectorXd lam0 = Eigen::VectorXd::Zero(ws.n_constraints);
   bool done = false;
   std::fill(ws.K.valuePtr(), ws.K.valuePtr() + ws.K.nonZeros(), 0.0);
-  const DriveTime at{t, 1.0, inputs_of(s)};
+  const DriveTime at{s.time, 1.0, inputs_of(s)};
   compute_constraints(m, s.X_WN, lam0, true, ws, at);  // B and B^T (no stiffness at lambda = 0)
   Eigen::VectorXd b0 = Eigen::VectorXd::Zero(ws.n_free + ws.n_constraints);
   for (int n = 0; n < m.n_nodes; ++n) {
     const int* sc = &ws.node_scatter[36 * n];
     for (int i = 0; i < 36; ++i)
       if (sc[i] >= 0) ws.K.valuePtr()[sc[i]] += M[n](i / 6, i % 6);
-    const Vec6 rhs_n = f0.segment<6>(6 * n) - g0.segment<6>(6 * n) + lie::ad(s.v[n]).transpose() * (M[n] * s.v[n]);
     for (int k = 0; k < 6; ++k)
-      if (const int fi = ws.free_index[6 * n + k]; fi >= 0) b0[fi] = rhs_n[k];
+      if (const int fi = ws.free_index[6 * n + k]; fi >= 0) b0[fi] = node_rhs[6 * n + k];
   }
-  // Driven rows q - q_d(t): B v_dot = q_d'' (the velocity terms vanish from rest).
-  for (int r = 0; r < ws.n_constraints; ++r)
-    if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate)
-      b0[ws.n_free + r] = drive_value(m, m.constraints[r].joint, at).accel;
+  b0.tail(ws.n_constraints) = row_rhs;
   SparseLU lu0;
   if (lu0.analyze(ws.K) && lu0.factorize(ws.K)) {
     lu0.solve_in_place(b0);
-    for (int n = 0; n < m.n_nodes; ++n)
-      for (int k = 0; k < 6; ++k)
-        if (const int fi = ws.free_index[6 * n + k]; fi >= 0) s.vdot[n][k] = b0[fi];
     done = std::isfinite(b0.sum());
-    if (done) s.lambda = b0.tail(ws.n_constraints);
+    if (done) {
+      for (int n = 0; n < m.n_nodes; ++n)
+        for (int k = 0; k < 6; ++k)
+          if (const int fi = ws.free_index[6 * n + k]; fi >= 0) vdot[n][k] = b0[fi];
+      lambda = b0.tail(ws.n_constraints);
+    }
   }
   ws.g = g0;
   ws.f = f0;
   return done;
 }
 
-// Initial accelerations node by node: M v_dot = f - g + ad(v)^T M v on the free dofs of each node (a
-// pseudo-inverse where a node has no inertia in some direction: those accelerations start at 0).
-void nodal_initial_accelerations(const Model& m, State& s, const Workspace& ws) {
+// f - g + ad(v)^T M v per node (6 n_nodes): the forces that accelerate the nodes, with ws.g and ws.f at the state.
+Eigen::VectorXd accelerating_forces(const Model& m, const State& s, const Workspace& ws) {
+  Eigen::VectorXd r(6 * m.n_nodes);
+  for (int n = 0; n < m.n_nodes; ++n)
+    r.segment<6>(6 * n) =
+        ws.f.segment<6>(6 * n) - ws.g.segment<6>(6 * n) + lie::ad(s.v[n]).transpose() * (m.node_mass[n] * s.v[n]);
+  return r;
+}
+
+// Consistent initial accelerations and multipliers with joints: [[M, B^T], [B, 0]] (from rest: B v_dot = q_d'', the
+// velocity terms vanish). ws.g and ws.f hold the internal and external forces at the state; false when the system is
+// singular.
+bool constrained_initial_accelerations(const Model& m, State& s, Workspace& ws) {
+  const DriveTime at{s.time, 1.0, inputs_of(s)};
+  Eigen::VectorXd rows = Eigen::VectorXd::Zero(ws.n_constraints);
+  for (int r = 0; r < ws.n_constraints; ++r)
+    if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate)
+      rows[r] = drive_value(m, m.constraints[r].joint, at).accel;
+  return solve_with_constraints(m, s, ws, accelerating_forces(m, s, ws), rows, s.vdot, s.lambda);
+}
+
+// M v_dot = node_rhs on the free dofs of each node, node by node (a pseudo-inverse where a node has no inertia in
+// some direction: those accelerations are 0).
+void nodal_accelerations(const Model& m, const Eigen::VectorXd& node_rhs, std::vector<Vec6>& vdot) {
   const std::vector<Mat6>& M = m.node_mass;
   for (int n = 0; n < m.n_nodes; ++n) {
     std::vector<int> free;
     for (int k = 0; k < 6; ++k)
       if (!(m.node_fixed[n] & (1u << k))) free.push_back(k);
     if (free.empty()) continue;
-    const Vec6 rhs = ws.f.segment<6>(6 * n) - ws.g.segment<6>(6 * n) + lie::ad(s.v[n]).transpose() * (M[n] * s.v[n]);
+    const Vec6 rhs = node_rhs.segment<6>(6 * n);
     Eigen::MatrixXd Mf(free.size(), free.size());
     Eigen::VectorXd bf(free.size());
     for (size_t i = 0; i < free.size(); ++i) {
@@ -143,8 +165,76 @@ void nodal_initial_accelerations(const Model& m, State& s, const Workspace& ws) 
       for (size_t j = 0; j < free.size(); ++j) Mf(i, j) = M[n](free[i], free[j]);
     }
     const Eigen::VectorXd x = Mf.completeOrthogonalDecomposition().solve(bf);
-    for (size_t i = 0; i < free.size(); ++i) s.vdot[n][free[i]] = x[i];
+    for (size_t i = 0; i < free.size(); ++i) vdot[n][free[i]] = x[i];
   }
+}
+
+// Whether two sets of inputs hold the same values (NaN, the model's own, equal to NaN; a missing vector all NaN).
+bool same_inputs(const Inputs& a, const Inputs& b) {
+  auto same = [](const std::vector<double>& x, const std::vector<double>& y) {
+    const size_t n = std::max(x.size(), y.size());
+    for (size_t i = 0; i < n; ++i) {
+      const double u = i < x.size() ? x[i] : NAN, w = i < y.size() ? y[i] : NAN;
+      if (!(u == w || (std::isnan(u) && std::isnan(w)))) return false;
+    }
+    return true;
+  };
+  return same(a.joint_force, b.joint_force) && same(a.joint_target, b.joint_target) && same(a.load_level, b.load_level);
+}
+
+// f - g + ad(v)^T M v at the state with `inputs` in place of its own.
+Eigen::VectorXd accelerating_forces_with(const Model& m, const State& s, Workspace& ws, const Inputs& inputs) {
+  const DriveTime at{s.time, 1.0, &inputs};
+  compute_internal_forces(m, s.X_WN, false, ws, at);
+  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, at);
+  compute_external_forces(m, s.X_WN, 1.0, false, ws, s.time, &inputs);
+  return accelerating_forces(m, s, ws);
+}
+
+// A held input that changed since the last step (a sampled controller's new command, a set_input) changes the forces
+// at t_n by df at the same poses and twists, so the accelerations jump by the solution of
+// [[M, B^T], [B, 0]] [dv_dot; dlambda] = [df; 0] (the velocity terms are the same on both sides of the jump). Added to
+// v_dot, to the pseudo-accelerations a and to lambda, the next step starts from the state just after the jump; left
+// out, the jump enters generalized-alpha's accelerations over the following steps, an O(h) error per jump: sampled
+// control would be first order in the step. The commands of controllers that sample at every step are left out:
+// they change by O(h) at every step, their zero-order hold is first order in h whatever the integrator does, and
+// correcting them would cost a solve per step. A rigid motion drive's target that jumps moves the joint (a position
+// constraint), which no acceleration corrects. The energy's powers at t_n are taken after the jump.
+void correct_for_input_jump(const Model& m, State& s, Workspace& ws) {
+  if (same_inputs(s.inputs, s.stepped_inputs)) return;
+  Inputs before = s.stepped_inputs;
+  for (const Controller& c : m.controllers) {
+    if (c.sample_period > 0.0) continue;
+    const std::vector<InputSlot> slots = c.law == Controller::Law::Pid ? std::vector<InputSlot>{c.command} : c.commands;
+    for (const InputSlot& slot : slots) {
+      const double now = input_at(input_values(s.inputs, slot.kind), slot.index);
+      set_input_value(m, before, slot, now);
+    }
+  }
+  if (same_inputs(s.inputs, before)) return;
+  const Eigen::VectorXd df = accelerating_forces_with(m, s, ws, s.inputs) - accelerating_forces_with(m, s, ws, before);
+  std::vector<Vec6> dvdot(m.n_nodes, Vec6::Zero());
+  Eigen::VectorXd dlambda = Eigen::VectorXd::Zero(ws.n_constraints);
+  const bool constrained =
+      ws.n_constraints > 0 &&
+      solve_with_constraints(m, s, ws, df, Eigen::VectorXd::Zero(ws.n_constraints), dvdot, dlambda);
+  if (!constrained) nodal_accelerations(m, df, dvdot);
+  for (int n = 0; n < m.n_nodes; ++n) {
+    s.vdot[n] += dvdot[n];
+    s.a[n] += dvdot[n];
+  }
+  if (constrained) s.lambda += dlambda;
+  // The powers at t_n after the jump, for the trapezoidal rule of the next step (accept_step's energy balance).
+  const DriveTime at{s.time, 1.0, &s.inputs};
+  compute_internal_forces(m, s.X_WN, false, ws, at);
+  compute_constraints(m, s.X_WN, s.lambda, false, ws, at);
+  compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, at);
+  compute_external_forces(m, s.X_WN, 1.0, false, ws, s.time, &s.inputs);
+  double gravitational = 0.0;
+  load_energies(m, s.X_WN, s.v, s.time, &s.inputs, gravitational, s.energy.load_power);
+  s.energy.drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
+  s.energy.dissipation_rate = ws.joint_power_dissipated;
+  s.stepped_inputs = s.inputs;
 }
 
 // Predictor of a step h: constant acceleration (v_dot_{n+1} = v_dot_n), then a, v and dq from the
@@ -291,6 +381,7 @@ double local_error_ratio(const Model& m, const State& s, const Workspace& ws, co
 // forces at the new state in ws, and the energy balance (trapezoidal rule on the powers).
 void accept_step(const Model& m, State& s, Workspace& ws, double h) {
   for (int n = 0; n < m.n_nodes; ++n) s.X_WN[n] = s.X_WN[n] * lie::exp_se3(h * ws.dq[n]);
+  s.stepped_inputs = s.inputs;  // what the step's accelerations and powers are made with
   EnergyBalance& e = s.energy;
   const double p0 = e.load_power;
   s.lambda = ws.lambda_trial;
@@ -397,7 +488,7 @@ State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec
   compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, at);
   compute_external_forces(m, s.X_WN, 1.0, false, ws, t, at.inputs);
   const bool constrained_done = ws.n_constraints > 0 && constrained_initial_accelerations(m, s, ws);
-  if (!constrained_done) nodal_initial_accelerations(m, s, ws);
+  if (!constrained_done) nodal_accelerations(m, accelerating_forces(m, s, ws), s.vdot);
   s.a = s.vdot;
 
   compute_constraints(m, s.X_WN, s.lambda, false, ws, at);
@@ -405,6 +496,7 @@ State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec
   s.energy.dissipation_rate = ws.joint_power_dissipated;
   s.energy.drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
   load_energies(m, s.X_WN, s.v, t, at.inputs, s.energy.gravitational, s.energy.load_power);
+  s.stepped_inputs = s.inputs;
   return s;
 }
 
@@ -427,6 +519,7 @@ StepReport step_dynamic(const Model& m, State& s, Workspace& ws, const DynamicOp
   StepControl& c = s.control;
   if (c.h <= 0.0) c.h = opt.step;
   StepReport report;
+  correct_for_input_jump(m, s, ws);
   const double t_sample = m.controllers.empty() ? INFINITY : next_sampling_time(m, s);
   for (;;) {
     double h_try = std::min(c.h, t_end - s.time);

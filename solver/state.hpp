@@ -63,6 +63,9 @@ struct State {
   StepControl control;
   EnergyBalance energy;           // dynamics
   Inputs inputs;                  // set by a caller between steps, and by the model's controllers; empty: none
+  // The inputs the last step (or the initial state) made vdot, a, lambda and the energy's powers with: step_dynamic
+  // first corrects them for what changed since (dynamic_solver.cpp, correct_for_input_jump).
+  Inputs stepped_inputs;
   std::vector<ControllerMemory> controllers;  // (Model::controllers) dynamics: their memory and last signals
 };
 

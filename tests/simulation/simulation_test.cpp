@@ -111,13 +111,13 @@ TEST(Simulation, JointTorqueAcceleratesThePendulum) {
   const rodforge::Vec3 p = sim.body("bob").position;
   EXPECT_NEAR(p[0], 0.5 * std::cos(j.q), 1e-12);
   EXPECT_NEAR(p[1], 0.5 * std::sin(j.q), 1e-12);
-  // clear_input gives the model back: no torque, so the rate settles and holds. A command changed between steps acts
-  // from the middle of the next step in generalized-alpha's velocity update (its pseudo-acceleration carries the step
-  // over, a transient that rho_inf = 0.9 damps out): the impulse is tau (0.5 s + h / 2), h = 0.01 s.
+  // clear_input gives the model back: no torque, so the rate holds from t = 0.5 s on. The next step starts from the
+  // accelerations just after the jump (the solver's correct_for_input_jump), so the impulse is exactly tau 0.5 s.
   sim.clear_input("joint.pin.force");
   EXPECT_TRUE(std::isnan(sim.input("joint.pin.force")));
   sim.run_until(1.0);
-  EXPECT_NEAR(sim.joint("pin").q_dot, alpha * 0.505, 1e-9);
+  EXPECT_NEAR(sim.joint("pin").q_dot, alpha * 0.5, 1e-12);
+  EXPECT_NEAR(sim.joint("pin").q, 0.5 * alpha * 0.25 + alpha * 0.5 * 0.5, 1e-12);
   fs::remove_all(dir);
 }
 

@@ -135,10 +135,12 @@ TEST_P(PidClosedLoop, MatchesTheExactSampledDataResponseAndConvergesWithTheStep)
     const std::vector<double> q = simulated(hinge, pid, pid.period / sub, n);
     const double err = relative_error(q, ref, pid.target);
     SCOPED_TRACE("steps per sample " + std::to_string(sub) + ": error " + std::to_string(err));
-    // First order in the step: a held input that steps at a sample enters generalized-alpha's accelerations over
-    // one step. Measured: 2.8e-3, 1.4e-3 and 6.9e-4 of the target (rigid), 2.4e-3, 1.2e-3, 5.9e-4 (flexible).
-    EXPECT_LT(err, 0.03 / sub);
-    if (std::isfinite(previous)) EXPECT_LT(err, 0.55 * previous);
+    // Second order in the step: step_dynamic starts each step after a sample from the accelerations just after the
+    // command's jump (correct_for_input_jump). Measured: 1.85e-6, 5.06e-7 and 1.70e-7 of the target (rigid), 2.13e-6,
+    // 5.66e-7, 1.75e-7 (flexible); without that correction the jump enters generalized-alpha's accelerations over
+    // the next steps, and the errors were 2.8e-3, 1.4e-3 and 6.9e-4 (first order).
+    EXPECT_LT(err, 5e-4 / (sub * sub));
+    if (std::isfinite(previous)) EXPECT_LT(err, 0.4 * previous);
     previous = err;
   }
 }
