@@ -1027,6 +1027,19 @@ struct Compiler {
       c.max = (*cs.limits)[1];
     }
     c.sample_period = cs.sample_period;
+    c.delay = cs.delay;
+    if (!cs.quantizations.empty()) {
+      if (static_cast<long>(cs.quantizations.size()) != cols) {
+        sink.error(cs.quantization_src,
+                   what + ": sensor: quantization: a list of " + std::to_string(cs.quantizations.size()) +
+                       " resolutions; it must have one per component of x = [z; z'] (" + std::to_string(cols) +
+                       ", n_dof = " + std::to_string(n_dof) + "), or be one number for all of them");
+        return;
+      }
+      c.state_quantization = Eigen::Map<const Eigen::VectorXd>(cs.quantizations.data(), cols);
+    } else if (cs.quantization > 0.0) {
+      c.state_quantization = Eigen::VectorXd::Constant(cols, cs.quantization);
+    }
     c.command = c.commands.front();
     c.command_name = c.command_names.front();
     m.controllers.push_back(std::move(c));

@@ -26,6 +26,8 @@ std::vector<std::string> json_types(ValueType type) {
     case ValueType::Map: return {"object"};
     case ValueType::NumberOrMap:
       return {"number", "object"};
+    case ValueType::NumberOrList:
+      return {"number", "array"};
     case ValueType::PointOrName:
     case ValueType::ListOrFile:
       return {"array", "string"};

@@ -28,16 +28,17 @@ inline const Range kAtLeastOne{1.0, kInf, false, false};
 
 /// How the reader reads a key's value; each maps to JSON types (json_types).
 enum class ValueType {
-  Number,       // a number
-  Integer,      // a whole number (an int)
-  Boolean,      // true or false
-  String,       // a string (a name, a reference, a path)
-  Choice,       // one of `choices` (a string)
-  List,         // a list: of numbers (each within `range`), of rows, of points or of items
-  Map,          // a map: a nested object, or items keyed by name
-  PointOrName,  // coordinates [x, y, z] or a point's name
-  ListOrFile,   // a list of rows, or the name of a file that holds them (a study's design table)
-  NumberOrMap,  // a number, or a map that stands for a history (a controller's target: a constant or a profile)
+  Number,        // a number
+  Integer,       // a whole number (an int)
+  Boolean,       // true or false
+  String,        // a string (a name, a reference, a path)
+  Choice,        // one of `choices` (a string)
+  List,          // a list: of numbers (each within `range`), of rows, of points or of items
+  Map,           // a map: a nested object, or items keyed by name
+  PointOrName,   // coordinates [x, y, z] or a point's name
+  ListOrFile,    // a list of rows, or the name of a file that holds them (a study's design table)
+  NumberOrMap,   // a number, or a map that stands for a history (a controller's target: a constant or a profile)
+  NumberOrList,  // a number, or a list of numbers (one per component; each within `range`)
 };
 
 /// The JSON types a value of this type takes ("number", "array"...), as the schema's "type" names them.

@@ -256,6 +256,7 @@ const KeyTable kStateFeedbackKeys{"#/$defs/controller/oneOf/1", {
     list_key("offset"),
     list_key("limits"),
     number_key("sample_period", kNonNegative).or_default(0.0),
+    map_key("sensor"),
 }};
 
 // What a controller measures: a joint's coordinate, or a component of a named point's position in world or of its
@@ -270,6 +271,12 @@ const KeyTable kControllerMeasureKeys{"#/$defs/controller_measure", {
 const KeyTable kSensorKeys{"#/$defs/sensor", {
     number_key("delay", kNonNegative).or_default(0.0),
     number_key("quantization", kNonNegative).or_default(0.0),
+}};
+
+// A state feedback's sensor: one delay for all of x, one resolution for every component or one per component.
+const KeyTable kStateSensorKeys{"#/$defs/state_sensor", {
+    number_key("delay", kNonNegative).or_default(0.0),
+    typed_key("quantization", ValueType::NumberOrList, kNonNegative).or_default(0.0),
 }};
 // clang-format on
 
@@ -297,7 +304,8 @@ const std::vector<const KeyTable*>& model_key_tables() {
                                                    &kControllerKeys,
                                                    &kStateFeedbackKeys,
                                                    &kControllerMeasureKeys,
-                                                   &kSensorKeys};
+                                                   &kSensorKeys,
+                                                   &kStateSensorKeys};
   return all;
 }
 

@@ -32,6 +32,7 @@ extern const KeyTable kControllerKeys;       // controllers[i] (type: pid)
 extern const KeyTable kStateFeedbackKeys;    // controllers[i] (type: state_feedback)
 extern const KeyTable kControllerMeasureKeys;  // controllers[i].measure
 extern const KeyTable kSensorKeys;             // controllers[i].sensor
+extern const KeyTable kStateSensorKeys;        // controllers[i].sensor (type: state_feedback)
 
 /// All of the above.
 const std::vector<const KeyTable*>& model_key_tables();

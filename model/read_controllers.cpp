@@ -141,6 +141,29 @@ void read_state_feedback(Reader& r, MapReader& m, ControllerSpec& c) {
   }
 }
 
+// A state feedback's sensor: quantization is one resolution for every component of x or a list of one per
+// component (their units differ: m, rad, m/s, rad/s); the list's length is checked against x when compiled.
+void read_state_sensor(Reader& r, MapReader& m, ControllerSpec& c) {
+  MapReader s(r, m.value("sensor"), m.value_loc("sensor"), m.label("sensor"), kStateSensorKeys);
+  if (!s.valid()) return;
+  c.delay = s.number_or_default("delay");
+  if (!s.has("quantization")) return;
+  c.quantization_src = s.value_loc("quantization");
+  const YAML::Node q = s.value("quantization");
+  const std::string label = s.label("quantization");
+  if (q.IsSequence() && q.size() > 0) {
+    if (const auto list = read_numbers(r, q, c.quantization_src, label + " (one per component of x)",
+                                       static_cast<int>(q.size()), kNonNegative))
+      c.quantizations.assign(list->data(), list->data() + list->size());
+  } else if (!q.IsSequence()) {
+    c.quantization =
+        read_number(r, q, c.quantization_src, label + " (a number, or a list of one per component of x)", kNonNegative)
+            .value_or(0.0);
+  } else {
+    r.error(c.quantization_src, label + ": expected a number or a non-empty list of numbers, got an empty list");
+  }
+}
+
 }  // namespace
 
 ControllerSpec read_controller(Reader& r, const YAML::Node& n, const SourceLoc& at, const std::string& ctx,
@@ -164,6 +187,7 @@ ControllerSpec read_controller(Reader& r, const YAML::Node& n, const SourceLoc& 
   if (c.type == "state_feedback") {
     read_state_feedback(r, m, c);
     read_limits_and_period(r, m, c);
+    if (m.has("sensor")) read_state_sensor(r, m, c);
     return c;
   }
 

@@ -285,6 +285,8 @@ struct ControllerSpec {
   SourceLoc anti_windup_src;
   double sample_period = 0.0;              // [s] 0: every step
   double delay = 0.0, quantization = 0.0;  // sensor
+  std::vector<double> quantizations;       // a state feedback's sensor: one resolution per component of x, or empty
+  SourceLoc quantization_src;
   // ---- type: state_feedback (u = offset - K x, x = [z; z'] of the linear model about `about`)
   std::string about = "reference";  // reference | static (solved with the analysis's static settings)
   std::string gain_file;            // `gain:` a Matrix Market file, as written (relative to the model file)

@@ -1,5 +1,5 @@
-// solver/controllers.cpp — the PID law, the sensor's delay and quantisation, and the zero-order hold of the
-// model's controllers (see controllers.hpp).
+// solver/controllers.cpp — the PID and state-feedback laws, the sensor's delay and quantisation, and the zero-order
+// hold of the model's controllers (see controllers.hpp).
 #include "solver/controllers.hpp"
 
 #include <algorithm>
@@ -20,38 +20,78 @@ constexpr double kSampleTolerance = 1e-9;
 
 int ring(const ControllerMemory& m, int k) { return (m.history_head + k) % static_cast<int>(m.history_t.size()); }
 
-void record(ControllerMemory& m, double t, double y) {
+// Appends (t, y[0 .. history_width)) to the sensor's history.
+void record(ControllerMemory& m, double t, const double* y) {
+  const int w = m.history_width;
   if (m.history_size > 0 && m.history_t[ring(m, m.history_size - 1)] >= t) {  // the same instant again
-    m.history_y[ring(m, m.history_size - 1)] = y;
+    std::copy(y, y + w, m.history_y.begin() + static_cast<long>(w) * ring(m, m.history_size - 1));
     return;
   }
   if (m.history_size == static_cast<int>(m.history_t.size())) {  // full: unroll into twice the room
     const int cap = std::max(16, 2 * m.history_size);
-    std::vector<double> t2(cap), y2(cap);
+    std::vector<double> t2(cap), y2(static_cast<size_t>(cap) * w);
     for (int k = 0; k < m.history_size; ++k) {
       t2[k] = m.history_t[ring(m, k)];
-      y2[k] = m.history_y[ring(m, k)];
+      std::copy_n(m.history_y.begin() + static_cast<long>(w) * ring(m, k), w, y2.begin() + static_cast<long>(w) * k);
     }
     m.history_t.swap(t2);
     m.history_y.swap(y2);
     m.history_head = 0;
   }
   m.history_t[ring(m, m.history_size)] = t;
-  m.history_y[ring(m, m.history_size)] = y;
+  std::copy(y, y + w, m.history_y.begin() + static_cast<long>(w) * ring(m, m.history_size));
   ++m.history_size;
 }
 
-// The recorded value at time tq (linear between step ends; the oldest value before it), dropping what no later
-// query needs (queries only move forward).
-double delayed(ControllerMemory& m, double tq) {
+// Drops what no query at tq or later needs (queries only move forward).
+void forget_before(ControllerMemory& m, double tq) {
   while (m.history_size >= 2 && m.history_t[ring(m, 1)] <= tq) {
     m.history_head = ring(m, 1);
     --m.history_size;
   }
-  const double t0 = m.history_t[ring(m, 0)], y0 = m.history_y[ring(m, 0)];
-  if (m.history_size < 2 || tq <= t0) return y0;
-  const double t1 = m.history_t[ring(m, 1)], y1 = m.history_y[ring(m, 1)];
-  return y0 + (y1 - y0) * (tq - t0) / (t1 - t0);
+}
+
+// The recorded values at time tq into out[0 .. history_width) (linear between step ends; the oldest values before
+// them), after forget_before(m, tq).
+void delayed(ControllerMemory& m, double tq, double* out) {
+  forget_before(m, tq);
+  const int w = m.history_width;
+  const double* y0 = m.history_y.data() + static_cast<long>(w) * ring(m, 0);
+  const double t0 = m.history_t[ring(m, 0)];
+  if (m.history_size < 2 || tq <= t0) {
+    std::copy(y0, y0 + w, out);
+    return;
+  }
+  const double* y1 = m.history_y.data() + static_cast<long>(w) * ring(m, 1);
+  const double s = (tq - t0) / (m.history_t[ring(m, 1)] - t0);
+  for (int k = 0; k < w; ++k) out[k] = y0[k] + (y1[k] - y0[k]) * s;
+}
+
+// A state feedback's vectors, sized once.
+void size_state_feedback(const Controller& c, ControllerMemory& m) {
+  const Eigen::Index n_free = static_cast<Eigen::Index>(c.free_dof.size()), n_x = 2 * c.N_pinv.rows();
+  m.dh = m.twist = Eigen::VectorXd::Zero(n_free);
+  m.state = m.raw_state = Eigen::VectorXd::Zero(n_x);
+  m.commands = m.unsaturated = Eigen::VectorXd::Zero(c.gain.rows());
+  m.history_width = static_cast<int>(n_x);
+}
+
+double quantized(double y, double resolution) { return resolution > 0.0 ? resolution * std::round(y / resolution) : y; }
+
+// x = [N^+ dh; N^+ v] into x, with dh and v the scratch of the free dofs (no allocation).
+void measure_state(const Controller& c, const State& state, Eigen::VectorXd& dh, Eigen::VectorXd& v,
+                   Eigen::VectorXd& x) {
+  const Eigen::Index n_free = static_cast<Eigen::Index>(c.free_dof.size()), n = c.N_pinv.rows();
+  int last_node = -1;
+  Vec6 d = Vec6::Zero();
+  for (Eigen::Index i = 0; i < n_free; ++i) {
+    const int node = c.free_dof[i] / 6, k = c.free_dof[i] % 6;
+    if (node != last_node) d = lie::log_se3(c.about_X_WN[node].inverse() * state.X_WN[node]), last_node = node;
+    dh[i] = d[k];
+    v[i] = state.v[node][k];
+  }
+  x.head(n).noalias() = c.N_pinv * dh;
+  x.tail(n).noalias() = c.N_pinv * v;
 }
 
 std::string at_time(double t) { return "at t = " + format_significant(t, 9) + " s"; }
@@ -59,7 +99,11 @@ std::string at_time(double t) { return "at t = " + format_significant(t, 9) + " 
 }  // namespace
 
 std::vector<ControllerMemory> make_controller_memory(const Model& model) {
-  return std::vector<ControllerMemory>(model.controllers.size());
+  std::vector<ControllerMemory> memory(model.controllers.size());
+  for (size_t i = 0; i < memory.size(); ++i)
+    if (model.controllers[i].law == Controller::Law::StateFeedback)
+      size_state_feedback(model.controllers[i], memory[i]);
+  return memory;
 }
 
 double controller_measurement(const Model& model, const Controller& c, const State& state) {
@@ -72,30 +116,38 @@ double controller_measurement(const Model& model, const Controller& c, const Sta
 }
 
 Eigen::VectorXd feedback_state(const Controller& c, const State& state) {
-  const Eigen::Index n_free = static_cast<Eigen::Index>(c.free_dof.size());
-  Eigen::VectorXd dh(n_free), v(n_free);
-  int last_node = -1;
-  Vec6 d = Vec6::Zero();
-  for (Eigen::Index i = 0; i < n_free; ++i) {
-    const int node = c.free_dof[i] / 6, k = c.free_dof[i] % 6;
-    if (node != last_node) d = lie::log_se3(c.about_X_WN[node].inverse() * state.X_WN[node]), last_node = node;
-    dh[i] = d[k];
-    v[i] = state.v[node][k];
-  }
-  Eigen::VectorXd x(2 * c.N_pinv.rows());
-  x << c.N_pinv * dh, c.N_pinv * v;
+  Eigen::VectorXd dh(c.free_dof.size()), v(c.free_dof.size()), x(2 * c.N_pinv.rows());
+  measure_state(c, state, dh, v, x);
   return x;
 }
 
 namespace {
 
-// Samples a state feedback: u = offset - K x, each command saturated.
-void sample_state_feedback(const Model& model, const Controller& c, ControllerMemory& m, State& state) {
+// Records a state feedback's x for its sensor's delay (at every update) and, when it is due, samples it:
+// x through the sensor, u = offset - K x, each command saturated. Allocates nothing once the delay's history is full.
+void update_state_feedback(const Model& model, const Controller& c, ControllerMemory& m, State& state) {
   const double t = state.time;
-  m.state = feedback_state(c, state);
-  if (!m.state.allFinite()) throw ControllerError("controller '" + c.name + "': the state is not finite " + at_time(t));
-  const Eigen::VectorXd unsaturated = c.offsets - c.gain * m.state;
-  m.commands = unsaturated.cwiseMax(c.min).cwiseMin(c.max);
+  const bool due = c.sample_period <= 0.0 || t >= m.next_sample - kSampleTolerance * c.sample_period;
+  if (!due && c.delay <= 0.0) return;
+  if (m.raw_state.size() != 2 * c.N_pinv.rows()) size_state_feedback(c, m);  // memory not from make_controller_memory
+  measure_state(c, state, m.dh, m.twist, m.raw_state);
+  if (!m.raw_state.allFinite())
+    throw ControllerError("controller '" + c.name + "': the state is not finite " + at_time(t));
+  if (c.delay > 0.0) {
+    record(m, t, m.raw_state.data());
+    if (!due) {
+      forget_before(m, t - c.delay);
+      return;
+    }
+    delayed(m, t - c.delay, m.state.data());
+  } else {
+    m.state = m.raw_state;
+  }
+  for (Eigen::Index k = 0; k < c.state_quantization.size(); ++k)
+    m.state[k] = quantized(m.state[k], c.state_quantization[k]);
+  m.unsaturated.noalias() = c.gain * m.state;
+  m.unsaturated = c.offsets - m.unsaturated;
+  m.commands = m.unsaturated.cwiseMax(c.min).cwiseMin(c.max);
   for (Eigen::Index k = 0; k < m.commands.size(); ++k) {
     if (!std::isfinite(m.commands[k]))
       throw ControllerError("controller '" + c.name + "': its command to '" + c.command_names[k] + "' is not finite " +
@@ -107,7 +159,7 @@ void sample_state_feedback(const Model& model, const Controller& c, ControllerMe
   m.measurement = m.state.size() > 0 ? m.state[0] : 0.0;
   m.error = -m.measurement;
   m.command = m.commands.size() > 0 ? m.commands[0] : 0.0;
-  m.saturated = m.commands != unsaturated;
+  m.saturated = m.commands != m.unsaturated;
   if (c.sample_period > 0.0)
     m.next_sample = (std::floor(t / c.sample_period + kSampleTolerance) + 1.0) * c.sample_period;
 }
@@ -131,20 +183,22 @@ void update_controllers(const Model& model, State& state) {
     const Controller& c = model.controllers[i];
     ControllerMemory& m = state.controllers[i];
     if (c.law == Controller::Law::StateFeedback) {
-      if (c.sample_period <= 0.0 || t >= m.next_sample - kSampleTolerance * c.sample_period)
-        sample_state_feedback(model, c, m, state);
+      update_state_feedback(model, c, m, state);
       continue;
     }
     const double raw = controller_measurement(model, c, state);
     if (!std::isfinite(raw))
       throw ControllerError("controller '" + c.name + "': the measurement is not finite " + at_time(t));
-    if (c.delay > 0.0) record(m, t, raw);
+    if (c.delay > 0.0) record(m, t, &raw);
     const bool due = c.sample_period <= 0.0 || t >= m.next_sample - kSampleTolerance * c.sample_period;
-    if (c.delay > 0.0) (void)delayed(m, t - c.delay);  // drop what no query needs, sampled or not
-    if (!due) continue;
+    if (!due) {
+      if (c.delay > 0.0) forget_before(m, t - c.delay);
+      continue;
+    }
 
-    double y = c.delay > 0.0 ? delayed(m, t - c.delay) : raw;
-    if (c.quantization > 0.0) y = c.quantization * std::round(y / c.quantization);
+    double y = raw;
+    if (c.delay > 0.0) delayed(m, t - c.delay, &y);
+    y = quantized(y, c.quantization);
     const double r = c.target.value(t);
     const double e = r - y;
     const bool first = std::isnan(m.last_sample);

@@ -42,9 +42,11 @@ struct Controller {
   int component = 0;  // PointPosition, PointRotation: 0, 1, 2 for x, y, z
 
   // ---- the sensor: the controller sees the measurement `delay` seconds late (linearly interpolated between the
-  // states at step ends; before t = 0 the initial value), rounded to a multiple of `quantization` (0: exact)
+  // states at step ends; before t = 0 the initial value), rounded to a multiple of `quantization` (0: exact). A
+  // state feedback's sensor does so on each component of x, with that component's resolution.
   double delay = 0.0;
   double quantization = 0.0;
+  Eigen::VectorXd state_quantization;  // state feedback: (2 n_dof) resolution of each component of x; 0: exact
 
   TimeProfile target;  // r(t), in the measurement's unit
 
@@ -84,13 +86,17 @@ struct ControllerMemory {
   // The signals at the last sample.
   double target = 0.0, measurement = 0.0, error = 0.0, command = 0.0;
   bool saturated = false;
-  // A state feedback's state x and commands u at the last sample (target, measurement and error stand for x_1,
-  // command for u_1 in the tables).
+  // A state feedback's state x as its sensor gives it and commands u at the last sample (target, measurement and
+  // error stand for x_1, command for u_1 in the tables).
   Eigen::VectorXd state, commands;
-  // The sensor's history for the delay: (time, raw value) at step ends, a ring buffer grown by doubling (so a steady
-  // run allocates nothing once it holds `delay` worth of steps).
+  // A state feedback's scratch, sized with the memory so that sampling allocates nothing: the free dofs'
+  // increments and twists (n_free), the exact x at the state (2 n_dof) and the commands before saturation.
+  Eigen::VectorXd dh, twist, raw_state, unsaturated;
+  // The sensor's history for the delay: (time, raw value) at step ends, `history_width` values per time (1, or
+  // 2 n_dof for a state feedback's x), a ring buffer grown by doubling (so a steady run allocates nothing once it
+  // holds `delay` worth of steps).
   std::vector<double> history_t, history_y;
-  int history_head = 0, history_size = 0;
+  int history_head = 0, history_size = 0, history_width = 1;
 };
 
 /// A controller's measurement or command that is not finite: the run stops there (solve_dynamic reports it as its
@@ -99,7 +105,7 @@ struct ControllerError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The controllers' state at the start of a run: nothing sampled yet.
+/// The controllers' state at the start of a run: nothing sampled yet, a state feedback's vectors sized.
 std::vector<ControllerMemory> make_controller_memory(const Model& model);
 
 /// The earliest sampling instant after state.time of a controller with a sample period, or +inf (none, or all
@@ -112,8 +118,8 @@ double next_sampling_time(const Model& model, const State& state);
 /// when a measurement or a command is not finite.
 void update_controllers(const Model& model, State& state);
 
-/// A state feedback's x = [z; z'] at the state: z = N^+ dh with dh = log(X_about^-1 X_WN) on the free dofs (the
-/// solvers' right-trivialised increments, H <- H exp(dh)), z' = N^+ v with v the body twists there.
+/// A state feedback's exact x = [z; z'] at the state (before its sensor): z = N^+ dh with dh = log(X_about^-1 X_WN) on
+/// the free dofs (the solvers' right-trivialised increments, H <- H exp(dh)), z' = N^+ v with v the body twists there.
 Eigen::VectorXd feedback_state(const Controller& c, const State& state);
 
 /// The measured quantity of `c` at the state (before its sensor).
