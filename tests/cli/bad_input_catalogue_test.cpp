@@ -574,6 +574,15 @@ std::vector<Case> catalogue() {
        "validate {D}/m.yaml",
        2,
        "{D}/m.yaml:9:85: error: controllers[0] 'servo': 'kp' is not allowed for a state_feedback controller"},
+      {"model/state_feedback-sensor-quantization-size",
+       "a state feedback's sensor with a resolution too many",
+       {{"m.yaml", pid_model("type: state_feedback, gain: K.mtx, commands: [joint.hinge.force], sensor: "
+                             "{quantization: [0.001, 0.01, 0.01]}")},
+        {"K.mtx", "%%MatrixMarket matrix array real general\n1 2\n10\n2\n"}},
+       "validate {D}/m.yaml",
+       2,
+       "{D}/m.yaml:9:108: error: controllers[0] 'servo': sensor: quantization: a list of 3 resolutions; it must "
+       "have one per component of x = [z; z'] (2, n_dof = 1)"},
       {"solve/controller-command-not-finite",
        "a controller whose command overflows",
        {{"m.yaml", pid_model("measure: {joint: hinge}, target: 1, command: joint.hinge.force, kp: 1.0e308, "

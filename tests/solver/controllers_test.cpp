@@ -1,17 +1,22 @@
 // tests/solver/controllers_test.cpp — the PID law, the sensor and the zero-order hold of solver/controllers.hpp
 // sample by sample: each term against its difference equation, saturation and both anti-windup schemes, the
-// sensor's delay and quantisation, steps landing on the sampling instants, and a measurement that is not finite.
+// sensor's delay and quantisation (on a PID's measurement and on each component of a state feedback's state),
+// steps landing on the sampling instants, and a measurement that is not finite.
 #include "solver/controllers.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/input_names.hpp"
+#include "solver/lie/se3.hpp"
 
 using namespace rf;
 
@@ -177,4 +182,101 @@ TEST(Controllers, InputNamesResolveToTheirSlots) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("(did you mean 'joint.hinge.force'?)"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The bob on its free hinge with a state feedback u = -K x, K = [k1, k2] (x = [z; z'], one dof) and the given
+// sensor; the gain file sits next to the model file in a folder of the test's own.
+solver::Model hinge_with_state_feedback(const std::string& sensor, double k1, double k2) {
+  const fs::path dir = fs::temp_directory_path() / ("rf_controllers_sf_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    std::ofstream k(dir / "K.mtx");
+    k.precision(17);
+    k << "%%MatrixMarket matrix array real general\n1 2\n" << k1 << '\n' << k2 << '\n';
+  }
+  {
+    std::ofstream(dir / "m.yaml")
+        << "rigid_bodies:\n"
+           "  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [0, 0, -0.5]}\n"
+           "joints:\n"
+           "  - {name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0]}\n"
+           "controllers:\n"
+           "  - {name: c, type: state_feedback, gain: K.mtx, commands: [joint.hinge.force], sensor: "
+        << sensor << "}\nanalysis: {type: dynamic, duration: 1, step: 0.001}\n";
+  }
+  DiagnosticSink sink;
+  const model::Spec spec = model::read_spec((dir / "m.yaml").string(), sink);
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  solver::Model m = model::compile_model(spec, sink);
+  EXPECT_FALSE(sink.has_errors()) << sink.format_all();
+  fs::remove_all(dir);
+  return m;
+}
+
+// Puts the hinge's state at x = [z, z'] (node poses X_0 exp(N z), twists N z', N = N^+^T / |N^+|^2 for one dof)
+// and samples the controllers at time t.
+void sample_state(const solver::Model& m, solver::State& s, double t, double z, double z_dot) {
+  const solver::Controller& c = m.controllers[0];
+  const Eigen::VectorXd N = c.N_pinv.row(0).transpose() / c.N_pinv.squaredNorm();
+  for (int n = 0; n < m.n_nodes; ++n) s.X_WN[n] = m.node_X0[n], s.v[n].setZero();
+  for (size_t i = 0; i < c.free_dof.size(); ++i) {
+    const int node = c.free_dof[i] / 6, k = c.free_dof[i] % 6;
+    s.v[node][k] = N[i] * z_dot;
+  }
+  std::vector<Vec6> dh(m.n_nodes, Vec6::Zero());
+  for (size_t i = 0; i < c.free_dof.size(); ++i) dh[c.free_dof[i] / 6][c.free_dof[i] % 6] = N[i] * z;
+  for (int n = 0; n < m.n_nodes; ++n) s.X_WN[n] = m.node_X0[n] * lie::exp_se3(dh[n]);
+  s.time = t;
+  solver::update_controllers(m, s);
+}
+
+}  // namespace
+
+TEST(Controllers, StateFeedbackSensorDelaysAndQuantizesEachComponentOfTheState) {
+  const double k1 = 3.0, k2 = 0.5, delay = 0.015, qz = 1e-3, qv = 1e-2;
+  const solver::Model m = hinge_with_state_feedback("{delay: 0.015, quantization: [0.001, 0.01]}", k1, k2);
+  ASSERT_EQ(m.controllers.size(), 1u);
+  ASSERT_EQ(m.controllers[0].state_quantization.size(), 2);
+  solver::State s = solver::make_state(m);
+  const solver::ControllerMemory& mem = s.controllers[0];
+  // z = 0.0203 + 0.1 t and z' = 0.303 - t, sampled every 10 ms: the controller sees them 15 ms late (linear
+  // between the recorded instants, which is exact for these lines; the initial state before t = 15 ms), each
+  // rounded to its resolution (the seen values stay 0.2 resolutions from a rounding tie), and commands
+  // u = -K x_seen.
+  const auto z = [](double t) { return 0.0203 + 0.1 * t; };
+  const auto z_dot = [](double t) { return 0.303 - t; };
+  const double* state_data = nullptr;
+  const double* history_data = nullptr;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.01 * k, seen_t = std::max(0.0, t - delay);
+    sample_state(m, s, t, z(t), z_dot(t));
+    const double x1 = qz * std::round(z(seen_t) / qz), x2 = qv * std::round(z_dot(seen_t) / qv);
+    SCOPED_TRACE("t = " + std::to_string(t));
+    // The exact state to rounding of log(exp(dh)) and N^+ N; the seen one is a multiple of its resolution.
+    EXPECT_NEAR(mem.raw_state[0], z(t), 1e-14);
+    EXPECT_NEAR(mem.raw_state[1], z_dot(t), 1e-14);
+    EXPECT_NEAR(mem.state[0], x1, 1e-15);
+    EXPECT_NEAR(mem.state[1], x2, 1e-15);
+    EXPECT_NEAR(s.inputs.joint_force[0], -(k1 * x1 + k2 * x2), 1e-14);
+    EXPECT_DOUBLE_EQ(mem.measurement, mem.state[0]);  // tables/controllers.csv's x_1 is the seen one
+    if (k == 10) state_data = mem.state.data(), history_data = mem.history_y.data();
+  }
+  // Sized once: sampling reallocated neither the state nor the delay's history once it held the delay.
+  EXPECT_EQ(mem.state.data(), state_data);
+  EXPECT_EQ(mem.history_y.data(), history_data);
+  EXPECT_LE(mem.history_size, 3);
+}
+
+TEST(Controllers, StateFeedbackQuantizationOfOneNumberAppliesToEveryComponent) {
+  const solver::Model m = hinge_with_state_feedback("{quantization: 0.05}", 1.0, 1.0);
+  ASSERT_EQ(m.controllers.size(), 1u);
+  solver::State s = solver::make_state(m);
+  sample_state(m, s, 0.0, 0.123, -0.474);
+  EXPECT_NEAR(s.controllers[0].state[0], 0.1, 1e-15);
+  EXPECT_NEAR(s.controllers[0].state[1], -0.45, 1e-15);
+  EXPECT_NEAR(s.inputs.joint_force[0], -(0.1 - 0.45), 1e-15);
 }
