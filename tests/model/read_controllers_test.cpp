@@ -1,9 +1,13 @@
 // tests/model/read_controllers_test.cpp — `controllers:` read (model/read_controllers.cpp) and compiled
-// (compile_model's build_controllers): each form of measure and target, the defaults, and the refusals the reader
-// makes itself, with their places.
+// (compile_model's build_controllers): each form of measure and target, the defaults, a state feedback's sensor, and
+// the refusals the reader makes itself, with their places.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
+#include <memory>
 #include <string>
 
 #include "model/compile_model.hpp"
@@ -116,4 +120,53 @@ TEST(ReadControllers, OtherAnalysesIgnoreThemWithAWarning) {
   EXPECT_FALSE(r.sink.has_errors()) << r.sink.format_all();
   EXPECT_THAT(r.sink.format_all(), HasSubstr("m.yaml:9:5: warning: controllers act in dynamic analyses only; this "
                                              "modal analysis ignores them"));
+}
+
+TEST(ReadControllers, AStateFeedbacksSensorTakesOneResolutionOrOnePerComponentOfTheState) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("rf_read_sf_sensor_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "K.mtx") << "%%MatrixMarket matrix array real general\n1 2\n10\n2\n";
+  const auto read_file = [&](const std::string& sensor) {
+    std::ofstream(dir / "m.yaml") << with_controllers(
+        "  - {name: a, type: state_feedback, gain: K.mtx, commands: [joint.hinge.force], sensor: " + sensor + "}\n");
+    auto r = std::make_unique<Read>();
+    r->spec = model::read_spec((dir / "m.yaml").string(), r->sink);
+    if (!r->sink.has_errors()) r->model = model::compile_model(r->spec, r->sink);
+    return r;
+  };
+  {
+    const auto r = read_file("{delay: 0.02, quantization: 0.001}");
+    ASSERT_FALSE(r->sink.has_errors()) << r->sink.format_all();
+    EXPECT_EQ(r->model.controllers[0].delay, 0.02);
+    EXPECT_EQ(r->model.controllers[0].state_quantization, Eigen::Vector2d(0.001, 0.001));
+  }
+  {
+    const auto r = read_file("{quantization: [0.001, 0]}");
+    ASSERT_FALSE(r->sink.has_errors()) << r->sink.format_all();
+    EXPECT_EQ(r->model.controllers[0].delay, 0.0);
+    EXPECT_EQ(r->model.controllers[0].state_quantization, Eigen::Vector2d(0.001, 0.0));
+  }
+  const struct {
+    const char* sensor;
+    const char* message;
+  } refusals[] = {
+      {"{quantization: [0.001, 0.01, 0.01]}",
+       "m.yaml:9:104: error: controllers[0] 'a': sensor: quantization: a list of 3 resolutions; it must have one per "
+       "component of x = [z; z'] (2, n_dof = 1), or be one number for all of them"},
+      {"{quantization: [-0.001, 0]}", "m.yaml:9:105: error: controllers[0] 'a': sensor: quantization"},
+      {"{quantization: []}", "expected a number or a non-empty list of numbers, got an empty list"},
+      {"{delay: -1}", "controllers[0] 'a': sensor: delay"},
+      {"{lag: 0.01}", "unknown key 'lag'"},
+  };
+  for (const auto& c : refusals) {
+    const auto r = read_file(c.sensor);
+    EXPECT_TRUE(r->sink.has_errors()) << c.sensor;
+    EXPECT_THAT(r->sink.format_all(), HasSubstr(c.message)) << c.sensor;
+  }
+  // A PID's measurement is one number: its sensor's resolution is one too.
+  const Read pid = read(with_controllers(
+      "  - {name: a, measure: {joint: hinge}, command: joint.hinge.force, sensor: {quantization: [0.001]}}\n"));
+  EXPECT_THAT(pid.sink.format_all(), HasSubstr("controllers[0] 'a': sensor: quantization"));
+  fs::remove_all(dir);
 }

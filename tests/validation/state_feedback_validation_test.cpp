@@ -4,6 +4,9 @@
 // response. The plant is the pendulum of samples/benchmarks/pendulum_linearize.yaml on a rigid hinge,
 // J q'' + K_g q = u with J = 0.52 kg m^2 and K_g = m g d = 9.81 N m/rad; u = -k1 q - k2 q' gives the characteristic
 // polynomial J s^2 + k2 s + (K_g + k1) (Ogata, Modern Control Engineering, 5th ed. 2010, section 10.2: pole placement).
+// Sampled with a zero-order hold and a sensor delay of one period, the exact closed loop at the samples is the
+// recursion x_{k+1} = Phi x_k - Gamma K x_{k-1} (Franklin, Powell & Workman, Digital Control of Dynamic Systems,
+// 3rd ed. 1998, section 4.3: the zero-order-hold model, with a delay of one sample).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
 #include "model/compile_model.hpp"
@@ -61,8 +65,8 @@ solver::Model compile(const std::string& yaml, const fs::path& file) {
 }
 
 // The pendulum, its bob spinning at `spin` rad/s about the hinge at t = 0 (the bob's centre then moves at
-// -d spin along x), with one state feedback `K.mtx` on the hinge torque.
-std::string pendulum(double spin, const std::string& analysis) {
+// -d spin along x), with one state feedback `K.mtx` on the hinge torque (and the `extra` keys).
+std::string pendulum(double spin, const std::string& analysis, const std::string& extra = "") {
   return "rigid_bodies:\n"
          "  - {name: bob, mass: 2.0, inertia: [0.01, 0.02, 0.03], position: [0, 0, -0.5], angular_velocity: [0, " +
          number(spin) + ", 0], velocity: [" + number(-0.5 * spin) +
@@ -72,8 +76,8 @@ std::string pendulum(double spin, const std::string& analysis) {
          "loads:\n"
          "  - {type: gravity, value: [0, 0, -9.81]}\n"
          "controllers:\n"
-         "  - {name: lqr, type: state_feedback, gain: K.mtx, commands: [joint.hinge.force]}\n" +
-         analysis;
+         "  - {name: lqr, type: state_feedback, gain: K.mtx, commands: [joint.hinge.force]" +
+         extra + "}\n" + analysis;
 }
 
 // A double pendulum (two dofs, the second hinge tilted so that N mixes every free dof of both bobs).
@@ -185,6 +189,73 @@ TEST(StateFeedbackClosedLoop, PendulumDecaysAsThePlacedPolesSayAndConvergesWithT
     // generalized-alpha's accelerations: first order in the step. Measured: 6.98e-3, 3.49e-3 and 1.75e-3 of the peak
     // at 1, 0.5 and 0.25 ms.
     EXPECT_LT(err, 10.0 * step);
+    if (std::isfinite(previous)) EXPECT_LT(err, 0.55 * previous);
+    previous = err;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(StateFeedbackClosedLoop, ASensorDelayOfOneSampleMatchesTheExactDelayedSampledDataRecursion) {
+  // The poles of the continuous loop at omega_n = 5 rad/s, zeta = 0.7, sampled every 10 ms and seeing x 10 ms late.
+  const double wn = 5.0, zeta = 0.7, spin = 0.01, T = 0.01;
+  const double k1 = kPendulumInertia * wn * wn - kGravityStiffness, k2 = 2.0 * zeta * wn * kPendulumInertia;
+  const int n = 200;  // 2 s
+  const std::string extra = ", sample_period: 0.01, sensor: {delay: 0.01}";
+  const std::string analysis = "analysis: {type: dynamic, duration: 2.0, step: 0.001, adaptive: false}\n";
+  const fs::path dir = scratch("delay");
+  write_gain(dir / "K.mtx", Eigen::MatrixXd::Zero(1, 2));
+  const double c = hinge_model(compile(pendulum(spin, analysis, extra), dir / "m.yaml")).Cz.coeff(0, 0);
+  Eigen::MatrixXd K(1, 2);
+  K << k1 * c, k2 * c;
+  write_gain(dir / "K.mtx", K);
+  const solver::Model m = compile(pendulum(spin, analysis, extra), dir / "m.yaml");
+  ASSERT_EQ(m.controllers.size(), 1u);
+
+  // The exact recursion on [q, q'] (u = -k1 q - k2 q' = -K x): J q'' + K_g q = u held over each period, the
+  // controller seeing the state of the previous sample (the initial state at t = 0).
+  Eigen::Matrix3d aug = Eigen::Matrix3d::Zero();  // [[A, B], [0, 0]]
+  aug << 0.0, 1.0, 0.0, -kGravityStiffness / kPendulumInertia, 0.0, 1.0 / kPendulumInertia, 0.0, 0.0, 0.0;
+  const Eigen::Matrix3d E = (aug * T).exp();
+  const Eigen::Matrix2d Phi = E.topLeftCorner<2, 2>();
+  const Eigen::Vector2d Gamma = E.topRightCorner<2, 1>();
+  std::vector<double> exact(n + 1);
+  Eigen::Vector2d x(0.0, spin), seen = x;
+  double peak = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    exact[k] = x[0];
+    peak = std::max(peak, std::abs(x[0]));
+    const double u = -(k1 * seen[0] + k2 * seen[1]);
+    seen = x;
+    x = Phi * x + Gamma * u;
+  }
+
+  double previous = INFINITY;
+  for (const int sub : {10, 20, 40}) {
+    solver::DynamicOptions o;
+    o.duration = n * T;
+    o.step = T / sub;
+    o.adaptive = false;
+    std::vector<double> q(n + 1, NAN);
+    std::vector<Eigen::VectorXd> x_exact(n + 1);
+    double worst = 0.0, worst_lag = 0.0;
+    const solver::DynamicResult r = solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) {
+      const long k = std::lround(f.time / T);
+      if (std::abs(f.time / T - k) > 1e-6 || k > n) return;
+      q[k] = (*f.joint_q)[0];
+      x_exact[k] = solver::feedback_state(m.controllers[0], *f.state);
+      // What the controller sampled at t_k is the state at t_{k-1} (tables/controllers.csv's measurement is x_1).
+      const Eigen::VectorXd& seen_now = f.state->controllers[0].state;
+      worst_lag = std::max(worst_lag, (seen_now - x_exact[k > 0 ? k - 1 : 0]).lpNorm<Eigen::Infinity>());
+      EXPECT_DOUBLE_EQ(f.state->controllers[0].measurement, seen_now[0]);
+    });
+    ASSERT_TRUE(r.completed) << r.message;
+    for (int k = 0; k <= n; ++k) worst = std::max(worst, std::abs(q[k] - exact[k]));
+    const double err = worst / peak;
+    SCOPED_TRACE("steps per sample " + std::to_string(sub) + ": error " + std::to_string(err) + " of the peak");
+    EXPECT_LT(worst_lag, 1e-14);  // the recorded state itself, the delay landing on a step's end
+    // First order in the step, as without the delay: measured 4.03e-3, 2.02e-3 and 1.01e-3 of the peak at 10, 20
+    // and 40 steps per sample.
+    EXPECT_LT(err, 10.0 * o.step);
     if (std::isfinite(previous)) EXPECT_LT(err, 0.55 * previous);
     previous = err;
   }
