@@ -69,6 +69,7 @@ rodforge_tests(validation_tests validation
         modal_validation                  # a stocky beam against the Timoshenko frequency equation
         controller_validation             # PID loops against the exact sampled-data closed loop
         state_feedback_validation         # the state a state feedback measures; pole placement on a pendulum
+        grm_control_validation            # the GRM's joints tracked by PID torques: linear closed loop, energy
   LIBS rf_exporter rf_topology rf_model rf_solver)
 
 # outputs read back by VTK (python3-vtk9), the Khronos glTF validator, assimp and libpng (libpng-dev)
