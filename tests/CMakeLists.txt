@@ -34,6 +34,9 @@ rodforge_tests(solver_tests solver
         controllers                       # the PID law, the sensor and the zero-order hold, sample by sample
   LIBS rf_solver rf_model)
 
+# step_dynamic allocates nothing after a warm-up step: a program of its own, since it replaces malloc to count
+rodforge_tests(step_allocation_tests solver FILES step_allocation LIBS rf_solver rf_model)
+
 rodforge_tests(model_tests model
   FILES read_spec read_spec_values read_surfaces compile_model write_spec run_size number_at_path
         read_controllers                  # controllers: each form read and compiled, the reader's refusals
