@@ -15,3 +15,6 @@ target_link_libraries(bench_skeleton PRIVATE rf_topology rf_importer benchmark::
 target_compile_definitions(bench_skeleton PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(bench_modal bench_modal.cpp)
 target_link_libraries(bench_modal PRIVATE rf_model rf_solver benchmark::benchmark)
+add_executable(bench_simulation_step bench_simulation_step.cpp)
+target_link_libraries(bench_simulation_step PRIVATE rodforge::simulation benchmark::benchmark)
+target_compile_definitions(bench_simulation_step PRIVATE RODFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
