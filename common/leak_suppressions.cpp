@@ -5,6 +5,6 @@
 #if defined(__SANITIZE_ADDRESS__)
 // OpenCASCADE allocates its STEP reader tables once per process and never frees them (about 3 KB, the same for
 // one file or a hundred); fontconfig keeps its font configuration once librsvg has laid out the text of a PNG
-// plot (exporter/svg_to_png.cpp).
+// plot (exporter/png_module.cpp).
 extern "C" const char* __lsan_default_suppressions() { return "leak:libTK\nleak:libfontconfig.so\n"; }
 #endif

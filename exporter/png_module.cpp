@@ -1,15 +1,15 @@
-// exporter/svg_to_png.cpp — PNG copies of the SVG plots through librsvg: the plots are drawn once, as SVG
-// (exporter/report.cpp), and rendered here, so the two formats cannot disagree.
-#include "exporter/svg_to_png.hpp"
-
+// exporter/png_module.cpp — PNG copies of the SVG plots through librsvg: the plots are drawn once, as SVG
+// (exporter/report.cpp), and rendered here, so the two formats cannot disagree. A module of its own, loaded by
+// exporter/svg_to_png.cpp when a plot is rendered: librsvg and cairo bring about 40 libraries, and linking them into
+// the program cost every start about 14 M instructions (callgrind), a sixth of a whole small `rodforge solve`.
 #include <cairo.h>
 #include <librsvg/rsvg.h>
 
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
-namespace rf::exporter {
 namespace {
 
 struct GObjectUnref {
@@ -27,9 +27,7 @@ cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned i
   return CAIRO_STATUS_SUCCESS;
 }
 
-}  // namespace
-
-std::string svg_to_png(const std::string& svg, double scale) {
+std::string render_png(const std::string& svg, double scale) {
   GError* error = nullptr;
   std::unique_ptr<RsvgHandle, GObjectUnref> handle(
       rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg.data()), svg.size(), &error));
@@ -42,7 +40,8 @@ std::string svg_to_png(const std::string& svg, double scale) {
   if (!rsvg_handle_get_intrinsic_size_in_pixels(handle.get(), &w, &h) || !(w > 0) || !(h > 0))
     throw std::runtime_error("the SVG has no width and height in pixels");
   const int width = static_cast<int>(std::ceil(w * scale)), height = static_cast<int>(std::ceil(h * scale));
-  std::unique_ptr<cairo_surface_t, SurfaceDestroy> surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  std::unique_ptr<cairo_surface_t, SurfaceDestroy> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
   std::unique_ptr<cairo_t, CairoDestroy> cr(cairo_create(surface.get()));
   cairo_set_source_rgb(cr.get(), 1, 1, 1);  // opaque white: the plots have no background of their own
   cairo_paint(cr.get());
@@ -59,4 +58,17 @@ std::string svg_to_png(const std::string& svg, double scale) {
   return png;
 }
 
-}  // namespace rf::exporter
+}  // namespace
+
+// The module's entry point (exporter/svg_to_png.cpp): false with the reason in *error when the SVG cannot be
+// rendered.
+extern "C" __attribute__((visibility("default"))) bool rf_exporter_svg_to_png_v1(const std::string* svg, double scale,
+                                                                                 std::string* png, std::string* error) {
+  try {
+    *png = render_png(*svg, scale);
+    return true;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+}
