@@ -140,6 +140,7 @@ struct Newton {
   int iterations = 0;
   double first_correction = 0.0;
   double cut = 0.5;  // factor applied to dlambda when the increment fails
+  bool forces_at_end = false;  // converged on a forces-only evaluation: ws holds the forces at the final iterate
   std::string failure;
 };
 
@@ -169,6 +170,7 @@ Newton newton(const Model& m, const State& s, Workspace& ws, const StaticOptions
     if (assembled && (nr.reference == 0.0 || at_precision ||
                       (nr.residual <= r_tol && it > 0 && dx_norm <= opt.increment_tolerance))) {
       n.converged = true;
+      n.forces_at_end = !tangent;
       break;
     }
     if (!tangent) evaluate(m, Xs, ws.lambda_trial, s.joint_q, target, true, ws);  // the tangent is needed after all
@@ -281,7 +283,12 @@ void accept_increment(const Model& m, State& s, Workspace& ws, const StaticOptio
   const double lambda = s.load_factor;
   double reached = target;
   bool restart_predictor = false;
+  // ws holds the forces, strains and stresses of the converged iterate as Newton's last evaluation left them,
+  // unless the branch search evaluates elsewhere; joint coordinates updated below can change the turn a revolute
+  // angle is counted in, so with joints they are evaluated again.
+  bool ws_at_state = n.forces_at_end && m.joints.empty();
   if (ws.lu.determinant_sign() != c.reference_sign) {
+    ws_at_state = false;
     std::vector<SE3> X_hi = ws.X_trial;
     double hi = target;
     if (switch_branch(m, s, ws, opt, X_hi, hi, report)) {
@@ -305,7 +312,7 @@ void accept_increment(const Model& m, State& s, Workspace& ws, const StaticOptio
   c.last_dlambda = restart_predictor ? 0.0 : accepted;
   s.load_factor = reached;
   update_joint_coordinates(m, s.X_WN, s.joint_q);
-  evaluate(m, s.X_WN, s.lambda, s.joint_q, s.load_factor, false, ws);  // forces, strains, stresses of the state
+  if (!ws_at_state) evaluate(m, s.X_WN, s.lambda, s.joint_q, s.load_factor, false, ws);  // forces, strains, stresses
   // Next increment: aim the first correction at kTargetFirstCorrection (order 2 with a predictor).
   double grow = 2.0;
   if (n.first_correction > 0.0) {
@@ -490,8 +497,10 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
   }
 
   std::string last_failure;
+  bool ws_at_state = false;  // ws holds the forces at s (after a converged increment)
   while (s.load_factor < 1.0) {
     IncrementReport inc = step_static(m, s, ws, opt);
+    ws_at_state = inc.converged;
     res.newton_iterations += inc.newton_iterations;
     res.rejected_steps += inc.rejected;
     for (std::string& w : inc.warnings) res.warnings.push_back(std::move(w));
@@ -508,7 +517,7 @@ StaticResult solve_static(const Model& m, const StaticOptions& opt,
   }
   res.load_factor = s.load_factor;
   res.X_WN = s.X_WN;
-  evaluate(m, s.X_WN, s.lambda, s.joint_q, s.load_factor, false, ws);
+  if (!ws_at_state) evaluate(m, s.X_WN, s.lambda, s.joint_q, s.load_factor, false, ws);
   res.reactions = ws.g - ws.f;
   res.constraint_forces = s.lambda;
   res.converged = s.load_factor >= 1.0;
