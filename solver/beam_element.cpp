@@ -31,7 +31,14 @@ void compute_beam_element(const SE3& X_WA, const SE3& X_WB, double L, const Vec6
   const Mat6& Db = JB.dJrinvT_s;
   const Mat6 Da = cosig - Db;
   const Mat6 CL = C / L;
-  const Mat6 CJa = CL * Ja, CJb = CL * Jb;
+  Mat6 CJa, CJb;
+  if ((C - Mat6(C.diagonal().asDiagonal())).isZero(0.0)) {  // the usual section: rows scaled, the same values
+    CJa.noalias() = CL.diagonal().asDiagonal() * Ja;
+    CJb.noalias() = CL.diagonal().asDiagonal() * Jb;
+  } else {
+    CJa.noalias() = CL * Ja;
+    CJb.noalias() = CL * Jb;
+  }
   out.K.topLeftCorner<6, 6>().noalias() = Ja.transpose() * CJa - Da * Ja;
   out.K.topRightCorner<6, 6>().noalias() = Da * Jb - Ja.transpose() * CJb;
   out.K.bottomLeftCorner<6, 6>().noalias() = -(Jb.transpose() * CJa) - Db * Ja;
