@@ -110,26 +110,6 @@ Mat6 Ad(const SE3& X) {
   return A;
 }
 
-Mat6 ad(const Vec6& xi) {
-  Mat6 A;
-  const Mat3 W = hat3(xi.tail<3>());
-  A.topLeftCorner<3, 3>() = W;
-  A.topRightCorner<3, 3>() = hat3(xi.head<3>());
-  A.bottomLeftCorner<3, 3>().setZero();
-  A.bottomRightCorner<3, 3>() = W;
-  return A;
-}
-
-Mat6 coad(const Vec6& s) {
-  Mat6 C;
-  const Mat3 N = hat3(s.head<3>());
-  C.topLeftCorner<3, 3>().setZero();
-  C.topRightCorner<3, 3>() = N;
-  C.bottomLeftCorner<3, 3>() = N;
-  C.bottomRightCorner<3, 3>() = hat3(s.tail<3>());
-  return C;
-}
-
 Mat6 Jr_se3(const Vec6& xi) {
   const double s = -xi.tail<3>().squaredNorm();
   const JrPoly c = jr_poly(s);

@@ -25,9 +25,25 @@ Vec6 log_se3(const SE3& X);
 /// Adjoint of the group: Ad(X) = [[R, hat3(p) R], [0, R]];  X exp(hat y) X^-1 = exp(hat(Ad(X) y)).
 Mat6 Ad(const SE3& X);
 /// Adjoint of the algebra: ad(xi) = [[hat3(W), hat3(U)], [0, hat3(W)]];  ad(x) y = [x, y].
-Mat6 ad(const Vec6& xi);
+inline Mat6 ad(const Vec6& xi) {
+  Mat6 A;
+  const Mat3 W = hat3(xi.tail<3>());
+  A.topLeftCorner<3, 3>() = W;
+  A.topRightCorner<3, 3>() = hat3(xi.head<3>());
+  A.bottomLeftCorner<3, 3>().setZero();
+  A.bottomRightCorner<3, 3>() = W;
+  return A;
+}
 /// Co-adjoint operator: ad(x)^T s = coad(s) x for every x; coad([n; m]) = [[0, hat3(n)], [hat3(n), hat3(m)]].
-Mat6 coad(const Vec6& s);
+inline Mat6 coad(const Vec6& s) {
+  Mat6 C;
+  const Mat3 N = hat3(s.head<3>());
+  C.topLeftCorner<3, 3>().setZero();
+  C.topRightCorner<3, 3>() = N;
+  C.bottomLeftCorner<3, 3>() = N;
+  C.bottomRightCorner<3, 3>() = hat3(s.tail<3>());
+  return C;
+}
 
 /// Right Jacobian of SE(3) (Sonneville's T_SE3).
 Mat6 Jr_se3(const Vec6& xi);

@@ -7,14 +7,6 @@
 
 namespace rf::lie {
 
-Mat3 hat3(const Vec3& w) {
-  Mat3 W;
-  W << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
-  return W;
-}
-
-Vec3 vee3(const Mat3& W) { return 0.5 * Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)); }
-
 namespace detail {
 const std::array<long double, kBernoulliTerms>& bernoulli_over_factorial() {
   // From b_n = (-1)^(n+1) 2 zeta(2n) / (2 pi)^(2n); zeta by direct summation for n >= 5.

@@ -13,10 +13,15 @@ namespace rf::lie {
 /// Angle below which SO(3) coefficients use Taylor series (rad).
 inline constexpr double kSeriesAngle = 0.3;
 
-/// Skew matrix: hat3(w) x = w x x.
-Mat3 hat3(const Vec3& w);
+/// Skew matrix: hat3(w) x = w x x. Inline, as the other small builders below: they are called in every element
+/// and node evaluation, where an out-of-line call costs as much as the copying it does.
+inline Mat3 hat3(const Vec3& w) {
+  Mat3 W;
+  W << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
+  return W;
+}
 /// Inverse of hat3 (takes the skew part of W).
-Vec3 vee3(const Mat3& W);
+inline Vec3 vee3(const Mat3& W) { return 0.5 * Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)); }
 
 /// Rodrigues' formula, exact to machine precision at every angle.
 Mat3 exp_so3(const Vec3& w);
