@@ -476,23 +476,34 @@ std::vector<JointState> compute_joint_states(const Model& m, const std::vector<S
   return out;
 }
 
-void nodal_load_force(const NodalLoad& load, const SE3& X_WN, Vec6& gen, Eigen::Matrix<double, 6, 3>& d_gen_dW) {
-  const Vec3& r = load.X_NP.p;
-  Vec3 f, mo;
+namespace {
+
+// nodal_load_force without the derivative (for forces-only evaluations); f and mo are the body components.
+void nodal_load_generalized(const NodalLoad& load, const SE3& X_WN, Vec6& gen, Vec3& f, Vec3& mo) {
   if (load.follower) {
     f = load.X_NP.R * load.force;
     mo = load.X_NP.R * load.moment;
+  } else {
+    f = X_WN.R.transpose() * load.force;
+    mo = X_WN.R.transpose() * load.moment;
+  }
+  gen.head<3>() = f;
+  gen.tail<3>() = load.X_NP.p.cross(f) + mo;
+}
+
+}  // namespace
+
+void nodal_load_force(const NodalLoad& load, const SE3& X_WN, Vec6& gen, Eigen::Matrix<double, 6, 3>& d_gen_dW) {
+  Vec3 f, mo;
+  nodal_load_generalized(load, X_WN, gen, f, mo);
+  if (load.follower) {
     d_gen_dW.setZero();
   } else {
     // Dead load: body components R^T F turn against the node: d(R^T F)/dW = hat(R^T F).
-    f = X_WN.R.transpose() * load.force;
-    mo = X_WN.R.transpose() * load.moment;
     const Mat3 F = lie::hat3(f);
     d_gen_dW.topRows<3>() = F;
-    d_gen_dW.bottomRows<3>() = lie::hat3(r) * F + lie::hat3(mo);
+    d_gen_dW.bottomRows<3>() = lie::hat3(load.X_NP.p) * F + lie::hat3(mo);
   }
-  gen.head<3>() = f;
-  gen.tail<3>() = r.cross(f) + mo;
 }
 
 void compute_external_forces(const Model& m, const std::vector<SE3>& X_WN, double lambda, bool tangent, Workspace& ws,
@@ -508,7 +519,12 @@ void compute_external_forces(const Model& m, const std::vector<SE3>& X_WN, doubl
                           : (timed && load.profile >= 0) ? lambda * m.profiles[load.profile].value(time)
                                                          : lambda;
     if (factor == 0.0) continue;
-    nodal_load_force(load, X_WN[load.node], gen, dW);
+    if (!tangent) {
+      Vec3 f, mo;
+      nodal_load_generalized(load, X_WN[load.node], gen, f, mo);
+    } else {
+      nodal_load_force(load, X_WN[load.node], gen, dW);
+    }
     ws.f.segment<6>(6 * load.node) += factor * gen;
     if (!tangent || load.follower) continue;
     // Residual r = g - f, so the tangent gets -factor df/dq (df/dq: rotation columns only, unless the
