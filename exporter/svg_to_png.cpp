@@ -21,7 +21,8 @@ namespace {
 
 using Entry = bool (*)(const std::string*, double, std::string*, std::string*);
 
-// The module: $RODFORGE_PNG_MODULE, else next to the program, else where the build put it.
+// The module: $RODFORGE_PNG_MODULE, else next to the shared library this code is in (an installed
+// librodforge_simulation), else next to the program, else where the build put it.
 Entry load_entry(std::string& tried) {
   static Entry entry = nullptr;
   static std::string searched;
@@ -32,6 +33,11 @@ Entry load_entry(std::string& tried) {
     if (const char* env = std::getenv("RODFORGE_PNG_MODULE")) candidates.push_back(env);
     std::error_code ec;
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    Dl_info self{};
+    if (std::string(RODFORGE_PNG_MODULE_NAME).size() > 0 &&
+        ::dladdr(reinterpret_cast<const void*>(&load_entry), &self) && self.dli_fname &&
+        std::filesystem::path(self.dli_fname) != exe)
+      candidates.push_back((std::filesystem::path(self.dli_fname).parent_path() / RODFORGE_PNG_MODULE_NAME).string());
     if (!ec && std::string(RODFORGE_PNG_MODULE_NAME).size() > 0) {
       candidates.push_back((exe.parent_path() / RODFORGE_PNG_MODULE_NAME).string());
       candidates.push_back((exe.parent_path() / ".." / "lib" / RODFORGE_PNG_MODULE_NAME).string());

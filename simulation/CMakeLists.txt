@@ -15,6 +15,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS rf_simulation EXPORT rodforgeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The PNG plots' renderer (exporter/png_module.cpp), found next to the library.
+install(TARGETS rf_png_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/include/rodforge/simulation.hpp ${PROJECT_SOURCE_DIR}/include/rodforge/analysis.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rodforge)
 install(EXPORT rodforgeTargets NAMESPACE rodforge:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rodforge)

@@ -12,6 +12,7 @@ trap 'rm -rf -- "${work}"' EXIT
 cmake --install "${build}" --prefix "${work}/prefix" > "${work}/install.log"
 test -f "${work}/prefix/include/rodforge/simulation.hpp"
 test -f "${work}/prefix/lib/cmake/rodforge/rodforgeConfig.cmake"
+test -f "${work}/prefix/lib/librodforge_png.so"  # the PNG plots' renderer, loaded from next to the library
 
 cmake -S "${source}/samples/library" -B "${work}/sample" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="${work}/prefix" > "${work}/configure.log"
