@@ -1,61 +1,74 @@
-// exporter/svg_to_png.cpp — PNG copies of the SVG plots through librsvg: the plots are drawn once, as SVG
-// (exporter/report.cpp), and rendered here, so the two formats cannot disagree.
+// exporter/svg_to_png.cpp — PNG copies of the SVG plots, rendered by librsvg in a module loaded on the first plot
+// (exporter/png_module.cpp), so that runs without PNG plots do not load librsvg, cairo and their dependencies.
 #include "exporter/svg_to_png.hpp"
 
-#include <cairo.h>
-#include <librsvg/rsvg.h>
+#include <dlfcn.h>
 
-#include <cmath>
-#include <memory>
+#include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
+#include <vector>
+
+#ifndef RODFORGE_PNG_MODULE_PATH
+#define RODFORGE_PNG_MODULE_PATH ""
+#endif
+#ifndef RODFORGE_PNG_MODULE_NAME
+#define RODFORGE_PNG_MODULE_NAME ""
+#endif
 
 namespace rf::exporter {
 namespace {
 
-struct GObjectUnref {
-  void operator()(void* p) const { g_object_unref(p); }
-};
-struct SurfaceDestroy {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct CairoDestroy {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
+using Entry = bool (*)(const std::string*, double, std::string*, std::string*);
 
-cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
+// The module: $RODFORGE_PNG_MODULE, else next to the shared library this code is in (an installed
+// librodforge_simulation), else next to the program, else where the build put it.
+Entry load_entry(std::string& tried) {
+  static Entry entry = nullptr;
+  static std::string searched;
+  static bool done = false;
+  if (!done) {
+    done = true;
+    std::vector<std::string> candidates;
+    if (const char* env = std::getenv("RODFORGE_PNG_MODULE")) candidates.push_back(env);
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    Dl_info self{};
+    if (std::string(RODFORGE_PNG_MODULE_NAME).size() > 0 &&
+        ::dladdr(reinterpret_cast<const void*>(&load_entry), &self) && self.dli_fname &&
+        std::filesystem::path(self.dli_fname) != exe)
+      candidates.push_back((std::filesystem::path(self.dli_fname).parent_path() / RODFORGE_PNG_MODULE_NAME).string());
+    if (!ec && std::string(RODFORGE_PNG_MODULE_NAME).size() > 0) {
+      candidates.push_back((exe.parent_path() / RODFORGE_PNG_MODULE_NAME).string());
+      candidates.push_back((exe.parent_path() / ".." / "lib" / RODFORGE_PNG_MODULE_NAME).string());
+    }
+    if (std::string(RODFORGE_PNG_MODULE_PATH).size() > 0) candidates.push_back(RODFORGE_PNG_MODULE_PATH);
+    for (const auto& c : candidates) {
+      searched += (searched.empty() ? "" : ", ") + c;
+      if (!std::filesystem::exists(c, ec)) continue;
+      if (void* h = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+        if (auto f = reinterpret_cast<Entry>(::dlsym(h, "rf_exporter_svg_to_png_v1"))) {
+          entry = f;
+          break;
+        }
+      }
+    }
+  }
+  tried = searched;
+  return entry;
 }
 
 }  // namespace
 
 std::string svg_to_png(const std::string& svg, double scale) {
-  GError* error = nullptr;
-  std::unique_ptr<RsvgHandle, GObjectUnref> handle(
-      rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg.data()), svg.size(), &error));
-  if (!handle) {
-    const std::string why = error ? error->message : "unknown error";
-    if (error) g_error_free(error);
-    throw std::runtime_error("cannot read the SVG (librsvg: " + why + ")");
-  }
-  double w = 0, h = 0;
-  if (!rsvg_handle_get_intrinsic_size_in_pixels(handle.get(), &w, &h) || !(w > 0) || !(h > 0))
-    throw std::runtime_error("the SVG has no width and height in pixels");
-  const int width = static_cast<int>(std::ceil(w * scale)), height = static_cast<int>(std::ceil(h * scale));
-  std::unique_ptr<cairo_surface_t, SurfaceDestroy> surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
-  std::unique_ptr<cairo_t, CairoDestroy> cr(cairo_create(surface.get()));
-  cairo_set_source_rgb(cr.get(), 1, 1, 1);  // opaque white: the plots have no background of their own
-  cairo_paint(cr.get());
-  const RsvgRectangle viewport{0, 0, static_cast<double>(width), static_cast<double>(height)};
-  if (!rsvg_handle_render_document(handle.get(), cr.get(), &viewport, &error)) {
-    const std::string why = error ? error->message : "unknown error";
-    if (error) g_error_free(error);
-    throw std::runtime_error("cannot render the SVG (librsvg: " + why + ")");
-  }
-  std::string png;
-  cairo_surface_flush(surface.get());
-  if (cairo_surface_write_to_png_stream(surface.get(), append_bytes, &png) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot encode the PNG (cairo)");
+  std::string tried;
+  const Entry entry = load_entry(tried);
+  if (!entry)
+    throw std::runtime_error("PNG plots need rodforge's librsvg module, which was not found (looked for: " +
+                             (tried.empty() ? std::string("none configured") : tried) +
+                             "); set RODFORGE_PNG_MODULE or leave png out of the plots");
+  std::string png, error;
+  if (!entry(&svg, scale, &png, &error)) throw std::runtime_error(error);
   return png;
 }
 
