@@ -92,48 +92,51 @@ double scaled_norm(const Vec6& d, double inv_l) {
 // Solves [[M, B^T], [B, 0]] [v_dot; lambda] = [node_rhs; row_rhs] at the state's poses: M the node masses, B the
 // joints' constraint rows, node_rhs (6 n_nodes) the forces on the nodes (the free dofs' entries are read),
 // row_rhs (n_constraints) the rows' acceleration terms. Writes the free dofs of v_dot and lambda; false (and
-// nothing written) when the system is singular. ws.g and ws.f are kept; ws.K is left holding the matrix.
+// nothing written) when the system is singular. ws.g and ws.f are kept; ws.K is left holding the matrix. Allocates
+// nothing once ws.mass_lu has been analysed.
 bool solve_with_constraints(const Model& m, const State& s, Workspace& ws, const Eigen::VectorXd& node_rhs,
                             const Eigen::VectorXd& row_rhs, std::vector<Vec6>& vdot, Eigen::VectorXd& lambda) {
   const std::vector<Mat6>& M = m.node_mass;
-  const Eigen::VectorXd g0 = ws.g, f0 = ws.f;
-  const Eigen::VectorXd lam0 = Eigen::VectorXd::Zero(ws.n_constraints);
-  bool done = false;
+  ws.g_kept = ws.g;
+  ws.f_kept = ws.f;
+  ws.mass_lambda0.setZero(ws.n_constraints);
   std::fill(ws.K.valuePtr(), ws.K.valuePtr() + ws.K.nonZeros(), 0.0);
   const DriveTime at{s.time, 1.0, inputs_of(s)};
-  compute_constraints(m, s.X_WN, lam0, true, ws, at);  // B and B^T (no stiffness at lambda = 0)
-  Eigen::VectorXd b0 = Eigen::VectorXd::Zero(ws.n_free + ws.n_constraints);
+  compute_constraints(m, s.X_WN, ws.mass_lambda0, true, ws, at);  // B and B^T (no stiffness at lambda = 0)
+  Eigen::VectorXd& b = ws.mass_rhs;
+  b.setZero(ws.n_free + ws.n_constraints);
   for (int n = 0; n < m.n_nodes; ++n) {
     const int* sc = &ws.node_scatter[36 * n];
     for (int i = 0; i < 36; ++i)
       if (sc[i] >= 0) ws.K.valuePtr()[sc[i]] += M[n](i / 6, i % 6);
     for (int k = 0; k < 6; ++k)
-      if (const int fi = ws.free_index[6 * n + k]; fi >= 0) b0[fi] = node_rhs[6 * n + k];
+      if (const int fi = ws.free_index[6 * n + k]; fi >= 0) b[fi] = node_rhs[6 * n + k];
   }
-  b0.tail(ws.n_constraints) = row_rhs;
-  SparseLU lu0;
-  if (lu0.analyze(ws.K) && lu0.factorize(ws.K)) {
-    lu0.solve_in_place(b0);
-    done = std::isfinite(b0.sum());
+  b.tail(ws.n_constraints) = row_rhs;
+  if (!ws.mass_lu_analyzed) ws.mass_lu_analyzed = ws.mass_lu.analyze(ws.K);
+  bool done = false;
+  if (ws.mass_lu_analyzed && ws.mass_lu.factorize(ws.K)) {
+    ws.mass_lu.solve_in_place(b);
+    done = std::isfinite(b.sum());
     if (done) {
       for (int n = 0; n < m.n_nodes; ++n)
         for (int k = 0; k < 6; ++k)
-          if (const int fi = ws.free_index[6 * n + k]; fi >= 0) vdot[n][k] = b0[fi];
-      lambda = b0.tail(ws.n_constraints);
+          if (const int fi = ws.free_index[6 * n + k]; fi >= 0) vdot[n][k] = b[fi];
+      lambda = b.tail(ws.n_constraints);
     }
   }
-  ws.g = g0;
-  ws.f = f0;
+  ws.g = ws.g_kept;
+  ws.f = ws.f_kept;
   return done;
 }
 
-// f - g + ad(v)^T M v per node (6 n_nodes): the forces that accelerate the nodes, with ws.g and ws.f at the state.
-Eigen::VectorXd accelerating_forces(const Model& m, const State& s, const Workspace& ws) {
-  Eigen::VectorXd r(6 * m.n_nodes);
+// f - g + ad(v)^T M v per node into r (6 n_nodes): the forces that accelerate the nodes, with ws.g and ws.f at the
+// state.
+void accelerating_forces(const Model& m, const State& s, const Workspace& ws, Eigen::VectorXd& r) {
+  r.resize(6 * m.n_nodes);
   for (int n = 0; n < m.n_nodes; ++n)
     r.segment<6>(6 * n) =
         ws.f.segment<6>(6 * n) - ws.g.segment<6>(6 * n) + lie::ad(s.v[n]).transpose() * (m.node_mass[n] * s.v[n]);
-  return r;
 }
 
 // Consistent initial accelerations and multipliers with joints: [[M, B^T], [B, 0]] (from rest: B v_dot = q_d'', the
@@ -145,27 +148,30 @@ bool constrained_initial_accelerations(const Model& m, State& s, Workspace& ws) 
   for (int r = 0; r < ws.n_constraints; ++r)
     if (m.constraints[r].kind == ConstraintRow::Kind::Coordinate)
       rows[r] = drive_value(m, m.constraints[r].joint, at).accel;
-  return solve_with_constraints(m, s, ws, accelerating_forces(m, s, ws), rows, s.vdot, s.lambda);
+  Eigen::VectorXd forces;
+  accelerating_forces(m, s, ws, forces);
+  return solve_with_constraints(m, s, ws, forces, rows, s.vdot, s.lambda);
 }
 
 // M v_dot = node_rhs on the free dofs of each node, node by node (a pseudo-inverse where a node has no inertia in
-// some direction: those accelerations are 0).
+// some direction: those accelerations are 0). Fixed-size matrices: nothing allocated.
 void nodal_accelerations(const Model& m, const Eigen::VectorXd& node_rhs, std::vector<Vec6>& vdot) {
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
   const std::vector<Mat6>& M = m.node_mass;
   for (int n = 0; n < m.n_nodes; ++n) {
-    std::vector<int> free;
+    int free[6], count = 0;
     for (int k = 0; k < 6; ++k)
-      if (!(m.node_fixed[n] & (1u << k))) free.push_back(k);
-    if (free.empty()) continue;
-    const Vec6 rhs = node_rhs.segment<6>(6 * n);
-    Eigen::MatrixXd Mf(free.size(), free.size());
-    Eigen::VectorXd bf(free.size());
-    for (size_t i = 0; i < free.size(); ++i) {
-      bf[i] = rhs[free[i]];
-      for (size_t j = 0; j < free.size(); ++j) Mf(i, j) = M[n](free[i], free[j]);
+      if (!(m.node_fixed[n] & (1u << k))) free[count++] = k;
+    if (count == 0) continue;
+    Small Mf(count, count);
+    SmallVec bf(count);
+    for (int i = 0; i < count; ++i) {
+      bf[i] = node_rhs[6 * n + free[i]];
+      for (int j = 0; j < count; ++j) Mf(i, j) = M[n](free[i], free[j]);
     }
-    const Eigen::VectorXd x = Mf.completeOrthogonalDecomposition().solve(bf);
-    for (size_t i = 0; i < free.size(); ++i) vdot[n][free[i]] = x[i];
+    const SmallVec x = Eigen::CompleteOrthogonalDecomposition<Small>(Mf).solve(bf);
+    for (int i = 0; i < count; ++i) vdot[n][free[i]] = x[i];
   }
 }
 
@@ -182,13 +188,13 @@ bool same_inputs(const Inputs& a, const Inputs& b) {
   return same(a.joint_force, b.joint_force) && same(a.joint_target, b.joint_target) && same(a.load_level, b.load_level);
 }
 
-// f - g + ad(v)^T M v at the state with `inputs` in place of its own.
-Eigen::VectorXd accelerating_forces_with(const Model& m, const State& s, Workspace& ws, const Inputs& inputs) {
+// f - g + ad(v)^T M v into r at the state with `inputs` in place of its own.
+void accelerating_forces_with(const Model& m, const State& s, Workspace& ws, const Inputs& inputs, Eigen::VectorXd& r) {
   const DriveTime at{s.time, 1.0, &inputs};
   compute_internal_forces(m, s.X_WN, false, ws, at);
   compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, at);
   compute_external_forces(m, s.X_WN, 1.0, false, ws, s.time, &inputs);
-  return accelerating_forces(m, s, ws);
+  accelerating_forces(m, s, ws, r);
 }
 
 // A held input that changed since the last step (a sampled controller's new command, a set_input) changes the forces
@@ -199,31 +205,39 @@ Eigen::VectorXd accelerating_forces_with(const Model& m, const State& s, Workspa
 // control would be first order in the step. The commands of controllers that sample at every step are left out:
 // they change by O(h) at every step, their zero-order hold is first order in h whatever the integrator does, and
 // correcting them would cost a solve per step. A rigid motion drive's target that jumps moves the joint (a position
-// constraint), which no acceleration corrects. The energy's powers at t_n are taken after the jump.
+// constraint), which no acceleration corrects. The energy's powers at t_n are taken after the jump. Allocates nothing
+// once the workspace has seen a first jump.
 void correct_for_input_jump(const Model& m, State& s, Workspace& ws) {
   if (same_inputs(s.inputs, s.stepped_inputs)) return;
-  Inputs before = s.stepped_inputs;
+  Inputs& before = ws.inputs_before;
+  before = s.stepped_inputs;
+  auto keep_command = [&](const InputSlot& slot) {
+    set_input_value(m, before, slot, input_at(input_values(s.inputs, slot.kind), slot.index));
+  };
   for (const Controller& c : m.controllers) {
     if (c.sample_period > 0.0) continue;
-    const std::vector<InputSlot> slots = c.law == Controller::Law::Pid ? std::vector<InputSlot>{c.command} : c.commands;
-    for (const InputSlot& slot : slots) {
-      const double now = input_at(input_values(s.inputs, slot.kind), slot.index);
-      set_input_value(m, before, slot, now);
-    }
+    if (c.law == Controller::Law::Pid)
+      keep_command(c.command);
+    else
+      for (const InputSlot& slot : c.commands) keep_command(slot);
   }
   if (same_inputs(s.inputs, before)) return;
-  const Eigen::VectorXd df = accelerating_forces_with(m, s, ws, s.inputs) - accelerating_forces_with(m, s, ws, before);
-  std::vector<Vec6> dvdot(m.n_nodes, Vec6::Zero());
-  Eigen::VectorXd dlambda = Eigen::VectorXd::Zero(ws.n_constraints);
-  const bool constrained =
-      ws.n_constraints > 0 &&
-      solve_with_constraints(m, s, ws, df, Eigen::VectorXd::Zero(ws.n_constraints), dvdot, dlambda);
-  if (!constrained) nodal_accelerations(m, df, dvdot);
-  for (int n = 0; n < m.n_nodes; ++n) {
-    s.vdot[n] += dvdot[n];
-    s.a[n] += dvdot[n];
+  accelerating_forces_with(m, s, ws, before, ws.forces_before);
+  accelerating_forces_with(m, s, ws, s.inputs, ws.force_jump);
+  ws.force_jump -= ws.forces_before;
+  ws.vdot_jump.assign(m.n_nodes, Vec6::Zero());
+  bool constrained = false;
+  if (ws.n_constraints > 0) {
+    ws.lambda_trial.setZero(ws.n_constraints);  // the multipliers' jump (the Newton iterate is set again by the step)
+    ws.mass_lambda0.setZero(ws.n_constraints);
+    constrained = solve_with_constraints(m, s, ws, ws.force_jump, ws.mass_lambda0, ws.vdot_jump, ws.lambda_trial);
   }
-  if (constrained) s.lambda += dlambda;
+  if (!constrained) nodal_accelerations(m, ws.force_jump, ws.vdot_jump);
+  for (int n = 0; n < m.n_nodes; ++n) {
+    s.vdot[n] += ws.vdot_jump[n];
+    s.a[n] += ws.vdot_jump[n];
+  }
+  if (constrained) s.lambda += ws.lambda_trial;
   // The powers at t_n after the jump, for the trapezoidal rule of the next step (accept_step's energy balance).
   const DriveTime at{s.time, 1.0, &s.inputs};
   compute_internal_forces(m, s.X_WN, false, ws, at);
@@ -488,7 +502,11 @@ State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec
   compute_joint_springs(m, s.X_WN, s.joint_q, &s.v, false, 0.0, ws, at);
   compute_external_forces(m, s.X_WN, 1.0, false, ws, t, at.inputs);
   const bool constrained_done = ws.n_constraints > 0 && constrained_initial_accelerations(m, s, ws);
-  if (!constrained_done) nodal_accelerations(m, accelerating_forces(m, s, ws), s.vdot);
+  if (!constrained_done) {
+    Eigen::VectorXd forces;
+    accelerating_forces(m, s, ws, forces);
+    nodal_accelerations(m, forces, s.vdot);
+  }
   s.a = s.vdot;
 
   compute_constraints(m, s.X_WN, s.lambda, false, ws, at);
@@ -497,6 +515,13 @@ State initial_dynamic_state(const Model& m, Workspace& ws, const std::vector<Vec
   s.energy.drive_power = ws.drive_power_rows + ws.drive_power_joints + ws.actuation_power;
   load_energies(m, s.X_WN, s.v, t, at.inputs, s.energy.gravitational, s.energy.load_power);
   s.stepped_inputs = s.inputs;
+  // correct_for_input_jump's buffers, so that a first jump allocates nothing either.
+  ws.inputs_before = s.inputs;
+  ws.forces_before.resize(ws.n_dof);
+  ws.force_jump.resize(ws.n_dof);
+  ws.g_kept.resize(ws.n_dof);
+  ws.f_kept.resize(ws.n_dof);
+  ws.vdot_jump.assign(m.n_nodes, Vec6::Zero());
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include "common/types.hpp"
 #include "solver/model.hpp"
 #include "solver/sparse_lu.hpp"
+#include "solver/state.hpp"
 
 namespace rf::solver {
 
@@ -61,6 +62,15 @@ struct Workspace {
   std::vector<SE3> X_trial;            // (n_nodes) poses being iterated
   Eigen::VectorXd lambda_trial;        // (n_constraints) multipliers being iterated
   Eigen::VectorXd rhs, dx;             // (n_free + n_constraints) Newton right-hand side and correction
+
+  // ---- accelerations from forces: the initial state's, and their jump at an input's jump (dynamic_solver.cpp)
+  SparseLU mass_lu;  // [[M, B^T], [B, 0]] in K's pattern; analysed at its first use
+  bool mass_lu_analyzed = false;
+  Eigen::VectorXd mass_rhs;      // (n_free + n_constraints) its right-hand side, then solution
+  Eigen::VectorXd mass_lambda0;  // (n_constraints) zeros: B without the constraint-force stiffness
+  Eigen::VectorXd force_jump, forces_before, g_kept, f_kept;  // (n_dof)
+  std::vector<Vec6> vdot_jump;                                // (n_nodes)
+  Inputs inputs_before;                                       // the inputs before a jump
 };
 
 /// Sizes everything from the model, builds the sparse pattern and analyses it for the factorisation.

@@ -116,9 +116,10 @@ Eigen::MatrixXd simulated_samples(const model::Spec& spec, const solver::Model& 
 using namespace grm_control_validation;
 
 TEST(GrmPidTracking, SmallMotionsMatchTheExactSampledDataResponseOfTheLinearModel) {
-  // Targets 1e-3 of the paper's (0.52 mrad, 0.75 mm, 1.05 mrad): the geometric nonlinearity is of that order
-  // relative to the motion, below the integrator's error. No gravity, so that the reference state is at rest.
-  const double scale = 1e-3;
+  // Targets 1e-6 of the paper's (0.52 urad, 0.75 um, 1.05 urad): the geometric nonlinearity, relative to the motion,
+  // is of the order of the scale (measured 1.3e-5 of the target at 1e-3, 1.3e-6 at 1e-4, whatever the step), far
+  // below the integrator's error at 1e-6. No gravity, so that the reference state is at rest.
+  const double scale = 1e-6;
   model::Spec spec = sample_spec();
   spec.loads.clear();
   for (model::ControllerSpec& c : spec.controllers) c.target.to *= scale;
@@ -162,10 +163,11 @@ TEST(GrmPidTracking, SmallMotionsMatchTheExactSampledDataResponseOfTheLinearMode
     double err = 0.0;
     for (int j = 0; j < 4; ++j) err = std::max(err, (q.col(j) - ref.col(j)).lpNorm<Eigen::Infinity>() / amplitude[j]);
     SCOPED_TRACE("steps per sample " + std::to_string(sub) + ": error " + std::to_string(err) + " of the target");
-    // First order in the step (the held torques step at the samples): measured 2.53e-4, 1.26e-4 and 6.44e-5 of
-    // the target at 5, 10 and 20 steps per sample.
-    EXPECT_LT(err, 2e-3 / sub);
-    if (std::isfinite(previous)) EXPECT_LT(err, 0.55 * previous);
+    // Second order in the step: each step after a sample starts from the accelerations just after the torques'
+    // jump (the solver's correct_for_input_jump). Measured 5.40e-7, 1.32e-7 and 3.71e-8 of the target at 5, 10 and
+    // 20 steps per sample (without that correction: 2.53e-4, 1.26e-4, 6.44e-5, first order).
+    EXPECT_LT(err, 2e-5 / (sub * sub));
+    if (std::isfinite(previous)) EXPECT_LT(err, 0.35 * previous);
     previous = err;
   }
 }

@@ -253,10 +253,11 @@ TEST(StateFeedbackClosedLoop, ASensorDelayOfOneSampleMatchesTheExactDelayedSampl
     const double err = worst / peak;
     SCOPED_TRACE("steps per sample " + std::to_string(sub) + ": error " + std::to_string(err) + " of the peak");
     EXPECT_LT(worst_lag, 1e-14);  // the recorded state itself, the delay landing on a step's end
-    // First order in the step, as without the delay: measured 4.03e-3, 2.02e-3 and 1.01e-3 of the peak at 10, 20
-    // and 40 steps per sample.
-    EXPECT_LT(err, 10.0 * o.step);
-    if (std::isfinite(previous)) EXPECT_LT(err, 0.55 * previous);
+    // Second order in the step: each step after a sample starts from the accelerations just after the command's
+    // jump (the solver's correct_for_input_jump). Measured 1.94e-6, 5.20e-7 and 1.66e-7 of the peak at 10, 20 and
+    // 40 steps per sample (without that correction: 4.03e-3, 2.02e-3, 1.01e-3, first order).
+    EXPECT_LT(err, 4e-4 / (sub * sub));
+    if (std::isfinite(previous)) EXPECT_LT(err, 0.4 * previous);
     previous = err;
   }
   fs::remove_all(dir);
