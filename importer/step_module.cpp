@@ -2,12 +2,10 @@
 // built with immediate binding and their relocations cost about 60 ms at every program start (measured
 // with callgrind: half of a whole `rodforge solve` of a small model); keeping them in a separate module
 // (rf_step_module, importer/read_step.cpp) makes only the runs that read STEP load them.
-#include <dlfcn.h>
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 
+#include "common/load_module.hpp"
 #include "importer/read_step.hpp"
 
 #ifndef RODFORGE_STEP_MODULE_PATH
@@ -22,33 +20,14 @@ namespace {
 
 using Entry = void (*)(const std::string*, const ImportOptions*, DiagnosticSink*, Assembly*);
 
-// The module: $RODFORGE_STEP_MODULE, else next to the program, else where the build put it.
+// The module: $RODFORGE_STEP_MODULE, else next to the shared library this code is in (an installed
+// librodforge_simulation), else next to the program, else where the build put it.
 Entry load_entry(std::string& tried) {
-  static Entry entry = nullptr;
   static std::string searched;
-  static bool done = false;
-  if (!done) {
-    done = true;
-    std::vector<std::string> candidates;
-    if (const char* env = std::getenv("RODFORGE_STEP_MODULE")) candidates.push_back(env);
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec && std::string(RODFORGE_STEP_MODULE_NAME).size() > 0) {
-      candidates.push_back((exe.parent_path() / RODFORGE_STEP_MODULE_NAME).string());
-      candidates.push_back((exe.parent_path() / ".." / "lib" / RODFORGE_STEP_MODULE_NAME).string());
-    }
-    if (std::string(RODFORGE_STEP_MODULE_PATH).size() > 0) candidates.push_back(RODFORGE_STEP_MODULE_PATH);
-    for (const auto& c : candidates) {
-      searched += (searched.empty() ? "" : ", ") + c;
-      if (!std::filesystem::exists(c, ec)) continue;
-      if (void* h = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL)) {
-        if (auto f = reinterpret_cast<Entry>(::dlsym(h, "rf_importer_read_step_v1"))) {
-          entry = f;
-          break;
-        }
-      }
-    }
-  }
+  static const Entry entry =
+      reinterpret_cast<Entry>(load_module_entry({"RODFORGE_STEP_MODULE", RODFORGE_STEP_MODULE_NAME,
+                                                 RODFORGE_STEP_MODULE_PATH, reinterpret_cast<const void*>(&read_step)},
+                                                "rf_importer_read_step_v1", searched));
   tried = searched;
   return entry;
 }
