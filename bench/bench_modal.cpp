@@ -1,7 +1,7 @@
 // bench/bench_modal.cpp — speed of modal analysis: the first 10 modes of a clamped slender beam (L/r = 100) of 200
 // and 2000 elements, of 10 to 60 elements by each method (where the automatic choice switches), and of the GRM sample
-// (samples/grm/: undamped and with its joint dampers, whose damped roots take the dense first-order solve). Release
-// build, from the repository root:
+// (samples/grm/: undamped and with its joint dampers), and the damped roots of the beam on a sprung, damped hinge of
+// 200 and 2000 elements (shift-invert on the first-order system). Release build, from the repository root:
 //   build/bench/bench_modal --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -14,13 +14,15 @@
 
 namespace {
 
-// A clamped beam of length 1 m: EI = 1 N m^2, EA = 1e4 N (r = 0.01 m), GA = EA / 2.6, mu = 1 kg/m.
-rf::solver::Model slender_cantilever(int elements) {
+// A beam of length 1 m: EI = 1 N m^2, EA = 1e4 N (r = 0.01 m), GA = EA / 2.6, mu = 1 kg/m, clamped at its start, or
+// held there by `root` (a model file's supports or joints).
+rf::solver::Model slender_cantilever(int elements,
+                                     const std::string& root = "supports: [{point: rod.start, type: clamp}]\n") {
   const std::string yaml =
       "beams:\n  - {name: rod, start: [0, 0, 0], end: [1, 0, 0], elements: " + std::to_string(elements) +
       ",\n     section: {EA: 1.0e4, GA2: 3.85e3, GA3: 3.85e3, GJ: 0.77, EI2: 1.0, EI3: 1.0, "
-      "mass_per_length: 1.0, rotary_inertia: [2.0e-4, 1.0e-4, 1.0e-4]}}\n"
-      "supports: [{point: rod.start, type: clamp}]\n";
+      "mass_per_length: 1.0, rotary_inertia: [2.0e-4, 1.0e-4, 1.0e-4]}}\n" +
+      root;
   rf::DiagnosticSink sink;
   const rf::model::Spec spec = rf::model::read_spec_from_string(yaml, "bench.yaml", sink);
   rf::solver::Model m;
@@ -88,6 +90,27 @@ void BM_GrmModes(benchmark::State& state) {
   state.counters["zeta1"] = r.modes[0].damping_ratio;
 }
 BENCHMARK(BM_GrmModes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The beam on a hinge about y at its start (stiffness 10 N m/rad, damping 0.01 N m s/rad): 10 damped modes.
+void BM_DampedHingeBeamModes(benchmark::State& state) {
+  const rf::solver::Model m = slender_cantilever(
+      static_cast<int>(state.range(0)),
+      "joints: [{name: hinge, type: revolute, a: ground, b: rod.start, position: [0, 0, 0], axis: [0, 1, 0], "
+      "stiffness: 10.0, damping: 0.01}]\n");
+  const rf::solver::State about = rf::solver::make_state(m);
+  rf::solver::ModalOptions o;
+  o.n_modes = 10;
+  rf::solver::ModalResult r;
+  for (auto _ : state) {
+    r = rf::solver::modal_analysis(m, about, o);
+    benchmark::DoNotOptimize(r.modes.data());
+  }
+  state.counters["dofs"] = r.n_dof;
+  state.counters["damped"] = r.damped;
+  state.counters["f1_Hz"] = r.modes[0].frequency;
+  state.counters["zeta1"] = r.modes[0].damping_ratio;
+}
+BENCHMARK(BM_DampedHingeBeamModes)->Arg(200)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

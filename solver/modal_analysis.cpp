@@ -2,12 +2,19 @@
 // (dense, or shift-invert Lanczos on a sparse factorisation), and the modes' masses and participation.
 #include "solver/modal_analysis.hpp"
 
+// GCC 12 misreads an Eigen temporary's destructor in Spectra's Hessenberg eigenvectors as a use after free.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuse-after-free"
+#include <Spectra/GenEigsComplexShiftSolver.h>
+#include <Spectra/GenEigsRealShiftSolver.h>
+#pragma GCC diagnostic pop
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <complex>
 #include <numeric>
@@ -61,6 +68,104 @@ class ShiftInvertOperator {
   Eigen::SimplicialLDLT<SpMat> ldlt_;
 };
 
+// (A - sigma I)^-1 of the first-order operator A = [[0, I], [-Mr^-1 Kr, -Mr^-1 Dr]] on (z, z'), for Spectra's
+// shift-invert Arnoldi, without forming A or Mr^-1: (A - sigma I) (z, v) = (x1, x2) is
+// (Kr + sigma Dr + sigma^2 Mr) z = -Mr x2 - (Dr + sigma Mr) x1 and v = x1 + sigma z, one sparse factorisation of the
+// quadratic pencil at the shift: LDL^T at a real shift, LU at a complex one, where Spectra's complex-shift mode takes
+// the real part of the result.
+class FirstOrderShiftInvert {
+ public:
+  using Scalar = double;
+  using Complex = std::complex<double>;
+  using SpMatC = Eigen::SparseMatrix<Complex>;
+  FirstOrderShiftInvert(const SpMat& K, const SpMat& D, const SpMat& M) : K_(K), D_(D), M_(M) {}
+  Eigen::Index rows() const { return 2 * K_.rows(); }
+  Eigen::Index cols() const { return 2 * K_.rows(); }
+  void set_shift(double sigma) { set_shift(sigma, 0.0); }
+  void set_shift(double sigma_real, double sigma_imag) {
+    sigma_ = Complex(sigma_real, sigma_imag);
+    bool regular;
+    if (sigma_imag == 0.0) {
+      ldlt_.compute(SpMat(K_ + sigma_real * D_ + (sigma_real * sigma_real) * M_));
+      regular = ldlt_.info() == Eigen::Success;
+    } else {
+      lu_.compute(SpMatC(K_.cast<Complex>() + sigma_ * D_.cast<Complex>() + (sigma_ * sigma_) * M_.cast<Complex>()));
+      regular = lu_.info() == Eigen::Success;
+    }
+    if (!regular) {
+      std::ostringstream os;
+      os << "modal_analysis: K + s D + s^2 M is singular at the shift s = " << sigma_
+         << " 1/s (a damped root lies on it)";
+      throw std::runtime_error(os.str());
+    }
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    const Eigen::Index n = K_.rows();
+    Eigen::Map<const Eigen::VectorXd> x1(x_in, n), x2(x_in + n, n);
+    Eigen::Map<Eigen::VectorXd> z(y_out, n), v(y_out + n, n);
+    if (sigma_.imag() == 0.0) {
+      const double sigma = sigma_.real();
+      z = ldlt_.solve(Eigen::VectorXd(-(M_ * x2) - D_ * x1 - sigma * (M_ * x1)));
+      v = x1 + sigma * z;
+    } else {
+      const Eigen::VectorXcd rhs = (-(M_ * x2) - D_ * x1).cast<Complex>() - sigma_ * (M_ * x1).cast<Complex>();
+      const Eigen::VectorXcd zc = lu_.solve(rhs);
+      z = zc.real();
+      v = x1 + (sigma_ * zc).real();
+    }
+  }
+
+ private:
+  const SpMat& K_;
+  const SpMat& D_;
+  const SpMat& M_;
+  Complex sigma_ = 0.0;
+  Eigen::SimplicialLDLT<SpMat> ldlt_;
+  Eigen::SparseLU<SpMatC> lu_;
+};
+
+// The `count` roots of det(s^2 Mr + s Dr + Kr) nearest the shift sigma (real or complex), with the displacement parts
+// of their eigenvectors, appended to roots and shapes (roots already there to 1e-9 of their size are not repeated).
+void first_order_roots_near(const SpMat& Kr, const SpMat& Dr, const SpMat& Mr, std::complex<double> sigma, int count,
+                            const ModalOptions& options, Eigen::VectorXcd& roots, Eigen::MatrixXcd& shapes) {
+  const Eigen::Index n = Kr.rows();
+  count = static_cast<int>(std::min<Eigen::Index>(count, 2 * n - 2));
+  const Eigen::Index ncv = std::min<Eigen::Index>(2 * n, std::max(2 * count + 1, 20));
+  FirstOrderShiftInvert op(Kr, Dr, Mr);
+  Eigen::VectorXcd found;
+  Eigen::MatrixXcd vectors;
+  auto run = [&](auto& eigs) {
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.eigen_tolerance);
+    if (eigs.info() != Spectra::CompInfo::Successful) {
+      std::ostringstream os;
+      os << "modal_analysis: the damped shift-invert iterations did not converge to " << count
+         << " roots near s = " << sigma << " 1/s in " << options.max_iterations
+         << " restarts (raise options.max_iterations)";
+      throw std::runtime_error(os.str());
+    }
+    found = eigs.eigenvalues();
+    vectors = eigs.eigenvectors();
+  };
+  if (sigma.imag() == 0.0) {
+    Spectra::GenEigsRealShiftSolver<FirstOrderShiftInvert> eigs(op, count, ncv, sigma.real());
+    run(eigs);
+  } else {
+    Spectra::GenEigsComplexShiftSolver<FirstOrderShiftInvert> eigs(op, count, ncv, sigma.real(), sigma.imag());
+    run(eigs);
+  }
+  for (Eigen::Index j = 0; j < found.size(); ++j) {
+    bool known = false;
+    for (Eigen::Index i = 0; i < roots.size() && !known; ++i)
+      known = std::abs(roots[i] - found[j]) <= 1e-9 * std::max(std::abs(found[j]), std::abs(roots[i]));
+    if (known) continue;
+    roots.conservativeResize(roots.size() + 1);
+    roots[roots.size() - 1] = found[j];
+    shapes.conservativeResize(n, shapes.cols() + 1);
+    shapes.col(shapes.cols() - 1) = vectors.col(j).head(n);
+  }
+}
+
 // Rigid unit motions r_d (n_free x 6) in node body increments: translations along the world axes, rotations about
 // the world axes through c (the node moves by e x (p - c) and turns by e).
 Eigen::MatrixXd rigid_motions(const Model& m, const State& s, const Workspace& ws, const Vec3& c) {
@@ -99,8 +204,11 @@ void first_order_roots(const Eigen::MatrixXd& Kr, const Eigen::MatrixXd& Dr, con
 // Gives each mode (phi: its Mr-normalised reduced shape, a column) the roots whose displacement vector is nearest its
 // shape, by the modal assurance criterion |phi^T Mr v|^2 / (v^H Mr v): an underdamped mode the pair s, conj(s)
 // (Im(s) > 0), an overdamped one its two real roots. Roots are taken once, modes in increasing order of omega.
-void assign_damped_roots(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& Mr, const Eigen::VectorXcd& roots,
-                         const Eigen::MatrixXcd& shapes, std::vector<Mode>& modes) {
+// Returns the modes whose roots are missing or match their shape by less than half (MAC < 0.5): shift-invert finds
+// only the roots nearest its shift, and a mode's may lie beyond them.
+std::vector<int> assign_damped_roots(const Eigen::MatrixXd& phi, const SpMat& Mr, const Eigen::VectorXcd& roots,
+                                     const Eigen::MatrixXcd& shapes, std::vector<Mode>& modes) {
+  std::vector<int> unmatched;
   const Eigen::Index n_roots = roots.size();
   std::vector<bool> used(n_roots, false);
   Eigen::VectorXd scale(n_roots);
@@ -108,15 +216,23 @@ void assign_damped_roots(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& Mr, 
   for (Eigen::Index j = 0; j < n_roots; ++j) scale[j] = std::real(shapes.col(j).dot(Mv.col(j)));
   // A root is real when its imaginary part is rounding next to its magnitude.
   auto is_real = [&](Eigen::Index j) { return std::abs(roots[j].imag()) <= 1e-10 * std::abs(roots[j]); };
+  for (Mode& mode : modes) {
+    mode.roots = {};
+    mode.damping_ratio = mode.damped_angular_frequency = mode.damped_frequency = 0.0;
+    mode.natural_angular_frequency = 0.0;
+    mode.overdamped = false;
+  }
   for (size_t k = 0; k < modes.size(); ++k) {
-    const Eigen::VectorXcd Mphi = Mr * phi.col(static_cast<Eigen::Index>(k));
+    Mode& mode = modes[k];
+    const Eigen::VectorXcd Mphi =
+        Eigen::VectorXd(Mr * phi.col(static_cast<Eigen::Index>(k))).cast<std::complex<double>>();
     auto mac = [&](Eigen::Index j) { return std::norm(shapes.col(j).dot(Mphi)) / scale[j]; };
     Eigen::Index best = -1;
     for (Eigen::Index j = 0; j < n_roots; ++j)
       if (!used[j] && (is_real(j) || roots[j].imag() > 0.0) && (best < 0 || mac(j) > mac(best))) best = j;
     if (best < 0) break;
     used[best] = true;
-    Mode& mode = modes[k];
+    const bool matched = mac(best) >= 0.5;
     if (!is_real(best)) {
       // Its conjugate is the root nearest conj(s) among the others.
       Eigen::Index partner = -1;
@@ -125,6 +241,7 @@ void assign_damped_roots(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& Mr, 
                                             std::abs(roots[partner] - std::conj(roots[best]))))
           partner = j;
       if (partner >= 0) used[partner] = true;
+      if (!matched) unmatched.push_back(static_cast<int>(k));
       const std::complex<double> s = roots[best];
       mode.roots = {s, std::conj(s)};
       if (mode.kind == ModeKind::Regular) {
@@ -138,6 +255,7 @@ void assign_damped_roots(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& Mr, 
     Eigen::Index second = -1;
     for (Eigen::Index j = 0; j < n_roots; ++j)
       if (!used[j] && is_real(j) && (second < 0 || mac(j) > mac(second))) second = j;
+    if (!matched || second < 0 || mac(second) < 0.5) unmatched.push_back(static_cast<int>(k));
     const double s1 = roots[best].real(), s2 = second >= 0 ? roots[second].real() : 0.0;
     if (second >= 0) used[second] = true;
     mode.roots = {std::min(s1, s2), std::max(s1, s2)};
@@ -148,6 +266,7 @@ void assign_damped_roots(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& Mr, 
       mode.damping_ratio = -(s1 + s2) / (2.0 * mode.natural_angular_frequency);
     }
   }
+  return unmatched;
 }
 
 }  // namespace
@@ -177,7 +296,6 @@ void check_modal_options(const ModalOptions& o) {
   check_argument(o.max_iterations >= 1, "options.max_iterations", ">= 1", o.max_iterations);
   check_argument(o.eigen_tolerance > 0.0 && std::isfinite(o.eigen_tolerance), "options.eigen_tolerance",
                  "finite and > 0", o.eigen_tolerance);
-  check_argument(o.damped_max_dofs >= 0, "options.damped_max_dofs", ">= 0", o.damped_max_dofs);
   if (!o.reference_point.allFinite()) throw std::invalid_argument("options.reference_point is not finite");
 }
 
@@ -216,13 +334,6 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
   const SpMat &Kr = reduced.K, &Mr = reduced.M;
   const int n = res.n_dof, nev = options.n_modes;
   res.damped = lin.damped;
-  if (res.damped && n > options.damped_max_dofs) {
-    std::ostringstream os;
-    os << "modal_analysis: the model has joint dampers and " << n << " constrained dofs, more than "
-       << "options.damped_max_dofs = " << options.damped_max_dofs << " for the dense first-order eigenproblem of its "
-       << "damped modes (" << 2 * n << " x " << 2 * n << "); raise the limit, or remove the dampers for undamped modes";
-    throw std::invalid_argument(os.str());
-  }
   res.dense = options.method == ModalOptions::Method::Dense ||
               (options.method == ModalOptions::Method::Automatic && (n <= options.dense_max_dofs || 2 * nev > n));
   Eigen::VectorXd values;
@@ -313,15 +424,40 @@ ModalResult modal_analysis(const Model& m, const State& about, const ModalOption
     res.modes.push_back(std::move(mode));
   }
   if (res.damped) {
-    const Eigen::MatrixXd Mr_dense(Mr);
-    const Eigen::MatrixXd Dr(reduced.D);
+    const SpMat& Dr = reduced.D;
     // The reduced shapes Mr-normalised (the dense solver's are; Spectra's are too, up to rounding).
-    for (int i = 0; i < nev; ++i) phi_sorted.col(i) /= std::sqrt(phi_sorted.col(i).dot(Mr_dense * phi_sorted.col(i)));
+    for (int i = 0; i < nev; ++i) phi_sorted.col(i) /= std::sqrt(phi_sorted.col(i).dot(Mr * phi_sorted.col(i)));
     Eigen::VectorXcd roots;
     Eigen::MatrixXcd shapes;
-    first_order_roots(Eigen::MatrixXd(Kr), Dr, Mr_dense, roots, shapes);
-    for (Mode& mode : res.modes) mode.natural_angular_frequency = 0.0;
-    assign_damped_roots(phi_sorted, Mr_dense, roots, shapes, res.modes);
+    if (res.dense) {
+      first_order_roots(Eigen::MatrixXd(Kr), Eigen::MatrixXd(Dr), Eigen::MatrixXd(Mr), roots, shapes);
+      assign_damped_roots(phi_sorted, Mr, roots, shapes, res.modes);
+      return res;
+    }
+    // The 2 n_modes + 2 roots nearest a shift just left of the origin are the slowest ones: a pair per underdamped
+    // mode, an overdamped mode's slow root. The shift is 1e-3 of the lowest regular frequency (a rigid mode's roots
+    // sit at the origin, where the pencil is singular).
+    double w_low = 0.0;
+    for (const Mode& mode : res.modes)
+      if (mode.kind == ModeKind::Regular && (w_low == 0.0 || mode.angular_frequency < w_low))
+        w_low = mode.angular_frequency;
+    if (w_low == 0.0) w_low = std::sqrt(std::abs(res.shift)) * 1e3;
+    first_order_roots_near(Kr, Dr, Mr, -1e-3 * w_low, 2 * nev + 2, options, roots, shapes);
+    const std::vector<int> unmatched = assign_damped_roots(phi_sorted, Mr, roots, shapes, res.modes);
+    if (unmatched.empty()) return res;
+    // The roots of a mode left unmatched (an overdamped mode's fast root; an underdamped mode beyond the slow roots of
+    // overdamped ones) are looked for near the roots of its own scalar equation s^2 + (phi^T Dr phi) s + omega^2 = 0,
+    // exact with proportional damping (the shift is moved by 1e-6 of it so that it is not a root: the slow roots of
+    // overdamped modes crowd within fractions of a per cent), then all paired again.
+    for (const int k : unmatched) {
+      const double d = phi_sorted.col(k).dot(Dr * phi_sorted.col(k)), lambda = res.modes[k].eigenvalue;
+      const std::complex<double> root = std::sqrt(std::complex<double>(d * d - 4.0 * lambda));
+      for (const std::complex<double> estimate : {0.5 * (-d + root), 0.5 * (-d - root)})
+        // Roots within 1e-2 w_low of the origin are nearest the first shift already (a damped rigid mode's slow one).
+        if (std::abs(estimate) > 1e-2 * w_low && estimate.imag() >= 0.0)
+          first_order_roots_near(Kr, Dr, Mr, (1.0 + 1e-6) * estimate, 2, options, roots, shapes);
+    }
+    assign_damped_roots(phi_sorted, Mr, roots, shapes, res.modes);
   }
   return res;
 }

@@ -10,7 +10,9 @@
 //
 // With joint dampers (D != 0) the modes are also those of M_r z'' + D_r z' + K_r z = 0 (D_r = N^T D N): the roots s of
 // det(s^2 M_r + s D_r + K_r) = 0, eigenvalues of the first-order operator [[0, I], [-M_r^-1 K_r, -M_r^-1 D_r]] on
-// (z, z'), dense (Eigen's real Schur form) up to ModalOptions::damped_max_dofs. Each undamped mode is given the
+// (z, z'): dense (Eigen's real Schur form) when the undamped modes are, else shift-invert Arnoldi (Spectra) on a sparse
+// LDL^T of the pencil s^2 M_r + s D_r + K_r at a real shift just left of the origin (the slowest roots), and again
+// near an overdamped mode's fast root when it lies beyond those found. Each undamped mode is given the
 // conjugate pair s = -zeta w +- i w sqrt(1 - zeta^2) (or the two real roots of an overdamped mode) whose
 // displacement vector is nearest its shape (largest modal assurance criterion); with proportional damping the
 // pairing is exact and |s| is the undamped omega.
@@ -64,10 +66,6 @@ struct ModalOptions {
   double shift = NAN;
   int max_iterations = 1000;            // shift-invert restarts
   double eigen_tolerance = 1e-12;       // shift-invert: relative accuracy of the converged Ritz values
-  // Largest constrained dofs n for the damped modes of a model with joint dampers: the dense first-order eigenproblem
-  // is 2n x 2n, O(n^3): 16.6 ms of CPU at n = 77 (the damped GRM, docs/benchmarks.md), so about 4 s at 500. Above it
-  // modal_analysis throws, naming this option: the undamped modes of a damped model would be misread as its modes.
-  int damped_max_dofs = 500;
   Vec3 reference_point = Vec3::Zero();  // [m] rotations of the effective masses are about world axes through it
 };
 
@@ -122,7 +120,7 @@ struct ModalResult {
 
 /// Throws std::invalid_argument naming the option out of range (n_modes >= 1, dense_max_dofs >= 0,
 /// zero_tolerance >= 0, equilibrium_tolerance > 0, symmetry_tolerance > 0, shift NaN or finite, max_iterations >= 1,
-/// eigen_tolerance > 0, damped_max_dofs >= 0, reference_point finite).
+/// eigen_tolerance > 0, reference_point finite).
 void check_modal_options(const ModalOptions& options);
 
 /// The options.n_modes lowest modes (shift-invert: nearest the shift) of the model about `about` (poses, multipliers,
@@ -131,8 +129,7 @@ void check_modal_options(const ModalOptions& options);
 /// the model (check_state), more modes than the constrained model has dofs, active follower loads (not conservative:
 /// the tangent is not symmetric and the modes would be complex), a state off equilibrium (its residual above
 /// options.equilibrium_tolerance, or a tangent more asymmetric than options.symmetry_tolerance), or a mass matrix that
-/// is not positive definite on the constrained dofs (a dof without inertia; the message names its node), or joint
-/// dampers on more than options.damped_max_dofs constrained dofs. Throws
+/// is not positive definite on the constrained dofs (a dof without inertia; the message names its node). Throws
 /// std::runtime_error when the shift-invert iterations do not converge.
 ModalResult modal_analysis(const Model& model, const State& about, const ModalOptions& options = {});
 

@@ -1,6 +1,7 @@
 // tests/solver/modal_analysis_test.cpp — modes about the reference state and about static equilibria against closed
 // forms (Euler-Bernoulli cantilever and free-free beam, axial and torsional rods, the pre-stressed pinned beam, a body
-// on a sprung hinge), the tangent against finite differences, and the argument checks.
+// on a sprung hinge), damped roots (dense and by shift-invert, against closed forms, perturbation theory and each
+// other), the tangent against finite differences, and the argument checks.
 #include "solver/modal_analysis.hpp"
 
 #include <gmock/gmock.h>
@@ -535,6 +536,51 @@ std::string damped_chain(double k1, double c1, double k2, double c2) {
          joint("j1", "ground", "b1", 0.5, k1, c1) + joint("j2", "b1", "b2", 1.5, k2, c2);
 }
 
+// A fixed-free chain ground - b1 - ... - bN of 1 kg bodies 1 m apart on sprung prismatic joints along x, joint i with
+// stiffness k(i) and damping c(i).
+std::string damped_long_chain(int bodies, const std::function<double(int)>& k, const std::function<double(int)>& c) {
+  std::string text = "rigid_bodies:\n";
+  for (int i = 1; i <= bodies; ++i)
+    text += "  - {name: b" + std::to_string(i) + ", mass: 1.0, inertia: [0.01, 0.01, 0.01], position: [" +
+            std::to_string(i) + ", 0, 0]}\n";
+  text += "joints:\n";
+  for (int i = 1; i <= bodies; ++i)
+    text += "  - {name: j" + std::to_string(i) +
+            ", type: prismatic, a: " + (i == 1 ? "ground" : "b" + std::to_string(i - 1)) + ", b: b" +
+            std::to_string(i) + ", position: [" + std::to_string(i - 0.5) +
+            ", 0, 0], axis: [1, 0, 0], stiffness: " + modal_exact_text(k(i)) + ", damping: " + modal_exact_text(c(i)) +
+            "}\n";
+  return text;
+}
+
+// omega_j of the fixed-free chain of N unit masses on springs k: 2 sqrt(k) sin((2j - 1) pi / (2 (2N + 1))), j = 1..N
+// (e.g. Meirovitch, Fundamentals of Vibrations, 2001, sec. 8.11).
+double chain_omega(int bodies, double k, int j) {
+  return 2.0 * std::sqrt(k) * std::sin((2.0 * j - 1.0) * M_PI / (2.0 * (2.0 * bodies + 1.0)));
+}
+
+// Checks each mode's roots against those of s^2 + beta omega^2 s + omega^2 = 0 (damping c = beta k on every joint is
+// stiffness-proportional: the modes decouple with zeta = beta omega / 2; Caughey 1960).
+void expect_proportional_roots(const ModalResult& r, int bodies, double k, double beta, double tolerance) {
+  for (size_t j = 0; j < r.modes.size(); ++j) {
+    const Mode& mode = r.modes[j];
+    const double w = chain_omega(bodies, k, static_cast<int>(j) + 1), zeta = beta * w / 2.0;
+    EXPECT_NEAR(mode.angular_frequency / w, 1.0, tolerance) << "mode " << j + 1;
+    EXPECT_NEAR(mode.damping_ratio / zeta, 1.0, tolerance) << "mode " << j + 1;
+    EXPECT_NEAR(mode.natural_angular_frequency / w, 1.0, tolerance) << "mode " << j + 1;
+    ASSERT_EQ(mode.overdamped, zeta > 1.0) << "mode " << j + 1;
+    if (zeta < 1.0) {
+      const std::complex<double> s(-zeta * w, w * std::sqrt(1.0 - zeta * zeta));
+      EXPECT_LT(std::abs(mode.roots[0] - s), tolerance * w) << "mode " << j + 1;
+      EXPECT_EQ(mode.roots[1], std::conj(mode.roots[0]));
+    } else {
+      const double q = std::sqrt(zeta * zeta - 1.0);
+      EXPECT_NEAR(mode.roots[0].real() / (-w * (zeta + q)), 1.0, tolerance) << "mode " << j + 1;
+      EXPECT_NEAR(mode.roots[1].real() / (-w * (zeta - q)), 1.0, tolerance) << "mode " << j + 1;
+    }
+  }
+}
+
 }  // namespace
 
 TEST(ModalAnalysis, DampedHingeHasTheDampedOscillatorsRoots) {
@@ -626,11 +672,92 @@ TEST(ModalAnalysis, DampedRootsSolveTheCharacteristicPolynomialOfANonProportiona
   EXPECT_NEAR(sum.imag(), 0.0, 1e-12);
 }
 
-TEST(ModalAnalysis, DampedModelsAboveTheDenseLimitAreRefusedByName) {
-  const solver::Model model = compile(damped_chain(1.0, 0.1, 1.0, 0.1));
+TEST(ModalAnalysis, DampedModesOfASixHundredDofBeamOnADampedHingeByShiftInvert) {
+  // A 100-element rod (601 dofs, beyond any dense first-order solve) on a sprung hinge about y with a light damper
+  // c: each mode's roots are those of first-order perturbation theory, s = -phi^T D phi / 2 +- i omega with
+  // phi^T D phi = c theta^2 (theta: the mass-normalised shape's rotation at the hinge), up to O(c^2) (e.g. Meirovitch,
+  // Computational Methods in Structural Dynamics, 1980, sec. 5.9). Modes bending about z, twisting or stretching do not
+  // turn the hinge and stay undamped.
+  const double c = 1e-4;
+  const solver::Model model = compile(
+      rod(100, kSlender,
+          "joints: [{name: hinge, type: revolute, a: ground, b: rod.start, position: [0, 0, 0], axis: [0, 1, 0], "
+          "stiffness: 10.0, damping: " +
+              modal_exact_text(c) + "}]\n"));
   ModalOptions o;
-  o.n_modes = 1;
-  o.damped_max_dofs = 1;
-  EXPECT_THAT([&] { solver::modal_analysis(model, solver::make_state(model), o); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("options.damped_max_dofs = 1")));
+  o.n_modes = 10;
+  const ModalResult r = solver::modal_analysis(model, solver::make_state(model), o);
+  ASSERT_EQ(r.n_dof, 601);
+  ASSERT_TRUE(r.damped);
+  ASSERT_FALSE(r.dense);
+  int damped = 0;
+  for (size_t j = 0; j < r.modes.size(); ++j) {
+    const Mode& mode = r.modes[j];
+    const double w = mode.angular_frequency, theta = mode.shape[0][4], half_d = 0.5 * c * theta * theta;
+    EXPECT_NEAR(mode.roots[0].imag() / w, 1.0, 1e-7) << "mode " << j + 1;
+    EXPECT_EQ(mode.roots[1], std::conj(mode.roots[0]));
+    if (half_d > 1e-6 * c) {
+      ++damped;
+      EXPECT_NEAR(mode.roots[0].real() / -half_d, 1.0, 1e-3) << "mode " << j + 1;
+      EXPECT_NEAR(mode.damping_ratio / (half_d / w), 1.0, 1e-3) << "mode " << j + 1;
+    } else {
+      EXPECT_LT(std::abs(mode.roots[0].real()), 1e-9 * w) << "mode " << j + 1;
+    }
+  }
+  EXPECT_GE(damped, 3);
+}
+
+TEST(ModalAnalysis, OverdampedModesFindTheirFastRootsByShiftInvert) {
+  // 40 bodies, c = beta k with beta chosen so that zeta = beta omega / 2 passes 1 at the fourth mode: modes 4 to 10 are
+  // overdamped, their slow roots crowd near -1 / beta and their fast roots (about -beta omega^2) lie far beyond the
+  // roots nearest the origin.
+  const int bodies = 40;
+  const double k = 1.0, beta = 2.0 / (0.5 * (chain_omega(bodies, k, 3) + chain_omega(bodies, k, 4)));
+  const solver::Model model = compile(damped_long_chain(
+      bodies, [&](int) { return k; }, [&](int) { return beta * k; }));
+  ModalOptions o;
+  o.n_modes = 10;
+  const ModalResult r = solver::modal_analysis(model, solver::make_state(model), o);
+  ASSERT_FALSE(r.dense);
+  expect_proportional_roots(r, bodies, k, beta, 1e-8);
+  EXPECT_FALSE(r.modes[2].overdamped);
+  EXPECT_TRUE(r.modes[3].overdamped);
+}
+
+TEST(ModalAnalysis, ShiftInvertDampedRootsEqualTheDenseOnesWithoutProportionalDamping) {
+  // Dampers on every third joint only and springs varying along the chain: D is not proportional to K, the modes do
+  // not decouple, and the shift-invert roots must be the dense first-order solver's (each the same root of
+  // det(s^2 M + s D + K) = 0, paired with the same undamped mode). Second variant: the first joint has no spring but a
+  // damper, so the chain slides as a whole: a rigid mode with roots 0 and a real negative one.
+  const int bodies = 45;
+  for (const bool sliding : {false, true}) {
+    const solver::Model model = compile(damped_long_chain(
+        bodies, [&](int i) { return sliding && i == 1 ? 0.0 : 1.0 + 0.05 * i; },
+        [&](int i) { return i % 3 == 0 || (sliding && i == 1) ? 0.3 : 0.0; }));
+    ModalOptions o;
+    o.n_modes = 8;
+    const ModalResult sparse = solver::modal_analysis(model, solver::make_state(model), o);
+    o.method = ModalOptions::Method::Dense;
+    const ModalResult dense = solver::modal_analysis(model, solver::make_state(model), o);
+    ASSERT_FALSE(sparse.dense);
+    ASSERT_TRUE(dense.dense);
+    ASSERT_EQ(sparse.modes.size(), dense.modes.size());
+    EXPECT_EQ(dense.modes[0].kind, sliding ? ModeKind::Rigid : ModeKind::Regular);
+    const double scale = std::abs(dense.modes.back().roots[0]);
+    for (size_t j = 0; j < dense.modes.size(); ++j) {
+      const Mode &a = sparse.modes[j], &b = dense.modes[j];
+      ASSERT_EQ(a.kind, b.kind) << "mode " << j + 1;
+      for (int i = 0; i < 2; ++i)
+        EXPECT_LT(std::abs(a.roots[i] - b.roots[i]), 1e-9 * (b.kind == ModeKind::Rigid ? scale : std::abs(b.roots[i])))
+            << "mode " << j + 1 << " root " << i << ": " << a.roots[i] << " against " << b.roots[i];
+      if (b.kind == ModeKind::Rigid) {
+        EXPECT_LT(b.roots[0].real(), -1e-3 * scale);  // the damper's root
+        EXPECT_LT(std::abs(b.roots[1]), 1e-9 * scale);
+        continue;
+      }
+      EXPECT_GT(b.damping_ratio, 0.0) << "mode " << j + 1;
+      EXPECT_NEAR(a.damping_ratio, b.damping_ratio, 1e-9) << "mode " << j + 1;
+      EXPECT_EQ(a.overdamped, b.overdamped);
+    }
+  }
 }
