@@ -292,6 +292,30 @@ PYBIND11_MODULE(rodforge, m) {
       py::arg("file"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
       "The linear state-space model of a linearize analysis file (`analysis: {type: linearize}`) as `rodforge "
       "solve` writes it to linear/. Raises rodforge.Error.");
+  m.def(
+      "modes",
+      [](py::object model, const std::map<std::string, double>& set, bool allow_large, const std::string& base_dir) {
+        const rodforge::Document doc = to_document(model, "");
+        rodforge::Options o;
+        o.allow_large = allow_large;
+        return rodforge::modes(doc, set, o, base_dir);
+      },
+      py::kw_only(), py::arg("model"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
+      py::arg("base_dir") = "",
+      "The modes of a modal analysis built in code: `model` is its tree as Simulation(model=...) takes it. Raises "
+      "rodforge.Error naming key paths, TypeError naming the path of a value of another Python type.");
+  m.def(
+      "linearize",
+      [](py::object model, const std::map<std::string, double>& set, bool allow_large, const std::string& base_dir) {
+        const rodforge::Document doc = to_document(model, "");
+        rodforge::Options o;
+        o.allow_large = allow_large;
+        return rodforge::linearize(doc, set, o, base_dir);
+      },
+      py::kw_only(), py::arg("model"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
+      py::arg("base_dir") = "",
+      "The linear model of a linearize analysis built in code (`model` as Simulation(model=...) takes it). Raises "
+      "rodforge.Error naming key paths.");
 
   py::class_<Simulation>(m, "Simulation",
                          "A model or project file (or its tree built in code: model={...}) built as `rodforge run FILE "

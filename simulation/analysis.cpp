@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "exporter/write_modes.hpp"
@@ -47,9 +49,24 @@ struct AnalysisInput {
   std::string about_what;
 };
 
-void prepare(const std::string& file, const std::map<std::string, double>& set, const Options& options,
+// What is read: a file, or a Document's text under a name in its base folder; `label` names it in messages.
+struct Source {
+  std::string label, path;
+  std::optional<detail::DocumentYaml> document;
+};
+
+Source file_source(const std::string& file) { return Source{file, file, std::nullopt}; }
+
+Source document_source(const Document& model, const std::string& base_dir) {
+  return Source{detail::kDocumentLabel, (std::filesystem::path(base_dir) / detail::kDocumentLabel).string(),
+                detail::document_yaml(model)};
+}
+
+void prepare(const Source& source, const std::map<std::string, double>& set, const Options& options,
              const std::string& type, AnalysisInput& in) {
-  in.resolved = detail::resolve_file(file, set, options, in.model);
+  const std::string& file = source.label;
+  in.resolved =
+      detail::resolve_file(source.path, set, options, in.model, source.document ? &*source.document : nullptr);
   const rf::model::Spec& spec = in.resolved.spec;
   if (spec.analysis.type != type)
     throw Error(file + ": " + (type == "modal" ? "modes()" : "linearize()") + " needs 'analysis: {type: " + type +
@@ -69,11 +86,10 @@ void prepare(const std::string& file, const std::map<std::string, double>& set, 
     throw Error(file + ": the static equilibrium (about: static) did not converge: " + r.message);
 }
 
-}  // namespace
-
-Modes modes(const std::string& file, const std::map<std::string, double>& set, const Options& options) {
+Modes modes_of(const Source& source, const std::map<std::string, double>& set, const Options& options) {
+  const std::string& file = source.label;
   AnalysisInput in;
-  prepare(file, set, options, "modal", in);
+  prepare(source, set, options, "modal", in);
   sv::ModalOptions mo;
   mo.n_modes = in.resolved.spec.analysis.modal.modes;
   sv::ModalResult r;
@@ -98,9 +114,10 @@ Modes modes(const std::string& file, const std::map<std::string, double>& set, c
   return out;
 }
 
-LinearModel linearize(const std::string& file, const std::map<std::string, double>& set, const Options& options) {
+LinearModel linearize_of(const Source& source, const std::map<std::string, double>& set, const Options& options) {
+  const std::string& file = source.label;
   AnalysisInput in;
-  prepare(file, set, options, "linearize", in);
+  prepare(source, set, options, "linearize", in);
   const sv::Model& model = in.model;
   std::vector<sv::LinearInput> inputs;
   std::vector<sv::LinearOutput> outputs;
@@ -157,6 +174,26 @@ LinearModel linearize(const std::string& file, const std::map<std::string, doubl
       out.output_units.push_back(sv::output_unit(model, y, r));
     }
   return out;
+}
+
+}  // namespace
+
+Modes modes(const std::string& file, const std::map<std::string, double>& set, const Options& options) {
+  return modes_of(file_source(file), set, options);
+}
+
+Modes modes(const Document& model, const std::map<std::string, double>& set, const Options& options,
+            const std::string& base_dir) {
+  return modes_of(document_source(model, base_dir), set, options);
+}
+
+LinearModel linearize(const std::string& file, const std::map<std::string, double>& set, const Options& options) {
+  return linearize_of(file_source(file), set, options);
+}
+
+LinearModel linearize(const Document& model, const std::map<std::string, double>& set, const Options& options,
+                      const std::string& base_dir) {
+  return linearize_of(document_source(model, base_dir), set, options);
 }
 
 }  // namespace rodforge

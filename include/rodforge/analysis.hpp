@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "rodforge/document.hpp"
 #include "rodforge/simulation.hpp"
 
 namespace rodforge {
@@ -50,5 +51,13 @@ Modes modes(const std::string& file, const std::map<std::string, double>& set = 
 /// The linear model of a linearize analysis file, as modes() solves its state.
 LinearModel linearize(const std::string& file, const std::map<std::string, double>& set = {},
                       const Options& options = {});
+
+/// The same for a model (or project) built in code, read and checked as a file of that content (messages name key
+/// paths, as Simulation(const Document&, ...) does); relative file references start from base_dir ("": the current
+/// folder).
+Modes modes(const Document& model, const std::map<std::string, double>& set = {}, const Options& options = {},
+            const std::string& base_dir = "");
+LinearModel linearize(const Document& model, const std::map<std::string, double>& set = {}, const Options& options = {},
+                      const std::string& base_dir = "");
 
 }  // namespace rodforge

@@ -381,3 +381,33 @@ def test_a_paced_run_calls_back_no_earlier_than_each_state_is_due(tmp_path):
     for bad in (-1.0, float("nan")):
         with pytest.raises(rodforge.Error, match="the speed is simulated seconds per wall second"):
             sim.run(str(tmp_path / "bad"), realtime=bad)
+
+
+def test_modes_and_linear_model_of_a_dict_model_are_those_of_its_file():
+    cantilever = {
+        "materials": {"steel": {"E": 2.1e11, "nu": 0.3, "density": 7850}},
+        "beams": [{"name": "bar", "start": [0, 0, 0], "end": [1, 0, 0], "elements": 40,
+                   "section": {"material": "steel", "shape": {"type": "rectangle", "width": 0.01, "height": 0.01}}}],
+        "supports": [{"point": "bar.start", "type": "clamp"}],
+        "analysis": {"type": "modal", "modes": 6},
+    }
+    from_file = rodforge.modes(os.path.join(SOURCE, "samples", "benchmarks", "cantilever_modes.yaml"))
+    from_dict = rodforge.modes(model=cantilever)
+    assert np.array_equal(from_dict.frequencies, from_file.frequencies)
+    assert np.array_equal(from_dict.shapes, from_file.shapes)
+    pendulum_model = {
+        "rigid_bodies": [{"name": "bob", "mass": 2.0, "inertia": [0.01, 0.02, 0.03], "position": [0, 0, -0.5]}],
+        "joints": [{"name": "hinge", "type": "revolute", "a": "ground", "b": "bob", "position": [0, 0, 0],
+                    "axis": [0, 1, 0], "stiffness": 3.0, "damping": 0.2}],
+        "loads": [{"type": "gravity", "value": [0, 0, -9.81]}],
+        "analysis": {"type": "linearize", "about": "static", "inputs": [{"joint": "hinge"}, {"load": 0}],
+                     "outputs": [{"point": "bob", "quantity": "position"}, {"joint": "hinge", "quantity": "q"},
+                                 {"joint": "hinge", "quantity": "q_dot"}]},
+    }
+    lf = rodforge.linearize(os.path.join(SOURCE, "samples", "benchmarks", "pendulum_linearize.yaml"))
+    lb = rodforge.linearize(model=pendulum_model)
+    assert np.array_equal(lb.A, lf.A) and np.array_equal(lb.B, lf.B) and np.array_equal(lb.C, lf.C)
+    assert lb.output_names == lf.output_names
+    pendulum_model["analysis"]["inputs"][0]["joint"] = "hinje"
+    with pytest.raises(rodforge.Error, match=r"model \(built in code\): analysis\.inputs\[0\]\.joint: error: "):
+        rodforge.linearize(model=pendulum_model)

@@ -138,4 +138,77 @@ TEST(SimulationAnalysis, AFileOfAnotherAnalysisIsAnError) {
   EXPECT_THROW(rodforge::modes(model, {{"analysis.modes", 1e9}}), rodforge::Error);
 }
 
+// samples/benchmarks/cantilever_modes.yaml and pendulum_linearize.yaml built in code.
+rodforge::Document cantilever_modes_document() {
+  using rodforge::Document;
+  Document doc;
+  doc["materials"]["steel"] = Document::map({{"E", 2.1e11}, {"nu", 0.3}, {"density", 7850}});
+  doc["beams"] = Document::list({Document::map(
+      {{"name", "bar"},
+       {"start", {0, 0, 0}},
+       {"end", {1, 0, 0}},
+       {"elements", 40},
+       {"section",
+        Document::map({{"material", "steel"},
+                       {"shape", Document::map({{"type", "rectangle"}, {"width", 0.01}, {"height", 0.01}})}})}})});
+  doc["supports"] = Document::list({Document::map({{"point", "bar.start"}, {"type", "clamp"}})});
+  doc["analysis"] = Document::map({{"type", "modal"}, {"modes", 6}});
+  return doc;
+}
+
+rodforge::Document pendulum_linearize_document() {
+  using rodforge::Document;
+  Document doc;
+  doc["rigid_bodies"] = Document::list(
+      {Document::map({{"name", "bob"}, {"mass", 2.0}, {"inertia", {0.01, 0.02, 0.03}}, {"position", {0, 0, -0.5}}})});
+  doc["joints"] = Document::list({Document::map({{"name", "hinge"},
+                                                 {"type", "revolute"},
+                                                 {"a", "ground"},
+                                                 {"b", "bob"},
+                                                 {"position", {0, 0, 0}},
+                                                 {"axis", {0, 1, 0}},
+                                                 {"stiffness", 3.0},
+                                                 {"damping", 0.2}})});
+  doc["loads"] = Document::list({Document::map({{"type", "gravity"}, {"value", {0, 0, -9.81}}})});
+  doc["analysis"] = Document::map({{"type", "linearize"},
+                                   {"about", "static"},
+                                   {"inputs", {Document::map({{"joint", "hinge"}}), Document::map({{"load", 0}})}},
+                                   {"outputs",
+                                    {Document::map({{"point", "bob"}, {"quantity", "position"}}),
+                                     Document::map({{"joint", "hinge"}, {"quantity", "q"}}),
+                                     Document::map({{"joint", "hinge"}, {"quantity", "q_dot"}})}}});
+  return doc;
+}
+
 }  // namespace
+
+TEST(SimulationAnalysis, AModelBuiltInCodeHasTheModesAndLinearModelOfItsFile) {
+  const rodforge::Modes file =
+      rodforge::modes(rf::test::source_path("samples/benchmarks/cantilever_modes.yaml").string());
+  const rodforge::Modes built = rodforge::modes(cantilever_modes_document());
+  EXPECT_EQ(built.frequencies, file.frequencies);  // the same numbers read from the same text: bit for bit
+  EXPECT_EQ(built.shapes, file.shapes);
+  EXPECT_EQ(built.kinds, file.kinds);
+  EXPECT_EQ(built.node_names, file.node_names);
+  const rodforge::LinearModel lf =
+      rodforge::linearize(rf::test::source_path("samples/benchmarks/pendulum_linearize.yaml").string());
+  const rodforge::LinearModel lb = rodforge::linearize(pendulum_linearize_document());
+  ASSERT_TRUE(lb.first_order);
+  EXPECT_EQ(lb.A.data, lf.A.data);
+  EXPECT_EQ(lb.B.data, lf.B.data);
+  EXPECT_EQ(lb.C.data, lf.C.data);
+  EXPECT_EQ(lb.state_names, lf.state_names);
+  EXPECT_EQ(lb.output_names, lf.output_names);
+  EXPECT_EQ(lb.about, "static");
+}
+
+TEST(SimulationAnalysis, AModelBuiltInCodeIsNamedByKeyPathInErrors) {
+  rodforge::Document doc = cantilever_modes_document();
+  doc["analysis"]["modez"] = 3;
+  EXPECT_THAT([&] { rodforge::modes(doc); }, ::testing::ThrowsMessage<rodforge::Error>(::testing::HasSubstr(
+                                                 "model (built in code): analysis.modez: error: ")));
+  EXPECT_THAT(
+      [&] { rodforge::linearize(cantilever_modes_document()); },
+      ::testing::ThrowsMessage<rodforge::Error>(::testing::HasSubstr(
+          "model (built in code): linearize() needs 'analysis: {type: linearize}' (this is a modal analysis)")));
+}
