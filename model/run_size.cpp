@@ -22,6 +22,15 @@ constexpr double kMemoryPerSurfaceByte = 6.0;
 constexpr double kFrameBytesPerElement = 3.8e3;
 constexpr double kOnceBytesPerElement = 7e3;
 constexpr double kFrameBytesPerSurfaceByte = 2.0;
+// Table rows per stored frame, measured on samples/controllers/pendulum_pid.yaml (one body, joint, point and
+// controller, 2001 frames, 2.26 MB): energy and reactions 110 bytes, a rigid body's nodes.csv row 245, a joint's
+// joints.csv row 285, a point's points.csv row with its plot in plots/ and report.html 350, a controller's
+// controllers.csv row 145. A beam's nodes and points are in its per-element figure.
+constexpr double kFrameBytes = 110.0;
+constexpr double kFrameBytesPerBody = 245.0;
+constexpr double kFrameBytesPerJoint = 285.0;
+constexpr double kFrameBytesPerPoint = 350.0;
+constexpr double kFrameBytesPerController = 145.0;
 
 std::string count_text(std::int64_t n) {  // 130000 -> "130,000"
   std::string s = std::to_string(n);
@@ -63,10 +72,17 @@ RunSizeEstimate estimate_run_size(const Spec& spec) {
     e.stored_frames = spec.outputs.all_steps ? a.statics.load_steps + 1 : 2;  // increments adapt: at least these
   }
   const double elements = static_cast<double>(e.elements);
+  // Without outputs.points every named point is reported; a body's counts here, a beam's are in its element figure.
+  const double points = spec.outputs.points.empty() ? static_cast<double>(spec.bodies.size())
+                                                    : static_cast<double>(spec.outputs.points.size());
+  const double table_rows = kFrameBytes + kFrameBytesPerBody * static_cast<double>(spec.bodies.size()) +
+                            kFrameBytesPerJoint * static_cast<double>(spec.joints.size()) +
+                            kFrameBytesPerPoint * points +
+                            kFrameBytesPerController * static_cast<double>(spec.controllers.size());
   e.memory_bytes = kBaseMemory + kMemoryPerElement * elements + kMemoryPerSurfaceByte * e.surface_bytes;
   e.output_bytes = kOnceBytesPerElement * elements +
                    static_cast<double>(e.stored_frames) *
-                       (kFrameBytesPerElement * elements + kFrameBytesPerSurfaceByte * e.surface_bytes);
+                       (kFrameBytesPerElement * elements + kFrameBytesPerSurfaceByte * e.surface_bytes + table_rows);
   return e;
 }
 

@@ -1,7 +1,8 @@
 // tests/cli/output_folder_test.cpp — the output folder of a run (cli/output_folder.hpp, cli/interrupt.hpp),
 // with real rodforge processes: a second run into a folder in use is refused and names the first; SIGINT
 // and SIGTERM stop a run at the end of a step with its files finished and summary.json saying so; a new run
-// clears an earlier one's results and the temporaries that ended processes left.
+// clears an earlier one's results and the temporaries that ended processes left; the output size announced before
+// a long run is what it writes.
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,10 +12,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -172,6 +175,38 @@ TEST(OutputFolder, AFolderRodforgeNeverWroteIntoKeepsItsFiles) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "tables" / "measured.csv"));
   EXPECT_TRUE(fs::exists(dir / "tables" / "nodes.csv"));
+  fs::remove_all(dir);
+}
+
+// The size in "about 2.3 MB of output", in bytes.
+double announced_output_bytes(const std::string& output) {
+  const std::string key = "frames, about ";
+  const size_t at = output.find(key);
+  if (at == std::string::npos) return -1.0;
+  std::istringstream in(output.substr(at + key.size()));
+  double value = 0.0;
+  std::string unit;
+  in >> value >> unit;
+  const std::vector<std::string> units = {"bytes", "kB", "MB", "GB"};
+  for (size_t u = 0; u < units.size(); ++u)
+    if (unit == units[u]) return value * std::pow(1000.0, static_cast<double>(u));
+  return -1.0;
+}
+
+TEST(OutputFolder, TheAnnouncedOutputSizeOfARigidBodyRunIsWhatItWrites) {
+  // The PID pendulum (one body, joint, point and controller; 2001 frames) writes its tables, plots and report, no
+  // beam elements: the estimate counts their rows.
+  const fs::path dir = rf::test::fresh_temp_dir("rodforge_output_folder_test", "size");
+  const rf::test::ProcessResult r =
+      rf::test::run_rodforge("solve " + (rf::test::source_dir() / "samples/controllers/pendulum_pid.yaml").string() +
+                             " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double announced = announced_output_bytes(r.output);
+  ASSERT_GT(announced, 0.0) << r.output;
+  double written = 0.0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "out"))
+    if (entry.is_regular_file()) written += static_cast<double>(entry.file_size());
+  EXPECT_NEAR(announced / written, 1.0, 0.2) << "announced " << announced << " bytes, wrote " << written;
   fs::remove_all(dir);
 }
 

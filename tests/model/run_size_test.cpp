@@ -43,7 +43,27 @@ TEST(RunSize, MemoryAndOutputGrowLinearlyWithTheElements) {
   const double per_element_memory = (b.memory_bytes - a.memory_bytes) / 4000.0;
   EXPECT_GT(per_element_memory, 10e3);  // the measured 26 kB per element, within the model's rounding
   EXPECT_LT(per_element_memory, 50e3);
-  EXPECT_NEAR((b.output_bytes - a.output_bytes) / (a.output_bytes - 0.0), 1000.0, 1.0);  // all per element here
+  yaml.replace(yaml.find("elements: 4004"), 14, "elements: 8004");
+  const RunSizeEstimate c = estimate_run_size(load(yaml).spec);
+  EXPECT_NEAR((c.output_bytes - b.output_bytes) / (b.output_bytes - a.output_bytes), 1.0, 1e-12);  // linear
+  EXPECT_GT(b.output_bytes,
+            900.0 * a.output_bytes);  // the elements' share dwarfs the per-frame rows of a 4-element beam
+}
+
+TEST(RunSize, BodiesAndJointsAddTheirTableRowsPerFrame) {
+  // A rigid-body model stores no beam elements; its output is its tables' rows (and the plots of its points).
+  const std::string body = "rigid_bodies:\n  - {name: bob, mass: 1.0, inertia: [1, 1, 1], position: [0, 0, -1]}\n";
+  const std::string joint =
+      "joints: [{name: hinge, type: revolute, a: ground, b: bob, position: [0, 0, 0], axis: [0, 1, 0]}]\n";
+  const std::string dynamic = "analysis: {type: dynamic, duration: 1, step: 0.01}\n";
+  const RunSizeEstimate free_body = estimate_run_size(load(body + dynamic).spec);
+  const RunSizeEstimate hinged = estimate_run_size(load(body + joint + dynamic).spec);
+  EXPECT_EQ(free_body.elements, 0);
+  EXPECT_EQ(free_body.stored_frames, 101);
+  // A body's node row and its point's row and plot, each frame.
+  EXPECT_GT(free_body.output_bytes, 101 * 500.0);
+  // A joint's row each frame: about 285 bytes (measured on the PID pendulum, model/run_size.cpp).
+  EXPECT_NEAR((hinged.output_bytes - free_body.output_bytes) / 101.0, 285.0, 1e-9);
 }
 
 TEST(RunSize, LimitsNameWhatToChangeAtItsLine) {
