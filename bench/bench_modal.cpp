@@ -62,19 +62,8 @@ BENCHMARK(BM_Modes)
     ->Args({2000, 0})
     ->Unit(benchmark::kMillisecond);
 
-// The GRM's first 10 modes about its reference state: 77 dofs (114 free, 37 joint rows), flexible joints (variant 0)
-// or flexible damped joints (variant 1). Run from the repository root (the sample's path is relative).
-void BM_GrmModes(benchmark::State& state) {
-  const char* file =
-      state.range(0) == 0 ? "samples/grm/grm_flexible_joints.yaml" : "samples/grm/grm_flexible_damped_joints.yaml";
-  rf::DiagnosticSink sink;
-  const rf::model::Spec spec = rf::model::read_spec(file, sink);
-  rf::solver::Model m;
-  if (!sink.has_errors()) m = rf::model::compile_model(spec, sink);
-  if (sink.has_errors()) {
-    state.SkipWithError(sink.format_all().c_str());
-    return;
-  }
+// Times the first 10 modes of m about its reference state, with the counters of the result.
+void time_ten_modes(benchmark::State& state, const rf::solver::Model& m) {
   const rf::solver::State about = rf::solver::make_state(m);
   rf::solver::ModalOptions o;
   o.n_modes = 10;
@@ -89,26 +78,29 @@ void BM_GrmModes(benchmark::State& state) {
   state.counters["f1_Hz"] = r.modes[0].frequency;
   state.counters["zeta1"] = r.modes[0].damping_ratio;
 }
+
+// The GRM's first 10 modes about its reference state: 77 dofs (114 free, 37 joint rows), flexible joints (variant 0)
+// or flexible damped joints (variant 1). Run from the repository root (the sample's path is relative).
+void BM_GrmModes(benchmark::State& state) {
+  const char* file =
+      state.range(0) == 0 ? "samples/grm/grm_flexible_joints.yaml" : "samples/grm/grm_flexible_damped_joints.yaml";
+  rf::DiagnosticSink sink;
+  const rf::model::Spec spec = rf::model::read_spec(file, sink);
+  rf::solver::Model m;
+  if (!sink.has_errors()) m = rf::model::compile_model(spec, sink);
+  if (sink.has_errors()) {
+    state.SkipWithError(sink.format_all().c_str());
+    return;
+  }
+  time_ten_modes(state, m);
+}
 BENCHMARK(BM_GrmModes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The beam on a hinge about y at its start (stiffness 10 N m/rad, damping 0.01 N m s/rad): 10 damped modes.
 void BM_DampedHingeBeamModes(benchmark::State& state) {
-  const rf::solver::Model m = slender_cantilever(
-      static_cast<int>(state.range(0)),
-      "joints: [{name: hinge, type: revolute, a: ground, b: rod.start, position: [0, 0, 0], axis: [0, 1, 0], "
-      "stiffness: 10.0, damping: 0.01}]\n");
-  const rf::solver::State about = rf::solver::make_state(m);
-  rf::solver::ModalOptions o;
-  o.n_modes = 10;
-  rf::solver::ModalResult r;
-  for (auto _ : state) {
-    r = rf::solver::modal_analysis(m, about, o);
-    benchmark::DoNotOptimize(r.modes.data());
-  }
-  state.counters["dofs"] = r.n_dof;
-  state.counters["damped"] = r.damped;
-  state.counters["f1_Hz"] = r.modes[0].frequency;
-  state.counters["zeta1"] = r.modes[0].damping_ratio;
+  time_ten_modes(state, slender_cantilever(static_cast<int>(state.range(0)),
+                                           "joints: [{name: hinge, type: revolute, a: ground, b: rod.start, position: "
+                                           "[0, 0, 0], axis: [0, 1, 0], stiffness: 10.0, damping: 0.01}]\n"));
 }
 BENCHMARK(BM_DampedHingeBeamModes)->Arg(200)->Arg(2000)->Unit(benchmark::kMillisecond);
 
