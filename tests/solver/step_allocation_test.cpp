@@ -163,34 +163,31 @@ loads: [{type: gravity, value: [0, 0, -9.81]}]
   EXPECT_EQ(n.allocations, 0) << "heap allocations in " << n.steps << " steps of step_dynamic";
 }
 
+// The sample's dynamic analysis: after `warmup` steps, `steps` steps of step_dynamic without a heap allocation.
+void expect_sample_steps_allocate_nothing(const char* sample, int warmup, int steps) {
+  const test::Compiled c = read_sample(sample);
+  ASSERT_TRUE(c.ok) << c.diagnostics;
+  const Counted n = count_step_allocations(c.model, model::dynamic_options(c.spec.analysis.dynamics), warmup, steps);
+  EXPECT_EQ(n.steps, steps);
+  EXPECT_EQ(n.allocations, 0) << "heap allocations in " << n.steps << " steps of step_dynamic of " << sample;
+}
+
 // The GRM with rigid joints (samples/grm/): six rigid bodies on revolute and prismatic joints, driven rows with
 // time profiles, a soft tip of three beams, timed forces.
 TEST(StepAllocation, JointedMechanismStepsAllocateNothing) {
-  const test::Compiled c = read_sample("samples/grm/grm_rigid_joints.yaml");
-  ASSERT_TRUE(c.ok) << c.diagnostics;
-  const Counted n = count_step_allocations(c.model, model::dynamic_options(c.spec.analysis.dynamics), 1, 60);
-  EXPECT_EQ(n.steps, 60);
-  EXPECT_EQ(n.allocations, 0) << "heap allocations in " << n.steps << " steps of step_dynamic";
+  expect_sample_steps_allocate_nothing("samples/grm/grm_rigid_joints.yaml", 1, 60);
 }
 
 // The GRM with sprung, damped joints: the joint springs' forces and tangent.
 TEST(StepAllocation, FlexibleJointStepsAllocateNothing) {
-  const test::Compiled c = read_sample("samples/grm/grm_flexible_damped_joints.yaml");
-  ASSERT_TRUE(c.ok) << c.diagnostics;
-  const Counted n = count_step_allocations(c.model, model::dynamic_options(c.spec.analysis.dynamics), 1, 60);
-  EXPECT_EQ(n.steps, 60);
-  EXPECT_EQ(n.allocations, 0) << "heap allocations in " << n.steps << " steps of step_dynamic";
+  expect_sample_steps_allocate_nothing("samples/grm/grm_flexible_damped_joints.yaml", 1, 60);
 }
 
 // A pendulum held by a sampled PID controller with a delayed, quantised sensor (samples/controllers/): steps that
 // end on sampling instants and steps between them. The sensor's history grows until it holds the delay's worth of
 // steps, which the warm-up covers.
 TEST(StepAllocation, PidControlledStepsAllocateNothing) {
-  const test::Compiled c = read_sample("samples/controllers/pendulum_pid.yaml");
-  ASSERT_TRUE(c.ok) << c.diagnostics;
-  const Counted n = count_step_allocations(c.model, model::dynamic_options(c.spec.analysis.dynamics), 5, 200);
-  EXPECT_EQ(n.steps, 200);
-  EXPECT_EQ(n.allocations, 0) << "heap allocations in " << n.steps << " steps of step_dynamic";
+  expect_sample_steps_allocate_nothing("samples/controllers/pendulum_pid.yaml", 5, 200);
 }
 
 }  // namespace
