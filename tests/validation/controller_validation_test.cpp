@@ -19,6 +19,7 @@
 #include "model/compile_model.hpp"
 #include "model/spec.hpp"
 #include "solver/dynamic_solver.hpp"
+#include "tests/test_utils/energy_balance.hpp"
 
 using namespace rf;
 
@@ -174,15 +175,9 @@ TEST(PidEnergyBalance, TheTorquesWorkIsTheChangeOfEnergy) {
     o.step = h;
     o.adaptive = false;
     o.rho_inf = 1.0;  // no numerical dissipation: what the balance misses is the integration error alone
-    double worst = 0.0, work = 0.0, start = NAN;
-    const solver::DynamicResult r = solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) {
-      const double balance = f.kinetic + f.elastic + f.gravitational - f.external_work - f.drive_work + f.dissipated;
-      if (std::isnan(start)) start = balance;
-      worst = std::max(worst, std::abs(balance - start));
-      work = std::max(work, std::abs(f.drive_work));
-    });
-    ASSERT_TRUE(r.completed) << r.message;
-    const double relative = worst / work;
+    const test::EnergyDrift e = test::energy_drift(m, o);
+    ASSERT_TRUE(e.result.completed) << e.result.message;
+    const double work = e.work, relative = e.drift / e.work;
     SCOPED_TRACE("h = " + std::to_string(h) + ": balance error " + std::to_string(relative) + " of the work");
     EXPECT_GT(work, 2.97);  // at least m g d (1 - cos 0.8) = 2.97 J to lift the bob (3.8 J at the most)
     // Second order in the step with every-step sampling: measured 2.9e-5, 7.2e-6 and 1.8e-6 of the work.

@@ -22,6 +22,7 @@
 #include "model/spec.hpp"
 #include "solver/dynamic_solver.hpp"
 #include "solver/state_space.hpp"
+#include "tests/test_utils/energy_balance.hpp"
 #include "tests/test_utils/paths.hpp"
 
 using namespace rf;
@@ -185,15 +186,9 @@ TEST(GrmPidTracking, TheJointTorquesWorkIsTheChangeOfEnergy) {
     o.adaptive = false;
     o.output_interval = 0.0;
     o.rho_inf = 1.0;
-    double worst = 0.0, work = 0.0, start = NAN;
-    const solver::DynamicResult r = solver::solve_dynamic(m, o, [&](const solver::DynamicFrame& f) {
-      const double balance = f.kinetic + f.elastic + f.gravitational - f.external_work - f.drive_work + f.dissipated;
-      if (std::isnan(start)) start = balance;
-      worst = std::max(worst, std::abs(balance - start));
-      work = std::max(work, std::abs(f.drive_work));
-    });
-    ASSERT_TRUE(r.completed) << r.message;
-    const double relative = worst / work;
+    const test::EnergyDrift e = test::energy_drift(m, o);
+    ASSERT_TRUE(e.result.completed) << e.result.message;
+    const double work = e.work, relative = e.drift / e.work;
     SCOPED_TRACE("h = " + std::to_string(h) + ": balance error " + std::to_string(relative) + " of the work");
     EXPECT_GT(work, 30.0);  // the torques do work (37.8 J)
     // Second order in the step: measured 2.1e-6, 5.2e-7 and 1.3e-7 of the work at 2, 1 and 0.5 ms.

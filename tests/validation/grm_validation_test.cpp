@@ -7,9 +7,10 @@
 
 #include <cmath>
 
-#include "solver/dynamic_solver.hpp"
 #include "model/analysis_options.hpp"
 #include "model/compile_model.hpp"
+#include "solver/dynamic_solver.hpp"
+#include "tests/test_utils/energy_balance.hpp"
 #include "tests/test_utils/paths.hpp"
 
 using namespace rf;
@@ -78,7 +79,7 @@ GrmRun run(const Grm& g, double step) {
     }
     for (int r = 0; r < f.ws->n_constraints; ++r)
       out.max_loop_violation = std::max(out.max_loop_violation, std::abs(f.ws->phi[r]));
-    const double total = f.kinetic + f.elastic + f.gravitational - f.external_work - f.drive_work + f.dissipated;
+    const double total = test::conserved_energy(f);
     if (std::isnan(e0)) e0 = total;
     out.energy_drift = std::max(out.energy_drift, std::abs(total - e0));
     out.work = std::max(out.work, std::abs(f.external_work) + std::abs(f.drive_work));
