@@ -2,6 +2,8 @@
 #include "model/compile_model.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseQR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -539,7 +541,8 @@ struct Compiler {
           for (int k = 0; k < 6; ++k)
             if (!(m.node_fixed[n] & (1u << k)) && free_index[6 * n + k] < 0) free_index[6 * n + k] = n_free++;
     }
-    Eigen::MatrixXd Bt = Eigen::MatrixXd::Zero(n_free, nc);
+    // B^T, sparse: a joint's rows touch its two nodes only, so a chain of bodies stays banded.
+    std::vector<Eigen::Triplet<double>> entries;
     for (int r = 0; r < nc; ++r) {
       const solver::Joint& j = m.joints[m.constraints[r].joint];
       double c;
@@ -549,11 +552,36 @@ struct Compiler {
       // Lengths scaled by the model size, so that translation and rotation rows compare.
       for (int k = 0; k < 6; ++k) {
         const double w = k < 3 ? m.characteristic_length : 1.0;
-        if (j.node_a >= 0 && free_index[6 * j.node_a + k] >= 0) Bt(free_index[6 * j.node_a + k], r) += ga[k] * w;
-        if (free_index[6 * j.node_b + k] >= 0) Bt(free_index[6 * j.node_b + k], r) += gb[k] * w;
+        if (j.node_a >= 0 && free_index[6 * j.node_a + k] >= 0)
+          entries.emplace_back(free_index[6 * j.node_a + k], r, ga[k] * w);
+        if (free_index[6 * j.node_b + k] >= 0) entries.emplace_back(free_index[6 * j.node_b + k], r, gb[k] * w);
       }
-      if (!solver::row_is_angular(j, m.constraints[r])) Bt.col(r) /= m.characteristic_length;
     }
+    using SpMat = Eigen::SparseMatrix<double>;
+    SpMat Bt(n_free, nc);
+    Bt.setFromTriplets(entries.begin(), entries.end());  // sums a node's two entries of one row
+    // Unit columns: a row is dependent when what the rows before it leave of it is below 1e-8 of its norm.
+    Bt.makeCompressed();
+    std::vector<double> norm0(nc);
+    for (int r = 0; r < nc; ++r) {
+      norm0[r] = Bt.col(r).norm();
+      if (norm0[r] > 0.0)
+        for (SpMat::InnerIterator it(Bt, r); it; ++it) it.valueRef() /= norm0[r];
+    }
+    // Left-looking QR in the rows' order (no reordering): a row adds rank when its remaining column's norm is at
+    // least the threshold, else Eigen moves it to the end. So the kept rows are the greedy choice in the given order,
+    // found in the cost of a sparse factorisation (a dense Gram-Schmidt took 40 s for a chain of 600 bodies).
+    // Returns the rank; marks the independent columns in `independent` when given.
+    auto rank_in_order = [](const SpMat& columns, std::vector<char>* independent) {
+      Eigen::SparseQR<SpMat, Eigen::NaturalOrdering<int>> qr;
+      qr.setPivotThreshold(1e-8);
+      qr.compute(columns);
+      if (independent)
+        for (Eigen::Index i = 0; i < qr.rank(); ++i) (*independent)[qr.colsPermutation().indices()[i]] = 1;
+      return qr.rank();
+    };
+    std::vector<char> independent(nc, 0);
+    rank_in_order(Bt, &independent);
     // Greedy in the given order: keep a row when it adds rank to the rows kept before it.
     std::vector<int> keep;
     std::set<int> reported_joint;
@@ -564,32 +592,24 @@ struct Compiler {
       const int joint = m.constraints[r].joint;
       for (int k : kept)
         if (m.constraints[k].joint == joint) return false;
-      Eigen::MatrixXd others(n_free, static_cast<Eigen::Index>(kept.size()));
-      for (size_t q = 0; q < kept.size(); ++q) others.col(static_cast<Eigen::Index>(q)) = Bt.col(kept[q]);
-      Eigen::MatrixXd rows(n_free, 0);
+      std::vector<Eigen::Triplet<double>> both;
+      Eigen::Index col = 0;
+      auto append = [&](int q) {
+        for (SpMat::InnerIterator it(Bt, q); it; ++it) both.emplace_back(static_cast<int>(it.row()), col, it.value());
+        ++col;
+      };
+      for (int q : kept) append(q);
+      bool any = false;
       for (int q = 0; q < nc; ++q)
-        if (m.constraints[q].joint == joint) {
-          rows.conservativeResize(Eigen::NoChange, rows.cols() + 1);
-          rows.col(rows.cols() - 1) = Bt.col(q);
-        }
-      if (others.cols() == 0) return rows.norm() == 0.0;
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_o(others);
-      Eigen::MatrixXd both(n_free, others.cols() + rows.cols());
-      both << others, rows;
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_b(both);
-      qr_o.setThreshold(1e-8);  // the relative tolerance of the row-by-row test above
-      qr_b.setThreshold(1e-8);
-      return qr_b.rank() == qr_o.rank();
+        if (m.constraints[q].joint == joint) append(q), any = any || norm0[q] > 0.0;
+      if (kept.empty()) return !any;
+      SpMat columns(n_free, col);
+      columns.setFromTriplets(both.begin(), both.end());
+      columns.makeCompressed();
+      return rank_in_order(columns, nullptr) == static_cast<Eigen::Index>(kept.size());
     };
-    Eigen::MatrixXd basis(n_free, 0);
     for (int r = 0; r < nc; ++r) {
-      Eigen::VectorXd col = Bt.col(r);
-      const double norm0 = col.norm();
-      if (basis.cols() > 0) col -= basis * (basis.transpose() * col);
-      if (basis.cols() > 0) col -= basis * (basis.transpose() * col);  // re-orthogonalise once
-      if (norm0 > 0.0 && col.norm() > 1e-8 * norm0) {
-        basis.conservativeResize(Eigen::NoChange, basis.cols() + 1);
-        basis.col(basis.cols() - 1) = col / col.norm();
+      if (independent[r]) {
         keep.push_back(r);
       } else if (m.constraints[r].kind == solver::ConstraintRow::Kind::Coordinate) {
         // Dropping a drive would silently change the problem: the mechanism has no freedom left there.
@@ -609,10 +629,11 @@ struct Compiler {
       } else {
         const solver::ConstraintRow& row = m.constraints[r];
         const std::string& jn = m.joints[row.joint].name;
-        sink.warning(m.joint_src[row.joint], "joint '" + jn + "': the constraint on " + row.direction +
-                                                 (norm0 == 0.0 ? " acts only on held degrees of freedom"
-                                                               : " repeats constraints of other joints or supports") +
-                                                 "; it is left out");
+        sink.warning(m.joint_src[row.joint],
+                     "joint '" + jn + "': the constraint on " + row.direction +
+                         (norm0[r] == 0.0 ? " acts only on held degrees of freedom"
+                                          : " repeats constraints of other joints or supports") +
+                         "; it is left out");
       }
     }
     std::vector<solver::ConstraintRow> kept;
