@@ -3,6 +3,8 @@
 #include "solver/rest_linearisation.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseQR>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -23,6 +25,10 @@ using Triplets = std::vector<Eigen::Triplet<double>>;
 // rows' gradients are of order 1 (unit axes, lever arms of the model's size), and a redundant row of a closed loop
 // is dependent to rounding (1e-16).
 constexpr double kRankThreshold = 1e-10;
+
+// Groups of joints on more dofs than this (a long chain of bodies) take a sparse QR: the dense one costs
+// O(dofs rows^2). Smaller groups (every sample's) keep the dense QR's basis.
+constexpr int kDenseGroupMaxDofs = 300;
 
 const char* const kDofNames[6] = {"translation x", "translation y", "translation z",
                                   "rotation x",    "rotation y",    "rotation z"};
@@ -147,10 +153,10 @@ void check_inertia(const Model& m, const Workspace& ws, const SpMat& N, const Sp
 
 // A basis N (n_free x n_dof, orthonormal columns) of the null space of B: identity columns for the dofs that no
 // constraint row touches and, for each group of joints linked through shared nodes, the null space of the group's
-// rows from a rank-revealing QR of its dense block. A joint touches 12 dofs at most, so the cost is linear in the
-// model size unless the joints form one large group (O(dofs rows^2) for that group: a long chain of bodies). A
-// sparse QR of all of B (SPQR) gives Q only as Householder reflections, whose null-space columns would have to be
-// formed one product at a time; the groups' dense blocks are small and independent.
+// rows: the trailing columns of Q in a rank-revealing QR of the group's block of B^T. Dense for a small group (a
+// joint touches 12 dofs at most, so the cost is linear in the model size); sparse beyond kDenseGroupMaxDofs (Eigen's
+// SparseQR in the joints' order), the trailing columns being the Householder reflections applied to unit vectors:
+// O(null dofs x the reflections' entries), which fill in along a chain (3.5-5 s for 600 bodies, against 60 s dense).
 SpMat constraint_null_space(const Model& m, const Workspace& ws, const SpMat& B, int& rank) {
   const int nf = ws.n_free, nc = ws.n_constraints;
   rank = 0;
@@ -187,6 +193,27 @@ SpMat constraint_null_space(const Model& m, const Workspace& ws, const SpMat& B,
     const std::vector<int>& rows = group_rows[g];
     const std::vector<int>& dofs = group_dofs[g];
     for (size_t i = 0; i < rows.size(); ++i) local_row[rows[i]] = static_cast<int>(i);
+    if (static_cast<int>(dofs.size()) > kDenseGroupMaxDofs) {
+      Triplets bt;
+      for (size_t c = 0; c < dofs.size(); ++c)
+        for (SpMat::InnerIterator it(B, dofs[c]); it; ++it)
+          bt.emplace_back(static_cast<int>(c), local_row[it.row()], it.value());
+      SpMat Bt(static_cast<Eigen::Index>(dofs.size()), static_cast<Eigen::Index>(rows.size()));
+      Bt.setFromTriplets(bt.begin(), bt.end());
+      Bt.makeCompressed();
+      Eigen::SparseQR<SpMat, Eigen::NaturalOrdering<int>> qr;
+      // SparseQR's threshold is absolute: the rows' gradients are of order 1 (see kRankThreshold).
+      qr.setPivotThreshold(kRankThreshold);
+      qr.compute(Bt);
+      if (qr.info() != Eigen::Success) throw std::runtime_error("the sparse QR of the joints' constraint rows failed");
+      const int r = static_cast<int>(qr.rank());
+      rank += r;
+      const Eigen::Index d = Bt.rows();
+      Eigen::MatrixXd E = Eigen::MatrixXd::Zero(d, d - r);
+      E.bottomRows(d - r).setIdentity();
+      group_null[g] = qr.matrixQ() * E;
+      continue;
+    }
     Eigen::MatrixXd Bt =
         Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(dofs.size()), static_cast<Eigen::Index>(rows.size()));
     for (size_t c = 0; c < dofs.size(); ++c)

@@ -553,6 +553,12 @@ std::string damped_long_chain(int bodies, const std::function<double(int)>& k, c
   return text;
 }
 
+int count_occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 // omega_j of the fixed-free chain of N unit masses on springs k: 2 sqrt(k) sin((2j - 1) pi / (2 (2N + 1))), j = 1..N
 // (e.g. Meirovitch, Fundamentals of Vibrations, 2001, sec. 8.11).
 double chain_omega(int bodies, double k, int j) {
@@ -705,6 +711,48 @@ TEST(ModalAnalysis, DampedModesOfASixHundredDofBeamOnADampedHingeByShiftInvert) 
     }
   }
   EXPECT_GE(damped, 3);
+}
+
+TEST(ModalAnalysis, AChainOfSixHundredBodiesHasTheClosedFormDampedModes) {
+  // 600 bodies on 600 joints, one group of 3600 dofs and 3000 constraint rows: the joints' null space by sparse QR.
+  // The first 10 modes of the proportionally damped chain, k = 1e4 N/m, c = 0.05 s k (zeta from 6.5e-3 to 0.12).
+  const int bodies = 600;
+  const double k = 1e4, beta = 0.05;
+  const solver::Model model = compile(damped_long_chain(
+      bodies, [&](int) { return k; }, [&](int) { return beta * k; }));
+  ModalOptions o;
+  o.n_modes = 10;
+  const ModalResult r = solver::modal_analysis(model, solver::make_state(model), o);
+  ASSERT_EQ(r.n_dof, bodies);
+  EXPECT_EQ(r.redundant_constraints, 0);
+  ASSERT_TRUE(r.damped);
+  expect_proportional_roots(r, bodies, k, beta, 1e-8);
+}
+
+TEST(ModalAnalysis, AClosedLongChainKeepsOnlyItsIndependentRows) {
+  // 60 bodies on prismatic joints, the last one also hinged to the ground: of the hinge's five rows only the one along
+  // the chain is new (the other four repeat the chain's and are left out with a warning each), so the last body is
+  // held and 59 unit masses sit between two walls on 60 springs: omega_j = 2 sqrt(k) sin(j pi / (2 (N + 1))), N = 59
+  // (Meirovitch 2001, sec. 8.11). 360 dofs in one group of joints: the sparse paths of the compiler and of the null
+  // space.
+  const int bodies = 60;
+  const double k = 4.0;
+  std::string text = damped_long_chain(
+      bodies, [&](int) { return k; }, [](int) { return 0.0; });
+  text += "  - {name: wall, type: revolute, a: ground, b: b" + std::to_string(bodies) + ", position: [" +
+          std::to_string(bodies) + ", 0, 0], axis: [0, 0, 1]}\n";
+  const test::Compiled c = test::compile_yaml(text);
+  ASSERT_TRUE(c.ok) << c.diagnostics;
+  EXPECT_EQ(count_occurrences(c.diagnostics, "joint 'wall': the constraint on "), 4) << c.diagnostics;
+  ModalOptions o;
+  o.n_modes = 10;
+  const ModalResult r = solver::modal_analysis(c.model, solver::make_state(c.model), o);
+  ASSERT_EQ(r.n_dof, bodies - 1);
+  EXPECT_EQ(r.redundant_constraints, 0);
+  for (int j = 1; j <= 10; ++j) {
+    const double w = 2.0 * std::sqrt(k) * std::sin(j * M_PI / (2.0 * bodies));
+    EXPECT_NEAR(r.modes[j - 1].angular_frequency / w, 1.0, 1e-9) << "mode " << j;
+  }
 }
 
 TEST(ModalAnalysis, OverdampedModesFindTheirFastRootsByShiftInvert) {
