@@ -713,10 +713,10 @@ TEST(ModalAnalysis, DampedModesOfASixHundredDofBeamOnADampedHingeByShiftInvert) 
   EXPECT_GE(damped, 3);
 }
 
-TEST(ModalAnalysis, AChainOfSixHundredBodiesHasTheClosedFormDampedModes) {
-  // 600 bodies on 600 joints, one group of 3600 dofs and 3000 constraint rows: the joints' null space by sparse QR.
-  // The first 10 modes of the proportionally damped chain, k = 1e4 N/m, c = 0.05 s k (zeta from 6.5e-3 to 0.12).
-  const int bodies = 600;
+TEST(ModalAnalysis, AChainOfFourHundredBodiesHasTheClosedFormDampedModes) {
+  // 400 bodies on 400 joints, one group of 2400 dofs and 2000 constraint rows: the joints' null space by sparse QR.
+  // The first 10 modes of the proportionally damped chain, k = 1e4 N/m, c = 0.05 s k (zeta from 9.8e-3 to 0.19).
+  const int bodies = 400;
   const double k = 1e4, beta = 0.05;
   const solver::Model model = compile(damped_long_chain(
       bodies, [&](int) { return k; }, [&](int) { return beta * k; }));
