@@ -43,13 +43,15 @@ PACKAGES=(
   python3-numpy
 )
 
-# What only the tests, benchmarks and fuzzing need: GoogleTest, Google Benchmark and /usr/bin/time (peak memory),
-# clang (the libFuzzer targets), VTK's Python module and libpng (outputs read back), and a real Slurm cluster that
-# tests/study/slurm_cluster.sh starts on this machine (slurmctld, slurmd, the clients, munge; ss from iproute2
-# finds free ports, pkill from procps), and pytest for the Python module's tests.
+# What only the tests, benchmarks and fuzzing need: GoogleTest, LAPACK (the reference of the band LU's test),
+# Google Benchmark and /usr/bin/time (peak memory), clang (the libFuzzer targets), VTK's Python module and libpng
+# (outputs read back), and a real Slurm cluster that tests/study/slurm_cluster.sh starts on this machine
+# (slurmctld, slurmd, the clients, munge; ss from iproute2 finds free ports, pkill from procps), and pytest for
+# the Python module's tests.
 TEST_PACKAGES=(
   libgtest-dev
   libgmock-dev
+  liblapack-dev
   libbenchmark-dev
   time
   clang

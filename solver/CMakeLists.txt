@@ -12,6 +12,7 @@ add_library(rf_solver
   time_profile.cpp
   initial_state.cpp
   state.cpp
+  band_lu.cpp
   sparse_lu.cpp
   rest_linearisation.cpp
   modal_analysis.cpp

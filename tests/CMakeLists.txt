@@ -28,11 +28,13 @@ rodforge_tests(common_tests common FILES utf8 csv_row LIBS rf_common)
 
 rodforge_tests(solver_tests solver
   FILES lie beam_element joints time_profile
+        sparse_lu                         # the linear solver's band and KLU paths against a dense LU
+        band_lu                           # the hand-written band LU against LAPACK's
         static_solver dynamic_solver      # the solvers' steps, state and argument checks
         modal_analysis                    # modes about a state against closed forms
         state_space                       # the linear model against modes, differences and the dynamics
         controllers                       # the PID law, the sensor and the zero-order hold, sample by sample
-  LIBS rf_solver rf_model)
+  LIBS rf_solver rf_model LAPACK::LAPACK)
 
 # step_dynamic allocates nothing after a warm-up step: a program of its own, since it replaces malloc to count
 rodforge_tests(step_allocation_tests solver FILES step_allocation LIBS rf_solver rf_model)
