@@ -86,6 +86,44 @@ void BM_AssembleAndFactor(benchmark::State& state) {
 }
 BENCHMARK(BM_AssembleAndFactor)->Args({20, 0})->Args({20, 1})->Args({200, 0})->Args({200, 1});
 
+// One Newton iteration's factorisation and solve of the 20-element cantilever's tangent, by each path
+// (range(1): 0 automatic, 1 KLU, 2 band). range(0) = m > 0 couples the first free node to free node m with
+// dense 6x6 blocks on both sides, which widens the band to 6 m - 1 on each side while adding only 72 entries:
+// the sweep over m places the band fill (the `band_fill` counter) at which KLU catches up; m = 20 closes a ring.
+void BM_Factorize(benchmark::State& state) {
+  const Loaded l = load(samples_dir() / "cantilever_tip_load.yaml", 20);
+  rf::solver::Workspace ws = rf::solver::make_workspace(l.model);
+  rf::solver::compute_internal_forces(l.model, l.model.node_X0, true, ws);
+  Eigen::SparseMatrix<double> K = ws.K;
+  if (const int m = static_cast<int>(state.range(0)); m > 0) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int j = 0; j < K.outerSize(); ++j)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it) t.emplace_back(it.row(), j, it.value());
+    const double c = 1e-3 * K.coeff(0, 0);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) t.emplace_back(i, 6 * m - 6 + j, c), t.emplace_back(6 * m - 6 + j, i, c);
+    K.setFromTriplets(t.begin(), t.end());
+    K.makeCompressed();
+  }
+  const auto method = static_cast<rf::solver::SparseLU::Method>(state.range(1));
+  rf::solver::SparseLU lu(method);
+  lu.analyze(K);
+  Eigen::VectorXd b = Eigen::VectorXd::Ones(K.rows()), x = b;
+  for (auto _ : state) {
+    lu.factorize(K);
+    x = b;
+    lu.solve_in_place(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+  int kl = 0, ku = 0;
+  for (int j = 0; j < K.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it)
+      kl = std::max(kl, static_cast<int>(it.row()) - j), ku = std::max(ku, j - static_cast<int>(it.row()));
+  state.counters["band_fill"] = static_cast<double>(K.nonZeros()) / (static_cast<double>(K.rows()) * (kl + ku + 1));
+  state.counters["banded"] = lu.banded();
+}
+BENCHMARK(BM_Factorize)->ArgsProduct({{0, 3, 4, 5, 6, 8, 12, 20}, {1, 2}})->Args({0, 0});
+
 }  // namespace
 
 int main(int argc, char** argv) {
