@@ -134,27 +134,49 @@ Vec6 Jr_inv_se3_transpose_times(const Vec6& xi, const Vec6& s) {
   return s + 0.5 * v1 + c.c2 * v2 + c.c4 * v4;
 }
 
+namespace {
+// ad(xi)^T m for xi = [v; w], m = [a; b]: ad^T = [[-hat w, 0], [-hat v, -hat w]], so [a x w; a x v + b x w],
+// three cross products instead of a 6x6 product (a third of the multiplications).
+inline Vec6 adT_times(const Vec3& v, const Vec3& w, const Vec6& m) {
+  Vec6 r;
+  r.head<3>() = m.head<3>().cross(w);
+  r.tail<3>() = m.head<3>().cross(v) + m.tail<3>().cross(w);
+  return r;
+}
+inline Mat6 adT_times(const Vec3& v, const Vec3& w, const Mat6& M) {
+  Mat6 R;
+  for (int c = 0; c < 6; ++c) R.col(c) = adT_times(v, w, Vec6(M.col(c)));
+  return R;
+}
+}  // namespace
+
 JrInvWithDerivative Jr_inv_se3_with_derivative(const Vec6& xi, const Vec6& s) {
   // Jr^{-T} s = s + Bt s / 2 + c2 Bt^2 s + c4 Bt^4 s with Bt = ad(xi)^T, and
   // d(Bt^k s)/dxi = sum_j Bt^j coad(Bt^(k-1-j) s), evaluated Horner-style:
   //   d(Bt^4 s) = L3 + Bt (L2 + Bt (L1 + Bt L0)),  d(Bt^2 s) = L1 + Bt L0,  Li = coad(Bt^i s).
   // c2, c4 depend on xi through sq = -|W|^2, whose gradient is [0, -2 W^T].
-  const double sq = -xi.tail<3>().squaredNorm();
+  const Vec3 v = xi.head<3>(), w = xi.tail<3>();
+  const double sq = -w.squaredNorm();
   const JinvPoly c = jinv_poly(sq);
-  const Mat6 A = ad(xi);
-  const Mat6 A2 = A * A;
-  const Mat6 Bt = A.transpose();
+  // ad = [[W, V], [0, W]] is block upper triangular: ad^2 = [[W^2, X], [0, W^2]] with X = W V + V W, and
+  // ad^4 = [[W^4, W^2 X + X W^2], [0, W^4]], from 3x3 products.
+  const Mat3 W = hat3(w), V = hat3(v);
+  const Mat3 W2 = W * W, X = W * V + V * W, W4 = W2 * W2, Y = W2 * X + X * W2;
   JrInvWithDerivative out;
-  out.Jr_inv = Mat6::Identity() + 0.5 * A + c.c2 * A2 + c.c4 * (A2 * A2);
-  const Vec6 v1 = Bt * s, v2 = Bt * v1, v3 = Bt * v2, v4 = Bt * v3;
+  const Mat3 diag = Mat3::Identity() + 0.5 * W + c.c2 * W2 + c.c4 * W4;
+  out.Jr_inv.topLeftCorner<3, 3>() = diag;
+  out.Jr_inv.bottomRightCorner<3, 3>() = diag;
+  out.Jr_inv.topRightCorner<3, 3>() = 0.5 * V + c.c2 * X + c.c4 * Y;
+  out.Jr_inv.bottomLeftCorner<3, 3>().setZero();
+  const Vec6 v1 = adT_times(v, w, s), v2 = adT_times(v, w, v1), v3 = adT_times(v, w, v2), v4 = adT_times(v, w, v3);
   out.JrinvT_s = s + 0.5 * v1 + c.c2 * v2 + c.c4 * v4;
   const Mat6 L0 = coad(s);
-  const Mat6 X1 = coad(v1) + Bt * L0;            // d(Bt^2 s)
-  const Mat6 X2 = coad(v2) + Bt * X1;            // d(Bt^3 s)
-  const Mat6 X3 = coad(v3) + Bt * X2;            // d(Bt^4 s)
+  const Mat6 X1 = coad(v1) + adT_times(v, w, L0);  // d(Bt^2 s)
+  const Mat6 X2 = coad(v2) + adT_times(v, w, X1);  // d(Bt^3 s)
+  const Mat6 X3 = coad(v3) + adT_times(v, w, X2);  // d(Bt^4 s)
   out.dJrinvT_s = 0.5 * L0 + c.c2 * X1 + c.c4 * X3;
   const Vec6 dcoef = c.dc2 * v2 + c.dc4 * v4;
-  out.dJrinvT_s.rightCols<3>() += dcoef * (-2.0 * xi.tail<3>().transpose());
+  out.dJrinvT_s.rightCols<3>() += dcoef * (-2.0 * w.transpose());
   return out;
 }
 
