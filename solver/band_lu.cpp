@@ -2,8 +2,8 @@
 // Written by hand rather than calling dgbtrf because Debian's reference BLAS makes every column's pivot search,
 // scaling and rank-one update a scalar library call: on a 120 x 120 chain of 6x6 blocks (band 11) one
 // factorisation and solve take 0.204 M instructions with dgbtrf + dgbtrs, 0.146 M here, where each column update
-// is one loop the compiler vectorises (callgrind; KLU's refactorisation and solve: 0.240 M). The rodforge solve
-// of samples/benchmarks/cantilever_tip_load.yaml: 19.34 M instructions with dgbtrf, 17.39 M with this code.
+// is one loop the compiler vectorises (callgrind; KLU's refactorisation and solve: 0.240 M). In step_static on
+// samples/benchmarks/cantilever_tip_load.yaml this code executes 1.95 M instructions fewer than dgbtrf (of 19.34 M).
 // tests/solver/band_lu_test.cpp checks the factors against dgbtrf's.
 #include "solver/band_lu.hpp"
 
