@@ -72,6 +72,13 @@ py::array linear_matrix(py::object self) {
   return owned_view(m.data.data(), {m.rows, m.cols}, self);
 }
 
+// The library's options from the Python keyword arguments.
+rodforge::Options library_options(bool allow_large) {
+  rodforge::Options o;
+  o.allow_large = allow_large;
+  return o;
+}
+
 // A model file's tree from Python (dict, list or tuple, str, int, float, bool, None; NumPy arrays and scalars as
 // their lists and numbers); a value of another type is a TypeError naming its path, as the reader's messages do.
 rodforge::Document to_document(py::handle value, const std::string& path) {
@@ -275,9 +282,7 @@ PYBIND11_MODULE(rodforge, m) {
   m.def(
       "modes",
       [](const std::string& file, const std::map<std::string, double>& set, bool allow_large) {
-        rodforge::Options o;
-        o.allow_large = allow_large;
-        return rodforge::modes(file, set, o);
+        return rodforge::modes(file, set, library_options(allow_large));
       },
       py::arg("file"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
       "Solves the modes of a modal analysis file (`analysis: {type: modal}`) as `rodforge solve` does, about the "
@@ -285,9 +290,7 @@ PYBIND11_MODULE(rodforge, m) {
   m.def(
       "linearize",
       [](const std::string& file, const std::map<std::string, double>& set, bool allow_large) {
-        rodforge::Options o;
-        o.allow_large = allow_large;
-        return rodforge::linearize(file, set, o);
+        return rodforge::linearize(file, set, library_options(allow_large));
       },
       py::arg("file"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
       "The linear state-space model of a linearize analysis file (`analysis: {type: linearize}`) as `rodforge "
@@ -296,9 +299,7 @@ PYBIND11_MODULE(rodforge, m) {
       "modes",
       [](py::object model, const std::map<std::string, double>& set, bool allow_large, const std::string& base_dir) {
         const rodforge::Document doc = to_document(model, "");
-        rodforge::Options o;
-        o.allow_large = allow_large;
-        return rodforge::modes(doc, set, o, base_dir);
+        return rodforge::modes(doc, set, library_options(allow_large), base_dir);
       },
       py::kw_only(), py::arg("model"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
       py::arg("base_dir") = "",
@@ -308,9 +309,7 @@ PYBIND11_MODULE(rodforge, m) {
       "linearize",
       [](py::object model, const std::map<std::string, double>& set, bool allow_large, const std::string& base_dir) {
         const rodforge::Document doc = to_document(model, "");
-        rodforge::Options o;
-        o.allow_large = allow_large;
-        return rodforge::linearize(doc, set, o, base_dir);
+        return rodforge::linearize(doc, set, library_options(allow_large), base_dir);
       },
       py::kw_only(), py::arg("model"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
       py::arg("base_dir") = "",
@@ -322,9 +321,7 @@ PYBIND11_MODULE(rodforge, m) {
                          "--set NAME=VALUE` builds it, at t = 0.\n"
                          "Stepping needs `analysis: {type: dynamic}`; its steps are `rodforge solve`'s.")
       .def(py::init([](const std::string& file, const std::map<std::string, double>& set, bool allow_large) {
-             rodforge::Options o;
-             o.allow_large = allow_large;
-             return std::make_unique<Simulation>(file, set, o);
+             return std::make_unique<Simulation>(file, set, library_options(allow_large));
            }),
            py::arg("file"), py::arg("set") = std::map<std::string, double>{}, py::arg("allow_large") = false,
            "Reads, resolves and compiles FILE (a model or project file) with `set` values (model paths such as "
@@ -333,9 +330,7 @@ PYBIND11_MODULE(rodforge, m) {
       .def(py::init([](py::object model, const std::map<std::string, double>& set, bool allow_large,
                        const std::string& base_dir) {
              const rodforge::Document doc = to_document(model, "");
-             rodforge::Options o;
-             o.allow_large = allow_large;
-             return std::make_unique<Simulation>(doc, set, o, base_dir);
+             return std::make_unique<Simulation>(doc, set, library_options(allow_large), base_dir);
            }),
            py::kw_only(), py::arg("model"), py::arg("set") = std::map<std::string, double>{},
            py::arg("allow_large") = false, py::arg("base_dir") = "",

@@ -31,7 +31,7 @@ class SparseLU {
   void solve_in_place(Eigen::VectorXd& b);
   /// Sign of det K from the last factorisation: +1, -1 (0 before any). Tracks stability of equilibria.
   int determinant_sign() const;
-  /// Whether the last analysis chose band storage (LAPACK) rather than KLU.
+  /// Whether the last analysis chose band storage (solver/band_lu.hpp) rather than KLU.
   bool banded() const;
   /// Counters for benchmarks: factorisations with fresh pivoting (every banded one) and KLU's
   /// refactorisations that reused the pivot order.
